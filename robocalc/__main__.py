@@ -1,0 +1,3 @@
+from robocalc.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,154 @@
+"""The command line: a thin typer layer that parses, calls ``robocalc.core`` and renders.
+
+Each command family lives in its own module of this package and exposes
+``register(app)``; :data:`COMMAND_MODULES` lists them in help order.
+Numeric commands must not import sympy at module level (start-up time matters).
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import os
+import sys
+from typing import Optional
+
+import typer
+
+from robocalc import errors, i18n
+from robocalc.cli import options
+
+COMMAND_MODULES = [
+    "transform",    # trans, rot, chain, apply, inverse, axis-angle
+    "frame",        # frame check / complete / solve
+    "rotation",     # convert, euler, rpy, angles
+    "quaternion",   # quat ...
+    "coords",       # coords cartesian / cylindrical / spherical / anthropomorphic, pose
+    "robot",        # robots, fk, dh
+    "ik",           # ik
+    "exercise",     # exercise list / show / template
+    "checker",      # check, grade, key
+]
+
+app = typer.Typer(
+    name="robocalc",
+    help="Calculator and exercise checker for «Вовед во роботиката» (Lazarevska, 2021).\n\n"
+         "Angles are degrees unless written with a unit (0.5rad) or --rad is given.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+
+@app.callback()
+def _root(
+    json_out: bool = typer.Option(False, "--json", help="Print JSON (stable shape) instead of tables."),
+    precision: Optional[int] = typer.Option(None, "--precision", min=0, max=17,
+                                            help="Digits after the decimal point (default 4)."),
+    exact: bool = typer.Option(False, "--exact", help="Exact values (√3/2, π/6) where they exist."),
+    steps: bool = typer.Option(False, "--steps", help="Show the intermediate results of the book's method."),
+    lang: Optional[str] = typer.Option(None, "--lang", help="en or mk (default: $ROBOCALC_LANG or en)."),
+    rad: bool = typer.Option(False, "--rad", help="Bare angles (input and output) are radians."),
+    force: bool = typer.Option(False, "--force", help="Accept a not-quite-orthonormal matrix (book's rounding)."),
+    version: bool = typer.Option(False, "--version", help="Print the version and exit."),
+) -> None:
+    """Options shared by all commands; they may be typed anywhere on the line."""
+    if version:
+        from robocalc import __version__
+
+        typer.echo(f"robocalc {__version__}")
+        raise typer.Exit(0)
+    o = options.current
+    o.json, o.exact, o.steps, o.rad, o.force = json_out, exact, steps, rad, force
+    if precision is not None:
+        o.precision, o.precision_given = precision, True
+    o.lang = lang
+    i18n.set_lang(lang)
+
+
+def _load_commands() -> None:
+    for name in COMMAND_MODULES:
+        modname = f"robocalc.cli.{name}"
+        if importlib.util.find_spec(modname) is None:
+            continue
+        importlib.import_module(modname).register(app)
+
+
+_loaded = False
+
+
+def _command():
+    global _loaded
+    if not _loaded:
+        _load_commands()
+        _loaded = True
+    return typer.main.get_command(app)
+
+
+def _click_exceptions():
+    """Typer >= 0.25 vendors click as ``typer._click``; older releases use click itself."""
+    try:
+        from typer._click.exceptions import ClickException, NoArgsIsHelpError
+        from typer.exceptions import Abort, Exit
+    except ImportError:  # pragma: no cover - older typer
+        from click.exceptions import Abort, ClickException, Exit, NoArgsIsHelpError
+    return ClickException, NoArgsIsHelpError, Exit, Abort
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run robocalc with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
+    from robocalc.cli.output import error_line
+
+    ClickException, NoArgsIsHelpError, Exit, Abort = _click_exceptions()
+
+    args = list(sys.argv[1:] if argv is None else argv)
+    options.current = options.Options()
+    i18n.set_lang(None)
+    if "--version" in args:
+        from robocalc import __version__
+
+        sys.stdout.write(f"robocalc {__version__}\n")
+        return 0
+    args = options.hoist_global_flags(args)
+    debug = bool(os.environ.get("ROBOCALC_DEBUG"))
+    try:
+        _command().main(args=args, prog_name="robocalc", standalone_mode=False)
+        return 0
+    except Exit as e:
+        return e.exit_code
+    except NoArgsIsHelpError as e:  # bare group: help text, usage exit code
+        if e.ctx is not None:
+            sys.stdout.write(e.ctx.get_help() + "\n")
+        return errors.EXIT_BAD_INPUT
+    except ClickException as e:
+        hint = ""
+        ctx = getattr(e, "ctx", None)
+        if ctx is not None:
+            hint = f" (see '{ctx.command_path} --help')"
+        error_line(e.format_message() + hint)
+        return errors.EXIT_BAD_INPUT
+    except Abort:
+        return 130
+    except errors.RobocalcError as e:
+        if debug:
+            raise
+        error_line(str(e))
+        return e.exit_code
+    except BrokenPipeError:
+        # e.g. `robocalc ... | head`: the reader left, which is not our error
+        try:
+            sys.stdout = open(os.devnull, "w")
+        except OSError:
+            pass
+        return 0
+    except RecursionError:
+        if debug:
+            raise
+        error_line("input nested too deeply")
+        return errors.EXIT_LIMIT
+    except Exception as e:  # a bug: one line, not a traceback
+        if debug:
+            raise
+        error_line(i18n.t("internal", msg=f"{type(e).__name__}: {e}"))
+        return errors.EXIT_INTERNAL

@@ -1,0 +1,300 @@
+"""What a command returns (:class:`Result`) and how it is shown: rich for people, JSON for scripts.
+
+JSON shape (stable; every command)::
+
+    {"kind": "...", "title": "...", "value": ..., "unit": "deg"?, "labels": [...]?,
+     "notes": [...], "meta": {...}, "exact": ...?, "steps": [<result>, ...]?}
+
+* ``kind`` names the value: ``matrix``, ``transform`` (4x4 homogeneous), ``rotation`` (3x3),
+  ``vector``, ``point``, ``scalar``, ``angle``, ``angles``, ``quaternion``, ``axis_angle``,
+  ``solutions`` (value = list of results, each with a ``title`` label), ``record`` (value =
+  object of named results), ``table`` (value = list of row objects), ``text``.
+* Angles (``angle``, ``angles``, the angle of ``axis_angle``) are in degrees, ``unit`` says so;
+  with ``--rad`` they are radians.
+* ``exact`` (with ``--exact``) holds the exact value as text (``sqrt(3)/2``) in the same shape.
+* Numbers carry full double precision unless ``--precision`` is given.
+
+Any command that reads a value of some kind accepts this JSON (its ``value``) as input.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from dataclasses import dataclass, field
+from typing import Any
+
+from robocalc import i18n
+from robocalc.cli import options
+
+ANGLE_KINDS = {"angle", "angles"}
+
+
+@dataclass
+class Result:
+    kind: str
+    value: Any
+    title: str = ""
+    labels: list[str] | None = None
+    notes: list[str] = field(default_factory=list)
+    meta: dict[str, Any] = field(default_factory=dict)
+    steps: list["Result"] = field(default_factory=list)
+    exact: Any = None   # sympy object of the same shape, shown with --exact
+
+    def step(self, title: str, kind: str, value: Any, **kw: Any) -> "Result":
+        """Append an intermediate result (shown with ``--steps``) and return it."""
+        r = Result(kind, value, title=title, **kw)
+        self.steps.append(r)
+        return r
+
+
+# ---------------------------------------------------------------- JSON
+
+def _num(x: float, digits: int | None) -> float | None:
+    x = float(x)
+    if math.isnan(x) or math.isinf(x):
+        return None
+    if digits is not None:
+        x = round(x, digits)
+    return 0.0 if x == 0 else x
+
+
+def _plain(value: Any, digits: int | None, angle_scale: float | None = None) -> Any:
+    import numpy as np
+
+    if isinstance(value, Result):
+        return to_json_obj(value)
+    if isinstance(value, dict):
+        return {k: _plain(v, digits, angle_scale) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v, digits, angle_scale) for v in value]
+    if isinstance(value, np.ndarray):
+        return _plain(value.tolist(), digits, angle_scale)
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)) and angle_scale is None:
+        return int(value)
+    if isinstance(value, (float, int, np.floating, np.integer)):
+        v = float(value) * (angle_scale or 1.0)
+        return _num(v, digits)
+    if isinstance(value, complex):
+        return {"re": _num(value.real, digits), "im": _num(value.imag, digits)}
+    if value is None or isinstance(value, str):
+        return value
+    return str(value)
+
+
+def _angle_scale() -> float:
+    return 1.0 if options.current.rad else 180.0 / math.pi
+
+
+def to_json_obj(r: Result) -> dict[str, Any]:
+    opts = options.current
+    digits = opts.precision if opts.precision_given else None
+    scale = _angle_scale() if r.kind in ANGLE_KINDS else None
+    value = r.value
+    if r.kind == "axis_angle":
+        k, theta = value
+        value = {"axis": _plain(k, digits), "angle": _plain(float(theta), digits, _angle_scale())}
+    obj: dict[str, Any] = {"kind": r.kind, "title": r.title, "value": _plain(value, digits, scale)}
+    if r.kind in ANGLE_KINDS or r.kind == "axis_angle":
+        obj["unit"] = "rad" if opts.rad else "deg"
+    if r.labels:
+        obj["labels"] = list(r.labels)
+    obj["notes"] = list(r.notes)
+    obj["meta"] = _plain(r.meta, digits)
+    if opts.exact and r.exact is not None:
+        obj["exact"] = _exact_text(r.exact)
+    if opts.steps and r.steps:
+        obj["steps"] = [to_json_obj(s) for s in r.steps]
+    return obj
+
+
+def _exact_text(value: Any) -> Any:
+    if hasattr(value, "tolist") and hasattr(value, "shape"):
+        return _exact_text(value.tolist())
+    if isinstance(value, (list, tuple)):
+        return [_exact_text(v) for v in value]
+    return str(value)
+
+
+# ---------------------------------------------------------------- people
+
+def fmt(x: Any, precision: int | None = None) -> str:
+    """A number as people read it: fixed precision, no ``-0``, trailing zeros kept short."""
+    import numpy as np
+
+    p = options.current.precision if precision is None else precision
+    if isinstance(x, (complex, np.complexfloating)):
+        return f"{fmt(x.real, p)}{'+' if x.imag >= 0 else '-'}{fmt(abs(x.imag), p)}j"
+    if isinstance(x, (bool, np.bool_)):
+        return str(bool(x))
+    if isinstance(x, (int, np.integer)):
+        return str(int(x))
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        return str(x)
+    if math.isnan(v):
+        return "nan"
+    if math.isinf(v):
+        return "∞" if v > 0 else "-∞"
+    if v != 0 and (abs(v) >= 10 ** 9 or abs(v) < 10 ** (-p)):
+        if abs(v) < 10 ** (-p) and abs(v) < 1e-12:
+            return "0"
+        return f"{v:.{p}g}" if abs(v) >= 10 ** 9 else f"{v:.{max(p - 1, 1)}e}"
+    s = f"{v:.{p}f}"
+    if "." in s:
+        s = s.rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s
+
+
+def fmt_angle(rad: float) -> str:
+    if options.current.rad:
+        return fmt(rad)
+    return fmt(math.degrees(rad)) + "°"
+
+
+def _exact_entry(v: Any) -> str:
+    try:
+        import sympy
+
+        s = sympy.pretty(v, use_unicode=True)
+        if "\n" not in s:
+            return s
+    except Exception:  # pragma: no cover - pretty printing is best effort
+        pass
+    return str(v)
+
+
+def _matrix_table(m: Any, exact: Any = None):
+    from rich import box
+    from rich.table import Table
+
+    import numpy as np
+
+    tbl = Table(show_header=False, box=box.SQUARE, pad_edge=True, padding=(0, 1))
+    if exact is not None and options.current.exact:
+        rows = [[_exact_entry(e) for e in row] for row in exact.tolist()]
+    else:
+        arr = np.asarray(m)
+        if arr.ndim == 1:
+            arr = arr.reshape(-1, 1)
+        rows = [[fmt(e) for e in row] for row in arr.tolist()]
+    for _ in rows[0] if rows else []:
+        tbl.add_column(justify="right")
+    for row in rows:
+        tbl.add_row(*row)
+    return tbl
+
+
+def _renderables(r: Result, depth: int = 0) -> list[Any]:
+    import numpy as np
+    from rich.text import Text
+
+    out: list[Any] = []
+    title = r.title
+    if r.kind in ("matrix", "transform", "rotation"):
+        if title:
+            out.append(Text(title, style="bold"))
+        out.append(_matrix_table(r.value, r.exact))
+    elif r.kind in ("vector", "point", "quaternion"):
+        vals = np.asarray(r.value, dtype=float).ravel()
+        if options.current.exact and r.exact is not None:
+            parts = [_exact_entry(e) for e in list(r.exact)]
+        else:
+            parts = [fmt(v) for v in vals]
+        if r.labels:
+            body = ", ".join(f"{lab} = {p}" for lab, p in zip(r.labels, parts))
+        else:
+            body = "[" + ", ".join(parts) + "]"
+        out.append(Text(f"{title}: {body}" if title else body))
+    elif r.kind in ANGLE_KINDS:
+        vals = np.atleast_1d(np.asarray(r.value, dtype=float))
+        labels = r.labels or [f"θ{i + 1}" for i in range(len(vals))]
+        body = ", ".join(f"{lab} = {fmt_angle(v)}" for lab, v in zip(labels, vals))
+        out.append(Text(f"{title}: {body}" if title else body))
+    elif r.kind == "axis_angle":
+        k, theta = r.value
+        body = "k = [" + ", ".join(fmt(v) for v in np.asarray(k, float)) + f"], θ = {fmt_angle(theta)}"
+        out.append(Text(f"{title}: {body}" if title else body))
+    elif r.kind == "scalar":
+        body = _exact_entry(r.exact) if (options.current.exact and r.exact is not None) else fmt(r.value)
+        out.append(Text(f"{title}: {body}" if title else body))
+    elif r.kind == "solutions":
+        head = title or i18n.t("solutions")
+        out.append(Text(f"{head} ({len(r.value)})", style="bold"))
+        for i, sol in enumerate(r.value, 1):
+            label = sol.title or f"{i18n.t('solution')} {i}"
+            sub = Result(**{**sol.__dict__, "title": f"[{i}] {label}"})
+            out.extend(_renderables(sub, depth + 1))
+    elif r.kind == "record":
+        if title:
+            out.append(Text(title, style="bold"))
+        for name, sub in r.value.items():
+            if isinstance(sub, Result):
+                if not sub.title:
+                    sub = Result(**{**sub.__dict__, "title": name})
+                out.extend(_renderables(sub, depth + 1))
+            else:
+                out.append(Text(f"{name}: {sub if isinstance(sub, str) else fmt(sub)}"))
+    elif r.kind == "table":
+        from rich.table import Table
+
+        rows = r.value
+        tbl = Table(title=title or None)
+        cols = list(r.meta.get("columns") or (rows[0].keys() if rows else []))
+        for c in cols:
+            tbl.add_column(str(c))
+        for row in rows:
+            tbl.add_row(*[v if isinstance(v, str) else fmt(v) for v in (row.get(c, "") for c in cols)])
+        out.append(tbl)
+    else:
+        out.append(Text(f"{title}: {r.value}" if title else str(r.value)))
+    for note in r.notes:
+        out.append(Text(f"  {i18n.t('note')}: {note}", style="yellow"))
+    return out
+
+
+def render(r: Result) -> list[Any]:
+    """Rich renderables for ``r``: its steps first (with ``--steps``), then the result."""
+    from rich.rule import Rule
+
+    out: list[Any] = []
+    if options.current.steps and r.steps:
+        out.append(Rule(i18n.t("steps"), align="left"))
+        for s in r.steps:
+            out.extend(_renderables(s))
+        out.append(Rule(i18n.t("result"), align="left"))
+    out.extend(_renderables(r))
+    return out
+
+
+def emit(r: Result) -> None:
+    """Print ``r`` to stdout: JSON with ``--json``, rich text otherwise."""
+    if options.current.json:
+        sys.stdout.write(json.dumps(to_json_obj(r), ensure_ascii=False) + "\n")
+        return
+    console().print(*render(r), sep="\n")
+
+
+_console = None
+
+
+def console():
+    global _console
+    from rich.console import Console
+
+    if _console is None or _console.file is not sys.stdout:
+        _console = Console(file=sys.stdout, highlight=False, soft_wrap=False)
+    return _console
+
+
+def error_line(message: str) -> None:
+    """One line on stderr: ``robocalc: error: ...``."""
+    sys.stderr.write(f"robocalc: {i18n.t('error')}: {message}\n")
+
+
+def warn(message: str) -> None:
+    sys.stderr.write(f"robocalc: {i18n.t('warning')}: {message}\n")

@@ -1,0 +1,83 @@
+"""Exceptions with the exit code the command line reports for them.
+
+Exit codes (documented in the README):
+
+==== =====================================================================
+0    success (``check``/``grade``: every answer correct)
+1    ``check``/``grade``: some answer not correct (incorrect, partial, missing, invalid)
+2    bad input or usage: unparsable value, wrong shape, unknown option, unreadable file
+3    a value of the wrong mathematical kind: not a rotation, not a rigid transform,
+     not a valid frame (use ``--force`` to go on with the book's rounded numbers)
+4    no solution: target out of reach, no inverse-kinematics solution found
+5    singular configuration where a unique answer is required
+6    a resource bound was hit (time or size limit)
+70   internal error (a bug: please report it; ``ROBOCALC_DEBUG=1`` shows the traceback)
+==== =====================================================================
+"""
+
+from __future__ import annotations
+
+EXIT_OK = 0
+EXIT_NOT_ALL_CORRECT = 1
+EXIT_BAD_INPUT = 2
+EXIT_INVALID_VALUE = 3
+EXIT_NO_SOLUTION = 4
+EXIT_SINGULAR = 5
+EXIT_LIMIT = 6
+EXIT_INTERNAL = 70
+
+
+class RobocalcError(Exception):
+    """Base class: ``str(err)`` is the one-line message shown to the user."""
+
+    exit_code = EXIT_BAD_INPUT
+
+
+class InputError(RobocalcError, ValueError):
+    """Input text that cannot be parsed or has the wrong shape (exit 2)."""
+
+    exit_code = EXIT_BAD_INPUT
+
+
+class ParseError(InputError):
+    """A syntax error at a known position; the message names the column."""
+
+    def __init__(self, message: str, column: int | None = None, text: str | None = None):
+        self.column = column
+        self.text = text
+        self.reason = message
+        super().__init__(f"{message} at column {column}" if column is not None else message)
+
+
+class LimitError(InputError):
+    """Input beyond a safety bound (size, nesting, exponent, time) (exit 6)."""
+
+    exit_code = EXIT_LIMIT
+
+
+class InvalidValueError(RobocalcError, ValueError):
+    """Well-formed input of the wrong mathematical kind (exit 3), e.g. not a rotation."""
+
+    exit_code = EXIT_INVALID_VALUE
+
+
+class NotARotationError(InvalidValueError):
+    """A matrix given where a rotation is required; carries the orthonormality error and det."""
+
+    def __init__(self, message: str, orthonormality_error: float | None = None,
+                 det: float | None = None):
+        self.orthonormality_error = orthonormality_error
+        self.det = det
+        super().__init__(message)
+
+
+class NoSolutionError(RobocalcError):
+    """No solution exists (out of reach) or none was found (exit 4)."""
+
+    exit_code = EXIT_NO_SOLUTION
+
+
+class SingularError(RobocalcError):
+    """A singular configuration where a unique answer is needed (exit 5)."""
+
+    exit_code = EXIT_SINGULAR
