@@ -67,22 +67,43 @@ def _root(
     i18n.set_lang(lang)
 
 
-def _load_commands() -> None:
-    for name in COMMAND_MODULES:
+# Top-level command name -> the module that registers it. Start-up matters: a command
+# loads only its own module (tests check this index against what the modules register).
+COMMAND_INDEX: dict[str, str] = {}
+
+_loaded: set[str] = set()
+
+
+def _load_commands(modules: list[str]) -> None:
+    for name in modules:
+        if name in _loaded:
+            continue
         modname = f"robocalc.cli.{name}"
         if importlib.util.find_spec(modname) is None:
             continue
         importlib.import_module(modname).register(app)
+        _loaded.add(name)
 
 
-_loaded = False
+def _first_command(args: list[str]) -> str | None:
+    i = 0
+    while i < len(args):
+        a = args[i]
+        if a == "--":
+            return None
+        if a.startswith("-"):
+            if options.GLOBAL_FLAGS.get(a.split("=", 1)[0]) and "=" not in a:
+                i += 1
+            i += 1
+            continue
+        return a
+    return None
 
 
-def _command():
-    global _loaded
-    if not _loaded:
-        _load_commands()
-        _loaded = True
+def _command(args: list[str]):
+    name = _first_command(args)
+    wanted = COMMAND_INDEX.get(name) if name else None
+    _load_commands([wanted] if wanted else COMMAND_MODULES)
     return typer.main.get_command(app)
 
 
@@ -113,7 +134,7 @@ def main(argv: list[str] | None = None) -> int:
     args = options.hoist_global_flags(args)
     debug = bool(os.environ.get("ROBOCALC_DEBUG"))
     try:
-        _command().main(args=args, prog_name="robocalc", standalone_mode=False)
+        _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
         return 0
     except Exit as e:
         return e.exit_code
