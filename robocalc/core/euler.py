@@ -1,0 +1,349 @@
+"""Euler / Tait-Bryan angles: all 12 sequences about moving or fixed axes, every branch (§2.7.2).
+
+Conventions (spelled out, because every library picks differently):
+
+* ``seq`` is three axis letters, e.g. ``"zyz"``; the i-th angle turns about the i-th letter.
+* ``axes="moving"`` (intrinsic, the book's default): each rotation is about the *current* axis, so the
+  matrices post-multiply, R = R1(a)·R2(b)·R3(c). Euler ZYZ (2.110) = Rz(φ)·Ry(θ)·Rz(ψ),
+  RPY (2.123) = Rz(φ)·Ry(ϑ)·Rx(η), Tait-Bryan ZXY (2.135) = Rz(θ1)·Rx(θ2)·Ry(θ3).
+* ``axes="fixed"`` (extrinsic): each rotation is about an axis of the reference frame, applied in the
+  order written, so they pre-multiply, R = R3(c)·R2(b)·R1(a) — the same as moving axes in reverse order
+  (§2.7.2.1), e.g. the book's fixed "R_XYZ(φ,θ,ψ)" of (2.175) = Rz(ψ)·Ry(θ)·Rx(φ).
+
+Inverse (matrix → angles) returns *both* branches: proper Euler angles (first = last axis) have the
+middle angle θ in (0, π) or its mirror in (−π, 0) (the book's range (−π/2, π/2) on line 1462 is an
+erratum); Tait-Bryan angles have it in (−π/2, π/2) or π − θ. At gimbal lock (proper θ = 0 or π,
+Tait-Bryan θ = ±π/2) one :class:`~robocalc.core.solutions.Solution` is returned whose ``family``
+says which sum or difference is determined; the first angle (in the order the user wrote it) is
+set to 0 and listed in ``free``. All angles are wrapped to (−π, π].
+
+The inverse is one closed form for all 12 sequences (a table of index triples and a parity sign, as in
+Shuster & Markley's general Euler formula); tests check it against explicit products for all 24
+sequence/axes combinations.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from robocalc.core.solutions import Solution, wrap_angle
+
+PROPER = ("zxz", "xyx", "yzy", "zyz", "xzx", "yxy")
+TAIT_BRYAN = ("xyz", "yzx", "zxy", "xzy", "zyx", "yxz")
+SEQUENCES = PROPER + TAIT_BRYAN
+AXES = ("moving", "fixed")
+
+#: |sin θ| (proper) or |cos θ| (Tait-Bryan) below this is treated as gimbal lock.
+GIMBAL_TOL = 1e-6
+
+_IDX = {"x": 0, "y": 1, "z": 2}
+_LETTER = "xyz"
+
+
+def _check_seq(seq: str, axes: str) -> str:
+    s = str(seq).strip().lower()
+    if s not in SEQUENCES:
+        from robocalc.errors import InputError
+
+        raise InputError(f"unknown angle sequence {seq!r}: choose one of {', '.join(SEQUENCES)}")
+    if axes not in AXES:
+        from robocalc.errors import InputError
+
+        raise InputError(f"axes must be 'moving' or 'fixed', not {axes!r}")
+    return s
+
+
+def is_proper(seq: str) -> bool:
+    """True for proper (classic) Euler sequences, whose first and last axes coincide."""
+    return seq[0] == seq[2]
+
+
+def _parity(i: int, j: int) -> int:
+    """+1 if (i, j, third) is a cyclic permutation of (x, y, z), else −1."""
+    return 1 if (j - i) % 3 == 1 else -1
+
+
+# ---------------------------------------------------------------- forward
+
+def elementary(axis: str, angle):
+    """Rot(x|y|z, t) (2.168), right-handed and active; ``angle`` may be an array → (..., 3, 3)."""
+    t = np.asarray(angle, dtype=float)
+    c, s = np.cos(t), np.sin(t)
+    R = np.zeros(t.shape + (3, 3))
+    i = _IDX[axis]
+    j, k = (i + 1) % 3, (i + 2) % 3
+    R[..., i, i] = 1.0
+    R[..., j, j] = c
+    R[..., k, k] = c
+    R[..., k, j] = s
+    R[..., j, k] = -s
+    return R
+
+
+def angles_to_matrix(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarray:
+    """Rotation matrix of three angles (radians) about ``seq`` (2.110, 2.115, 2.123, 2.135).
+
+    ``angles`` is (3,) or (..., 3); moving axes post-multiply, fixed axes pre-multiply.
+    """
+    seq = _check_seq(seq, axes)
+    a = np.asarray(angles, dtype=float)
+    if a.shape[-1:] != (3,):
+        from robocalc.errors import InputError
+
+        raise InputError(f"three angles are needed, got shape {a.shape}")
+    R1, R2, R3 = (elementary(seq[n], a[..., n]) for n in range(3))
+    if axes == "moving":
+        return R1 @ R2 @ R3
+    return R3 @ R2 @ R1
+
+
+# ---------------------------------------------------------------- inverse (one matrix)
+
+def _neg(text: str) -> str:
+    return text[1:] if text.startswith("−") else "−" + text
+
+
+def _moving_formula(R: np.ndarray, seq: str):
+    """Branch-1 angles and the atan2 arguments for moving axes (the general closed form).
+
+    Returns (values, args, middle) where args[n] = (y, x, y_text, x_text) with values[n] = atan2(y, x),
+    and ``middle`` is |sin θ| (proper) or |cos θ| (Tait-Bryan), the gimbal-lock measure.
+    """
+    i, j = _IDX[seq[0]], _IDX[seq[1]]
+    e = _parity(i, j)
+    r = lambda p, q: float(R[p, q])  # noqa: E731
+    nm = lambda p, q, sign=1: f"{'−' if sign < 0 else ''}r{p + 1}{q + 1}"  # noqa: E731
+    if is_proper(seq):
+        k = 3 - i - j
+        # R[i,i] = Cθ; column i and row i carry Sθ times (C, S) of the first and last angle
+        sb = math.hypot(r(i, j), r(i, k))
+        args = [
+            (r(j, i), -e * r(k, i), nm(j, i), nm(k, i, -e)),
+            (sb, r(i, i), f"√({nm(i, j)}² + {nm(i, k)}²)", nm(i, i)),
+            (r(i, j), e * r(i, k), nm(i, j), nm(i, k, e)),
+        ]
+        middle = sb
+    else:
+        k = _IDX[seq[2]]
+        cb = math.hypot(r(i, i), r(i, j))
+        args = [
+            (-e * r(j, k), r(k, k), nm(j, k, -e), nm(k, k)),
+            (e * r(i, k), cb, nm(i, k, e), f"√({nm(i, i)}² + {nm(i, j)}²)"),
+            (-e * r(i, j), r(i, i), nm(i, j, -e), nm(i, i)),
+        ]
+        middle = cb
+    values = np.array([math.atan2(a[0], a[1]) for a in args])
+    return values, args, middle
+
+
+def _second_branch_args(args, proper: bool):
+    """atan2 arguments of the mirrored branch: divided by a negative Sθ (proper) or Cθ (Tait-Bryan)."""
+    (y0, x0, yt0, xt0), (y1, x1, yt1, xt1), (y2, x2, yt2, xt2) = args
+    mid = (-y1, x1, _neg(yt1), xt1) if proper else (y1, -x1, yt1, _neg(xt1))
+    return [(-y0, -x0, _neg(yt0), _neg(xt0)), mid, (-y2, -x2, _neg(yt2), _neg(xt2))]
+
+
+def _rotation_angle_about(M: np.ndarray, axis: int) -> float:
+    """t such that M = Rot(axis, t) (M must be such a rotation)."""
+    j, k = (axis + 1) % 3, (axis + 2) % 3
+    return math.atan2(float(M[k, j]), float(M[j, j]))
+
+
+def _fmt_deg(x: float) -> str:
+    d = math.degrees(x)
+    s = f"{d:.6f}".rstrip("0").rstrip(".")
+    return ("0" if s in ("-0", "") else s.replace("-", "−")) + "°"
+
+
+def matrix_to_angles(R, seq: str = "zyz", axes: str = "moving", *, names=None,
+                     gimbal_tol: float = GIMBAL_TOL) -> list[Solution]:
+    """All angle triples (radians) of rotation ``R`` for ``seq``/``axes`` (2.112, 2.120–2.122, 2.128, 2.138).
+
+    Two branches in general; one :class:`Solution` with ``family``/``free`` at gimbal lock.
+    ``names`` (three strings) only word the labels and family sentences. ``meta`` of each solution has
+    ``atan2``: per angle ``(y, x, formula)`` as evaluated (moving-axes formula, indices 1-based), and
+    at gimbal lock ``combination`` = {"coefficients", "value", "kind", "middle"}.
+    """
+    seq = _check_seq(seq, axes)
+    R = np.asarray(R, dtype=float)
+    if R.shape == (4, 4):
+        R = R[:3, :3]
+    if R.shape != (3, 3):
+        from robocalc.errors import InputError
+
+        raise InputError(f"a 3x3 rotation (or 4x4 transform) is needed, got shape {R.shape}")
+    proper = is_proper(seq)
+    user_names = list(names) if names else (["φ", "θ", "ψ"] if proper else ["θ1", "θ2", "θ3"])
+    # fixed axes = moving axes in reverse order with the angles reversed (§2.7.2.1)
+    mseq = seq if axes == "moving" else seq[::-1]
+    order = [0, 1, 2] if axes == "moving" else [2, 1, 0]   # user index n <- moving index order[n]
+    mnames = [user_names[order.index(m)] for m in range(3)]
+
+    v1, args, middle = _moving_formula(R, mseq)
+    mid_name = mnames[1]
+    sols: list[Solution] = []
+    if middle < gimbal_tol:
+        i, j = _IDX[mseq[0]], _IDX[mseq[1]]
+        if proper:
+            locked = 0.0 if R[i, i] > 0 else math.pi
+            s = 1 if locked == 0.0 else -1          # θ = 0: R = Ri(a + c); θ = π: R = Ri(a − c)·Rj(π)
+        else:
+            k = _IDX[mseq[2]]
+            sb = 1 if _parity(i, j) * R[i, k] > 0 else -1
+            locked = sb * math.pi / 2
+            s = _parity(i, j) * sb                   # R = Ri(a + s·c)·Rj(±π/2)
+        M = R @ elementary(mseq[1], locked).T
+        t = wrap_angle(_rotation_angle_about(M, i))
+        # the free angle is the user's first one: moving index 0 (moving) or 2 (fixed)
+        free_m = order[0]
+        vals_m = np.array([0.0, locked, s * t]) if free_m == 0 else np.array([t, locked, 0.0])
+        vals = wrap_angle(vals_m[order])
+        kind = "sum" if s > 0 else "difference"
+        a_name, c_name = mnames[0], mnames[2]
+        combo = f"{a_name} {'+' if s > 0 else '−'} {c_name}"
+        free_name = user_names[0]
+        family = (f"{combo} = {_fmt_deg(t)}: only the {kind} is determined "
+                  f"({mid_name} = {_fmt_deg(locked)}, gimbal lock); {free_name} set to 0")
+        coeffs = [0.0, 0.0, 0.0]
+        coeffs[order.index(0)] = 1.0
+        coeffs[order.index(2)] = float(s)
+        meta = {"combination": {"coefficients": coeffs, "value": t, "kind": kind,
+                                "middle": locked, "text": combo},
+                "atan2": None, "middle_measure": middle, "sequence": seq, "axes": axes}
+        sols.append(Solution(vals, label=f"{mid_name} = {_fmt_deg(locked)} (gimbal lock)",
+                             family=family, free=(0,), meta=meta))
+        return sols
+
+    v2 = wrap_angle(np.array([v1[0] + math.pi, -v1[1] if proper else math.pi - v1[1], v1[2] + math.pi]))
+    args2 = _second_branch_args(args, proper)
+    if proper:
+        labels = (f"{mid_name} ∈ (0°, 180°)", f"{mid_name} ∈ (−180°, 0°)")
+    else:
+        labels = (f"{mid_name} ∈ (−90°, 90°)", f"|{mid_name}| > 90°")
+    for vals_m, a, lab, b in ((v1, args, labels[0], 1), (v2, args2, labels[1], 2)):
+        user_args = [a[m] for m in order]
+        sols.append(Solution(wrap_angle(np.asarray(vals_m)[order]), label=lab,
+                             meta={"atan2": user_args, "branch": b, "middle_measure": middle,
+                                   "sequence": seq, "axes": axes}))
+    return sols
+
+
+# ---------------------------------------------------------------- the book's named sets
+
+def euler_zyz(phi, theta, psi) -> np.ndarray:
+    """The book's Euler angles (2.110): R = Rot(a,φ)·Rot(o,θ)·Rot(a,ψ) = Rz(φ)·Ry(θ)·Rz(ψ)."""
+    return angles_to_matrix(np.stack(np.broadcast_arrays(phi, theta, psi), -1), "zyz", "moving")
+
+
+def euler_zyz_from_matrix(R, **kw) -> list[Solution]:
+    """(φ, θ, ψ) of (2.112), both branches: θ ∈ (0, π) and (−π, 0)."""
+    return matrix_to_angles(R, "zyz", "moving", names=("φ", "θ", "ψ"), **kw)
+
+
+def euler_zxz(phi, theta, psi) -> np.ndarray:
+    """ZXZ Euler angles (2.115, with the (2,1) element corrected): Rz(φ)·Rx(θ)·Rz(ψ)."""
+    return angles_to_matrix(np.stack(np.broadcast_arrays(phi, theta, psi), -1), "zxz", "moving")
+
+
+def euler_zxz_from_matrix(R, **kw) -> list[Solution]:
+    """(φ, θ, ψ) of (2.120)–(2.122) and the mirrored branch; θ = 0 and θ = π are both singular."""
+    return matrix_to_angles(R, "zxz", "moving", names=("φ", "θ", "ψ"), **kw)
+
+
+RPY_NAMES = ("φ", "ϑ", "η")   # yaw about a, pitch about o, roll about n (the book's §2.7.2.2)
+
+
+def rpy(phi_a, phi_o, phi_n) -> np.ndarray:
+    """The book's RPY (2.123): R = Rot(a,φ)·Rot(o,ϑ)·Rot(n,η) = Rz(yaw)·Ry(pitch)·Rx(roll).
+
+    Arguments in the book's order (yaw φ=φa, pitch ϑ=φo, roll η=φn), not roll first as in many libraries.
+    """
+    return angles_to_matrix(np.stack(np.broadcast_arrays(phi_a, phi_o, phi_n), -1), "zyx", "moving")
+
+
+def rpy_from_matrix(R, **kw) -> list[Solution]:
+    """(φ, ϑ, η) of (2.128), both branches: ϑ ∈ (−90°, 90°) and (φ+π, π−ϑ, η+π)."""
+    return matrix_to_angles(R, "zyx", "moving", names=RPY_NAMES, **kw)
+
+
+def tait_bryan(angles, seq: str = "zxy", axes: str = "moving") -> np.ndarray:
+    """Tait-Bryan angles (three different axes), e.g. Example 2.20's ZXY (2.135) = Rz(θ1)·Rx(θ2)·Ry(θ3)."""
+    if is_proper(_check_seq(seq, axes)):
+        from robocalc.errors import InputError
+
+        raise InputError(f"{seq} is a proper Euler sequence, not Tait-Bryan")
+    return angles_to_matrix(angles, seq, axes)
+
+
+def tait_bryan_from_matrix(R, seq: str = "zxy", axes: str = "moving", **kw) -> list[Solution]:
+    """(θ1, θ2, θ3) of a Tait-Bryan sequence (2.138 for ZXY), both branches; θ2 = ±90° is singular (2.139)."""
+    if is_proper(_check_seq(seq, axes)):
+        from robocalc.errors import InputError
+
+        raise InputError(f"{seq} is a proper Euler sequence, not Tait-Bryan")
+    return matrix_to_angles(R, seq, axes, names=("θ1", "θ2", "θ3"), **kw)
+
+
+# ---------------------------------------------------------------- vectorised
+
+class AnglesBatch(NamedTuple):
+    first: np.ndarray    # (N, 3) branch 1 (proper: θ ∈ [0, π]; Tait-Bryan: θ ∈ [−π/2, π/2])
+    second: np.ndarray   # (N, 3) the mirrored branch (equal to ``first`` where gimbal)
+    gimbal: np.ndarray   # (N,) bool: gimbal lock; there the user's first angle is 0
+
+
+def _plus_pi(a: np.ndarray) -> np.ndarray:
+    return np.where(a > 0, a - np.pi, a + np.pi)
+
+
+def matrices_to_angles(R, seq: str = "zyz", axes: str = "moving",
+                       gimbal_tol: float = GIMBAL_TOL) -> AnglesBatch:
+    """Vectorised :func:`matrix_to_angles` for (N, 3, 3) matrices: both branches and a gimbal mask.
+
+    Pure numpy (arctan2 on slices); same values as the scalar path, gimbal rows included.
+    """
+    seq = _check_seq(seq, axes)
+    R = np.asarray(R, dtype=float)
+    if R.shape[-2:] == (4, 4):
+        R = R[..., :3, :3]
+    mseq = seq if axes == "moving" else seq[::-1]
+    i, j = _IDX[mseq[0]], _IDX[mseq[1]]
+    e = _parity(i, j)
+    proper = is_proper(seq)
+    if proper:
+        k = 3 - i - j
+        rii, rij, rik = R[..., i, i], R[..., i, j], R[..., i, k]
+        sb = np.sqrt(rij * rij + rik * rik)
+        a = np.arctan2(R[..., j, i], (-e) * R[..., k, i])
+        b = np.arctan2(sb, rii)
+        c = np.arctan2(rij, e * rik)
+        middle = sb
+    else:
+        k = _IDX[mseq[2]]
+        rii, rij = R[..., i, i], R[..., i, j]
+        cb = np.sqrt(rii * rii + rij * rij)
+        a = np.arctan2((-e) * R[..., j, k], R[..., k, k])
+        b = np.arctan2(e * R[..., i, k], cb)
+        c = np.arctan2((-e) * rij, rii)
+        middle = cb
+    gimbal = middle < gimbal_tol
+    first = np.stack((a, b, c), axis=-1)
+    second = np.stack((_plus_pi(a), -b if proper else np.where(b > 0, np.pi - b, -np.pi - b),
+                       _plus_pi(c)), axis=-1)
+    if axes == "fixed":
+        first, second = first[..., ::-1].copy(), second[..., ::-1].copy()
+    if np.any(gimbal):
+        for n in np.flatnonzero(gimbal.ravel()):
+            idx = np.unravel_index(n, gimbal.shape)
+            v = matrix_to_angles(R[idx], seq, axes, gimbal_tol=gimbal_tol)[0].values
+            first[idx] = v
+            second[idx] = v
+    return AnglesBatch(first, second, gimbal)
+
+
+def rpy_batch(R) -> AnglesBatch:
+    """Vectorised (2.128) for (N, 3, 3) → (N, 3) [φ yaw, ϑ pitch, η roll]."""
+    return matrices_to_angles(R, "zyx", "moving")
