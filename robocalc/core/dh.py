@@ -1,0 +1,140 @@
+"""Denavit–Hartenberg link matrices and their chain product, numeric and vectorised.
+
+Standard (distal) D-H, the book's (2.189)::
+
+    A_i = Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α)
+
+and, on request, modified (Craig, proximal) D-H: ``Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d)``.
+``0T_n = A_1·A_2·…·A_n`` (2.190)/(2.195). Angles in radians.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from robocalc.errors import InputError
+
+CONVENTIONS = ("standard", "modified")
+
+# cos(π/2) is 6e-17 in floating point; the book's tables are full of ±90°, and an exact 0
+# keeps printed matrices (and JSON) clean. Far below any meaningful difference.
+_SNAP = 1e-15
+
+
+def _cs(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    c, s = np.cos(x), np.sin(x)
+    if c.ndim == 0:
+        c = c if abs(c) >= _SNAP else np.float64(0.0)
+        s = s if abs(s) >= _SNAP else np.float64(0.0)
+    else:
+        c[np.abs(c) < _SNAP] = 0.0
+        s[np.abs(s) < _SNAP] = 0.0
+    return c, s
+
+
+def check_convention(convention: str) -> str:
+    c = (convention or "standard").strip().lower()
+    aliases = {"std": "standard", "dh": "standard", "classic": "standard", "distal": "standard",
+               "mdh": "modified", "craig": "modified", "proximal": "modified"}
+    c = aliases.get(c, c)
+    if c not in CONVENTIONS:
+        raise InputError(f"unknown D-H convention {convention!r}: choose standard or modified")
+    return c
+
+
+def dh_matrix(theta, d, a, alpha, convention: str = "standard") -> np.ndarray:
+    """A_i of one D-H row (2.189); arrays broadcast, giving shape (..., 4, 4).
+
+    ``convention="modified"`` gives Craig's Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d).
+    """
+    convention = check_convention(convention)
+    theta = np.asarray(theta, dtype=float)
+    d = np.asarray(d, dtype=float)
+    a = np.asarray(a, dtype=float)
+    alpha = np.asarray(alpha, dtype=float)
+    shape = np.broadcast_shapes(theta.shape, d.shape, a.shape, alpha.shape)
+    ct, st = _cs(theta)
+    ca, sa = _cs(alpha)
+    A = np.zeros(shape + (4, 4))
+    if convention == "standard":
+        A[..., 0, 0] = ct
+        A[..., 0, 1] = -st * ca
+        A[..., 0, 2] = st * sa
+        A[..., 0, 3] = a * ct
+        A[..., 1, 0] = st
+        A[..., 1, 1] = ct * ca
+        A[..., 1, 2] = -ct * sa
+        A[..., 1, 3] = a * st
+        A[..., 2, 1] = sa
+        A[..., 2, 2] = ca
+        A[..., 2, 3] = d
+    else:
+        A[..., 0, 0] = ct
+        A[..., 0, 1] = -st
+        A[..., 0, 3] = a
+        A[..., 1, 0] = st * ca
+        A[..., 1, 1] = ct * ca
+        A[..., 1, 2] = -sa
+        A[..., 1, 3] = -sa * d
+        A[..., 2, 0] = st * sa
+        A[..., 2, 1] = ct * sa
+        A[..., 2, 2] = ca
+        A[..., 2, 3] = ca * d
+    A[..., 3, 3] = 1.0
+    # -0.0 from products of snapped zeros would print as "-0" in JSON
+    A += 0.0
+    return A
+
+
+def dh_reference(d, a, alpha, convention: str = "standard") -> np.ndarray:
+    """A_i in the reference configuration θ = 0 (2.193)/(2.194)."""
+    return dh_matrix(0.0, d, a, alpha, convention)
+
+
+def chain(mats: Iterable[np.ndarray]) -> np.ndarray:
+    """Post-multiply the matrices in order: A_1·A_2·…·A_n (2.190); batched over a leading axis."""
+    out = None
+    for m in mats:
+        out = m if out is None else out @ m
+    if out is None:
+        return np.eye(4)
+    return out
+
+
+def partial_products(mats: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """0T_1, 0T_2, …, 0T_n: the running products of the A_i."""
+    out: list[np.ndarray] = []
+    acc = None
+    for m in mats:
+        acc = m if acc is None else acc @ m
+        out.append(acc)
+    return out
+
+
+def fk_dh(table, q=None, types: str | None = None, convention: str = "standard") -> np.ndarray:
+    """0T_n of a numeric D-H table ``[(θ, d, a, α), ...]`` (radians).
+
+    With ``q`` and ``types`` ("RRP..."), q_i is added to θ_i (R) or d_i (P). ``q`` may be (n,)
+    or (N, n); the result is (4, 4) or (N, 4, 4).
+    """
+    rows = np.asarray(table, dtype=float)
+    if rows.ndim != 2 or rows.shape[1] != 4:
+        raise InputError("a D-H table needs rows of four values θ, d, a, α")
+    n = rows.shape[0]
+    if q is None:
+        return chain(dh_matrix(*rows[i], convention=convention) for i in range(n))
+    q = np.asarray(q, dtype=float)
+    if q.shape[-1] != n:
+        raise InputError(f"{n} joint values needed, got {q.shape[-1]}")
+    types = (types or "R" * n).upper()
+    mats = []
+    for i in range(n):
+        th, d, a, al = rows[i]
+        if types[i] == "R":
+            th = th + q[..., i]
+        else:
+            d = d + q[..., i]
+        mats.append(dh_matrix(th, d, a, al, convention))
+    return chain(mats)
