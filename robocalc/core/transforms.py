@@ -1,0 +1,222 @@
+"""Homogeneous transforms of §2.3–2.6: Trans, Rot, rotation about any axis, composition, inverse.
+
+Angles are radians. Every 4x4 is ``[R p; 0 0 0 1]`` with columns n, o, a, p (2.17).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from robocalc.errors import InputError, InvalidValueError, NotARotationError
+
+#: axis name -> index; n, o, a are the moving frame's x, y, z (same matrices, other frame)
+AXES = {"x": 0, "y": 1, "z": 2, "n": 0, "o": 1, "a": 2}
+MOVING_AXES = frozenset("noa")
+FIXED_AXES = frozenset("xyz")
+
+
+def _axis_index(axis: str) -> int:
+    try:
+        return AXES[axis.strip().lower()]
+    except (KeyError, AttributeError):
+        raise InputError(f"unknown axis {axis!r}: use x, y, z, n, o or a") from None
+
+
+def homogeneous(R=None, p=None) -> np.ndarray:
+    """``[R p; 0 1]`` (2.17)/(2.28); R defaults to I, p to 0."""
+    T = np.eye(4)
+    if R is not None:
+        T[:3, :3] = np.asarray(R, dtype=float)
+    if p is not None:
+        T[:3, 3] = np.asarray(p, dtype=float).ravel()[:3]
+    return T
+
+
+def trans(dx: float, dy: float, dz: float) -> np.ndarray:
+    """Trans(dx, dy, dz), pure translation (2.29)."""
+    return homogeneous(p=(dx, dy, dz))
+
+
+def rot3(axis: str, theta: float) -> np.ndarray:
+    """R(x|y|z|n|o|a, θ), elementary rotation 3x3 (2.44)–(2.46)."""
+    i = _axis_index(axis)
+    c, s = np.cos(theta), np.sin(theta)
+    j, k = (i + 1) % 3, (i + 2) % 3
+    R = np.eye(3)
+    R[j, j], R[j, k], R[k, j], R[k, k] = c, -s, s, c
+    return R
+
+
+def rot(axis: str, theta: float) -> np.ndarray:
+    """Rot(x|y|z|n|o|a, θ) as a 4x4 homogeneous matrix (2.44)–(2.46)."""
+    return homogeneous(rot3(axis, theta))
+
+
+def unit_axis(k) -> tuple[np.ndarray, float]:
+    """The unit vector of ``k`` and its original length (the book normalises l first)."""
+    k = np.asarray(k, dtype=float).ravel()
+    if k.shape != (3,):
+        raise InputError(f"an axis needs 3 components, got {k.size}")
+    n = float(np.linalg.norm(k))
+    if not np.isfinite(n) or n < 1e-12:
+        raise InvalidValueError("the rotation axis is the zero vector")
+    return k / n, n
+
+
+def rot_axis3(k, theta) -> np.ndarray:
+    """R(k, θ) about a unit axis k, closed form (2.59); k is normalised. Vectorised over θ."""
+    l, _ = unit_axis(k)
+    th = np.asarray(theta, dtype=float)
+    c, s = np.cos(th)[..., None, None], np.sin(th)[..., None, None]
+    K = np.array([[0.0, -l[2], l[1]], [l[2], 0.0, -l[0]], [-l[1], l[0], 0.0]])
+    return c * np.eye(3) + s * K + (1 - c) * np.outer(l, l)
+
+
+def axis_decomposition(k) -> tuple[float, float]:
+    """α, β of (2.50)–(2.57): R(k,θ) = R(z,α)R(y,β)R(z,θ)R(y,−β)R(z,−α); α = 0 when d = 0."""
+    l, _ = unit_axis(k)
+    d = float(np.hypot(l[0], l[1]))
+    alpha = float(np.arctan2(l[1], l[0])) if d > 1e-12 else 0.0
+    beta = float(np.arctan2(d, l[2]))
+    return alpha, beta
+
+
+def rot_about_axis(k, theta: float, point=None) -> np.ndarray:
+    """4x4 rotation about axis k; through P0: Trans(P0)·R(k,θ)·Trans(−P0) (2.49)."""
+    T = homogeneous(rot_axis3(k, theta))
+    if point is None:
+        return T
+    p0 = np.asarray(point, dtype=float).ravel()
+    if p0.shape != (3,):
+        raise InputError(f"a point needs 3 coordinates, got {p0.size}")
+    return trans(*p0) @ T @ trans(*(-p0))
+
+
+@dataclass(frozen=True)
+class Step:
+    """One motion of a sequence: its 4x4 and whether it is about the fixed or moving frame."""
+
+    relative_to: str            # "fixed" | "moving"
+    matrix: np.ndarray
+    label: str = ""
+
+
+def compose(steps: Iterable[Step | tuple], start=None) -> tuple[np.ndarray, list[np.ndarray]]:
+    """Compose motions in time order (2.69), §2.5: fixed pre-multiplies, moving post-multiplies.
+
+    Returns the product and the partial product after each step.
+    """
+    T = np.eye(4) if start is None else np.asarray(start, dtype=float).copy()
+    partial: list[np.ndarray] = []
+    for st in steps:
+        rel, M = (st.relative_to, st.matrix) if isinstance(st, Step) else (st[0], st[1])
+        M = np.asarray(M, dtype=float)
+        if rel == "fixed":
+            T = M @ T
+        elif rel == "moving":
+            T = T @ M
+        else:
+            raise InputError(f"a step is relative to 'fixed' or 'moving', not {rel!r}")
+        partial.append(T.copy())
+    return T, partial
+
+
+def book_order(steps: Sequence[Step | tuple]) -> list[int]:
+    """Indices of ``steps`` in the order their matrices stand in the product (Ex. 2.10)."""
+    order: list[int] = []
+    for i, st in enumerate(steps):
+        rel = st.relative_to if isinstance(st, Step) else st[0]
+        order = [i] + order if rel == "fixed" else order + [i]
+    return order
+
+
+def rotation_error(R) -> tuple[float, float]:
+    """(‖RᵀR − I‖_F, det R): the orthonormality residual of (2.20)/(2.108) and the handedness."""
+    R = np.asarray(R, dtype=float)
+    return float(np.linalg.norm(R.T @ R - np.eye(3))), float(np.linalg.det(R))
+
+
+def nearest_rotation(R) -> np.ndarray:
+    """The rotation closest to R in the Frobenius norm (polar factor via SVD, det +1)."""
+    U, _, Vt = np.linalg.svd(np.asarray(R, dtype=float))
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt)) or 1.0])
+    return U @ D @ Vt
+
+
+def check_rotation(R, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarray, str | None]:
+    """Validate a rotation matrix (RᵀR = I, det = +1) (2.80), (2.108)–(2.109).
+
+    Returns (R, None) when valid; with ``force`` returns (nearest rotation, warning);
+    otherwise raises :class:`NotARotationError` naming the error and det.
+    """
+    R = np.asarray(R, dtype=float)
+    if R.shape != (3, 3):
+        raise InputError(f"a rotation matrix is 3x3, got {R.shape[0]}x{R.shape[1] if R.ndim > 1 else 1}")
+    if not np.all(np.isfinite(R)):
+        raise InvalidValueError("the matrix has non-finite entries")
+    err, det = rotation_error(R)
+    if err <= tol and det > 0:
+        return R, None
+    msg = (f"not a rotation matrix: orthonormality error ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g}"
+           f" (tolerance {tol:g}")
+    if not force:
+        raise NotARotationError(msg + "; --force goes on with the nearest rotation)", err, det)
+    if abs(det) < 1e-9:
+        raise NotARotationError(msg + "; singular, cannot be repaired)", err, det)
+    Rn = nearest_rotation(R)
+    return Rn, msg + "); using the nearest rotation (SVD)" + (
+        ", which is far from the input: det < 0 (a reflection)" if det < 0 else "")
+
+
+def check_transform(T, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarray, str | None]:
+    """Validate a rigid homogeneous transform (2.17): rotation part and last row [0 0 0 1]."""
+    T = np.asarray(T, dtype=float)
+    if T.shape != (4, 4):
+        raise InputError(f"a homogeneous transform is 4x4, got {'x'.join(map(str, T.shape))}")
+    bottom = float(np.max(np.abs(T[3] - [0, 0, 0, 1])))
+    if bottom > tol and not force:
+        raise InvalidValueError(f"not a homogeneous transform: last row is {T[3].tolist()}, not [0 0 0 1]")
+    R, warning = check_rotation(T[:3, :3], tol, force)
+    out = homogeneous(R, T[:3, 3])
+    if bottom > tol:
+        warning = ((warning + "; ") if warning else "") + "last row replaced by [0 0 0 1]"
+    return out, warning
+
+
+def inverse_transform(T, tol: float = 1e-6, force: bool = False) -> np.ndarray:
+    """T⁻¹ = [Rᵀ  −Rᵀp; 0 1], i.e. rows n, o, a and −p·n, −p·o, −p·a (2.83)–(2.84)."""
+    T = np.asarray(T, dtype=float)
+    if T.shape == (3, 3):
+        check_rotation(T, tol, force)
+        return T.T.copy()
+    check_transform(T, tol, force)
+    R, p = T[:3, :3], T[:3, 3]
+    return homogeneous(R.T, -R.T @ p)
+
+
+def apply(T, p, w: float = 1.0) -> np.ndarray:
+    """T·[w·p; w] for a point (w ≠ 0, stored components w·p (2.6)); T·[p; 0] for a direction (2.5)."""
+    T = np.asarray(T, dtype=float)
+    p = np.asarray(p, dtype=float)
+    if T.shape == (3, 3):
+        T = homogeneous(T)
+    if T.shape != (4, 4):
+        raise InputError(f"apply needs a 3x3 or 4x4 matrix, got {'x'.join(map(str, T.shape))}")
+    if p.shape[-1] == 4:
+        h = p
+    elif p.shape[-1] == 3:
+        # a direction (w = 0) keeps its components, (2.5); a point stores w·p, (2.6)
+        h = np.concatenate([(w if w != 0 else 1.0) * p, np.full(p.shape[:-1] + (1,), float(w))], axis=-1)
+    else:
+        raise InputError(f"a point has 3 coordinates (or 4 homogeneous), got {p.shape[-1]}")
+    return h @ T.T
+
+
+def dehomogenise(h) -> np.ndarray:
+    """(x/w, y/w, z/w) of a homogeneous vector (2.6); w = 0 is a direction, returned as is."""
+    h = np.asarray(h, dtype=float)
+    w = h[..., 3:4]
+    return np.where(np.abs(w) > 1e-15, h[..., :3] / np.where(w == 0, 1, w), h[..., :3])
