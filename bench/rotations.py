@@ -1,0 +1,68 @@
+"""Rotations: 100,000 matrices → the book's RPY (2.128), robocalc's vectorised path against references.
+
+Goal (issue "foundation, rotations"): ≤ 10 ms on the reference machine (scipy took 45 ms there).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+N = 100_000
+GOAL_MS = 10.0
+
+
+def _best(fn, runs: int = 7) -> float:
+    best = float("inf")
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best * 1e3
+
+
+def _plain_numpy_rpy(R):
+    """A plain reference: branch 1 of (2.128) only, no second branch, no gimbal mask."""
+    yaw = np.arctan2(R[:, 1, 0], R[:, 0, 0])
+    pitch = np.arctan2(-R[:, 2, 0], np.hypot(R[:, 0, 0], R[:, 1, 0]))
+    roll = np.arctan2(R[:, 2, 1], R[:, 2, 2])
+    return np.stack((yaw, pitch, roll), axis=-1)
+
+
+def bench(n: int = N) -> dict[str, float]:
+    from robocalc.core.euler import angles_to_matrix, matrices_to_angles, rpy_batch
+
+    rng = np.random.default_rng(0)
+    A = rng.uniform(-np.pi, np.pi, (n, 3))
+    R = angles_to_matrix(A, "zyx", "moving")
+    out = {
+        "robocalc rpy_batch (both branches + gimbal mask)": _best(lambda: rpy_batch(R)),
+        "robocalc matrices_to_angles zyz": _best(lambda: matrices_to_angles(R, "zyz")),
+        "plain numpy arctan2, branch 1 only": _best(lambda: _plain_numpy_rpy(R)),
+        "robocalc angles_to_matrix zyx (reverse)": _best(lambda: angles_to_matrix(A, "zyx")),
+    }
+    assert np.allclose(rpy_batch(R).first, _plain_numpy_rpy(R))
+    try:
+        from scipy.spatial.transform import Rotation
+    except ImportError:
+        out["scipy"] = float("nan")
+    else:
+        out["scipy from_matrix(R).as_euler('ZYX')"] = _best(lambda: Rotation.from_matrix(R).as_euler("ZYX"))
+    print(f"rotations: {n:,} matrices -> RPY (best of 7)")
+    for name, ms in out.items():
+        if ms != ms:   # NaN
+            print(f"  {name:50s}  skipped (not installed)")
+        else:
+            print(f"  {name:50s} {ms:8.2f} ms")
+    ms = out["robocalc rpy_batch (both branches + gimbal mask)"]
+    print(f"  goal <= {GOAL_MS:g} ms: {'met' if ms <= GOAL_MS else 'NOT met'}")
+    return out
+
+
+if __name__ == "__main__":
+    bench()
