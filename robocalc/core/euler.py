@@ -347,3 +347,95 @@ def matrices_to_angles(R, seq: str = "zyz", axes: str = "moving",
 def rpy_batch(R) -> AnglesBatch:
     """Vectorised (2.128) for (N, 3, 3) → (N, 3) [φ yaw, ϑ pitch, η roll]."""
     return matrices_to_angles(R, "zyx", "moving")
+
+
+# ---------------------------------------------------------------- the book's own formulas (for --steps)
+
+def book_atan2_arguments(R, seq: str, values) -> list[tuple[float, float, str, str]] | None:
+    """The atan2 arguments of the book's sequential solutions, evaluated for one branch ``values``.
+
+    ZYZ (2.112), ZXZ (2.120)–(2.122), RPY = zyx (2.128), ZXY (2.138, written with atan2); moving axes only.
+    Each entry is (y, x, y_text, x_text); ``None`` for the other sequences (use the general formula).
+    For the mirrored branch the first angle is atan2(−y, −x), as the book's "or" alternatives say.
+    """
+    R = np.asarray(R, dtype=float)[:3, :3]
+    (nx, ox, ax), (ny, oy, ay), (nz, oz, az) = R.tolist()
+    f = float(values[0])
+    cf, sf = math.cos(f), math.sin(f)
+    if seq == "zyz":
+        g = 1.0 if values[1] >= 0 else -1.0
+        return [(g * ay, g * ax, "a_y" if g > 0 else "−a_y", "a_x" if g > 0 else "−a_x"),
+                (ax * cf + ay * sf, az, "a_x·Cφ + a_y·Sφ", "a_z"),
+                (-nx * sf + ny * cf, -ox * sf + oy * cf, "−n_x·Sφ + n_y·Cφ", "−o_x·Sφ + o_y·Cφ")]
+    if seq == "zxz":
+        g = 1.0 if values[1] >= 0 else -1.0
+        neg = "" if g > 0 else "−"
+        return [(g * ax, -g * ay, f"{neg}r13", _neg(f"{neg}r23")),
+                (ax * sf - ay * cf, az, "r13·Sφ − r23·Cφ", "r33"),
+                (g * nz, g * oz, f"{neg}r31", f"{neg}r32")]
+    if seq == "zyx":
+        g = 1.0 if abs(wrap_angle(values[1])) <= math.pi / 2 else -1.0
+        return [(g * ny, g * nx, "n_y" if g > 0 else "−n_y", "n_x" if g > 0 else "−n_x"),
+                (-nz, nx * cf + ny * sf, "−n_z", "n_x·Cφ + n_y·Sφ"),
+                (ax * sf - ay * cf, -ox * sf + oy * cf, "a_x·Sφ − a_y·Cφ", "−o_x·Sφ + o_y·Cφ")]
+    if seq == "zxy":
+        g = 1.0 if abs(wrap_angle(values[1])) <= math.pi / 2 else -1.0
+        neg = "" if g > 0 else "−"
+        return [(-g * ox, g * oy, _neg(f"{neg}r12"), f"{neg}r22"),
+                (oz, g * math.hypot(ox, oy), "r32", f"{neg}√(r12² + r22²)"),
+                (-g * nz, g * az, _neg(f"{neg}r31"), f"{neg}r33")]
+    return None
+
+
+# ---------------------------------------------------------------- exact (sympy, only on request)
+
+def matrix_to_angles_exact(M, seq: str, axes: str = "moving"):
+    """Exact angle triples (sympy) for an exactly orthonormal sympy matrix, in the order of
+    :func:`matrix_to_angles`'s branches; ``None`` when M is not exactly a rotation. Imports sympy."""
+    import sympy as sp
+
+    seq = _check_seq(seq, axes)
+    M = sp.Matrix(M)
+    if M.shape == (4, 4):
+        M = M[:3, :3]
+    if M.shape != (3, 3):
+        return None
+    if any(sp.simplify(e) != 0 for e in (M.T * M - sp.eye(3))) or sp.simplify(M.det() - 1) != 0:
+        return None
+    mseq = seq if axes == "moving" else seq[::-1]
+    order = [0, 1, 2] if axes == "moving" else [2, 1, 0]
+    i, j = _IDX[mseq[0]], _IDX[mseq[1]]
+    e = _parity(i, j)
+    S = lambda x: sp.nsimplify(sp.simplify(x))  # noqa: E731
+    at = lambda y, x: sp.simplify(sp.atan2(S(y), S(x)))  # noqa: E731
+    if is_proper(seq):
+        k = 3 - i - j
+        sb = sp.sqrt(S(M[i, j] ** 2 + M[i, k] ** 2))
+        gimbal = S(sb) == 0
+        y0, x0, y2, x2 = M[j, i], -e * M[k, i], M[i, j], e * M[i, k]
+        b1, b2 = at(sb, M[i, i]), at(-sb, M[i, i])
+    else:
+        k = _IDX[mseq[2]]
+        cb = sp.sqrt(S(M[i, i] ** 2 + M[i, j] ** 2))
+        gimbal = S(cb) == 0
+        y0, x0, y2, x2 = -e * M[j, k], M[k, k], -e * M[i, j], M[i, i]
+        b1, b2 = at(e * M[i, k], cb), at(e * M[i, k], -cb)
+    if gimbal:
+        if is_proper(seq):
+            locked = sp.Integer(0) if S(M[i, i]) > 0 else sp.pi
+            s = 1 if locked == 0 else -1
+        else:
+            sgn = 1 if S(e * M[i, k]) > 0 else -1
+            locked = sgn * sp.pi / 2
+            s = e * sgn
+        c, sn = sp.cos(locked), sp.sin(locked)
+        Rj = sp.eye(3)
+        jj, kk = (j + 1) % 3, (j + 2) % 3
+        Rj[jj, jj], Rj[kk, kk], Rj[kk, jj], Rj[jj, kk] = c, c, sn, -sn
+        Mm = M * Rj.T
+        t = at(Mm[(i + 2) % 3, (i + 1) % 3], Mm[(i + 1) % 3, (i + 1) % 3])
+        vals_m = [0, locked, s * t] if order[0] == 0 else [t, locked, 0]
+        return [[sp.simplify(vals_m[m]) for m in order]]
+    v1 = [at(y0, x0), b1, at(y2, x2)]
+    v2 = [at(-y0, -x0), b2, at(-y2, -x2)]
+    return [[v[m] for m in order] for v in (v1, v2)]
