@@ -128,9 +128,9 @@ def from_axis_angle(k, theta) -> np.ndarray:
 def to_axis_angle(q, tol: float = 1e-9) -> list[Solution]:
     """(k, θ) of a quaternion (inverse of (2.182), not in the book): values [kx, ky, kz, θ].
 
-    Branch 1 is the quaternion as given, θ = 2·atan2(‖v‖, w) ∈ [0, 2π); branch 2 is the same rotation
-    from −q, i.e. (−k, 2π − θ) (the book's remark that 2π − θ about −u is the same rotation).
-    θ = 0: the axis is arbitrary (one Solution with ``family``).
+    θ = 2·atan2(‖v‖, w) ∈ [0, 2π) for q as given, then (−k, −θ), the same quaternion — the pair that
+    :func:`robocalc.core.axis_angle.axis_angle_from_matrix` returns too. (−q, the same rotation, is
+    2π − θ about −k: the book's remark.) θ = 0: the axis is arbitrary (one Solution with ``family``).
     """
     q = normalise(q)
     w, v = float(q[0]), q[1:]
@@ -138,10 +138,10 @@ def to_axis_angle(q, tol: float = 1e-9) -> list[Solution]:
     theta = 2.0 * math.atan2(s, w)
     if s < tol:
         return [Solution(np.array([0.0, 0.0, 1.0, 0.0]), label="θ = 0",
-                         family="θ = 0 (identity): any axis k; k = z shown", free=(0, 1, 2))]
+                         family="θ = 0 (identity): every axis k gives it; k = z shown", free=(0, 1, 2))]
     k = v / s
-    return [Solution(np.concatenate((k, [theta])), label="q"),
-            Solution(np.concatenate((-k, [2 * math.pi - theta])), label="−q (same rotation)")]
+    return [Solution(np.concatenate((k, [theta])), label="k, θ"),
+            Solution(np.concatenate((-k, [-theta])), label="−k, −θ")]
 
 
 def to_matrix(q) -> np.ndarray:
