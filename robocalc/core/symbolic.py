@@ -291,7 +291,21 @@ def _printer_class():
                 return (0, (), "")
             return (4, (), str(f))
 
+        def _numeric_mul(self, expr) -> str:
+            """√2/2, 3π/4: a number that sympy keeps as a product."""
+            coeff, rest = expr.as_coeff_Mul()
+            sign = "-" if coeff.is_negative else ""
+            coeff = abs(coeff)
+            body = "".join(self._print(f) for f in Mul.make_args(rest)) if rest != 1 else ""
+            p, q = (coeff.p, coeff.q) if isinstance(coeff, Rational) else (coeff, 1)
+            if isinstance(coeff, Rational):
+                head = (str(p) if p != 1 or not body else "") + body
+                return sign + head + (f"/{q}" if q != 1 else "")
+            return sign + self._print(coeff) + "·" + body
+
         def _print_Mul(self, expr):
+            if expr.is_number:
+                return self._numeric_mul(expr)
             coeff, rest = expr.as_coeff_Mul()
             factors = Mul.make_args(rest) if rest != 1 else ()
             sign = ""
@@ -308,8 +322,9 @@ def _printer_class():
             parts: list[str] = []
             numeric = coeff * Mul(*num) if num else coeff
             if numeric != 1:
-                parts.append(self._print(numeric) if numeric.is_Atom or isinstance(numeric, Pow)
-                             else f"({self._print(numeric)})")
+                plain = (numeric.is_Atom and not (isinstance(numeric, Rational) and numeric.q != 1)) \
+                    or isinstance(numeric, Pow)
+                parts.append(self._print(numeric) if plain else f"({self._print(numeric)})")
             for f in sym:
                 if isinstance(f, Add):
                     s = self._print(f)
