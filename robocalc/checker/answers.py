@@ -1,0 +1,319 @@
+"""Answer files (TOML or JSON; ``-`` = stdin), read defensively: bounded size and nesting, no
+non-finite numbers, only the documented shape; the raw text of each answer is kept as written.
+
+Shape (docs/exercise-format.md)::
+
+    [student]
+    id = "201234"
+    name = "Ana Petrovska"
+    [answers."ex-2.4"]
+    a = "[0.527 -0.574 0.628 10; ...]"
+
+Values are strings in calculator syntax, numbers, booleans, arrays of those (a solution set,
+a matrix as nested arrays) or an inline table (``{ axis = "...", angle = "..." }``). Nothing is
+evaluated here; the answer kinds parse the values through :mod:`robocalc.parsing` only.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import difflib
+import json
+import math
+import signal
+import sys
+import threading
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterator
+
+from robocalc import i18n
+from robocalc.errors import InputError, LimitError
+
+MAX_BYTES = 256 * 1024
+MAX_DEPTH = 8              # brackets/braces; a matrix of rows inside a solution set needs 3
+MAX_LEAVES = 20_000
+MAX_EXERCISES = 500
+MAX_PARTS = 100
+ANSWER_SECONDS = 2.0
+
+
+@dataclass
+class Submission:
+    path: str
+    student: dict[str, str] = field(default_factory=dict)
+    answers: dict[str, dict[str, Any]] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+    error: str | None = None          # the whole file is unreadable (status invalid)
+
+    @property
+    def student_id(self) -> str:
+        sid = self.student.get("id") or ""
+        if not sid and self.path not in ("", "-"):
+            sid = Path(self.path).stem
+        return str(sid or "-")
+
+    @property
+    def student_name(self) -> str:
+        return str(self.student.get("name", ""))
+
+
+def raw_text(raw: Any) -> str:
+    """The answer as the student wrote it (arrays and tables as compact JSON)."""
+    if isinstance(raw, str):
+        return raw
+    try:
+        return json.dumps(raw, ensure_ascii=False)
+    except (TypeError, ValueError):
+        return str(raw)
+
+
+# ---------------------------------------------------------------- reading
+
+def read_bytes(path: str, stdin=None) -> bytes:
+    """At most :data:`MAX_BYTES` of ``path`` (``-`` = stdin); larger input is refused, unread."""
+    if path == "-":
+        src = stdin if stdin is not None else sys.stdin
+        buf = getattr(src, "buffer", None)
+        data = (buf.read(MAX_BYTES + 1) if buf is not None else src.read(MAX_BYTES + 1))
+        if isinstance(data, str):
+            data = data.encode("utf-8", "surrogatepass")
+    else:
+        p = Path(path)
+        try:
+            if not p.is_file():
+                raise InputError(i18n.t("ans.not_file", path=path))
+            if p.stat().st_size > MAX_BYTES:
+                raise LimitError(i18n.t("ans.too_big", size=p.stat().st_size, max=MAX_BYTES))
+            with open(p, "rb") as f:
+                data = f.read(MAX_BYTES + 1)
+        except OSError as e:
+            raise InputError(i18n.t("ans.unreadable", path=path, msg=e.strerror or str(e))) from None
+    if len(data) > MAX_BYTES:
+        raise LimitError(i18n.t("ans.too_big", size=f"> {MAX_BYTES}", max=MAX_BYTES))
+    return data
+
+
+def _max_depth(text: str) -> int:
+    """Bracket nesting outside strings (a cheap pre-check before any recursive parser)."""
+    depth = best = 0
+    quote = ""
+    esc = False
+    for ch in text:
+        if quote:
+            if esc:
+                esc = False
+            elif ch == "\\" and quote == '"':
+                esc = True
+            elif ch == quote:
+                quote = ""
+            elif ch == "\n" and quote in "\"'":
+                quote = ""
+            continue
+        if ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+            best = max(best, depth)
+        elif ch in "]}":
+            depth = max(0, depth - 1)
+        elif ch == "#":
+            quote = "\n"   # a TOML comment ends at the line end
+    return best
+
+
+def _reject_constant(name: str):
+    raise InputError(i18n.t("ans.not_finite", what=name))
+
+
+def parse_text(data: bytes, fmt: str) -> dict:
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InputError(i18n.t("ans.utf8", pos=e.start)) from None
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    if _max_depth(text) > MAX_DEPTH:
+        raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
+    for line in text.splitlines():
+        s = line.strip()
+        if s.startswith("[") and s.count(".") > 16:
+            raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
+    try:
+        if fmt == "json":
+            obj = json.loads(text, parse_constant=_reject_constant)
+        else:
+            obj = tomllib.loads(text)
+    except (tomllib.TOMLDecodeError, json.JSONDecodeError) as e:
+        raise InputError(i18n.t("ans.syntax", fmt=fmt.upper(), msg=str(e))) from None
+    except RecursionError:
+        raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH)) from None
+    if not isinstance(obj, dict):
+        raise InputError(i18n.t("ans.shape"))
+    return obj
+
+
+def _sniff(path: str, data: bytes) -> str:
+    low = path.lower()
+    if low.endswith(".json"):
+        return "json"
+    if low.endswith(".toml"):
+        return "toml"
+    return "json" if data.lstrip()[:1] in (b"{",) else "toml"
+
+
+def _check_value(v: Any, where: str, depth: int, count: list[int]) -> None:
+    count[0] += 1
+    if count[0] > MAX_LEAVES:
+        raise LimitError(i18n.t("ans.too_many"))
+    if isinstance(v, float) and not math.isfinite(v):
+        raise InputError(i18n.t("ans.not_finite", what=where))
+    if isinstance(v, (str, int, float, bool)):
+        return
+    if depth > 4:
+        raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
+    if isinstance(v, list):
+        for x in v:
+            _check_value(x, where, depth + 1, count)
+        return
+    if isinstance(v, dict):
+        for k, x in v.items():
+            _check_value(x, f"{where}.{k}", depth + 1, count)
+        return
+    # TOML dates and times are not answers
+    raise InputError(i18n.t("ans.bad_value", where=where, got=type(v).__name__))
+
+
+def build_submission(obj: dict, path: str, bank=None) -> Submission:
+    """Check the shape of a parsed answer file and map exercise ids onto the bank's."""
+    sub = Submission(path=path)
+    unknown_top = sorted(set(obj) - {"student", "answers", "meta"})
+    for k in unknown_top:
+        sub.warnings.append(i18n.t("ans.unknown_top", key=k))
+    st = obj.get("student", {})
+    if not isinstance(st, dict):
+        raise InputError(i18n.t("ans.student"))
+    sub.student = {str(k): str(v)[:200] for k, v in st.items() if isinstance(v, (str, int))}
+    answers = obj.get("answers", {})
+    if not isinstance(answers, dict):
+        raise InputError(i18n.t("ans.shape"))
+    if len(answers) > MAX_EXERCISES:
+        raise LimitError(i18n.t("ans.too_many"))
+    count = [0]
+    for eid, parts in answers.items():
+        eid = str(eid)
+        if not isinstance(parts, dict):
+            raise InputError(i18n.t("ans.exercise_table", eid=eid))
+        if len(parts) > MAX_PARTS:
+            raise LimitError(i18n.t("ans.too_many"))
+        for pid, v in parts.items():
+            _check_value(v, f"{eid}.{pid}", 0, count)
+        target = eid
+        if bank is not None and eid not in bank:
+            target = _resolve(bank, eid)
+            if target is None:
+                sub.warnings.append(_unknown(i18n.t("ans.unknown_ex", eid=eid), eid, list(bank)))
+                continue
+        if bank is not None:
+            valid = bank[target].part_ids
+            for pid in parts:
+                if pid not in valid:
+                    sub.warnings.append(_unknown(i18n.t("ans.unknown_part", eid=target, pid=pid),
+                                                 str(pid), valid))
+        merged = sub.answers.setdefault(target, {})
+        merged.update({str(k): v for k, v in parts.items()})
+    return sub
+
+
+def _resolve(bank, eid: str) -> str | None:
+    try:
+        return bank.resolve(eid)
+    except (InputError, AttributeError):
+        return None
+
+
+def _unknown(msg: str, got: str, valid: list[str]) -> str:
+    close = difflib.get_close_matches(got, valid, n=1, cutoff=0.5)
+    if close:
+        return msg + " " + i18n.t("ans.did_you_mean", key=close[0])
+    return msg
+
+
+def read_answer_file(path: str, bank=None, stdin=None) -> Submission:
+    """Read and check one answer file; raises :class:`InputError` if it cannot be used."""
+    data = read_bytes(path, stdin)
+    obj = parse_text(data, _sniff(path, data))
+    return build_submission(obj, path, bank)
+
+
+def load_submission(path: str, bank=None) -> Submission:
+    """Like :func:`read_answer_file` but never raises: an unusable file gets ``error`` set."""
+    try:
+        return read_answer_file(path, bank)
+    except InputError as e:
+        return Submission(path=path, error=str(e))
+    except (RecursionError, MemoryError):
+        return Submission(path=path, error=i18n.t("ans.too_deep", max=MAX_DEPTH))
+    except Exception as e:  # a hostile file must never stop a batch
+        return Submission(path=path, error=f"{type(e).__name__}: {e}")
+
+
+# ---------------------------------------------------------------- time bound
+
+class _Timeout(Exception):
+    pass
+
+
+@contextlib.contextmanager
+def deadline(seconds: float = ANSWER_SECONDS) -> Iterator[None]:
+    """Raise :class:`LimitError` if the block runs longer than ``seconds`` (main thread, POSIX).
+
+    Elsewhere (threads, Windows) the parser's own size bounds are the only limit.
+    """
+    usable = (seconds and seconds > 0 and hasattr(signal, "setitimer")
+              and threading.current_thread() is threading.main_thread()
+              and signal.getitimer(signal.ITIMER_REAL)[0] == 0)
+    if not usable:
+        yield
+        return
+
+    def on_alarm(signum, frame):
+        raise _Timeout()
+
+    old = signal.signal(signal.SIGALRM, on_alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    except _Timeout:
+        raise LimitError(i18n.t("ans.time", s=seconds)) from None
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+i18n.register({
+    "ans.not_file": {"en": "{path}: no such file", "mk": "{path}: нема таква датотека"},
+    "ans.unreadable": {"en": "{path}: cannot read ({msg})", "mk": "{path}: не може да се прочита ({msg})"},
+    "ans.too_big": {"en": "answer file too large ({size} bytes, at most {max})",
+                    "mk": "датотеката со одговори е преголема ({size} бајти, најмногу {max})"},
+    "ans.utf8": {"en": "not UTF-8 text (bad byte at offset {pos})",
+                 "mk": "не е UTF-8 текст (погрешен бајт на позиција {pos})"},
+    "ans.too_deep": {"en": "nested too deeply (more than {max} levels)",
+                     "mk": "премногу вгнездено (повеќе од {max} нивоа)"},
+    "ans.too_many": {"en": "too many answers or values in one file", "mk": "премногу одговори или вредности во датотеката"},
+    "ans.syntax": {"en": "not valid {fmt}: {msg}", "mk": "не е валиден {fmt}: {msg}"},
+    "ans.shape": {"en": "an answer file is a table with [student] and [answers.\"<exercise>\"]",
+                  "mk": "датотеката со одговори е табела со [student] и [answers.\"<задача>\"]"},
+    "ans.student": {"en": "[student] must be a table (id, name)", "mk": "[student] мора да биде табела (id, name)"},
+    "ans.exercise_table": {"en": "answers.{eid} must be a table of parts (a = \"...\")",
+                           "mk": "answers.{eid} мора да биде табела на делови (a = \"...\")"},
+    "ans.not_finite": {"en": "{what}: NaN or infinity is not an answer", "mk": "{what}: NaN или бесконечност не е одговор"},
+    "ans.bad_value": {"en": "{where}: a {got} is not an answer value", "mk": "{where}: {got} не е вредност на одговор"},
+    "ans.unknown_top": {"en": "unknown table {key!r} ignored", "mk": "непозната табела {key!r} е игнорирана"},
+    "ans.unknown_ex": {"en": "no exercise {eid!r}: answers ignored.", "mk": "нема задача {eid!r}: одговорите се игнорирани."},
+    "ans.unknown_part": {"en": "{eid} has no part {pid!r}: answer ignored.",
+                         "mk": "{eid} нема дел {pid!r}: одговорот е игнориран."},
+    "ans.did_you_mean": {"en": "Did you mean {key!r}?", "mk": "Дали мислевте на {key!r}?"},
+    "ans.time": {"en": "time limit of {s} s exceeded", "mk": "надминато временско ограничување од {s} s"},
+})

@@ -1,0 +1,245 @@
+"""Grade one submission against the bank: a verdict per part, points, totals.
+
+Error carried forward: a part with ``ecf = "a"`` that does not match the key is compared with
+the key recomputed from the student's own answer to part a (``compute_part_key``); a match earns
+``ecf_credit`` (default 1) and says "consistent with your (a)".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from robocalc import i18n
+from robocalc.checker import kinds
+from robocalc.checker.answers import Submission, deadline, raw_text
+from robocalc.checker.verdict import Verdict, invalid, missing
+from robocalc.errors import InputError, LimitError, RobocalcError
+
+
+@dataclass
+class PartResult:
+    exercise: str
+    part: str
+    kind: str
+    verdict: Verdict
+    points: float = 1.0
+    answer: str | None = None
+
+    @property
+    def column(self) -> str:
+        return f"{self.exercise}.{self.part}"
+
+    def to_dict(self) -> dict[str, Any]:
+        d = {"exercise": self.exercise, "part": self.part, "kind": self.kind, "points": self.points}
+        if self.answer is not None:
+            d["answer"] = self.answer
+        d.update(self.verdict.to_dict())
+        return d
+
+
+@dataclass
+class SubmissionResult:
+    path: str
+    student_id: str
+    student_name: str = ""
+    parts: list[PartResult] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    error: str | None = None
+
+    @property
+    def score(self) -> float:
+        return sum(p.points * p.verdict.score for p in self.parts)
+
+    @property
+    def max_score(self) -> float:
+        return sum(p.points for p in self.parts)
+
+    @property
+    def status(self) -> str:
+        if self.error:
+            return "invalid"
+        if self.parts and all(p.verdict.ok for p in self.parts):
+            return "correct"
+        return "partial" if self.score > 0 else "incorrect"
+
+    @property
+    def all_correct(self) -> bool:
+        return self.status == "correct"
+
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"student": self.student_id, "name": self.student_name, "file": self.path,
+                             "status": self.status, "score": round(self.score, 6),
+                             "max": round(self.max_score, 6)}
+        if self.error:
+            d["error"] = self.error
+        d["warnings"] = list(self.warnings)
+        d["parts"] = [p.to_dict() for p in self.parts]
+        return d
+
+
+def _lang_text(v: Any) -> str:
+    if isinstance(v, dict):
+        return str(v.get(i18n.get_lang()) or v.get("en") or "")
+    return str(v or "")
+
+
+def _alternatives(bank_mod, ex, part) -> dict[str, Any]:
+    fn = getattr(bank_mod, "compute_alternatives", None)
+    if fn is None or not part.options.get("alternatives"):
+        return {}
+    try:
+        return fn(ex, part)
+    except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
+        return {}
+
+
+def _accepted(bank_mod, ex, part) -> dict[str, Any]:
+    fn = getattr(bank_mod, "compute_accepted", None)
+    if fn is None or not part.options.get("accept_any_of"):
+        return {}
+    try:
+        return fn(ex, part)
+    except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
+        return {}
+
+
+def grade_exercise(ex, answers: dict[str, Any], bank, *, time_limit: float = 2.0) -> list[PartResult]:
+    """Verdicts of every part of one exercise (``answers``: part id -> raw value)."""
+    from robocalc.checker import bank as bank_mod
+
+    try:
+        key = bank.key(ex.id)
+        key_error = None
+    except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError) as e:
+        key, key_error = {}, str(e)
+    parsed: dict[str, Any] = {}
+    status: dict[str, str] = {}
+    out: list[PartResult] = []
+    for part in ex.parts:
+        raw = answers.get(part.id)
+        points = float(getattr(part, "points", 1.0) or 1.0)
+        if raw is None:
+            v = missing()
+        elif key_error is not None or part.id not in key:
+            v = Verdict("undecided", 0.0, i18n.t("grd.no_key", msg=key_error or part.id), code="key")
+        else:
+            v, val = _grade_part(ex, part, raw, key[part.id], parsed, status, bank_mod, time_limit)
+            if val is not None:
+                parsed[part.id] = val
+        status[part.id] = v.status
+        out.append(PartResult(ex.id, part.id, part.kind, v, points,
+                              None if raw is None else raw_text(raw)))
+    return out
+
+
+def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
+    ctx = kinds.Ctx(part, raw, _alternatives(bank_mod, ex, part))
+    try:
+        with deadline(time_limit):
+            val = kinds.parse(part.kind, raw, ctx)
+    except LimitError as e:
+        return invalid(i18n.t("chk.limit", msg=str(e)), code="limit"), None
+    except InputError as e:
+        return invalid(str(e), hint=i18n.t("chk.fix_format"), code="invalid"), None
+    except RecursionError:
+        return invalid(i18n.t("chk.too_deep"), code="limit"), None
+    except (ValueError, TypeError, OverflowError, ArithmeticError) as e:
+        return invalid(f"{type(e).__name__}: {e}", hint=i18n.t("chk.fix_format")), None
+    try:
+        with deadline(time_limit):
+            v = kinds.compare(part.kind, val, key, ctx)
+            if v.status != "correct":
+                v = _accepted_reading(ex, part, val, ctx, bank_mod) or v
+            if v.status != "correct" and part.ecf:
+                v = _ecf(ex, part, val, ctx, parsed, status, bank_mod) or v
+            _apply_alternative_meta(part, v)
+    except LimitError as e:
+        v = Verdict("undecided", 0.0, i18n.t("chk.limit", msg=str(e)), code="limit")
+    except (ValueError, TypeError, ArithmeticError, RobocalcError) as e:
+        v = Verdict("undecided", 0.0, f"{type(e).__name__}: {e}", code="error")
+    return v, val
+
+
+def _accepted_reading(ex, part, val, ctx, bank_mod) -> Verdict | None:
+    for name, alt in _accepted(bank_mod, ex, part).items():
+        v = kinds.compare(part.kind, val, alt, ctx)
+        if v.ok:
+            v.message += " " + i18n.t("grd.accepted", name=name)
+            v.code = "accepted"
+            return v
+    return None
+
+
+def _ecf(ex, part, val, ctx, parsed, status, bank_mod) -> Verdict | None:
+    src = part.ecf
+    if src not in parsed or status.get(src) == "correct":
+        return None
+    try:
+        alt_key = bank_mod.compute_part_key(ex, part, overrides={src: parsed[src]})
+    except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
+        return None
+    v = kinds.compare(part.kind, val, alt_key, kinds.Ctx(part, ctx.raw))
+    if not v.ok:
+        return None
+    credit = float(part.options.get("ecf_credit", 1.0))
+    v.status = "correct" if credit >= 1 else ("partial" if credit > 0 else "incorrect")
+    v.score = credit
+    v.message += " " + i18n.t("grd.ecf", src=src)
+    v.code = "ecf"
+    v.details["ecf"] = src
+    return v
+
+
+def _apply_alternative_meta(part, v: Verdict) -> None:
+    """A bank-declared typical mistake may carry its own message and credit."""
+    if not v.code.startswith("alt."):
+        return
+    from robocalc.checker.feedback import _slug
+
+    for name, spec in (part.options.get("alternatives") or {}).items():
+        if f"alt.{_slug(name)}" == v.code and isinstance(spec, dict):
+            msg = _lang_text(spec.get("message"))
+            if msg:
+                v.hint = msg
+            credit = float(spec.get("credit", 0) or 0)
+            if 0 < credit < 1 and v.status == "incorrect":
+                v.status, v.score = "partial", credit
+            return
+
+
+def grade_submission(sub: Submission, bank, *, exercise: str | None = None,
+                     answered_only: bool = False, time_limit: float = 2.0) -> SubmissionResult:
+    """Grade ``sub``; every auto-gradable exercise unless ``exercise`` (an id) or ``answered_only``."""
+    res = SubmissionResult(sub.path, sub.student_id, sub.student_name, warnings=list(sub.warnings),
+                           error=sub.error)
+    if sub.error:
+        return res
+    if exercise is not None:
+        ids = [bank.resolve(exercise)]
+    elif answered_only:
+        ids = [e for e in bank if e in sub.answers]
+    else:
+        ids = list(bank)
+    for eid in ids:
+        ex = bank[eid]
+        if not ex.auto_gradable:
+            if eid in sub.answers and (exercise or answered_only):
+                res.warnings.append(i18n.t("grd.not_gradable", eid=eid, reason=ex.reason))
+            continue
+        res.parts.extend(grade_exercise(ex, sub.answers.get(eid, {}), bank, time_limit=time_limit))
+    return res
+
+
+def columns(bank) -> list[str]:
+    """Gradebook columns ``exercise.part`` of every auto-gradable part, in book order."""
+    return [f"{eid}.{p.id}" for eid in bank if bank[eid].auto_gradable for p in bank[eid].parts]
+
+
+i18n.register({
+    "grd.no_key": {"en": "the key of this part is unavailable ({msg})", "mk": "клучот за овој дел не е достапен ({msg})"},
+    "grd.accepted": {"en": "(accepted reading: {name})", "mk": "(прифатено толкување: {name})"},
+    "grd.ecf": {"en": "— consistent with your ({src})", "mk": "— во согласност со вашиот одговор ({src})"},
+    "grd.not_gradable": {"en": "{eid} is not graded automatically: {reason}",
+                         "mk": "{eid} не се оценува автоматски: {reason}"},
+})

@@ -1,0 +1,788 @@
+"""Answer kinds: how a student's answer is read (through :mod:`robocalc.parsing` only) and compared.
+
+Every comparison returns a :class:`~robocalc.checker.verdict.Verdict` whose message names the
+metric, the error and the threshold. Tolerances (a part's ``tolerance`` table):
+
+* linear values (scalar, vector, matrix entries, polynomial coefficients, translations):
+  ``atol`` (default 1e-3) and ``rtol`` (default 5e-3); close iff |s − t| ≤ max(atol, rtol·|t|).
+  A scalar written to d decimals with ≥ ``min_sig`` (3) significant figures is also accepted when
+  |s − t| ≤ ½·10⁻ᵈ (a correctly rounded answer).
+* angles: ``angle`` in degrees (default 0.1°), absolute, modulo 360°.
+* rotations, transforms' rotation part, angle triples, quaternions, axis-angle: ``rot`` in degrees
+  (default 0.25°), the geodesic angle between the two rotations; ``ortho`` (default 0.02) bounds
+  ‖RᵀR − I‖_F.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from robocalc import i18n
+from robocalc.checker import feedback
+from robocalc.checker.verdict import Verdict, deg, invalid, num, numeric
+from robocalc.errors import InputError
+
+ATOL, RTOL, MIN_SIG = 1e-3, 5e-3, 3
+ANGLE_TOL_DEG, ROT_TOL_DEG, ORTHO_TOL = 0.1, 0.25, 2e-2
+MAX_ELEMENTS = 64          # solution-set elements
+MAX_TEXT = 5000            # characters of one answer value
+
+
+class AnswerError(InputError):
+    """The answer cannot be read as this kind (status ``invalid``)."""
+
+
+@dataclass
+class Ctx:
+    """What a comparison may know besides the two values."""
+
+    part: Any = None
+    raw: Any = None                          # the student's raw value (text) as written
+    alternatives: dict[str, Any] = field(default_factory=dict)   # name -> typical wrong value
+    verify: Callable[[Any], bool] | None = None                   # "any solution whose FK reaches"
+
+    def opt(self, name: str, default: Any = None) -> Any:
+        return opt(self.part, name, default)
+
+    def tol(self, name: str, default: float) -> float:
+        t = getattr(self.part, "tolerance", None) or {}
+        if not isinstance(t, dict):
+            t = dict(vars(t))
+        v = t.get(name)
+        try:
+            return default if v is None else float(v)
+        except (TypeError, ValueError):
+            return default
+
+
+def opt(part: Any, name: str, default: Any = None) -> Any:
+    """A kind-specific option of a part: ``part.options[name]``, else ``part.<name>``."""
+    o = getattr(part, "options", None)
+    if isinstance(o, dict) and o.get(name) is not None:
+        return o[name]
+    v = getattr(part, name, None)
+    return default if v is None else v
+
+
+# ---------------------------------------------------------------- helpers
+
+def _text(raw: Any) -> str:
+    """Calculator-syntax text of a raw answer (TOML/JSON numbers and arrays allowed)."""
+    if isinstance(raw, bool):
+        raise AnswerError(i18n.t("chk.bad_type", got="boolean"))
+    if isinstance(raw, (int, float)):
+        if isinstance(raw, float) and not math.isfinite(raw):
+            raise AnswerError(i18n.t("chk.not_finite"))
+        return repr(raw)
+    if isinstance(raw, (list, tuple)):
+        _check_finite_nested(raw)
+        return json.dumps(raw)
+    if isinstance(raw, str):
+        if len(raw) > MAX_TEXT:
+            raise AnswerError(i18n.t("chk.too_long", n=len(raw), max=MAX_TEXT))
+        return raw
+    raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
+
+
+def _check_finite_nested(v: Any, depth: int = 0) -> None:
+    if depth > 4:
+        raise AnswerError(i18n.t("chk.too_deep"))
+    for x in v:
+        if isinstance(x, (list, tuple)):
+            _check_finite_nested(x, depth + 1)
+        elif isinstance(x, bool) or not isinstance(x, (int, float, str)):
+            raise AnswerError(i18n.t("chk.bad_type", got=type(x).__name__))
+        elif isinstance(x, float) and not math.isfinite(x):
+            raise AnswerError(i18n.t("chk.not_finite"))
+
+
+def _finite(a: Any) -> Any:
+    arr = np.asarray(a, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise AnswerError(i18n.t("chk.not_finite"))
+    return a
+
+
+def _parsing():
+    import robocalc.parsing as p
+    return p
+
+
+def _wrap(x):
+    return np.mod(np.asarray(x, dtype=float) + np.pi, 2 * np.pi) - np.pi
+
+
+_UNIT_RE = re.compile(r"deg|°|rad|pi|π|grad", re.IGNORECASE)
+_LITERAL_RE = re.compile(r"^\s*[+\-−]?(\d*)(?:\.(\d*))?(?:[eE]([+\-−]?\d+))?\s*$")
+
+
+def has_unit(raw: Any) -> bool:
+    """True if the student wrote an angle unit (or π) rather than a bare number."""
+    return isinstance(raw, str) and bool(_UNIT_RE.search(raw))
+
+
+def precision_of(raw: Any) -> tuple[int, int] | None:
+    """(decimal places, significant figures) of a plain decimal literal, else None."""
+    if isinstance(raw, (int, float)) and not isinstance(raw, bool):
+        raw = repr(raw)
+    if not isinstance(raw, str):
+        return None
+    m = _LITERAL_RE.match(raw)
+    if not m or not (m.group(1) or m.group(2)):
+        return None
+    ip, fp, ex = m.group(1) or "", m.group(2) or "", m.group(3)
+    e = int(ex.replace("−", "-")) if ex else 0
+    digits = (ip + fp).lstrip("0")
+    return len(fp) - e, max(len(digits), 1 if digits == "" else len(digits))
+
+
+def _unit(ctx: Ctx) -> str:
+    u = str(ctx.opt("unit", "deg")).lower()
+    return "rad" if u.startswith("rad") else "deg"
+
+
+def _shape(a: np.ndarray) -> str:
+    return "×".join(str(n) for n in a.shape) if a.ndim else "1"
+
+
+def _hints(ctx: Ctx) -> str:
+    h = getattr(ctx.part, "hints", None)
+    if isinstance(h, dict):
+        lst = h.get(i18n.get_lang()) or h.get("en") or []
+        if isinstance(lst, str):
+            return lst
+        return lst[0] if lst else ""
+    if isinstance(h, (list, tuple)) and h:
+        return str(h[0])
+    return ""
+
+
+# ---------------------------------------------------------------- parsing per kind
+
+def parse(kind: str, raw: Any, ctx: Ctx) -> Any:
+    """The key-shaped value of a raw answer (see docs/exercise-format.md)."""
+    p = _parsing()
+    if kind == "scalar":
+        return float(_finite(p.parse_scalar(_text(raw))))
+    if kind == "integer":
+        if isinstance(raw, int) and not isinstance(raw, bool):
+            return raw
+        v = float(_finite(p.parse_scalar(_text(raw))))
+        if abs(v - round(v)) > 1e-9 or abs(v) > 1e15:
+            raise AnswerError(i18n.t("chk.not_integer", v=num(v)))
+        return int(round(v))
+    if kind == "angle":
+        return float(_finite(p.parse_angle(_text(raw), rad=_unit(ctx) == "rad")))
+    if kind in ("angles", "joints"):
+        return np.asarray(_finite(p.parse_angles(_text(raw), rad=_unit(ctx) == "rad")), dtype=float)
+    if kind in ("vector", "polynomial", "quaternion"):
+        v = np.asarray(_finite(p.parse_vector(_text(raw))), dtype=float)
+        return v.ravel()
+    if kind in ("matrix", "rotation", "transform"):
+        return np.asarray(_finite(p.parse_matrix(_text(raw))), dtype=float)
+    if kind == "axis_angle":
+        return _parse_axis_angle(raw, ctx)
+    if kind == "solution_set":
+        return _parse_set(raw, ctx)
+    if kind == "choice":
+        if not isinstance(raw, (str, int)) or isinstance(raw, bool):
+            raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
+        return str(raw).strip().strip("()").strip().casefold()
+    if kind == "yesno":
+        return _parse_yesno(raw)
+    if kind == "symbolic":
+        from robocalc.checker import symbolic
+        return symbolic.parse(_text(raw), ctx)
+    if kind == "symbolic_matrix":
+        from robocalc.checker import symbolic
+        return symbolic.parse_matrix(raw, ctx)
+    raise AnswerError(i18n.t("chk.unknown_kind", kind=kind))
+
+
+_YES = {"yes", "y", "true", "да", "d", "1", "точно"}
+_NO = {"no", "n", "false", "не", "0", "неточно"}
+
+
+def _parse_yesno(raw: Any) -> bool:
+    if isinstance(raw, bool):
+        return raw
+    if isinstance(raw, str):
+        s = raw.strip().casefold()
+        if s in _YES:
+            return True
+        if s in _NO:
+            return False
+    raise AnswerError(i18n.t("chk.yesno"))
+
+
+def _parse_axis_angle(raw: Any, ctx: Ctx):
+    p = _parsing()
+    rad = _unit(ctx) == "rad"
+    if isinstance(raw, dict):
+        if "axis" not in raw or "angle" not in raw:
+            raise AnswerError(i18n.t("chk.axis_angle_form"))
+        k = p.parse_vector(_text(raw["axis"]))
+        ang_raw = raw["angle"]
+    elif isinstance(raw, str):
+        i = raw.rfind("]")
+        if i < 0 or "," not in raw[i:]:
+            raise AnswerError(i18n.t("chk.axis_angle_form"))
+        k = p.parse_vector(raw[: i + 1])
+        ang_raw = raw[i + 1:].lstrip().lstrip(",")
+    else:
+        raise AnswerError(i18n.t("chk.axis_angle_form"))
+    k = np.asarray(_finite(k), dtype=float).ravel()
+    if k.shape != (3,):
+        raise AnswerError(i18n.t("chk.shape", want="3", got=_shape(k)))
+    theta = float(_finite(p.parse_angle(_text(ang_raw), rad=rad)))
+    return k, theta
+
+
+def _parse_set(raw: Any, ctx: Ctx) -> list:
+    if isinstance(raw, str):
+        raw = [raw]
+    if not isinstance(raw, (list, tuple)):
+        raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
+    if len(raw) > MAX_ELEMENTS:
+        raise AnswerError(i18n.t("chk.too_many", n=len(raw), max=MAX_ELEMENTS))
+    el = str(ctx.opt("element", "vector"))
+    out = []
+    for i, r in enumerate(raw, 1):
+        try:
+            out.append(parse(el, r, Ctx(ctx.part, r)))
+        except InputError as e:
+            raise AnswerError(i18n.t("chk.element", i=i, msg=str(e))) from None
+    return out
+
+
+# ---------------------------------------------------------------- comparisons
+
+def compare(kind: str, s: Any, t: Any, ctx: Ctx) -> Verdict:
+    """Compare the student's parsed value ``s`` with the key ``t`` (same kind)."""
+    fn = _COMPARE.get(kind)
+    if fn is None:
+        return invalid(i18n.t("chk.unknown_kind", kind=kind))
+    v = fn(s, t, ctx)
+    if v.status in ("incorrect", "partial") and not v.hint:
+        f = feedback.diagnose(kind, s, t, ctx)
+        if f is not None:
+            v.hint, v.code = f.message, f.code
+            v.details.setdefault("mistake", f.code)
+        else:
+            v.hint = _hints(ctx)
+    return v
+
+
+def matches(kind: str, s: Any, t: Any, ctx: Ctx) -> bool:
+    """True if ``s`` is an accepted answer for key ``t`` (no feedback computed)."""
+    fn = _COMPARE.get(kind)
+    try:
+        return fn is not None and fn(s, t, ctx).status == "correct"
+    except (ValueError, TypeError, np.linalg.LinAlgError):
+        return False
+
+
+def close_scalar(s: float, t: float, ctx: Ctx) -> tuple[bool, float, float]:
+    atol, rtol = ctx.tol("atol", ATOL), ctx.tol("rtol", RTOL)
+    thr = max(atol, rtol * abs(t))
+    err = abs(s - t)
+    return err <= thr * (1 + 1e-12), err, thr
+
+
+def cmp_scalar(s: float, t: float, ctx: Ctx) -> Verdict:
+    ok, err, thr = close_scalar(float(s), float(t), ctx)
+    v = numeric(ok, "|Δ|", err, thr)
+    if ok:
+        return v
+    pr = precision_of(ctx.raw)
+    if pr is not None:
+        d, sig = pr
+        half = 0.5 * 10.0 ** (-d) * (1 + 1e-9)
+        min_sig = int(ctx.opt("min_sig", MIN_SIG))
+        if err <= half:
+            if sig >= min_sig:
+                v = numeric(True, "|Δ|", err, half)
+                v.message += " " + i18n.t("chk.rounded", d=d)
+                v.details["rule"] = "rounded"
+                return v
+            v.hint = i18n.t("chk.more_sig", n=min_sig)
+            v.code = "precision"
+    return v
+
+
+def cmp_integer(s: int, t: int, ctx: Ctx) -> Verdict:
+    ok = int(s) == int(t)
+    return numeric(ok, "|Δ|", abs(int(s) - int(t)), 0)
+
+
+def angle_tol(ctx: Ctx) -> float:
+    """Absolute angle tolerance in radians (``angle`` in degrees; else ``atol`` in the part's unit)."""
+    if ctx.tol("angle", -1) >= 0:
+        return math.radians(ctx.tol("angle", ANGLE_TOL_DEG))
+    a = ctx.tol("atol", -1)
+    if a >= 0:
+        return a if _unit(ctx) == "rad" else math.radians(a)
+    return math.radians(ANGLE_TOL_DEG)
+
+
+def rot_tol(ctx: Ctx) -> float:
+    return math.radians(ctx.tol("rot", ROT_TOL_DEG))
+
+
+def angle_close(s: float, t: float, ctx: Ctx) -> tuple[bool, float, float]:
+    err = abs(float(_wrap(float(s) - float(t))))
+    thr = angle_tol(ctx)
+    return err <= thr * (1 + 1e-12), err, thr
+
+
+def cmp_angle(s: float, t: float, ctx: Ctx) -> Verdict:
+    ok, err, thr = angle_close(s, t, ctx)
+    v = numeric(ok, "|Δθ| (mod 360°)", err, thr, fmt=deg)
+    if not ok and not has_unit(ctx.raw):
+        # C2: a bare number is read in the part's unit; say so if the other unit fits
+        if _unit(ctx) == "deg" and angle_close(math.degrees(s), t, ctx)[0]:
+            v.hint, v.code = i18n.t("chk.looks_rad"), "unit.radians"
+        elif _unit(ctx) == "rad" and angle_close(math.radians(s), t, ctx)[0]:
+            v.hint, v.code = i18n.t("chk.looks_deg"), "unit.degrees"
+    return v
+
+
+def _entries(s: np.ndarray, t: np.ndarray, ctx: Ctx):
+    atol, rtol = ctx.tol("atol", ATOL), ctx.tol("rtol", RTOL)
+    thr = np.maximum(atol, rtol * np.abs(t))
+    err = np.abs(s - t)
+    return err, thr, err > thr * (1 + 1e-12)
+
+
+def _entry_verdict(s: np.ndarray, t: np.ndarray, ctx: Ctx, names: list[str]) -> Verdict:
+    err, thr, bad = _entries(s, t, ctx)
+    ratio = err / thr
+    w = int(np.argmax(ratio)) if ratio.size else 0
+    e_w, t_w = float(err.flat[w]) if err.size else 0.0, float(thr.flat[w]) if thr.size else ATOL
+    ok = not bool(bad.any())
+    wrong = [names[i] for i in np.flatnonzero(bad.ravel())]
+    v = numeric(ok, "max |Δ|", e_w, t_w, extra={"entries": wrong} if wrong else None)
+    if wrong:
+        shown = ", ".join(wrong[:8]) + (" …" if len(wrong) > 8 else "")
+        v.message += " — " + i18n.t("chk.wrong_entries", entries=shown, n=len(wrong), total=err.size)
+    return v
+
+
+def cmp_vector(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    s, t = np.asarray(s, float).ravel(), np.asarray(t, float).ravel()
+    if s.shape != t.shape:
+        return invalid(i18n.t("chk.shape", want=str(t.size), got=str(s.size)), code="shape")
+    return _entry_verdict(s, t, ctx, [str(i + 1) for i in range(t.size)])
+
+
+def _matrix_names(shape) -> list[str]:
+    return [f"({i + 1},{j + 1})" for i in range(shape[0]) for j in range(shape[1])]
+
+
+def cmp_matrix(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    s, t = np.atleast_2d(np.asarray(s, float)), np.atleast_2d(np.asarray(t, float))
+    if s.shape != t.shape:
+        return invalid(i18n.t("chk.shape", want=_shape(t), got=_shape(s)), code="shape")
+    return _entry_verdict(s, t, ctx, _matrix_names(t.shape))
+
+
+def geodesic(a: np.ndarray, b: np.ndarray) -> float:
+    """Angle of the rotation aᵀ·b (radians), robust near 0 and π."""
+    m = np.asarray(a, float).T @ np.asarray(b, float)
+    c = (np.trace(m) - 1) / 2
+    w = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]]) / 2
+    return float(math.atan2(float(np.linalg.norm(w)), float(np.clip(c, -1.0, 1.0))))
+
+
+def _rotation_check(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    """Rotation part: reflection, orthonormality, geodesic angle — in that order."""
+    det = float(np.linalg.det(s))
+    ortho = float(np.linalg.norm(s.T @ s - np.eye(3)))
+    if det < 0:
+        v = Verdict("incorrect", 0.0, i18n.t("chk.reflection", det=num(det)), code="R.left_handed",
+                    details={"metric": "det R", "error": det, "threshold": 0.0, "near_miss": False})
+        return v
+    olim = ctx.tol("ortho", ORTHO_TOL)
+    if ortho > olim:
+        return Verdict("incorrect", 0.0,
+                       i18n.t("chk.not_rotation", err=num(ortho), thr=num(olim)), code="R.not_orthonormal",
+                       details={"metric": "‖RᵀR − I‖", "error": ortho, "threshold": olim,
+                                "near_miss": ortho <= 10 * olim})
+    ang, thr = geodesic(t, s), rot_tol(ctx)
+    return numeric(ang <= thr * (1 + 1e-12), "∠(R, R_key)", ang, thr, fmt=deg)
+
+
+def cmp_rotation(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    s = np.asarray(s, float)
+    if s.shape != (3, 3):
+        return invalid(i18n.t("chk.shape", want="3×3", got=_shape(s)), code="shape")
+    return _rotation_check(s, np.asarray(t, float), ctx)
+
+
+def cmp_transform(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    s, t = np.asarray(s, float), np.asarray(t, float)
+    if s.shape == (3, 4):
+        return invalid(i18n.t("chk.three_by_four"), code="T.3x4")
+    if s.shape != (4, 4):
+        return invalid(i18n.t("chk.shape", want="4×4", got=_shape(s)), code="shape")
+    last = float(np.max(np.abs(s[3] - [0, 0, 0, 1])))
+    if last > 1e-6:
+        return Verdict("incorrect", 0.0, i18n.t("chk.last_row"), code="T.last_row",
+                       details={"metric": "max |last row − [0 0 0 1]|", "error": last,
+                                "threshold": 1e-6, "near_miss": False})
+    rv = _rotation_check(s[:3, :3], t[:3, :3], ctx)
+    dp = float(np.linalg.norm(s[:3, 3] - t[:3, 3]))
+    thr = max(ctx.tol("atol", ATOL), ctx.tol("rtol", RTOL) * float(np.linalg.norm(t[:3, 3])))
+    pv = numeric(dp <= thr * (1 + 1e-12), "|Δp|", dp, thr)
+    msg = f"{i18n.t('chk.rotation_part')}: {rv.message}; {i18n.t('chk.translation_part')}: {pv.message}"
+    details = {"metric": pv.details["metric"] if rv.ok else rv.details.get("metric"),
+               "error": pv.details["error"] if rv.ok else rv.details.get("error"),
+               "threshold": pv.details["threshold"] if rv.ok else rv.details.get("threshold"),
+               "near_miss": bool(pv.details["near_miss"] or rv.details.get("near_miss")),
+               "rotation": rv.details, "translation": pv.details}
+    if rv.ok and pv.ok:
+        return Verdict("correct", 1.0, msg, details=details)
+    if rv.ok or pv.ok:
+        credit = float(ctx.opt("partial_credit", 0.5))
+        which = "chk.only_rotation_wrong" if pv.ok else "chk.only_translation_wrong"
+        st = "partial" if credit > 0 else "incorrect"
+        return Verdict(st, credit, msg, details=details, code=rv.code if not rv.ok else "T.translation",
+                       hint="" if rv.code else i18n.t(which))
+    return Verdict("incorrect", 0.0, msg, details=details, code=rv.code)
+
+
+# ---- angle triples through the rotation they produce
+
+_CONVENTIONS = {"euler": ("zyz", "moving"), "rpy": ("zyx", "moving"),
+                "zyz": ("zyz", "moving"), "zxz": ("zxz", "moving")}
+
+
+def convention(ctx: Ctx) -> tuple[str, str] | None:
+    c = ctx.opt("convention")
+    if not c:
+        return None
+    c = str(c).strip().lower()
+    seq, axes = _CONVENTIONS.get(c, (c, "moving"))
+    return seq, str(ctx.opt("axes", axes)).lower()
+
+
+def angles_matrix(a: np.ndarray, seq: str, axes: str) -> np.ndarray:
+    from robocalc.core.euler import angles_to_matrix
+    return np.asarray(angles_to_matrix(np.asarray(a, float), seq, axes), float)
+
+
+def cmp_angles(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    s, t = np.asarray(s, float).ravel(), np.asarray(t, float).ravel()
+    if s.shape != t.shape:
+        return invalid(i18n.t("chk.shape", want=str(t.size), got=str(s.size)), code="shape")
+    conv = convention(ctx)
+    if conv is None or t.size != 3:
+        return cmp_joints(s, t, ctx)
+    seq, axes = conv
+    ang, thr = geodesic(angles_matrix(t, seq, axes), angles_matrix(s, seq, axes)), rot_tol(ctx)
+    v = numeric(ang <= thr * (1 + 1e-12), "∠(R(angles), R_key)", ang, thr, fmt=deg,
+                extra={"convention": f"{seq} {axes}"})
+    if not v.ok and not has_unit(ctx.raw):
+        other = np.degrees(s) if _unit(ctx) == "deg" else np.radians(s)
+        if geodesic(angles_matrix(t, seq, axes), angles_matrix(other, seq, axes)) <= thr:
+            v.hint = i18n.t("chk.looks_rad" if _unit(ctx) == "deg" else "chk.looks_deg")
+            v.code = "unit.radians" if _unit(ctx) == "deg" else "unit.degrees"
+    return v
+
+
+def cmp_joints(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    """Joint tuples: revolute entries modulo 360° (absolute), ``prismatic`` indices (1-based) linear."""
+    s, t = np.asarray(s, float).ravel(), np.asarray(t, float).ravel()
+    if s.shape != t.shape:
+        return invalid(i18n.t("chk.shape", want=str(t.size), got=str(s.size)), code="shape")
+    pris = {int(i) - 1 for i in (ctx.opt("prismatic", []) or [])}
+    d = _wrap(s - t)
+    thr = np.full(t.shape, angle_tol(ctx))
+    for i in pris:
+        if 0 <= i < t.size:
+            d[i] = s[i] - t[i]
+            thr[i] = max(ctx.tol("atol", ATOL), ctx.tol("rtol", RTOL) * abs(t[i]))
+    err = np.abs(d)
+    bad = err > thr * (1 + 1e-12)
+    w = int(np.argmax(err / thr))
+    wrong = [str(i + 1) for i in np.flatnonzero(bad)]
+    fmt = num if w in pris else deg
+    v = numeric(not bad.any(), "max |Δθᵢ| (mod 360°)", float(err[w]), float(thr[w]), fmt=fmt,
+                extra={"entries": wrong} if wrong else None)
+    if wrong:
+        v.message += " — " + i18n.t("chk.wrong_entries", entries=", ".join(wrong), n=len(wrong), total=t.size)
+    return v
+
+
+def cmp_quaternion(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    s, t = np.asarray(s, float).ravel(), np.asarray(t, float).ravel()
+    if s.shape != (4,):
+        return invalid(i18n.t("chk.shape", want="4", got=str(s.size)), code="shape")
+    n = float(np.linalg.norm(s))
+    if n < 1e-9:
+        return invalid(i18n.t("chk.zero_quaternion"), code="Q.zero")
+    dot = abs(float(np.dot(s / n, t / np.linalg.norm(t))))
+    ang, thr = 2 * math.acos(min(1.0, dot)), rot_tol(ctx)
+    v = numeric(ang <= thr * (1 + 1e-12), "∠(q, q_key)", ang, thr, fmt=deg)
+    if abs(n - 1) > 1e-2:
+        v.hint = i18n.t("chk.not_unit_q", n=num(n))
+    return v
+
+
+def rodrigues(k: np.ndarray, theta: float) -> np.ndarray:
+    k = np.asarray(k, float)
+    n = float(np.linalg.norm(k))
+    if n < 1e-12:
+        return np.eye(3)
+    k = k / n
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(theta) * K + (1 - math.cos(theta)) * (K @ K)
+
+
+def cmp_axis_angle(s, t, ctx: Ctx) -> Verdict:
+    k, th = s
+    k = np.asarray(k, float)
+    n = float(np.linalg.norm(k))
+    if n < 1e-9 and abs(float(_wrap(th))) > angle_tol(ctx):
+        return invalid(i18n.t("chk.zero_axis"), code="K.zero")
+    tk, tth = t
+    ang, thr = geodesic(rodrigues(tk, tth), rodrigues(k, th)), rot_tol(ctx)
+    v = numeric(ang <= thr * (1 + 1e-12), "∠(Rot(k,θ), R_key)", ang, thr, fmt=deg)
+    if n > 1e-9 and abs(n - 1) > 1e-2:
+        v.hint = i18n.t("chk.not_unit_k", n=num(n))
+    if not v.ok and isinstance(ctx.raw, dict) and not has_unit(ctx.raw.get("angle")):
+        alt = math.degrees(th) if _unit(ctx) == "deg" else math.radians(th)
+        if geodesic(rodrigues(tk, tth), rodrigues(k, alt)) <= thr:
+            v.hint = i18n.t("chk.looks_rad" if _unit(ctx) == "deg" else "chk.looks_deg")
+            v.code = "unit.radians" if _unit(ctx) == "deg" else "unit.degrees"
+    return v
+
+
+def cmp_polynomial(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    s, t = np.asarray(s, float).ravel(), np.asarray(t, float).ravel()
+    asc = str(ctx.opt("order", "descending")).lower().startswith("asc")
+    # a student may leave out leading zero coefficients (or write them): compare padded
+    n = max(s.size, t.size)
+    pad = (lambda a: np.concatenate([a, np.zeros(n - a.size)])) if asc else \
+        (lambda a: np.concatenate([np.zeros(n - a.size), a]))
+    sp, tp = pad(s), pad(t)
+    if s.size != t.size:
+        longer = s if s.size > t.size else t
+        k = n - min(s.size, t.size)
+        extra = longer[-k:] if asc else longer[:k]
+        if np.any(np.abs(extra) > ctx.tol("atol", ATOL)):
+            return invalid(i18n.t("chk.poly_len", want=t.size, got=s.size), code="shape")
+    return _entry_verdict(sp, tp, ctx, [f"c{i}" for i in range(n)] if asc else
+                          [f"x^{n - 1 - i}" for i in range(n)])
+
+
+def cmp_choice(s: str, t: str, ctx: Ctx) -> Verdict:
+    choices = [str(c).strip().casefold() for c in (ctx.opt("choices", []) or [])]
+    if choices and s not in choices:
+        return invalid(i18n.t("chk.not_a_choice", got=s, choices=", ".join(choices)), code="choice")
+    ok = s == str(t).strip().casefold()
+    return Verdict("correct" if ok else "incorrect", float(ok),
+                   i18n.t("chk.choice_ok" if ok else "chk.choice_no", got=s))
+
+
+def cmp_yesno(s: bool, t: bool, ctx: Ctx) -> Verdict:
+    ok = bool(s) == bool(t)
+    word = i18n.t("chk.yes" if s else "chk.no")
+    return Verdict("correct" if ok else "incorrect", float(ok),
+                   i18n.t("chk.choice_ok" if ok else "chk.choice_no", got=word))
+
+
+# ---- several valid solutions
+
+def max_matching(adj: list[list[bool]]) -> list[int]:
+    """Maximum bipartite matching (augmenting paths): ``match[j]`` = student index of key j, or -1."""
+    n_s = len(adj)
+    n_k = len(adj[0]) if adj else 0
+    match = [-1] * n_k
+
+    def augment(i: int, seen: list[bool]) -> bool:
+        for j in range(n_k):
+            if adj[i][j] and not seen[j]:
+                seen[j] = True
+                if match[j] < 0 or augment(match[j], seen):
+                    match[j] = i
+                    return True
+        return False
+
+    for i in range(n_s):
+        augment(i, [False] * n_k)
+    return match
+
+
+def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
+    el = str(ctx.opt("element", "vector"))
+    labels = list(getattr(ctx.part, "labels", None) or ctx.opt("labels", []) or [])
+    sub = [Ctx(ctx.part, None) for _ in s]
+    adj = [[matches(el, si, tj, sub[i]) for tj in t] for i, si in enumerate(s)]
+    match = max_matching(adj)
+    matched = {i for i in match if i >= 0}
+    n_ok = len(matched)
+    verified = 0
+    if ctx.verify is not None:
+        free = sum(1 for j in match if j < 0)
+        for i in range(len(s)):
+            if i not in matched and verified < free:
+                try:
+                    if ctx.verify(s[i]):
+                        verified += 1
+                        matched.add(i)
+                except Exception:  # a student value the verifier cannot use is just not verified
+                    pass
+    n_ok += verified
+    denom = max(len(t), len(s), 1)
+    score = n_ok / denom
+    if str(ctx.opt("scoring", "")).lower() == "stack":
+        m, w = len(t) - n_ok, len(s) - n_ok
+        score = max(1 - (m + w) / (2 * max(len(t), 1)), 0.0)
+    missing_j = [j for j, i in enumerate(match) if i < 0][: max(0, len(t) - n_ok)]
+    if verified:
+        missing_j = missing_j[verified:]
+    extra = len(s) - n_ok
+    names = [labels[j] if j < len(labels) and labels[j] else f"{i18n.t('branch')} {j + 1}"
+             for j in missing_j]
+    status = "correct" if n_ok == len(t) and extra == 0 else ("partial" if score > 0 else "incorrect")
+    msg = i18n.t("chk.set_line", ok=n_ok, n=len(t), got=len(s))
+    hints = []
+    if names:
+        hints.append(i18n.t("chk.set_missing", names=", ".join(names)))
+    if extra:
+        hints.append(i18n.t("chk.set_extra", n=extra))
+    details = {"metric": "matched / max(n_key, n_given)", "error": 1 - score, "threshold": 0.0,
+               "near_miss": False, "matched": n_ok, "expected": len(t), "given": len(s),
+               "missing": names, "extra": extra}
+    v = Verdict(status, 1.0 if status == "correct" else score, msg, hint="; ".join(hints),
+                details=details, code="set.missing_branch" if names else ("set.extra" if extra else ""))
+    if extra and el in _COMPARE:
+        # name the mistake of one unmatched answer if a rule recognises it
+        open_keys = [t[j] for j, i in enumerate(match) if i < 0] or list(t)
+        for i in range(len(s)):
+            if i not in matched:
+                for tj in open_keys:
+                    f = feedback.diagnose(el, s[i], tj, Ctx(ctx.part, None))
+                    if f is not None:
+                        v.hint += f"; {i18n.t('chk.set_item', i=i + 1)}: {f.message}"
+                        break
+                else:
+                    continue
+                break
+    return v
+
+
+def _symbolic(s, t, ctx):
+    from robocalc.checker import symbolic
+    return symbolic.compare(s, t, ctx)
+
+
+def _symbolic_matrix(s, t, ctx):
+    from robocalc.checker import symbolic
+    return symbolic.compare_matrix(s, t, ctx)
+
+
+_COMPARE: dict[str, Callable[[Any, Any, Ctx], Verdict]] = {
+    "scalar": cmp_scalar,
+    "integer": cmp_integer,
+    "angle": cmp_angle,
+    "vector": cmp_vector,
+    "matrix": cmp_matrix,
+    "rotation": cmp_rotation,
+    "transform": cmp_transform,
+    "angles": cmp_angles,
+    "joints": cmp_joints,
+    "quaternion": cmp_quaternion,
+    "axis_angle": cmp_axis_angle,
+    "solution_set": cmp_solution_set,
+    "polynomial": cmp_polynomial,
+    "choice": cmp_choice,
+    "yesno": cmp_yesno,
+    "symbolic": _symbolic,
+    "symbolic_matrix": _symbolic_matrix,
+}
+
+KINDS = tuple(_COMPARE)
+
+
+def grade_value(kind: str, raw: Any, key: Any, ctx: Ctx) -> Verdict:
+    """Parse ``raw`` as ``kind`` and compare it with ``key``; unreadable input → ``invalid``."""
+    from robocalc.errors import LimitError
+
+    try:
+        s = parse(kind, raw, ctx)
+    except LimitError as e:
+        return invalid(i18n.t("chk.limit", msg=str(e)), code="limit")
+    except InputError as e:
+        return invalid(str(e), hint=i18n.t("chk.fix_format"), code="invalid")
+    except RecursionError:
+        return invalid(i18n.t("chk.too_deep"), code="limit")
+    except (ValueError, TypeError, OverflowError) as e:
+        return invalid(f"{type(e).__name__}: {e}", hint=i18n.t("chk.fix_format"), code="invalid")
+    return compare(kind, s, key, ctx)
+
+
+i18n.register({
+    "chk.bad_type": {"en": "cannot read a {got} here", "mk": "не може да се прочита {got} овде"},
+    "chk.not_finite": {"en": "not a finite number (NaN or ∞)", "mk": "не е конечен број (NaN или ∞)"},
+    "chk.too_long": {"en": "answer too long ({n} characters, at most {max})",
+                     "mk": "предолг одговор ({n} знаци, најмногу {max})"},
+    "chk.too_deep": {"en": "input nested too deeply", "mk": "влезот е премногу вгнезден"},
+    "chk.too_many": {"en": "too many entries ({n}, at most {max})", "mk": "премногу елементи ({n}, најмногу {max})"},
+    "chk.not_integer": {"en": "{v} is not an integer", "mk": "{v} не е цел број"},
+    "chk.yesno": {"en": "answer yes or no (да / не)", "mk": "одговорете да или не (yes / no)"},
+    "chk.axis_angle_form": {"en": "write the axis and the angle: {{ axis = \"[0,0,1]\", angle = \"90deg\" }} or \"[0,0,1], 90deg\"",
+                            "mk": "напишете оска и агол: {{ axis = \"[0,0,1]\", angle = \"90deg\" }} или \"[0,0,1], 90deg\""},
+    "chk.element": {"en": "solution {i}: {msg}", "mk": "решение {i}: {msg}"},
+    "chk.unknown_kind": {"en": "unknown answer kind {kind!r}", "mk": "непознат вид одговор {kind!r}"},
+    "chk.rounded": {"en": "(correctly rounded to {d} decimals)", "mk": "(точно заокружено на {d} децимали)"},
+    "chk.more_sig": {"en": "give at least {n} significant figures", "mk": "дајте најмалку {n} значајни цифри"},
+    "chk.looks_rad": {"en": "this looks like radians: a bare number is read as degrees here (write e.g. 0.5236rad)",
+                      "mk": "ова личи на радијани: број без единица овде се чита во степени (напишете на пр. 0.5236rad)"},
+    "chk.looks_deg": {"en": "this looks like degrees: a bare number is read as radians here (write e.g. 30deg)",
+                      "mk": "ова личи на степени: број без единица овде се чита во радијани (напишете на пр. 30deg)"},
+    "chk.wrong_entries": {"en": "wrong: {entries} ({n} of {total})", "mk": "погрешни: {entries} ({n} од {total})"},
+    "chk.shape": {"en": "wrong shape: expected {want}, got {got}", "mk": "погрешна димензија: се очекува {want}, дадено {got}"},
+    "chk.reflection": {"en": "det R = {det}: a reflection, not a rotation (left-handed frame: check one sign)",
+                       "mk": "det R = {det}: рефлексија, не ротација (левоориентиран систем: проверете еден знак)"},
+    "chk.not_rotation": {"en": "not a rotation: ‖RᵀR − I‖ = {err} > {thr} (columns not orthonormal)",
+                         "mk": "не е ротација: ‖RᵀR − I‖ = {err} > {thr} (колоните не се ортонормирани)"},
+    "chk.three_by_four": {"en": "a 3×4 matrix: a homogeneous transform is 4×4 — add the last row [0 0 0 1]",
+                          "mk": "матрица 3×4: хомогената трансформација е 4×4 — додадете го последниот ред [0 0 0 1]"},
+    "chk.last_row": {"en": "the last row of a homogeneous transform must be [0 0 0 1]",
+                     "mk": "последниот ред на хомогена трансформација мора да биде [0 0 0 1]"},
+    "chk.rotation_part": {"en": "rotation", "mk": "ротација"},
+    "chk.translation_part": {"en": "position", "mk": "позиција"},
+    "chk.only_rotation_wrong": {"en": "the position is right; the rotation part is not",
+                                "mk": "позицијата е точна; ротацискиот дел не е"},
+    "chk.only_translation_wrong": {"en": "the rotation is right; the position (last column) is not",
+                                   "mk": "ротацијата е точна; позицијата (последната колона) не е"},
+    "chk.zero_quaternion": {"en": "the zero quaternion is not a rotation", "mk": "нултиот кватернион не е ротација"},
+    "chk.not_unit_q": {"en": "not a unit quaternion (|q| = {n}); compared after normalising",
+                       "mk": "не е единичен кватернион (|q| = {n}); споредено по нормирање"},
+    "chk.zero_axis": {"en": "the axis is the zero vector", "mk": "оската е нулти вектор"},
+    "chk.not_unit_k": {"en": "the axis is not a unit vector (|k| = {n}); compared after normalising",
+                       "mk": "оската не е единичен вектор (|k| = {n}); споредено по нормирање"},
+    "chk.poly_len": {"en": "expected {want} coefficients, got {got}", "mk": "се очекуваат {want} коефициенти, дадени {got}"},
+    "chk.not_a_choice": {"en": "{got!r} is not one of: {choices}", "mk": "{got!r} не е една од: {choices}"},
+    "chk.choice_ok": {"en": "{got}: right", "mk": "{got}: точно"},
+    "chk.choice_no": {"en": "{got}: not right", "mk": "{got}: не е точно"},
+    "chk.yes": {"en": "yes", "mk": "да"},
+    "chk.no": {"en": "no", "mk": "не"},
+    "chk.set_line": {"en": "{ok} of {n} solutions matched ({got} given)",
+                     "mk": "{ok} од {n} решенија се совпаѓаат (дадени {got})"},
+    "chk.set_missing": {"en": "missing: {names}", "mk": "недостасува: {names}"},
+    "chk.set_extra": {"en": "{n} given solution(s) match no branch", "mk": "{n} дадени решенија не одговараат на ниедна гранка"},
+    "chk.set_item": {"en": "solution {i}", "mk": "решение {i}"},
+    "chk.limit": {"en": "input beyond a safety bound: {msg}", "mk": "влезот ја надминува безбедносната граница: {msg}"},
+    "chk.fix_format": {"en": "fix the format of this answer and check again",
+                       "mk": "поправете го форматот на одговорот и проверете повторно"},
+})
