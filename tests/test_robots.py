@@ -306,3 +306,14 @@ def test_stanford_symbolic_is_fast_enough_to_be_interactive():
     r = load_robot("stanford")
     T = symbolic.symbolic_fk(r)
     assert sympy.count_ops(T) < 400
+
+
+def test_puma560_table_is_robotics_toolbox_standard_dh():
+    # roboticstoolbox models.DH.Puma560 (anchors-libs.md §2.1): d, a in metres, α in degrees
+    r = load_robot("puma560")
+    tab = r.numeric_table()
+    np.testing.assert_allclose(tab[:, 1], [0.6718, 0, 0.15005, 0.4318, 0, 0])
+    np.testing.assert_allclose(tab[:, 2], [0, 0.4318, 0.0203, 0, 0, 0])
+    np.testing.assert_allclose(np.degrees(tab[:, 3]), [90, 0, -90, 90, -90, 0])
+    np.testing.assert_allclose(tab[:, 0], 0)
+    assert r.convention == "standard" and r.base is None and r.tool is None
