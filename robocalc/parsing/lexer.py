@@ -1,0 +1,107 @@
+"""Tokens of the safe parser. Only a fixed alphabet is accepted; anything else is an error."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from robocalc.errors import LimitError, ParseError
+from robocalc.parsing.limits import LIMITS
+from robocalc.parsing.nodes import where
+
+# One character to one character, so columns stay those of the original text.
+_NORMALIZE = str.maketrans({
+    "\u2212": "-", "\u2013": "-", "\ufe63": "-", "\uff0d": "-",
+    "\u00d7": "*", "\u00b7": "*", "\u22c5": "*", "\u2217": "*", "\u2219": "*",
+    "\u00f7": "/", "\u2215": "/",
+    "\u00ba": "°", "\u02da": "°",
+    "\u00a0": " ", "\t": " ", "\r": " ", "\u2009": " ", "\u202f": " ",
+    "\ufeff": " ",
+    **{chr(0x2080 + i): str(i) for i in range(10)},   # θ₁ -> θ1
+})
+
+_TOKEN = re.compile(
+    r"(?P<ws>[ \n]+)"
+    r"|(?P<num>(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)"
+    r"|(?P<name>[A-Za-z\u0370-\u03ff][A-Za-z0-9_\u0370-\u03ff\u0307\u0308]*)"
+    r"|(?P<op>\*\*|[-+*/^()\[\],;°])"
+)
+
+
+@dataclass(slots=True)
+class Token:
+    kind: str        # "num" | "name" | "op" | "end"
+    text: str
+    line: int
+    col: int
+    sp: bool = False     # whitespace right before
+    nl: bool = False     # a newline in that whitespace
+    value: float = 0.0   # for numbers
+
+
+def perr(message: str, line: int, col: int, hint: str | None = None) -> ParseError:
+    """A ParseError whose text is "<message> at [line L, ]column C[ (hint)]"."""
+    err = ParseError(message, column=col)
+    err.line = line
+    err.hint = hint
+    text = f"{message} {where(line, col)}" + (f" ({hint})" if hint else "")
+    err.args = (text,)
+    return err
+
+
+def _number(text: str, line: int, col: int) -> float:
+    if len(text) > LIMITS.max_number_len:
+        raise LimitError(f"number literal longer than {LIMITS.max_number_len} characters "
+                         f"{where(line, col)}")
+    mant, _, exp = text.lower().partition("e")
+    if exp and abs(int(exp)) > LIMITS.max_exponent:
+        raise LimitError(f"number too large {where(line, col)}")
+    value = float(text)
+    if value == float("inf"):
+        raise LimitError(f"number too large {where(line, col)}")
+    return value
+
+
+def tokenize(text: str) -> list[Token]:
+    """Split normalised text into tokens; the list ends with an ``end`` token."""
+    text = text.translate(_NORMALIZE)
+    toks: list[Token] = []
+    pos, n = 0, len(text)
+    line, line_start = 1, 0
+    sp = nl = False
+    match = _TOKEN.match
+    while pos < n:
+        m = match(text, pos)
+        col = pos - line_start + 1
+        if m is None:
+            ch = text[pos]
+            prev = toks[-1] if toks else None
+            if ch == "." and prev is not None and not sp and (
+                    prev.kind == "name" or prev.text in (")", "]")):
+                raise perr("attribute access is not allowed", line, col)
+            raise perr(f"unexpected character {ch!r}", line, col)
+        kind = m.lastgroup
+        s = m.group()
+        end = m.end()
+        if kind == "ws":
+            sp = True
+            k = s.rfind("\n")
+            if k >= 0:
+                nl = True
+                line += s.count("\n")
+                line_start = pos + k + 1
+            pos = end
+            continue
+        tok = Token(kind, s, line, col, sp, nl)
+        if kind == "num":
+            if end < n and text[end] == ".":
+                raise perr(f"malformed number '{s}.'", line, col)
+            tok.value = _number(s, line, col)
+        elif kind == "op" and s == "**":
+            tok.text = "^"
+        toks.append(tok)
+        sp = nl = False
+        pos = end
+    col = pos - line_start + 1
+    toks.append(Token("end", "", line, col, sp, nl))
+    return toks

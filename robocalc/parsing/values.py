@@ -1,0 +1,366 @@
+"""Numbers, angles, vectors and matrices from text, files, stdin and robocalc's own JSON."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+from typing import Any, Iterable
+
+import numpy as np
+
+from robocalc.errors import InputError, LimitError
+from robocalc.parsing.evaluate import evaluate, exact_number, has_unit, rad_dim, to_sympy
+from robocalc.parsing.expr import parse_node, parse_rows
+from robocalc.parsing.lexer import perr
+from robocalc.parsing.limits import LIMITS
+from robocalc.parsing.nodes import ListVal, Node
+
+_DEG = math.pi / 180.0
+_VECTOR_KINDS = {"vector", "point", "quaternion", "angles", "scalar", "angle", None}
+
+
+# ---------------------------------------------------------------- raw text
+
+def read_input(text: str) -> str:
+    """``-`` reads stdin, ``@path`` reads a file (both at most LIMITS.max_input); else ``text``."""
+    limit = LIMITS.max_input
+    if text == "-":
+        data = sys.stdin.read(limit + 1)
+        if len(data) > limit:
+            raise LimitError(f"input from stdin larger than {limit} characters")
+        return data
+    if isinstance(text, str) and text.startswith("@"):
+        path = text[1:]
+        try:
+            with open(os.path.expanduser(path), "rb") as fh:
+                raw = fh.read(limit + 1)
+        except OSError as e:
+            raise InputError(f"cannot read '{path}': {e.strerror or e}") from None
+        if len(raw) > limit:
+            raise LimitError(f"file '{path}' larger than {limit} bytes")
+        try:
+            return raw.decode("utf-8-sig")
+        except UnicodeDecodeError:
+            raise InputError(f"cannot read '{path}': not UTF-8 text") from None
+    return _text(text, limit)
+
+
+def _text(text: Any, limit: int) -> str:
+    if not isinstance(text, str):
+        raise InputError(f"expected text, got {type(text).__name__}")
+    if len(text) > limit:
+        raise LimitError(f"input longer than {limit} characters")
+    return text
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
+
+
+# ---------------------------------------------------------------- robocalc JSON
+
+def _json_obj(text: str) -> dict | None:
+    s = text.strip()
+    if not s.startswith("{"):
+        return None
+    try:
+        obj = json.loads(s)
+    except RecursionError:
+        raise LimitError("JSON nested too deeply") from None
+    except json.JSONDecodeError as e:
+        raise perr(f"invalid JSON: {e.msg}", e.lineno, e.colno) from None
+    if not isinstance(obj, dict) or "value" not in obj:
+        raise InputError('a JSON object needs a "value" (as printed by robocalc --json)')
+    kind = obj.get("kind")
+    if kind == "solutions":
+        n = len(obj["value"]) if isinstance(obj["value"], list) else "several"
+        raise InputError(f'this JSON holds {n} solutions: pick one and pass its "value"')
+    if kind in ("record", "table", "text"):
+        raise InputError(f"JSON of kind '{kind}' is not a single value")
+    unit = obj.get("unit")
+    if unit not in (None, "deg", "rad"):
+        raise InputError(f"unknown unit '{unit}' in JSON (deg or rad)")
+    return obj
+
+
+def _jnum(x: Any) -> float:
+    if x is None:
+        raise InputError("the JSON value holds null (a number that was not finite)")
+    if not _is_number(x):
+        raise InputError(f"expected a number in the JSON value, got {json.dumps(x)[:40]}")
+    return float(x)
+
+
+def _jexact(obj: dict, value: Any, path: tuple[int, ...]):
+    """Exact entry: the "exact" text when robocalc printed one, else the decimal value."""
+    ex = obj.get("exact")
+    for k in path:
+        ex = ex[k] if isinstance(ex, list) and k < len(ex) else None
+    if isinstance(ex, str):
+        return parse_scalar(ex, exact=True)
+    return exact_number(repr(_jnum(value)))
+
+
+def _jgrid(value: Any) -> list[list[float]]:
+    if _is_number(value) or value is None:
+        return [[_jnum(value)]]
+    if not isinstance(value, list) or not value:
+        raise InputError("expected a list of numbers in the JSON value")
+    if all(not isinstance(v, list) for v in value):
+        return [[_jnum(v) for v in value]]
+    rows = []
+    for r in value:
+        if not isinstance(r, list) or any(isinstance(v, list) for v in r):
+            raise InputError("expected a matrix (list of rows of numbers) in the JSON value")
+        rows.append([_jnum(v) for v in r])
+    _check_ragged(rows)
+    return rows
+
+
+# ---------------------------------------------------------------- shapes
+
+def _check_ragged(grid: list[list]) -> None:
+    for k, r in enumerate(grid[1:], 2):
+        if len(r) != len(grid[0]):
+            raise InputError(f"row {k} has {len(r)} entries, expected {len(grid[0])}")
+
+
+def _grid(rows: list[list]) -> list[list[Node]]:
+    """A 2-D grid of expression nodes from parsed rows (MATLAB rows or nested JSON lists)."""
+    if not rows:
+        raise InputError("empty list")
+    items = [x for r in rows for x in r]
+    lists = [x for x in items if isinstance(x, ListVal)]
+    if not lists:
+        grid = rows
+    elif len(lists) == len(items):
+        grid = []
+        for lv in lists:
+            if not lv.rows:
+                raise perr("empty list", lv.line, lv.col)
+            if len(lv.rows) != 1:
+                raise perr("a nested list must be one row", lv.line, lv.col)
+            inner = lv.rows[0]
+            for x in inner:
+                if isinstance(x, ListVal):
+                    raise perr("lists nested too deeply", x.line, x.col)
+            grid.append(inner)
+    else:
+        raise perr("cannot mix numbers and lists", lists[0].line, lists[0].col)
+    _check_ragged(grid)
+    if len(grid) > LIMITS.max_dim or len(grid[0]) > LIMITS.max_dim:
+        raise LimitError(f"matrix larger than {LIMITS.max_dim}×{LIMITS.max_dim}")
+    return grid
+
+
+def _as_vector(grid: list[list]) -> list:
+    if len(grid) == 1:
+        return list(grid[0])
+    if all(len(r) == 1 for r in grid):
+        return [r[0] for r in grid]
+    raise InputError(f"expected a vector, got a {len(grid)}×{len(grid[0])} matrix")
+
+
+def _check_n(count: int, n: int | Iterable[int] | None) -> None:
+    if n is None:
+        return
+    allowed = [n] if isinstance(n, int) else sorted(n)
+    if count not in allowed:
+        want = " or ".join(str(a) for a in allowed)
+        raise InputError(f"expected {want} entries, got {count}")
+
+
+def _shapes(shape) -> list[tuple] | None:
+    if shape is None:
+        return None
+    shape = tuple(shape)
+    if len(shape) == 2 and all(s is None or isinstance(s, int) for s in shape):
+        return [shape]
+    return [tuple(s) for s in shape]
+
+
+def _fmt_shape(s: tuple) -> str:
+    return "×".join("N" if d is None else str(d) for d in s)
+
+
+def _check_shape(m: int, n: int, shape) -> None:
+    allowed = _shapes(shape)
+    if allowed is None:
+        return
+    for a in allowed:
+        if (a[0] is None or a[0] == m) and (a[1] is None or a[1] == n):
+            return
+    want = " or ".join(_fmt_shape(a) for a in allowed)
+    raise InputError(f"expected a {want} matrix, got {m}×{n}")
+
+
+# ---------------------------------------------------------------- scalars and angles
+
+def parse_scalar(text: str, *, exact: bool = False):
+    """A number: ``sqrt(3)/2``, ``pi/6``, ``−0.5``, ``1e-3``; sympy value with ``exact``."""
+    if _is_number(text):
+        return exact_number(repr(float(text))) if exact else float(text)
+    s = _text(text, LIMITS.max_expr)
+    obj = _json_obj(s)
+    if obj is not None:
+        v = obj["value"]
+        if exact:
+            return _jexact(obj, v, ())
+        return _jnum(v)
+    node = parse_node(s)
+    value = evaluate(node)
+    return to_sympy(node) if exact else float(value)
+
+
+def _angle(node: Node, rad: bool, exact: bool):
+    value = float(evaluate(node))
+    degrees = not (rad or has_unit(node) or rad_dim(node) != 0)
+    if exact:
+        e = to_sympy(node)
+        if degrees:
+            import sympy
+
+            e = e * sympy.pi / 180
+        return e
+    return value * _DEG if degrees else value
+
+
+def _json_angle_scale(obj: dict, rad: bool) -> float:
+    unit = obj.get("unit")
+    if unit == "deg" or (unit is None and not rad):
+        return _DEG
+    return 1.0
+
+
+def parse_angle(text: str, *, rad: bool = False, exact: bool = False):
+    """An angle in radians: ``30deg`` ``30 deg`` ``30°`` ``180^0`` ``0.5rad`` ``pi/6``.
+
+    A bare number is degrees unless ``rad``; an expression with pi (or asin ...) and no
+    unit is radians; a unit at the end applies to the whole entry (``1/2 rad``).
+    """
+    if _is_number(text):
+        return parse_angle(repr(float(text)), rad=rad, exact=exact)
+    s = _text(text, LIMITS.max_expr)
+    obj = _json_obj(s)
+    if obj is not None:
+        scale = _json_angle_scale(obj, rad)
+        if exact:
+            import sympy
+
+            e = _jexact(obj, obj["value"], ())
+            return e * sympy.pi / 180 if scale != 1.0 else e
+        return _jnum(obj["value"]) * scale
+    return _angle(parse_node(s, angle=True), rad, exact)
+
+
+def parse_angles(text: str, *, rad: bool = False, n: int | Iterable[int] | None = None) -> np.ndarray:
+    """Several angles in radians: ``10,20,30``, ``[10 20 30]``, ``[pi/2, 30°, 0.1rad]``."""
+    if not isinstance(text, str) and isinstance(text, (list, tuple, np.ndarray)):
+        out = np.array([parse_angle(x if isinstance(x, str) else float(x), rad=rad)
+                        for x in np.ravel(np.asarray(text, dtype=object))], dtype=float)
+        _check_n(len(out), n)
+        return out
+    s = _text(text, LIMITS.max_input)
+    obj = _json_obj(s)
+    if obj is not None:
+        out = np.array(_as_vector(_jgrid(obj["value"])), dtype=float) * _json_angle_scale(obj, rad)
+    else:
+        nodes = _as_vector(_grid(parse_rows(s, angle=True)))
+        out = np.array([_angle(x, rad, False) for x in nodes], dtype=float)
+    _check_n(len(out), n)
+    return out
+
+
+# ---------------------------------------------------------------- vectors and matrices
+
+def _from_python(value: Any) -> list[list]:
+    """Numbers / strings / nested lists (TOML arrays) -> a grid of floats."""
+    arr = np.asarray(value, dtype=object)
+    if arr.ndim == 1:
+        arr = arr.reshape(1, -1)
+    if arr.ndim != 2 or arr.size == 0:
+        raise InputError("expected a vector or matrix (list of numbers)")
+    return [[parse_scalar(x) for x in row] for row in arr.tolist()]
+
+
+def parse_vector(text: str, *, n: int | Iterable[int] | None = None) -> np.ndarray:
+    """A vector: ``1,2,3`` ``[1, 2, 3]`` ``[1 2 3]`` ``[1 -2]`` (two entries), a column matrix."""
+    if not isinstance(text, str):
+        grid = _from_python(text)
+        out = np.array(_as_vector(grid), dtype=float)
+    else:
+        s = _text(text, LIMITS.max_input)
+        obj = _json_obj(s)
+        if obj is not None:
+            if obj.get("kind") == "axis_angle":
+                raise InputError("an axis-angle value is not a vector (use its \"axis\")")
+            out = np.array(_as_vector(_jgrid(obj["value"])), dtype=float)
+        else:
+            nodes = _as_vector(_grid(parse_rows(s)))
+            out = np.array([evaluate(x) for x in nodes], dtype=float)
+    _check_n(len(out), n)
+    return out
+
+
+def parse_matrix(text: str, *, shape=None) -> np.ndarray:
+    """A matrix: ``[[1,0],[0,1]]``, ``[1 0; 0 1]``, rows on lines, robocalc --json output.
+
+    ``shape``: None, ``(m, n)`` (None = any), or a collection of allowed shapes,
+    e.g. ``[(3, 3), (4, 4)]``.
+    """
+    if not isinstance(text, str):
+        grid = _from_python(text)
+    else:
+        s = _text(text, LIMITS.max_input)
+        obj = _json_obj(s)
+        if obj is not None:
+            grid = _jgrid(obj["value"])
+        else:
+            grid = [[evaluate(x) for x in row] for row in _grid(parse_rows(s))]
+    m = np.array(grid, dtype=float)
+    _check_shape(m.shape[0], m.shape[1], shape)
+    return m
+
+
+def parse_matrix_exact(text: str, *, shape=None):
+    """Like :func:`parse_matrix` but a ``sympy.Matrix`` built from the AST (0.5 -> 1/2)."""
+    import sympy
+
+    s = _text(text, LIMITS.max_input)
+    obj = _json_obj(s)
+    if obj is not None:
+        jg = _jgrid(obj["value"])
+        nested = isinstance(obj["value"], list) and any(isinstance(v, list) for v in obj["value"])
+        rows = [[_jexact(obj, v, (i, j) if nested else (j,)) for j, v in enumerate(r)]
+                for i, r in enumerate(jg)]
+    else:
+        grid = _grid(parse_rows(s))
+        for row in grid:
+            for x in row:
+                evaluate(x)   # domain and overflow checks before sympy sees anything
+        rows = [[to_sympy(x) for x in row] for row in grid]
+    _check_shape(len(rows), len(rows[0]), shape)
+    return sympy.Matrix(rows)
+
+
+def parse_axis_angle(text: str, *, rad: bool = False) -> tuple[np.ndarray, float]:
+    """Axis and angle (radians): ``[0,0,1], 90deg`` or robocalc's axis_angle JSON."""
+    s = _text(text, LIMITS.max_input)
+    obj = _json_obj(s)
+    if obj is not None:
+        v = obj["value"]
+        if not isinstance(v, dict) or "axis" not in v or "angle" not in v:
+            raise InputError('expected {"axis": [...], "angle": ...} in the JSON value')
+        axis = np.array(_as_vector(_jgrid(v["axis"])), dtype=float)
+        angle = _jnum(v["angle"]) * _json_angle_scale(obj, rad)
+    else:
+        rows = parse_rows(s, angle=True)
+        items = [x for r in rows for x in r]
+        if len(items) != 2 or not isinstance(items[0], ListVal) or isinstance(items[1], ListVal):
+            raise InputError("expected an axis and an angle, e.g. '[0,0,1], 90deg'")
+        axis = np.array([evaluate(x) for x in _as_vector(_grid(items[0].rows))], dtype=float)
+        angle = _angle(items[1], rad, False)
+    _check_n(len(axis), 3)
+    return axis, float(angle)
