@@ -1,0 +1,1 @@
+"""Exercise checker: answer kinds, comparisons, feedback, answer files, grading, the bank."""

@@ -1,0 +1,491 @@
+"""The exercise bank: exercise definitions (``exercises/*.toml``, data only) and their keys.
+
+Format: ``docs/exercise-format.md``. Keys are computed by calling named operations
+(:mod:`robocalc.checker.operations`), which call the core; nothing in an exercise file is
+evaluated except through the safe parser (``robocalc.parsing``).
+
+API used by the grading engine::
+
+    bank = load_bank()                     # ROBOCALC_EXERCISES or <checkout>/exercises
+    ex = bank["ex-2.4"]; ex = bank.get_exercise("2.4")
+    bank.key("ex-2.4")                     # {part_id: value}, cached
+    compute_part_key(ex, part, overrides={"a": student_value})     # error carried forward
+    compute_alternatives(ex, part)         # {mistake name: value}   (typical mistakes)
+    compute_accepted(ex, part)             # {reading name: value}   (also correct)
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterator
+
+from robocalc.errors import InputError
+
+#: answer kinds (docs/exercise-format.md)
+KINDS = frozenset({
+    "scalar", "integer", "angle", "vector", "matrix", "rotation", "transform", "angles",
+    "quaternion", "axis_angle", "solution_set", "polynomial", "choice", "yesno",
+    "symbolic", "symbolic_matrix",
+})
+#: element kinds a solution set may hold
+ELEMENT_KINDS = KINDS - {"solution_set", "choice", "yesno", "symbolic", "symbolic_matrix"}
+TYPES = ("exercise", "example")
+LANGS = ("en", "mk")
+
+#: fields of a [[parts]] table that are not kind options
+_PART_FIELDS = {"id", "kind", "prompt", "key", "tolerance", "hints", "labels", "ecf", "points"}
+_EXERCISE_FIELDS = {"id", "number", "type", "chapter", "section", "source", "auto_gradable",
+                    "reason", "title", "statement", "given", "notes", "parts"}
+_ID_RE = re.compile(r"^(ex|example)-(\d+)\.(\d+)$")
+
+
+@dataclass(frozen=True)
+class Part:
+    """One gradable part of an exercise."""
+
+    id: str
+    kind: str
+    prompt: dict[str, str]
+    key_spec: dict[str, Any]              # {"op": name, "args": {...}} or {"value": literal}
+    tolerance: dict[str, float] = field(default_factory=dict)
+    hints: dict[str, list[str]] = field(default_factory=dict)
+    labels: list[str] = field(default_factory=list)
+    ecf: str | None = None
+    points: float = 1.0
+    #: kind-specific: element, convention, axes, unit, choices, variables, shorthand, order,
+    #: alternatives {name: {op, args, message?, credit?}}, accept_any_of {name: {op, args}} ...
+    options: dict[str, Any] = field(default_factory=dict)
+
+    def text(self, lang: str = "en") -> str:
+        return self.prompt.get(lang) or self.prompt.get("en", "")
+
+    @property
+    def element(self) -> str | None:
+        return self.options.get("element")
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """One end-of-chapter exercise ("ex-2.4") or worked example ("example-2.17")."""
+
+    id: str
+    number: str
+    type: str
+    chapter: int
+    section: str
+    title: dict[str, str]
+    statement: dict[str, str]
+    given: dict[str, Any]
+    parts: tuple[Part, ...]
+    auto_gradable: bool = True
+    reason: str = ""
+    notes: dict[str, str] = field(default_factory=dict)
+    source: str = ""
+    path: str = ""
+
+    def part(self, part_id: str) -> Part:
+        for p in self.parts:
+            if p.id == part_id:
+                return p
+        raise InputError(f"{self.id} has no part {part_id!r} (parts: {', '.join(self.part_ids)})")
+
+    @property
+    def part_ids(self) -> list[str]:
+        return [p.id for p in self.parts]
+
+    def text(self, what: str, lang: str = "en") -> str:
+        d = getattr(self, what)
+        return d.get(lang) or d.get("en", "")
+
+
+# ---------------------------------------------------------------- loading
+
+def default_root() -> Path:
+    """``$ROBOCALC_EXERCISES`` if set, else ``exercises/`` next to the package (a checkout)."""
+    env = os.environ.get("ROBOCALC_EXERCISES")
+    if env:
+        return Path(env)
+    import robocalc
+
+    return Path(robocalc.__file__).resolve().parents[1] / "exercises"
+
+
+def _lang_dict(v: Any, what: str, path: str, required: bool = True) -> dict[str, str]:
+    if v is None and not required:
+        return {}
+    if isinstance(v, str):
+        return {"en": v}
+    if not isinstance(v, dict) or not all(isinstance(x, str) for x in v.values()):
+        raise InputError(f"{path}: {what} must be a table of texts by language (en, mk)")
+    return dict(v)
+
+
+def _hints(v: Any, path: str) -> dict[str, list[str]]:
+    if v is None:
+        return {}
+    if not isinstance(v, dict):
+        raise InputError(f"{path}: hints must be a table {{en = [...], mk = [...]}}")
+    return {k: ([x] if isinstance(x, str) else list(x)) for k, x in v.items()}
+
+
+def _part_from_dict(d: dict, path: str) -> Part:
+    if not isinstance(d, dict):
+        raise InputError(f"{path}: each [[parts]] entry must be a table")
+    for req in ("id", "kind", "key"):
+        if req not in d:
+            raise InputError(f"{path}: a part lacks {req!r}")
+    key = d["key"]
+    if not isinstance(key, dict) or not ("op" in key or "value" in key):
+        raise InputError(f"{path}: part {d['id']!r}: key must be {{op = ..., args = ...}} or {{value = ...}}")
+    return Part(
+        id=str(d["id"]),
+        kind=str(d["kind"]),
+        prompt=_lang_dict(d.get("prompt", {}), "prompt", path),
+        key_spec=dict(key),
+        tolerance=dict(d.get("tolerance", {})),
+        hints=_hints(d.get("hints"), path),
+        labels=[str(x) for x in d.get("labels", [])],
+        ecf=d.get("ecf"),
+        points=float(d.get("points", 1.0)),
+        options={k: v for k, v in d.items() if k not in _PART_FIELDS},
+    )
+
+
+def exercise_from_dict(data: dict, path: str = "") -> Exercise:
+    """Build an :class:`Exercise` from a parsed TOML table (structure checked, not the keys)."""
+    where = path or str(data.get("id", "?"))
+    for req in ("id", "number", "type", "chapter", "title", "statement"):
+        if req not in data:
+            raise InputError(f"{where}: missing {req!r}")
+    parts = data.get("parts", [])
+    if not isinstance(parts, list):
+        raise InputError(f"{where}: parts must be an array of tables ([[parts]])")
+    return Exercise(
+        id=str(data["id"]),
+        number=str(data["number"]),
+        type=str(data["type"]),
+        chapter=int(data["chapter"]),
+        section=str(data.get("section", "")),
+        title=_lang_dict(data["title"], "title", where),
+        statement=_lang_dict(data["statement"], "statement", where),
+        given=dict(data.get("given", {})),
+        parts=tuple(_part_from_dict(p, where) for p in parts),
+        auto_gradable=bool(data.get("auto_gradable", True)),
+        reason=str(data.get("reason", "")),
+        notes=_lang_dict(data.get("notes"), "notes", where, required=False),
+        source=str(data.get("source", "")),
+        path=path,
+    )
+
+
+def load_exercise(path: str | Path) -> Exercise:
+    path = Path(path)
+    try:
+        with open(path, "rb") as f:
+            data = tomllib.load(f)
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(f"{path.name}: not valid TOML: {e}") from None
+    return exercise_from_dict(data, path.name)
+
+
+def _sort_key(eid: str) -> tuple:
+    m = _ID_RE.match(eid)
+    if not m:
+        return (9, 0, 0, eid)
+    return (0 if m.group(1) == "ex" else 1, int(m.group(2)), int(m.group(3)), eid)
+
+
+def canonical_id(text: str) -> str | list[str]:
+    """Spellings of an id: "ex-2.4", "example-2.17", "e2.17", "2.4" (see :meth:`Bank.resolve`)."""
+    t = text.strip().lower().replace(" ", "").replace("_", "-")
+    for prefix, kind in (("example-", "example"), ("example", "example"), ("ex-", "ex"),
+                         ("exercise-", "ex"), ("exercise", "ex"), ("ex", "ex"),
+                         ("пример", "example"), ("задача", "ex")):
+        if t.startswith(prefix) and re.fullmatch(r"\d+\.\d+", t[len(prefix):].lstrip("-")):
+            return f"{kind}-{t[len(prefix):].lstrip('-')}"
+    if re.fullmatch(r"\d+\.\d+", t):
+        return [f"ex-{t}", f"example-{t}"]
+    return t
+
+
+class Bank(Mapping):
+    """Mapping id -> :class:`Exercise`, in book order (exercises, then worked examples)."""
+
+    def __init__(self, exercises: dict[str, Exercise], root: Path | None = None):
+        self._ex = {k: exercises[k] for k in sorted(exercises, key=_sort_key)}
+        self.root = root
+        self._keys: dict[str, dict[str, Any]] = {}
+
+    def __getitem__(self, eid: str) -> Exercise:
+        return self._ex[eid]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._ex)
+
+    def __len__(self) -> int:
+        return len(self._ex)
+
+    def resolve(self, text: str) -> str:
+        """The id meant by ``text``: "ex-2.4", "example-2.17", "e2.17", "exercise 2.4", "2.4".
+
+        A bare number means the end-of-chapter exercise (задача) if there is one, else the
+        worked example of that number.
+        """
+        c = canonical_id(text)
+        cands = c if isinstance(c, list) else [c]
+        for cand in cands:
+            if cand in self._ex:
+                return cand
+        raise InputError(f"no exercise {text!r} (try `robocalc exercise list`)")
+
+    def get_exercise(self, text: str) -> Exercise:
+        return self._ex[self.resolve(text)]
+
+    def key(self, eid: str) -> dict[str, Any]:
+        """{part_id: key value} of an exercise (cached; values as in docs/exercise-format.md)."""
+        eid = self.resolve(eid)
+        if eid not in self._keys:
+            self._keys[eid] = compute_key(self._ex[eid])
+        return self._keys[eid]
+
+    def filter(self, chapter: int | None = None, type: str | None = None) -> list[Exercise]:
+        return [e for e in self._ex.values()
+                if (chapter is None or e.chapter == chapter) and (type is None or e.type == type)]
+
+
+_cache: dict[Path, Bank] = {}
+
+
+def load_bank(root: str | Path | None = None) -> Bank:
+    """All ``*.toml`` under ``root`` (default :func:`default_root`); cached per directory."""
+    root = Path(root) if root is not None else default_root()
+    root = root.resolve()
+    if root in _cache:
+        return _cache[root]
+    if not root.is_dir():
+        raise InputError(f"exercise directory not found: {root} (set ROBOCALC_EXERCISES)")
+    exercises: dict[str, Exercise] = {}
+    for path in sorted(root.glob("*.toml")):
+        ex = load_exercise(path)
+        if ex.id in exercises:
+            raise InputError(f"{path.name}: duplicate exercise id {ex.id!r}")
+        exercises[ex.id] = ex
+    bank = Bank(exercises, root)
+    _cache[root] = bank
+    return bank
+
+
+# ---------------------------------------------------------------- keys
+
+def _resolve_ref(value: Any, exercise: Exercise, overrides: dict[str, Any] | None,
+                 done: dict[str, Any] | None, stack: tuple[str, ...]) -> Any:
+    """Replace "$name" by the given value and "$parts.x" by part x's key (or its override)."""
+    if isinstance(value, str) and value.startswith("$"):
+        ref = value[1:]
+        if ref.startswith("$"):           # "$$text" is the literal "$text"
+            return ref
+        if ref.startswith("parts."):
+            pid = ref[len("parts."):]
+            from robocalc.checker.operations import Computed
+
+            if overrides and pid in overrides:
+                return Computed(overrides[pid])
+            if done is not None and pid in done:
+                return Computed(done[pid])
+            if pid in stack:
+                raise InputError(f"{exercise.id}: parts refer to each other in a cycle ({pid})")
+            value = _part_value(exercise, exercise.part(pid), overrides, done, stack + (pid,))
+            if done is not None:
+                done[pid] = value
+            return Computed(value)
+        if ref not in exercise.given:
+            raise InputError(f"{exercise.id}: {value!r} names no given value")
+        return exercise.given[ref]
+    if isinstance(value, list):
+        return [_resolve_ref(v, exercise, overrides, done, stack) for v in value]
+    if isinstance(value, dict):
+        if "op" in value:                 # a nested call: its value is the argument
+            from robocalc.checker import operations
+
+            args = _resolve_ref(value.get("args", {}), exercise, overrides, done, stack)
+            return operations.Computed(operations.call(value["op"], args))
+        return {k: _resolve_ref(v, exercise, overrides, done, stack) for k, v in value.items()}
+    return value
+
+
+def evaluate_spec(exercise: Exercise, spec: dict[str, Any], overrides: dict[str, Any] | None = None,
+                  _done: dict[str, Any] | None = None, _stack: tuple[str, ...] = ()) -> Any:
+    """Value of ``{op, args}`` (an operation call) or ``{value}`` (a literal, parsed by the op
+    ``literal`` with the part's kind) in the context of ``exercise``."""
+    from robocalc.checker import operations
+
+    if "op" in spec:
+        args = _resolve_ref(spec.get("args", {}), exercise, overrides, _done, _stack)
+        return operations.call(spec["op"], args)
+    return _resolve_ref(spec["value"], exercise, overrides, _done, _stack)
+
+
+def _part_value(exercise: Exercise, part: Part, overrides, done, stack) -> Any:
+    from robocalc.checker import operations
+
+    spec = part.key_spec
+    if "op" in spec:
+        return evaluate_spec(exercise, spec, overrides, done, stack)
+    return operations.literal(part.kind, spec["value"], part.options)
+
+
+def compute_part_key(exercise: Exercise, part: Part | str, overrides: dict[str, Any] | None = None) -> Any:
+    """The key of one part; ``overrides`` {part_id: value} stand in for earlier parts' keys
+    (error carried forward: pass the student's own answer to the part named by ``ecf``)."""
+    if isinstance(part, str):
+        part = exercise.part(part)
+    return _part_value(exercise, part, overrides, {}, (part.id,))
+
+
+def compute_key(exercise: Exercise) -> dict[str, Any]:
+    """{part_id: value} for every part, each part computed once."""
+    done: dict[str, Any] = {}
+    for p in exercise.parts:
+        if p.id not in done:
+            done[p.id] = _part_value(exercise, p, None, done, (p.id,))
+    return {p.id: done[p.id] for p in exercise.parts}
+
+
+def _named_values(exercise: Exercise, part: Part, field_name: str,
+                  overrides: dict[str, Any] | None) -> dict[str, Any]:
+    from robocalc.checker import operations
+
+    out: dict[str, Any] = {}
+    for name, spec in (part.options.get(field_name) or {}).items():
+        if "op" in spec:
+            out[name] = evaluate_spec(exercise, spec, overrides, {}, (part.id,))
+        else:
+            out[name] = operations.literal(part.kind, _resolve_ref(spec["value"], exercise, overrides, {}, ()),
+                                           part.options)
+    return out
+
+
+def compute_alternatives(exercise: Exercise, part: Part | str,
+                         overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+    """{mistake name: value} of the part's declared typical mistakes (``alternatives``).
+
+    ``part.options["alternatives"][name]`` may also carry ``message`` {en, mk} and ``credit``.
+    """
+    if isinstance(part, str):
+        part = exercise.part(part)
+    return _named_values(exercise, part, "alternatives", overrides)
+
+
+def compute_accepted(exercise: Exercise, part: Part | str,
+                     overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+    """{reading name: value} of other answers graded correct (``accept_any_of``), e.g. the
+    second reading of an ambiguous statement (ex. 2.1). The key itself is always accepted."""
+    if isinstance(part, str):
+        part = exercise.part(part)
+    return _named_values(exercise, part, "accept_any_of", overrides)
+
+
+# ---------------------------------------------------------------- validation
+
+def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
+    """Problems with an exercise definition (empty list = valid). Does not compute keys."""
+    problems: list[str] = []
+    m = _ID_RE.match(ex.id)
+    if not m:
+        problems.append(f"id {ex.id!r} is not ex-<n> or example-<n>")
+    else:
+        if (m.group(1) == "ex") != (ex.type == "exercise"):
+            problems.append(f"id {ex.id!r} does not match type {ex.type!r}")
+        if f"{m.group(2)}.{m.group(3)}" != ex.number:
+            problems.append(f"id {ex.id!r} does not match number {ex.number!r}")
+        if int(m.group(2)) != ex.chapter:
+            problems.append(f"chapter {ex.chapter} does not match id {ex.id!r}")
+    if ex.type not in TYPES:
+        problems.append(f"type {ex.type!r} is not one of {TYPES}")
+    if ex.path and ex.path != f"{ex.id}.toml":
+        problems.append(f"file {ex.path} should be named {ex.id}.toml")
+    for what in ("title", "statement"):
+        for lang in LANGS:
+            if not getattr(ex, what).get(lang, "").strip():
+                problems.append(f"{what} lacks {lang}")
+    if not ex.auto_gradable and not ex.reason.strip():
+        problems.append("auto_gradable = false needs a reason")
+    if ex.auto_gradable and not ex.parts:
+        problems.append("an auto-gradable exercise needs parts")
+    seen: set[str] = set()
+    if check_ops:
+        from robocalc.checker import operations
+    for p in ex.parts:
+        where = f"part {p.id}"
+        if p.id in seen:
+            problems.append(f"{where}: duplicate part id")
+        seen.add(p.id)
+        if p.kind not in KINDS:
+            problems.append(f"{where}: unknown kind {p.kind!r}")
+        for lang in LANGS:
+            if not p.prompt.get(lang, "").strip():
+                problems.append(f"{where}: prompt lacks {lang}")
+        if p.kind == "solution_set":
+            if p.element not in ELEMENT_KINDS:
+                problems.append(f"{where}: solution_set needs element = one of {sorted(ELEMENT_KINDS)}")
+            if not p.labels:
+                problems.append(f"{where}: solution_set needs labels (one per branch)")
+        if p.kind == "choice":
+            ch = p.options.get("choices")
+            if not isinstance(ch, dict) or not ch:
+                problems.append(f"{where}: choice needs choices = {{id = {{en, mk}}}}")
+            elif "value" in p.key_spec and p.key_spec["value"] not in ch:
+                problems.append(f"{where}: key {p.key_spec['value']!r} is not among the choices")
+        if p.kind in ("symbolic", "symbolic_matrix") and not isinstance(p.options.get("variables"), dict):
+            problems.append(f"{where}: {p.kind} needs variables = {{name = domain}}")
+        if p.ecf is not None and p.ecf not in seen:
+            problems.append(f"{where}: ecf names {p.ecf!r}, which is not an earlier part")
+        specs = [("key", p.key_spec)]
+        for fld in ("alternatives", "accept_any_of"):
+            for name, spec in (p.options.get(fld) or {}).items():
+                specs.append((f"{fld}.{name}", spec))
+        for label, spec in specs:
+            if not isinstance(spec, dict) or not ("op" in spec or "value" in spec):
+                problems.append(f"{where}: {label} must be {{op, args}} or {{value}}")
+                continue
+            if check_ops:
+                for call in _nested_calls(spec):
+                    problems.extend(f"{where}: {label}: {msg}"
+                                    for msg in operations.check_call(call["op"], call.get("args", {})))
+            _check_refs(ex, spec, where, label, problems)
+    return problems
+
+
+def _check_refs(ex: Exercise, spec: Any, where: str, label: str, problems: list[str]) -> None:
+    if isinstance(spec, str) and spec.startswith("$") and not spec.startswith("$$"):
+        ref = spec[1:]
+        if ref.startswith("parts."):
+            if ref[6:] not in ex.part_ids:
+                problems.append(f"{where}: {label}: {spec} names no part")
+        elif ref not in ex.given:
+            problems.append(f"{where}: {label}: {spec} names no given value")
+    elif isinstance(spec, dict):
+        for v in spec.values():
+            _check_refs(ex, v, where, label, problems)
+    elif isinstance(spec, list):
+        for v in spec:
+            _check_refs(ex, v, where, label, problems)
+
+
+def _nested_calls(spec: Any) -> list[dict]:
+    """Every {op, args} table inside ``spec`` (itself included)."""
+    out: list[dict] = []
+    if isinstance(spec, dict):
+        if "op" in spec:
+            out.append(spec)
+        for v in spec.values():
+            out.extend(_nested_calls(v))
+    elif isinstance(spec, list):
+        for v in spec:
+            out.extend(_nested_calls(v))
+    return out

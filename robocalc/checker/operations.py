@@ -1,0 +1,568 @@
+"""Named operations that compute exercise keys: each is a call of robocalc's core.
+
+An exercise file names an operation and its arguments (``key = { op = "transform.trans",
+args = { d = "$d" } }``); this registry maps the name to a function and declares the type of
+each argument, so that given values (calculator text, TOML numbers or arrays) are parsed by
+``robocalc.parsing`` — never evaluated. Angles are radians inside (a bare number is degrees).
+
+Argument types: ``scalar``, ``int``, ``angle``, ``angles``, ``vector``, ``matrix``,
+``matrices`` (a list of matrices), ``steps`` (a motion sequence), ``unknown_matrix``
+(a matrix with ``"?"`` entries), ``str``, ``bool``, ``any`` (passed as is), ``robot``
+(a shipped robot name, or a table ``{name, params, joints}`` in the robot TOML format).
+A trailing ``?`` marks an optional argument.
+
+Operations that return several branches (``list[Solution]`` in the core) return a list of
+value arrays; every such operation also takes ``branch`` (one branch) and ``component``
+(an index, or a list of indices, into each branch's values).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+from robocalc.errors import InputError
+
+
+@dataclass(frozen=True)
+class Operation:
+    name: str
+    func: Callable[..., Any]
+    params: dict[str, str]          # name -> type ("?" suffix = optional)
+    solutions: bool = False         # returns branches: takes branch/component
+    doc: str = ""
+
+
+OPS: dict[str, Operation] = {}
+TYPES = {"scalar", "int", "angle", "angles", "vector", "matrix", "matrices", "steps",
+         "unknown_matrix", "str", "bool", "any", "robot", "strings", "raw"}
+
+
+def op(name: str, *, solutions: bool = False, **params: str):
+    """Register ``func`` as operation ``name`` with typed parameters."""
+    for p, t in params.items():
+        if t.rstrip("?") not in TYPES:
+            raise ValueError(f"operation {name}: unknown argument type {t!r} for {p}")
+
+    def deco(func):
+        OPS[name] = Operation(name, func, dict(params), solutions, (func.__doc__ or "").strip())
+        return func
+    return deco
+
+
+# ---------------------------------------------------------------- argument parsing
+
+@dataclass(frozen=True)
+class Computed:
+    """A value already in robocalc's internal units (a part's key, a student's answer, the
+    result of a nested call): argument parsers pass it through unchanged (no degrees→radians)."""
+
+    value: Any
+
+
+def _unwrap(func):
+    def parse(v):
+        if isinstance(v, Computed):
+            return v.value
+        return func(v)
+    parse.__name__ = func.__name__
+    return parse
+
+
+def _parsing():
+    from robocalc import parsing
+
+    return parsing
+
+
+@_unwrap
+def _scalar(v: Any) -> float:
+    if isinstance(v, bool):
+        raise InputError("a number is needed, not a boolean")
+    if isinstance(v, (int, float, np.floating, np.integer)):
+        return float(v)
+    if isinstance(v, str):
+        return float(_parsing().parse_scalar(v))
+    raise InputError(f"a number is needed, got {v!r}")
+
+
+@_unwrap
+def _angle(v: Any) -> float:
+    """Radians; a bare number (TOML or text) is degrees, as everywhere in robocalc."""
+    if isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool):
+        return math.radians(float(v))
+    if isinstance(v, str):
+        return float(_parsing().parse_angle(v))
+    raise InputError(f"an angle is needed, got {v!r}")
+
+
+@_unwrap
+def _vector(v: Any) -> np.ndarray:
+    if isinstance(v, np.ndarray):
+        return v.astype(float).ravel()
+    if isinstance(v, (list, tuple)):
+        return np.array([_scalar(x) for x in v], dtype=float)
+    if isinstance(v, str):
+        return np.asarray(_parsing().parse_vector(v), dtype=float)
+    raise InputError(f"a vector is needed, got {v!r}")
+
+
+@_unwrap
+def _matrix(v: Any) -> np.ndarray:
+    if isinstance(v, np.ndarray):
+        return v.astype(float)
+    if isinstance(v, (list, tuple)):
+        return np.array([[_scalar(x) for x in row] for row in v], dtype=float)
+    if isinstance(v, str):
+        return np.asarray(_parsing().parse_matrix(v), dtype=float)
+    raise InputError(f"a matrix is needed, got {v!r}")
+
+
+@_unwrap
+def _unknown_matrix(v: Any) -> np.ndarray:
+    """A matrix given as rows of entries where ``"?"`` marks an unknown (NaN)."""
+    if not isinstance(v, (list, tuple)):
+        raise InputError("a matrix with unknowns is a list of rows; write '?' for an unknown entry")
+    return np.array([[math.nan if (isinstance(x, str) and x.strip() == "?") else _scalar(x)
+                      for x in row] for row in v], dtype=float)
+
+
+@_unwrap
+def _angles(v: Any) -> np.ndarray:
+    if isinstance(v, np.ndarray):
+        return v.astype(float).ravel()
+    if isinstance(v, (list, tuple)):
+        return np.array([_angle(x) for x in v], dtype=float)
+    if isinstance(v, str):
+        return np.asarray(_parsing().parse_angles(v), dtype=float)
+    raise InputError(f"angles are needed, got {v!r}")
+
+
+@_unwrap
+def _robot(v: Any):
+    from robocalc.core import robot as core_robot
+
+    if isinstance(v, str):
+        return core_robot.load_robot(v)
+    if isinstance(v, dict):
+        if "joints" in v:
+            return core_robot.robot_from_dict(v, source="exercise")
+        base = core_robot.load_robot(str(v["name"]))
+        params = {k: _scalar(x) for k, x in (v.get("params") or {}).items()}
+        return base.with_params(**params) if params else base
+    raise InputError(f"a robot is a name or a table, got {v!r}")
+
+
+@_unwrap
+def _steps(v: Any) -> list[tuple[str, np.ndarray]]:
+    """Motions in time order: ``{rot = "y", angle = 90, frame = "fixed"}`` or
+    ``{trans = [5, 0, 0], frame = "moving"}``; axes n, o, a imply frame = "moving"."""
+    from robocalc.core import transforms
+
+    if not isinstance(v, (list, tuple)):
+        raise InputError("steps are a list of motions")
+    out = []
+    for st in v:
+        if not isinstance(st, dict):
+            raise InputError(f"a step is a table, got {st!r}")
+        if "rot" in st:
+            axis = str(st["rot"])
+            frame = st.get("frame", "moving" if axis in "noa" else "fixed")
+            M = transforms.rot(axis, _angle(st["angle"]))
+        elif "trans" in st:
+            frame = st.get("frame", "fixed")
+            M = transforms.trans(*_vector(st["trans"]))
+        else:
+            raise InputError(f"a step has rot (with angle) or trans: {st!r}")
+        out.append((str(frame), M))
+    return out
+
+
+_PARSERS: dict[str, Callable[[Any], Any]] = {
+    "scalar": _scalar, "angle": _angle, "angles": _angles, "vector": _vector, "matrix": _matrix,
+    "matrices": _unwrap(lambda v: [_matrix(m) for m in v]), "steps": _steps, "unknown_matrix": _unknown_matrix,
+    "str": _unwrap(str), "bool": _unwrap(bool), "any": _unwrap(lambda v: v), "robot": _robot, "raw": lambda v: v,
+    "int": _unwrap(lambda v: int(_scalar(v))), "strings": _unwrap(lambda v: [str(x) for x in v]),
+}
+
+_SOLUTION_ARGS = {"branch": "int?", "component": "any?"}
+
+
+def check_call(name: str, args: dict) -> list[str]:
+    """Problems with a call (unknown operation, unknown or missing arguments) without running it."""
+    o = OPS.get(name)
+    if o is None:
+        return [f"unknown operation {name!r}"]
+    if not isinstance(args, dict):
+        return [f"{name}: args must be a table"]
+    params = dict(o.params)
+    if o.solutions:
+        params.update(_SOLUTION_ARGS)
+    problems = [f"{name}: unknown argument {a!r}" for a in args if a not in params]
+    problems += [f"{name}: missing argument {p!r}" for p, t in params.items()
+                 if not t.endswith("?") and p not in args]
+    return problems
+
+
+def call(name: str, args: dict) -> Any:
+    """Run operation ``name`` with ``args`` (references already resolved)."""
+    problems = check_call(name, args)
+    if problems:
+        raise InputError("; ".join(problems))
+    o = OPS[name]
+    kw = {}
+    for p, t in o.params.items():
+        if p in args:
+            v = args[p]
+            kw[p] = _PARSERS[t.rstrip("?")](v)
+    out = o.func(**kw)
+    if o.solutions:
+        return _select(out, args.get("branch"), args.get("component"))
+    return out
+
+
+def _values(out: Any) -> list[np.ndarray]:
+    from robocalc.core.solutions import Solution
+
+    return [np.asarray(s.values, dtype=float) if isinstance(s, Solution) else np.asarray(s, dtype=float)
+            for s in out]
+
+
+def _select(out: Any, branch: int | None, component: Any) -> Any:
+    vals = _values(out)
+    if component is not None:
+        if isinstance(component, list):
+            vals = [v[[int(c) for c in component]] for v in vals]
+        else:
+            vals = [float(v[int(component)]) for v in vals]
+    if branch is not None:
+        if not 0 <= int(branch) < len(vals):
+            raise InputError(f"branch {branch} does not exist ({len(vals)} branch(es))")
+        return vals[int(branch)]
+    return vals
+
+
+# ---------------------------------------------------------------- literal keys
+
+def literal(kind: str, value: Any, options: dict | None = None) -> Any:
+    """A key written in the exercise file (``key = { value = ... }``) as a value of ``kind``."""
+    options = options or {}
+    if kind == "scalar":
+        return _scalar(value)
+    if kind == "integer":
+        return int(_scalar(value))
+    if kind == "angle":
+        if options.get("unit") == "rad" and isinstance(value, (int, float)):
+            return float(value)
+        return _angle(value)
+    if kind in ("vector", "quaternion", "polynomial"):
+        return _vector(value)
+    if kind in ("matrix", "rotation", "transform"):
+        return _matrix(value)
+    if kind == "angles":
+        return _angles(value)
+    if kind == "axis_angle":
+        if isinstance(value, dict):
+            return _vector(value["axis"]), _angle(value["angle"])
+        k, th = value
+        return _vector(k), _angle(th)
+    if kind == "solution_set":
+        el = options.get("element", "vector")
+        return [literal(el, v, options) for v in value]
+    if kind == "choice":
+        return str(value)
+    if kind == "yesno":
+        if isinstance(value, bool):
+            return value
+        t = str(value).strip().lower()
+        if t in ("yes", "y", "true", "да"):
+            return True
+        if t in ("no", "n", "false", "не"):
+            return False
+        raise InputError(f"yes or no, not {value!r}")
+    if kind == "symbolic":
+        return str(value)
+    if kind == "symbolic_matrix":
+        return [[str(x) for x in row] for row in value]
+    raise InputError(f"unknown answer kind {kind!r}")
+
+
+# ================================================================ operations
+# Each body is a call of the core; the docstring cites the book.
+
+# ---------------------------------------------------------------- transforms (§2.2–2.6)
+
+@op("transform.trans", d="vector")
+def _trans(d):
+    """Trans(dx, dy, dz) (2.29)."""
+    from robocalc.core import transforms
+
+    return transforms.trans(*d)
+
+
+@op("transform.rot", axis="str", angle="angle")
+def _rot(axis, angle):
+    """Rot(axis, θ), 4x4 (2.44)–(2.46)."""
+    from robocalc.core import transforms
+
+    return transforms.rot(axis, angle)
+
+
+@op("transform.rot3", axis="str", angle="angle")
+def _rot3(axis, angle):
+    """R(axis, θ), 3x3 (2.44)–(2.46)."""
+    from robocalc.core import transforms
+
+    return transforms.rot3(axis, angle)
+
+
+@op("transform.compose", steps="steps", start="matrix?")
+def _compose(steps, start=None):
+    """Motions in time order: fixed pre-multiplies, moving post-multiplies (2.69), §2.5."""
+    from robocalc.core import transforms
+
+    return transforms.compose(steps, start)[0]
+
+
+@op("transform.compose_reversed_rule", steps="steps", start="matrix?")
+def _compose_wrong(steps, start=None):
+    """The typical mistake: fixed steps post-multiplied and moving steps pre-multiplied."""
+    from robocalc.core import transforms
+
+    flipped = [("moving" if f == "fixed" else "fixed", M) for f, M in steps]
+    return transforms.compose(flipped, start)[0]
+
+
+@op("transform.product", matrices="matrices")
+def _product(matrices):
+    """M1·M2·…·Mn, left to right (2.67)."""
+    from robocalc.core import dh
+
+    return dh.chain(matrices)
+
+
+@op("transform.inverse", T="matrix", force="bool?")
+def _inverse(T, force=False):
+    """T⁻¹ = [Rᵀ −Rᵀp; 0 1] (2.83)–(2.84); ``force`` for the book's rounded entries."""
+    from robocalc.core import transforms
+
+    return transforms.inverse_transform(T, tol=1e-3, force=force)
+
+
+@op("transform.transpose", T="matrix")
+def _transpose(T):
+    """Mᵀ (the typical mistake for an inverse of a transform, or a transposed answer)."""
+    return np.asarray(T, dtype=float).T.copy()
+
+
+@op("transform.apply", T="matrix", p="vector")
+def _apply(T, p):
+    """T·P for a point P, returned as (x, y, z) (2.65)."""
+    from robocalc.core import transforms
+
+    return transforms.dehomogenise(transforms.apply(T, p))[:3]
+
+
+@op("transform.homogeneous_vector", p="vector", w="scalar")
+def _homogeneous_vector(p, w):
+    """[w·p_x, w·p_y, w·p_z, w] (2.5)–(2.6), Example 2.1."""
+    from robocalc.core import transforms
+
+    M = transforms.homogeneous()
+    return transforms.apply(M, p, w=w)
+
+
+@op("transform.unit_direction", p="vector")
+def _unit_direction(p):
+    """The unit direction vector [p/|p|, 0] (2.10)–(2.13), Example 2.1."""
+    from robocalc.core import transforms
+
+    k, _ = transforms.unit_axis(p)
+    return np.concatenate([k, [0.0]])
+
+
+@op("frame.complete", F="unknown_matrix")
+def _frame_complete(F):
+    """Every right-handed completion of a frame with unknown entries (2.20), Example 2.3."""
+    from robocalc.core import frames
+
+    return [c.matrix for c in frames.complete_frame(F, tol=1e-9)]
+
+
+@op("frame.complete_all", F="unknown_matrix")
+def _frame_complete_all(F):
+    """Every orthonormal completion, left-handed ones included (the book's (2.26) is one)."""
+    from robocalc.core import frames
+
+    return [c.matrix for c in frames.complete_frame(F, tol=1e-9, include_left_handed=True)]
+
+
+@op("frame.solve_chain", lhs="any", rhs="matrices")
+def _solve_chain(lhs, rhs):
+    """X from A₁⋯X⋯Aₙ = B₁⋯Bₘ (2.79)/(2.94), Example 2.13; write "X" for the unknown in lhs."""
+    from robocalc.core import frames
+
+    left = [None if (isinstance(m, str) and m.strip().upper() == "X") else _matrix(m) for m in lhs]
+    return frames.solve_chain(left, rhs)
+
+
+@op("axis_angle.from_matrix", R="matrix", force="bool?")
+def _axis_angle(R, force=False):
+    """(k, θ) of a rotation (2.60)–(2.63), Example 2.6 (the branch with θ ≥ 0)."""
+    from robocalc.core import axis_angle
+
+    R = np.asarray(R)[:3, :3]
+    s = axis_angle.axis_angle_from_matrix(R, tol=1e-3, force=force)[0]
+    v = np.asarray(s.values, dtype=float)
+    return v[:3], float(v[3])
+
+
+@op("axis_angle.to_matrix", k="vector", angle="angle")
+def _axis_angle_matrix(k, angle):
+    """R(k, θ) (2.59)."""
+    from robocalc.core import axis_angle
+
+    return axis_angle.matrix_from_axis_angle(k, angle)
+
+
+# ---------------------------------------------------------------- coordinates and pose (§2.7)
+
+@op("coords.forward", system="str", params="raw")
+def _coords_forward(system, params):
+    """T_pos of a coordinate system: cartesian (2.97), cylindrical (2.99), spherical (2.103);
+    ``params`` in the system's order, angles as angles (bare numbers are degrees)."""
+    from robocalc.core import coordinates
+
+    vals = _coord_params(system, params)
+    return coordinates.forward(system, vals)
+
+
+def _coord_params(system: str, params: Any) -> np.ndarray:
+    if isinstance(params, Computed):           # already internal units (radians)
+        return np.asarray(params.value, dtype=float)
+    angle_idx = {"cartesian": (), "cylindrical": (1,), "spherical": (1, 2)}.get(system, ())
+    if isinstance(params, str):
+        params = [x for x in params.strip().strip("[]").split(",")]
+    return np.array([_angle(v) if i in angle_idx else _scalar(v) for i, v in enumerate(params)])
+
+
+@op("coords.unrotated", system="str", params="raw")
+def _coords_unrotated(system, params):
+    """T_cyl·R(a,−α) (2.100) or T_sph·R(o,−β)·R(a,−γ) (2.104)."""
+    from robocalc.core import coordinates
+
+    vals = _coord_params(system, params)
+    if system == "cylindrical":
+        return coordinates.cylindrical_unrotated(*vals)
+    if system == "spherical":
+        return coordinates.spherical_unrotated(*vals)
+    return coordinates.forward(system, vals)
+
+
+@op("coords.inverse", solutions=True, system="str", p="vector")
+def _coords_inverse(system, p):
+    """Position parameters from p: (r, α, l) Ex. 2.15, (r, β, γ) both branches Ex. 2.16."""
+    from robocalc.core import coordinates
+
+    return coordinates.inverse(system, np.asarray(p, dtype=float)[:3])
+
+
+@op("coords.inverse_of", solutions=True, system="str", T="matrix")
+def _coords_inverse_of(system, T):
+    """Position parameters from the p column of a pose T (Ex. 2.17–2.20, exercises 2.2–2.5)."""
+    from robocalc.core import coordinates
+
+    return coordinates.inverse(system, np.asarray(T, dtype=float)[:3, 3])
+
+
+@op("coords.forward_each", system="str", params="raw")
+def _coords_forward_each(system, params):
+    """T_pos for each parameter tuple of a list (e.g. both spherical branches)."""
+    from robocalc.core import coordinates
+
+    items = params.value if isinstance(params, Computed) else params
+    return [coordinates.forward(system, _coord_params(system, Computed(v) if isinstance(params, Computed) else v))
+            for v in items]
+
+
+@op("pose.position", T="matrix")
+def _pose_position(T):
+    """The translations of a pose: the p column (2.97)/(2.124)."""
+    return np.asarray(T, dtype=float)[:3, 3].copy()
+
+
+# ---------------------------------------------------------------- orientation (§2.7.2)
+
+def _rotation_part(R, force: bool) -> np.ndarray:
+    from robocalc.core import transforms
+
+    R = np.asarray(R, dtype=float)
+    R = R[:3, :3] if R.shape == (4, 4) else R
+    # the book's matrices are rounded to 3-4 decimals: accept them within 2e-3
+    err, det = transforms.rotation_error(R)
+    if err > 2e-3 or det <= 0:
+        Rn, _ = transforms.check_rotation(R, tol=2e-3, force=force)
+        return Rn
+    return R
+
+
+@op("euler.from_matrix", solutions=True, R="matrix", seq="str", axes="str?", force="bool?")
+def _euler_from_matrix(R, seq, axes="moving", force=False):
+    """All angle triples of R for a sequence (2.112 ZYZ, 2.120–2.122 ZXZ, 2.128 RPY, 2.138 ZXY),
+    applied to the printed entries (rounded matrices within 2e-3 of a rotation)."""
+    from robocalc.core import euler
+
+    return euler.matrix_to_angles(_rotation_part(R, force), seq, axes)
+
+
+@op("euler.to_matrix", angles="angles", seq="str", axes="str?")
+def _euler_to_matrix(angles, seq, axes="moving"):
+    """R of an angle triple (2.110, 2.115, 2.127, 2.135)."""
+    from robocalc.core import euler
+
+    return euler.angles_to_matrix(angles, seq, axes)
+
+
+@op("pose.orientation_angles", solutions=True, T="matrix", system="str", seq="str", axes="str?",
+    force="bool?")
+def _pose_orientation_angles(T, system, seq, axes="moving", force=False):
+    """Angles of R_orient = R_posᵀ·R, T = T_pos·R_orient (§2.7.3), e.g. Ex. 2.20 (θ1 = θ1' − α).
+
+    For every position branch, every orientation branch (position branch 1 first)."""
+    from robocalc.core import euler, pose
+
+    T = np.asarray(T, dtype=float).copy()
+    T[:3, :3] = _rotation_part(T, force)
+    out = []
+    for s in pose.decompose_pose(T, system, tol=1e-6):
+        out.extend(euler.matrix_to_angles(s.meta["orientation"], seq, axes))
+    return out
+
+
+# ---------------------------------------------------------------- quaternions (§2.7.2.3)
+
+@op("quaternion.from_axis_angle", k="vector", angle="angle")
+def _quat_axis_angle(k, angle):
+    """q = cos(θ/2) + u·sin(θ/2) (2.182), scalar first."""
+    from robocalc.core import quaternion
+
+    return quaternion.from_axis_angle(k, angle)
+
+
+@op("quaternion.rotate", q="vector", p="vector")
+def _quat_rotate(q, p):
+    """v' = q·v·q̄ (2.157)–(2.159), Example 2.21."""
+    from robocalc.core import quaternion
+
+    return np.asarray(quaternion.rotate(q, p), dtype=float)[:3]
+
+
+@op("quaternion.conjugate", q="vector")
+def _quat_conj(q):
+    """q̄ (a typical mistake: the inverse rotation)."""
+    from robocalc.core import quaternion
+
+    return quaternion.conjugate(q)
