@@ -1,0 +1,280 @@
+"""Inverse kinematics (§2.9): every branch, each verified by forward kinematics.
+
+``solve_ik(robot, target)`` picks the robot's closed-form solver (its TOML ``ik`` name, see
+:data:`SOLVERS`) or the numeric one, converts D-H variables to joint values (offsets),
+wraps angles to (−180°, 180°], honours declared joint limits, drops any branch whose FK misses
+the target by more than 1e-9 and removes duplicates. Targets: a 4x4 pose, or a point
+(x, y[, z]) for positional arms, optionally with a planar heading φ.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from robocalc.core.ik import numeric, paul6r, planar, puma, slide, spatial3r, stanford
+from robocalc.core.ik._common import FK_TOL, Cand, num
+from robocalc.core.solutions import Solution
+from robocalc.errors import InputError, NoSolutionError
+
+# robot TOML `ik` name -> closed-form solver (robot, T, mode, trace, phi) -> list[Cand]
+SOLVERS: dict[str, Callable] = {
+    "planar_2r": planar.solve_2r,
+    "planar_3r": planar.solve_3r,
+    "scara": planar.solve_scara,
+    "planar_rp": slide.solve_rp,
+    "cylindrical": slide.solve_cylindrical,
+    "spatial_3r": spatial3r.solve,
+    "spherical": stanford.solve,
+    "stanford": stanford.solve,
+    "paul_6r": paul6r.solve,
+    "puma560": puma.solve,
+}
+ALIASES = {"puma": "puma560", "6r_paul": "paul_6r", "paul": "paul_6r", "rp": "planar_rp",
+           "2r": "planar_2r", "3r": "planar_3r"}
+# vectorised all-branch solvers (N poses -> (N, 8, 6) and a validity mask)
+BATCH = {"puma560": puma.batch, "paul_6r": paul6r.batch, "stanford": stanford.batch}
+
+METHODS = ("auto", "analytic", "numeric")
+
+
+@dataclass
+class IKReport:
+    """What ``solve_ik`` found, with notes (dropped branches, repaired target) and the method."""
+
+    solutions: list[Solution]
+    method: str
+    solver: str | None = None
+    notes: list[str] = field(default_factory=list)
+    trace: list = field(default_factory=list)
+    mode: str = "pose"
+
+
+def solver_name(robot) -> str | None:
+    name = (robot.ik_solver or "").strip().lower().replace("-", "_")
+    name = ALIASES.get(name, name)
+    return name if name in SOLVERS else None
+
+
+def make_target(target, *, phi: float | None = None, force: bool = False):
+    """(T 4x4, mode, notes) from a 4x4 pose or a point of 2 or 3 coordinates."""
+    from robocalc.core.transforms import check_transform
+
+    arr = np.asarray(target, dtype=float)
+    notes: list[str] = []
+    if not np.all(np.isfinite(arr)):
+        raise InputError("the target has non-finite entries")
+    if arr.shape == (4, 4):
+        if phi is not None:
+            raise InputError("--phi goes with a point target (--xy), not with a 4x4 pose")
+        T, warning = check_transform(arr, force=force)
+        if warning:
+            notes.append(warning)
+        return T, "pose", notes
+    if arr.shape == (3, 4):
+        return make_target(np.vstack([arr, [0, 0, 0, 1]]), phi=phi, force=force)
+    if arr.ndim == 1 and arr.size in (2, 3):
+        T = np.eye(4)
+        T[: arr.size, 3] = arr
+        if phi is not None:
+            if arr.size == 3:
+                raise InputError("--phi goes with a planar point (x, y)")
+            c, s = math.cos(phi), math.sin(phi)
+            T[:2, :2] = [[c, -s], [s, c]]
+            return T, "xyphi", notes
+        return T, ("xy" if arr.size == 2 else "xyz"), notes
+    raise InputError(f"an IK target is a 4x4 transform or a point (x, y[, z]), got shape {arr.shape}")
+
+
+def residual(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
+    """FK residual per mode: max |ΔT| entry (pose), max |Δp| (points), plus |Δφ| (xyphi)."""
+    if mode == "pose":
+        return np.max(np.abs(Tq[..., :3, :] - Tt[..., :3, :]), axis=(-2, -1))
+    k = 2 if mode in ("xy", "xyphi") else 3
+    r = np.max(np.abs(Tq[..., :k, 3] - Tt[..., :k, 3]), axis=-1)
+    if mode == "xyphi":
+        dphi = np.arctan2(Tq[..., 1, 0], Tq[..., 0, 0]) - np.arctan2(Tt[..., 1, 0], Tt[..., 0, 0])
+        r = np.maximum(r, np.abs((dphi + np.pi) % (2 * np.pi) - np.pi))
+    return r
+
+
+def _to_local(robot, T: np.ndarray, mode: str) -> np.ndarray:
+    """Target in the frame of joint 1 without the tool: base⁻¹·T·tool⁻¹."""
+    from robocalc.core.transforms import inverse_transform
+
+    if robot.tool is not None and mode != "pose" and np.any(np.abs(robot.tool[:3, 3]) > 0):
+        raise InputError("a point target with a tool offset needs --method numeric")
+    out = T
+    if robot.base is not None:
+        out = inverse_transform(robot.base, force=True) @ out
+    if robot.tool is not None and mode == "pose":
+        out = out @ inverse_transform(robot.tool, force=True)
+    return out
+
+
+def _joint_values(robot, dh: np.ndarray) -> np.ndarray:
+    """D-H variables -> joint values q (R: θ − offset, P: d − constant part)."""
+    tab = robot.numeric_table()
+    rev = np.array([j.revolute for j in robot.joints])
+    return dh - np.where(rev, tab[:, 0], tab[:, 1])
+
+
+def _scale(robot) -> float:
+    tab = robot.numeric_table()
+    return float(max(1.0, np.sum(np.abs(tab[:, 1])) + np.sum(np.abs(tab[:, 2]))))
+
+
+def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str) -> tuple[list[Solution], list[str]]:
+    notes: list[str] = []
+    if not cands:
+        raise NoSolutionError("no inverse-kinematics solution")
+    Q = np.array([_joint_values(robot, np.asarray(c.values, dtype=float)) for c in cands])
+    res = residual(robot.fk(Q), T, mode)
+    tol = FK_TOL * _scale(robot)
+    kept: list[tuple[Cand, np.ndarray, float]] = []
+    n_fk = n_lim = 0
+    pos_only = residual(robot.fk(Q), T, "xyz") if mode == "pose" else res
+    n_orient = 0
+    for c, q, r, rp in zip(cands, Q, res, pos_only):
+        if not np.isfinite(r) or r > tol:
+            if mode == "pose" and rp <= tol:
+                n_orient += 1
+            else:
+                n_fk += 1
+            continue
+        qf = numeric.fit_limits(robot, q)
+        if qf is None:
+            n_lim += 1
+            continue
+        kept.append((c, qf, float(r)))
+    if not kept:
+        if n_lim:
+            raise NoSolutionError(f"all {n_lim} branch(es) reaching the target lie outside the joint limits")
+        if mode == "pose" and n_orient:
+            raise NoSolutionError("no branch reproduces the target pose: the position is reachable, "
+                                  "but not with this orientation")
+        if mode == "pose":
+            raise NoSolutionError("no branch reproduces the target pose: the position may be reachable, "
+                                  f"but not with this orientation (best FK residual {num(np.min(res))})")
+        raise NoSolutionError(f"no branch reaches the target (best FK residual {num(np.min(res))})")
+    idx = numeric.distinct(robot, [q for _, q, _ in kept], tol=1e-9)
+    sols = []
+    for i in idx:
+        c, q, r = kept[i]
+        meta = {"residual": r, "method": method, **c.meta}
+        sols.append(Solution(q, c.label, c.family, tuple(c.free), meta))
+    if n_lim:
+        notes.append(f"{n_lim} branch(es) outside the joint limits left out")
+    if n_orient:
+        notes.append(f"{n_orient} more branch(es) reach the position with another orientation "
+                     "(give only the point, e.g. --xyz, to see them)")
+    if n_fk and method == "analytic":
+        notes.append(f"{n_fk} candidate(s) failed the FK check (residual > {tol:g}) and were left out")
+    return sols, notes
+
+
+def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = None,
+                    seeds: int = 16, rng_seed: int = 0, force: bool = False,
+                    steps: bool = False) -> IKReport:
+    """Every IK branch of ``robot`` for ``target`` (see module doc), with notes and steps."""
+    method = (method or "auto").lower()
+    if method not in METHODS:
+        raise InputError(f"unknown IK method {method!r}: choose {', '.join(METHODS)}")
+    T, mode, notes = make_target(target, phi=phi, force=force)
+    name = solver_name(robot)
+    if mode != "pose" and robot.n >= 6:
+        raise InputError(f"{robot.name} has {robot.n} joints: give a 4x4 pose, not a point")
+    trace: list = [] if steps else None
+    if method in ("auto", "analytic") and name is not None:
+        try:
+            Tl = _to_local(robot, T, mode)
+            cands = SOLVERS[name](robot, Tl, mode, trace, **({"phi": phi} if name in _PHI else {}))
+        except InputError as e:
+            if method == "analytic":
+                raise
+            notes.append(f"closed form not applicable ({e}); solved numerically")
+        else:
+            sols, more = _finish(robot, cands, T, mode, "analytic")
+            return IKReport(sols, "analytic", name, notes + more, trace or [], mode)
+    elif method == "analytic":
+        raise InputError(f"{robot.name} has no analytic IK solver; use --method numeric "
+                         f"(solvers exist for: {', '.join(sorted(SOLVERS))})")
+    found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed)
+    cands = [Cand(_dh_of(robot, q), f"numeric {i + 1}", meta={"residual_position": float(r[0]),
+                                                              "residual_orientation": float(r[1])})
+             for i, (q, r) in enumerate(found)]
+    sols, more = _finish(robot, cands, T, mode, "numeric")
+    notes.append(f"numeric: {len(sols)} distinct solution(s) from {seeds} seeded starts; "
+                 "other branches may exist")
+    if robot.n > {"pose": 6, "xyz": 3, "xy": 2, "xyphi": 3}[mode]:
+        notes.append("the arm is redundant for this target: the solutions form a continuum; "
+                     "these are the ones the starts converged to")
+    return IKReport(sols, "numeric", None, notes + more, trace or [], mode)
+
+
+_PHI = {"planar_2r", "planar_3r", "scara", "planar_rp", "cylindrical", "spatial_3r"}
+
+
+def _dh_of(robot, q: np.ndarray) -> np.ndarray:
+    tab = robot.numeric_table()
+    rev = np.array([j.revolute for j in robot.joints])
+    return q + np.where(rev, tab[:, 0], tab[:, 1])
+
+
+def solve_ik(robot, target, *, method: str = "auto", phi: float | None = None, seeds: int = 16,
+             rng_seed: int = 0, force: bool = False) -> list[Solution]:
+    """Every IK branch, each verified by FK (≤ 1e-9): list[Solution] (joint values, radians)."""
+    return solve_ik_report(robot, target, method=method, phi=phi, seeds=seeds, rng_seed=rng_seed,
+                           force=force).solutions
+
+
+@dataclass
+class IKBatch:
+    q: np.ndarray          # (N, B, n) joint values (R wrapped to (−π, π])
+    valid: np.ndarray      # (N, B) reachable, within limits and FK-verified
+    labels: list[str]      # branch labels ({} = elbow up/down, filled per pose by `elbow_up`)
+    residual: np.ndarray   # (N, B) FK residual (max |ΔT|), inf where unreachable
+    elbow_up: np.ndarray | None = None
+
+
+def solve_ik_batch(robot, T: np.ndarray, *, verify: bool = True) -> IKBatch:
+    """Vectorised all-branch IK for N poses (Puma 560, 6R of 2.29, Stanford): (N, 8, n) + mask."""
+    name = solver_name(robot)
+    if name not in BATCH:
+        raise InputError(f"vectorised IK exists for {', '.join(sorted(BATCH))}, not {robot.name}")
+    T = np.asarray(T, dtype=float)
+    if T.ndim == 2:
+        T = T[None]
+    Tl = T
+    if robot.base is not None or robot.tool is not None:
+        Tl = np.array([_to_local(robot, Ti, "pose") for Ti in T])
+    out = BATCH[name](robot, Tl)
+    Qdh, ok, labels = out[0], out[1], out[2]
+    up = out[4] if name == "puma560" else (out[3] if name == "paul_6r" else None)
+    N, B, n = Qdh.shape
+    Q = _joint_values(robot, Qdh.reshape(-1, n)).reshape(N, B, n)
+    rev = np.array([j.revolute for j in robot.joints])
+    Q = np.where(rev, (Q + np.pi) % (2 * np.pi) - np.pi, Q)
+    valid = ok.copy()
+    for i, j in enumerate(robot.joints):
+        if j.limits is not None:
+            lo, hi = j.limits
+            v = Q[..., i]
+            if j.revolute:
+                v = np.where(v < lo - 1e-12, v + 2 * np.pi, np.where(v > hi + 1e-12, v - 2 * np.pi, v))
+                Q[..., i] = v
+            valid &= (v >= lo - 1e-12) & (v <= hi + 1e-12)
+    res = np.full((N, B), np.inf)
+    if verify:
+        Tq = robot.fk(Q.reshape(-1, n)).reshape(N, B, 4, 4)
+        r = residual(Tq, T[:, None], "pose")
+        res = np.where(ok, r, np.inf)
+        valid &= res <= FK_TOL * _scale(robot)
+    return IKBatch(Q, valid, labels, res, up)
+
+
+__all__ = ["solve_ik", "solve_ik_report", "solve_ik_batch", "SOLVERS", "IKReport", "IKBatch",
+           "make_target", "residual"]

@@ -1,0 +1,213 @@
+"""Numeric inverse kinematics for any D-H robot: damped least squares (Levenberg–Marquardt).
+
+Used where no closed form exists (the book, §2.9: "numerical methods are used"). Several
+seeded starts run together (vectorised); every converged start is wrapped, fitted into the
+joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz) is
+taken by central differences of ``robot.fk`` so base, tool and modified D-H need no extra code.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from robocalc.errors import NoSolutionError
+
+RES_TOL = 1e-10      # position and orientation residual a start must reach
+H = 1e-6             # finite-difference step (radians or length units)
+
+
+def _log_rot(R: np.ndarray) -> np.ndarray:
+    """Rotation vector ω with exp([ω]) = R, batched (…, 3, 3); robust near 0 and 180°."""
+    tr = np.trace(R, axis1=-2, axis2=-1)
+    c = np.clip((tr - 1) / 2, -1.0, 1.0)
+    th = np.arccos(c)
+    v = np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
+                  R[..., 1, 0] - R[..., 0, 1]], axis=-1)
+    s = np.sin(th)
+    small = th < 1e-6
+    near_pi = th > np.pi - 1e-4
+    fac = np.where(small, 0.5 + th * th / 12, th / (2 * np.where(small | near_pi, 1.0, s)))
+    out = v * fac[..., None]
+    if np.any(near_pi):
+        # axis from the diagonal of (R + I)/2 = k kᵀ, sign from the antisymmetric part
+        B = (R[near_pi] + np.eye(3)) / 2
+        i = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
+        k = B[np.arange(len(i)), :, i] / np.sqrt(np.maximum(B[np.arange(len(i)), i, i], 1e-300))[:, None]
+        vv = v[near_pi]
+        sign = np.where(np.sum(k * vv, axis=-1) < 0, -1.0, 1.0)
+        out[near_pi] = k * (sign * th[near_pi])[:, None]
+    return out
+
+
+def _error(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
+    ep = Tt[..., :3, 3] - Tq[..., :3, 3]
+    if mode == "xyz":
+        return ep
+    if mode == "xy":
+        return ep[..., :2]
+    eo = _log_rot(Tt[..., :3, :3] @ np.swapaxes(Tq[..., :3, :3], -1, -2))
+    if mode == "xyphi":
+        return np.concatenate([ep[..., :2], eo[..., 2:3]], axis=-1)
+    return np.concatenate([ep, eo], axis=-1)
+
+
+def _jacobian(robot, q: np.ndarray, mode: str) -> np.ndarray:
+    """Geometric Jacobian rows for ``mode`` at each row of q (S, n) -> (S, m, n)."""
+    S, n = q.shape
+    E = np.eye(n) * H
+    qq = np.concatenate([q[:, None, :] + E, q[:, None, :] - E], axis=1).reshape(-1, n)
+    T = robot.fk(qq).reshape(S, 2, n, 4, 4)
+    Tp, Tm = T[:, 0], T[:, 1]
+    Jv = (Tp[..., :3, 3] - Tm[..., :3, 3]) / (2 * H)                  # (S, n, 3)
+    Rd = Tp[..., :3, :3] @ np.swapaxes(Tm[..., :3, :3], -1, -2)
+    Jw = np.stack([Rd[..., 2, 1] - Rd[..., 1, 2], Rd[..., 0, 2] - Rd[..., 2, 0],
+                   Rd[..., 1, 0] - Rd[..., 0, 1]], axis=-1) / (4 * H)
+    if mode == "xyz":
+        J = Jv
+    elif mode == "xy":
+        J = Jv[..., :2]
+    elif mode == "xyphi":
+        J = np.concatenate([Jv[..., :2], Jw[..., 2:3]], axis=-1)
+    else:
+        J = np.concatenate([Jv, Jw], axis=-1)
+    return np.swapaxes(J, 1, 2)
+
+
+def _limits(robot):
+    lo = np.full(robot.n, -np.inf)
+    hi = np.full(robot.n, np.inf)
+    for i, j in enumerate(robot.joints):
+        if j.limits is not None:
+            lo[i], hi[i] = j.limits
+    return lo, hi
+
+
+def _scale(robot) -> float:
+    tab = robot.numeric_table()
+    return float(max(1.0, np.sum(np.abs(tab[:, 1])) + np.sum(np.abs(tab[:, 2]))))
+
+
+def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
+    """Start configurations: q0 (or the limits' middle / zero) and ``count − 1`` uniform draws."""
+    rng = np.random.default_rng(rng_seed)
+    lo, hi = _limits(robot)
+    L = _scale(robot)
+    rev = np.array([j.revolute for j in robot.joints])
+    a = np.where(np.isfinite(lo), lo, np.where(rev, -np.pi, -L))
+    b = np.where(np.isfinite(hi), hi, np.where(rev, np.pi, L))
+    first = np.asarray(q0, dtype=float) if q0 is not None else np.clip(np.zeros(robot.n), a, b)
+    rest = a + (b - a) * rng.random((max(count - 1, 0), robot.n))
+    return np.vstack([first[None], rest])
+
+
+def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int = 200):
+    """Levenberg–Marquardt from every row of q (S, n); returns q (S, n) and residuals (S, 2)."""
+    lo, hi = _limits(robot)
+    q = np.clip(np.array(q, dtype=float), lo, hi)
+    S, n = q.shape
+    lam = np.full(S, 1e-3)
+    e = _error(robot.fk(q), Tt, mode)
+    cost = np.sum(e * e, axis=-1)
+    active = np.ones(S, dtype=bool)
+    stall = np.zeros(S, dtype=int)
+    for _ in range(max_iter):
+        idx = np.nonzero(active)[0]
+        if idx.size == 0:
+            break
+        J = _jacobian(robot, q[idx], mode)
+        JT = np.swapaxes(J, 1, 2)
+        A = JT @ J
+        g = (JT @ e[idx][..., None])[..., 0]
+        diag = np.einsum("sii->si", A)
+        A2 = A + (lam[idx][:, None] * (diag + 1e-9))[..., None] * np.eye(n)
+        try:
+            dq = np.linalg.solve(A2, g[..., None])[..., 0]
+        except np.linalg.LinAlgError:
+            dq = (np.linalg.pinv(A2) @ g[..., None])[..., 0]
+        qn = np.clip(q[idx] + dq, lo, hi)
+        en = _error(robot.fk(qn), Tt, mode)
+        cn = np.sum(en * en, axis=-1)
+        better = cn < cost[idx]
+        bi = idx[better]
+        q[bi], e[bi], cost[bi] = qn[better], en[better], cn[better]
+        lam[bi] = np.maximum(lam[bi] / 3, 1e-12)
+        wi = idx[~better]
+        lam[wi] = lam[wi] * 4
+        stall[wi] += 1
+        stall[bi] = 0
+        done = np.sqrt(cost[idx]) < RES_TOL * 1e-2
+        active[idx[done]] = False
+        active[idx[(stall[idx] > 12) | (lam[idx] > 1e8)]] = False
+    return q, _residuals(e, mode)
+
+
+def _residuals(e: np.ndarray, mode: str) -> np.ndarray:
+    if mode == "pose":
+        return np.stack([np.linalg.norm(e[:, :3], axis=-1), np.linalg.norm(e[:, 3:], axis=-1)], axis=-1)
+    if mode == "xyphi":
+        return np.stack([np.linalg.norm(e[:, :2], axis=-1), np.abs(e[:, 2])], axis=-1)
+    return np.stack([np.linalg.norm(e, axis=-1), np.zeros(len(e))], axis=-1)
+
+
+def fit_limits(robot, q: np.ndarray) -> np.ndarray | None:
+    """Wrap R joints to (−180°, 180°] and shift by ±360° into their limits; None if impossible."""
+    q = np.array(q, dtype=float)
+    for i, j in enumerate(robot.joints):
+        if j.revolute:
+            q[i] = math.remainder(q[i], 2 * math.pi)
+            if q[i] <= -math.pi + 1e-15:
+                q[i] = math.pi
+        if j.limits is not None:
+            lo, hi = j.limits
+            if j.revolute:
+                for k in (0, 1, -1, 2, -2):
+                    v = q[i] + 2 * math.pi * k
+                    if lo - 1e-12 <= v <= hi + 1e-12:
+                        q[i] = v
+                        break
+                else:
+                    return None
+            elif not (lo - 1e-12 <= q[i] <= hi + 1e-12):
+                return None
+    return q
+
+
+def distinct(robot, qs: list[np.ndarray], tol: float = 1e-6) -> list[int]:
+    """Indices of the first of each group of equal configurations (R joints mod 360°)."""
+    rev = np.array([j.revolute for j in robot.joints])
+    kept: list[int] = []
+    for i, q in enumerate(qs):
+        dup = False
+        for k in kept:
+            d = q - qs[k]
+            d = np.where(rev, (d + np.pi) % (2 * np.pi) - np.pi, d)
+            if np.all(np.abs(d) <= tol):
+                dup = True
+                break
+        if not dup:
+            kept.append(i)
+    return kept
+
+
+def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 16, rng_seed: int = 0,
+                  q0=None, max_iter: int = 200):
+    """Distinct joint vectors reaching T (residual ≤ 1e-10 in position and orientation).
+
+    Returns a list of (q, residual pair); raises NoSolutionError when no start converges.
+    """
+    T = np.asarray(T, dtype=float)
+    starts = seeds(robot, n_seeds, rng_seed, q0)
+    q, res = lm(robot, T, starts, mode, max_iter)
+    tol = RES_TOL * max(1.0, _scale(robot) / 10)
+    good = [(q[i], res[i]) for i in range(len(q)) if res[i, 0] <= tol and res[i, 1] <= RES_TOL]
+    fitted = [(fit_limits(robot, qi), r) for qi, r in good]
+    fitted = [(qi, r) for qi, r in fitted if qi is not None]
+    if not fitted:
+        best = res[np.argmin(res.sum(axis=1))]
+        raise NoSolutionError(
+            f"no inverse-kinematics solution found from {len(starts)} starts (best residual: position "
+            f"{best[0]:.3g}, orientation {best[1]:.3g} rad); the target is probably out of reach")
+    keep = distinct(robot, [qi for qi, _ in fitted])
+    return [fitted[i] for i in keep]
