@@ -21,7 +21,7 @@ FUNCTION_ALIASES = {
     "tg": "tan", "ln": "log", "ctg": "cot", "cotg": "cot", "cosec": "csc",
     "arcsin": "asin", "arccos": "acos", "arctan": "atan", "arctg": "atan",
 }
-CONSTANTS = {"pi": "pi", "π": "pi", "e": "e"}
+CONSTANTS = {"pi": "pi", "π": "pi", "e": "e", "E": "e"}
 UNITS = {"deg": "deg", "degree": "deg", "degrees": "deg",
          "rad": "rad", "radian": "rad", "radians": "rad"}
 
@@ -40,7 +40,7 @@ def _func_name(text: str) -> str | None:
 
 
 def _const_name(text: str) -> str | None:
-    if text == "e":
+    if text in ("e", "E"):     # "E" as sympy prints it in robocalc's --exact output
         return "e"
     return "pi" if text.lower() == "pi" or text == "π" else None
 
@@ -293,6 +293,10 @@ class Parser:
             return Const(const, t.line, t.col)
         if t.text.lower() in UNITS:
             raise perr(f"unit '{t.text}' without a number", t.line, t.col)
+        nxt = self.cur
+        if nxt.kind == "op" and nxt.text == "(" and not nxt.sp:
+            raise perr(f"unknown function '{t.text}'", t.line, t.col,
+                       suggest(t.text, [*FUNCTIONS, *FUNCTION_ALIASES]))
         return self.resolve(t)
 
     def call(self, name_tok: Token, func: str) -> Node:

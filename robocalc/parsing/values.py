@@ -124,7 +124,8 @@ def _jgrid(value: Any) -> list[list[float]]:
 def _check_ragged(grid: list[list]) -> None:
     for k, r in enumerate(grid[1:], 2):
         if len(r) != len(grid[0]):
-            raise InputError(f"row {k} has {len(r)} entries, expected {len(grid[0])}")
+            raise InputError(f"row {k} has {len(r)} {'entry' if len(r) == 1 else 'entries'}, "
+                             f"expected {len(grid[0])}")
 
 
 def _grid(rows: list[list]) -> list[list[Node]]:
@@ -247,10 +248,10 @@ def parse_angle(text: str, *, rad: bool = False, exact: bool = False):
     if obj is not None:
         scale = _json_angle_scale(obj, rad)
         if exact:
-            import sympy
-
-            e = _jexact(obj, obj["value"], ())
-            return e * sympy.pi / 180 if scale != 1.0 else e
+            if isinstance(obj.get("exact"), str):
+                # Same rule as typed text: "pi/6" is radians, a bare "30" takes the unit.
+                return parse_angle(obj["exact"], rad=scale == 1.0, exact=True)
+            return _angle(parse_node(repr(_jnum(obj["value"]))), scale == 1.0, True)
         return _jnum(obj["value"]) * scale
     return _angle(parse_node(s, angle=True), rad, exact)
 
