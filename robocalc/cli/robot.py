@@ -1,0 +1,496 @@
+"""Commands for §2.8: ``robots`` (the shipped arms and their D-H tables) and ``fk``.
+
+``robocalc fk stanford 30,60,0.8,40,50,20`` (revolute joints in degrees, prismatic in lengths),
+``--symbolic`` for A_i and 0T_n in the book's notation (C1, S23 ...), ``--steps`` for every A_i
+and the partial products 0T_1, 0T_2 ..., ``--batch`` for many configurations at once.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import sys
+from typing import List, Optional
+
+import numpy as np
+import typer
+
+from robocalc import i18n
+from robocalc.cli import options
+from robocalc.cli.output import Result, emit, fmt
+from robocalc.errors import InputError, LimitError
+
+t = i18n.t
+
+i18n.register({
+    "robots.title": {"en": "Robot arms", "mk": "Роботски раце"},
+    "robots.dh": {"en": "D-H parameters of {name}", "mk": "Параметри на D-H моделот на {name}"},
+    "robots.col.name": {"en": "name", "mk": "име"},
+    "robots.col.joints": {"en": "joints", "mk": "зглобови"},
+    "robots.col.example": {"en": "book", "mk": "книга"},
+    "robots.col.title": {"en": "arm", "mk": "роботска рака"},
+    "robots.col.type": {"en": "type", "mk": "тип"},
+    "robots.col.limits": {"en": "limits", "mk": "граници"},
+    "robots.convention": {"en": "D-H convention: {c}", "mk": "D-H конвенција: {c}"},
+    "robots.standard": {"en": "standard (Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α), 2.189)",
+                        "mk": "стандардна (Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α), 2.189)"},
+    "robots.modified": {"en": "modified (Craig: Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d))",
+                        "mk": "модифицирана (Craig: Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d))"},
+    "robots.params": {"en": "default lengths: {p}", "mk": "зададени должини: {p}"},
+    "robots.variable": {"en": "* = joint variable", "mk": "* = променлива на зглобот"},
+    "robots.ik": {"en": "inverse kinematics: {s}", "mk": "инверзна кинематика: {s}"},
+    "robots.base_tool": {"en": "{what} transform: {m}", "mk": "трансформација {what}: {m}"},
+    "fk.title": {"en": "0T{n} of {robot}", "mk": "0T{n} на {robot}"},
+    "fk.A": {"en": "A{i} ({var} = {val})", "mk": "A{i} ({var} = {val})"},
+    "fk.A_sym": {"en": "A{i}", "mk": "A{i}"},
+    "fk.partial": {"en": "0T{i} = {prod}", "mk": "0T{i} = {prod}"},
+    "fk.symbolic": {"en": "Forward kinematics of {robot} (book notation: Ci = cos θi, S23 = sin(θ2+θ3))",
+                    "mk": "Директна кинематика на {robot} (ознаки: Ci = cos θi, S23 = sin(θ2+θ3))"},
+    "fk.limits": {"en": "joint {name} = {val} is outside its limits [{lo}, {hi}]",
+                  "mk": "зглобот {name} = {val} е надвор од границите [{lo}, {hi}]"},
+    "fk.base": {"en": "base", "mk": "основа"},
+    "fk.tool": {"en": "tool", "mk": "алат"},
+    "fk.with_base_tool": {"en": "includes the {what} transform", "mk": "вклучена е трансформацијата {what}"},
+})
+
+CTX = {"ignore_unknown_options": True}   # negative joint values (-30,20,10) are values, not options
+
+#: batch input larger than this is refused (the batch path reads files itself: 1 MB is too small)
+MAX_BATCH_BYTES = 50_000_000
+MAX_BATCH_ROWS = 1_000_000
+
+
+# ---------------------------------------------------------------- helpers
+
+def _parsing():
+    from robocalc import parsing
+
+    return parsing
+
+
+def _deg(x: float) -> str:
+    return fmt(math.degrees(x)) + "°"
+
+
+def _parse_params(items: list[str] | None) -> dict[str, float]:
+    """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}."""
+    out: dict[str, float] = {}
+    for item in items or []:
+        for part in item.split(","):
+            part = part.strip()
+            if not part:
+                continue
+            if "=" not in part:
+                raise InputError(f"--param needs name=value, got {part!r}")
+            name, text = (s.strip() for s in part.split("=", 1))
+            if not name.isidentifier():
+                raise InputError(f"--param: {name!r} is not a length name")
+            out[name] = float(_parsing().parse_scalar(text))
+    return out
+
+
+def _robot(name: str | None, dh: str | None, convention: str | None, params: list[str] | None):
+    from robocalc.core.robot import load_robot, robot_from_table
+
+    if dh is not None:
+        text = _parsing().read_input(dh)
+        r = robot_from_table(text, rad=options.current.rad, convention=convention or "standard")
+    else:
+        if not name:
+            raise InputError("give a robot (see 'robocalc robots'), a .toml file, or --dh 'θ d a α; ...'")
+        r = load_robot(name)
+        if convention is not None:
+            raise InputError("--convention applies to an inline --dh table; a robot file sets its own")
+    values = _parse_params(params)
+    return r.with_params(**values) if values else r
+
+
+def _joint_values(text: str, robot) -> np.ndarray:
+    """Revolute joints as angles (degrees unless a unit or --rad), prismatic as plain lengths."""
+    p = _parsing()
+    s = p.read_input(text)
+    rad = options.current.rad
+    types = robot.types
+    if "P" not in types:
+        out = p.parse_angles(s, rad=rad)
+    elif "R" not in types:
+        out = p.parse_vector(s)
+    else:
+        lengths = p.parse_vector(s)
+        angles = p.parse_angles(s, rad=rad)
+        out = np.where(np.array([c == "R" for c in types]), angles, lengths) if len(angles) == robot.n else angles
+    if len(out) != robot.n:
+        raise InputError(f"{robot.name} has {robot.n} joints ({', '.join(robot.joint_names)}); "
+                         f"got {len(out)} value{'s' if len(out) != 1 else ''}")
+    return out
+
+
+def _user_q(robot, q: np.ndarray) -> list[float]:
+    """Joint values as the user gave them: degrees (or radians with --rad) and lengths."""
+    rad = options.current.rad
+    # 12 digits undo the degree-radian round trip (30 -> 29.999999999999996)
+    return [float(f"{(float(v) if (not j.revolute or rad) else math.degrees(float(v))):.12g}")
+            for v, j in zip(q, robot.joints)]
+
+
+def _val_text(robot, i: int, v: float) -> str:
+    return (fmt(v) if options.current.rad else _deg(v)) if robot.joints[i].revolute else fmt(v)
+
+
+def _limit_notes(robot, q: np.ndarray) -> list[str]:
+    notes = []
+    for i in robot.out_of_limits(q):
+        j = robot.joints[i]
+        lo, hi = j.limits
+        notes.append(t("fk.limits", name=j.name, val=_val_text(robot, i, q[i]),
+                       lo=_val_text(robot, i, lo), hi=_val_text(robot, i, hi)))
+    return notes
+
+
+def _partial_title(i: int) -> str:
+    prod = "·".join(f"A{k}" for k in range(1, i + 1)) if i <= 3 else f"A1·…·A{i}"
+    return t("fk.partial", i=i, prod=prod)
+
+
+#: a symbolic matrix with entries longer than this is shown element by element, like the book
+WIDE_ENTRY = 16
+_ELEMENTS = [[f"{c}_{ax}" for c in "noap"] for ax in "xyz"]
+
+
+def _symbolic_result(title: str, rows: list[list[str]], sympy_rows: list[list[str]]) -> Result:
+    """kind matrix (rows of strings); for people, a wide 4x4 is listed as n_x = ..., like (2.202)."""
+    wide = max(len(e) for row in rows for e in row) > WIDE_ENTRY
+    if wide and not options.current.json and len(rows) == 4 and len(rows[0]) == 4:
+        elements = {_ELEMENTS[i][k]: rows[i][k] for k in range(4) for i in range(3)}
+        return Result("record", elements, title=f"{title} = [n o a p; 0 0 0 1]",
+                      meta={"sympy": sympy_rows})
+    return Result("matrix", rows, title=title, meta={"sympy": sympy_rows})
+
+
+def _meta(robot) -> dict:
+    meta = {"robot": robot.name, "convention": robot.convention, "joints": robot.joint_names,
+            "types": robot.types}
+    used = {k: v for k, v in robot.params.items() if k in robot.symbols()}
+    if used:
+        meta["params"] = used
+    return meta
+
+
+# ---------------------------------------------------------------- robots
+
+def _cell(v, angle: bool) -> str:
+    if isinstance(v, str):
+        return v
+    return _deg(v) if angle else fmt(v)
+
+
+def _dh_rows(robot) -> tuple[list[dict], list[dict]]:
+    """(rows for people, rows for JSON): θ, d, a, α with the variable marked like the book (θ1*)."""
+    human, machine = [], []
+    for i, j in enumerate(robot.joints, 1):
+        if j.revolute:
+            th_h = j.name + "*" + (f" + {_deg(j.offset)}" if j.offset else "")
+            th_m = {"variable": j.name, "offset": math.degrees(j.offset)} if j.offset else {"variable": j.name}
+            d_h, d_m = _cell(j.d, False), j.d
+        else:
+            th_h, th_m = _cell(j.theta, True), (j.theta if isinstance(j.theta, str) else math.degrees(j.theta))
+            d_h = j.name + "*" + (f" + {fmt(j.offset)}" if j.offset else "")
+            d_m = {"variable": j.name, "offset": j.offset} if j.offset else {"variable": j.name}
+        alpha_m = j.alpha if isinstance(j.alpha, str) else math.degrees(j.alpha)
+        lim_h, lim_m = "", None
+        if j.limits is not None:
+            lo, hi = j.limits
+            if j.revolute:
+                lim_h, lim_m = f"[{_deg(lo)}, {_deg(hi)}]", [math.degrees(lo), math.degrees(hi)]
+            else:
+                lim_h, lim_m = f"[{fmt(lo)}, {fmt(hi)}]", [lo, hi]
+        human.append({"#": str(i), "θ": th_h, "d": d_h, "a": _cell(j.a, False), "α": _cell(j.alpha, True),
+                      t("robots.col.type"): j.type, t("robots.col.limits"): lim_h})
+        machine.append({"joint": i, "type": j.type, "theta": th_m, "d": d_m, "a": j.a, "alpha": alpha_m,
+                        "limits": lim_m, "name": j.name})
+    return human, machine
+
+
+def cmd_robots(name: Optional[str] = typer.Argument(None, help="A shipped robot or a .toml file: show its D-H table.")) -> None:
+    """List the shipped robot arms, or show one robot's D-H table."""
+    from robocalc.core.robot import list_robots, load_robot
+
+    if name is None:
+        rows = []
+        for n in list_robots():
+            r = load_robot(n)
+            rows.append({t("robots.col.name"): n, t("robots.col.joints"): r.types,
+                         t("robots.col.example"): r.example, t("robots.col.title"): r.title})
+        if options.current.json:
+            rows = [{"name": n, "joints": load_robot(n).types, "example": load_robot(n).example,
+                     "title": load_robot(n).title} for n in list_robots()]
+        emit(Result("table", rows, title=t("robots.title"),
+                    meta={"columns": list(rows[0].keys()) if rows else []}))
+        return
+    r = load_robot(name)
+    human, machine = _dh_rows(r)
+    notes = [t("robots.convention", c=t(f"robots.{r.convention}")), t("robots.variable")]
+    if r.params:
+        notes.append(t("robots.params", p=", ".join(f"{k} = {fmt(v)}" for k, v in r.params.items())))
+    if r.ik_solver:
+        notes.append(t("robots.ik", s=r.ik_solver))
+    for what, m in (("base", r.base), ("tool", r.tool)):
+        if m is not None:
+            notes.append(t("robots.base_tool", what=t(f"fk.{what}"), m=json.dumps(np.round(m, 6).tolist())))
+    if r.description:
+        notes.insert(0, r.description)
+    notes.extend(r.notes)
+    rows = machine if options.current.json else human
+    meta = {"columns": list(rows[0].keys()), "name": r.name, "convention": r.convention,
+            "params": r.params, "ik": r.ik_solver, "example": r.example, "title": r.title}
+    if r.base is not None:
+        meta["base"] = r.base
+    if r.tool is not None:
+        meta["tool"] = r.tool
+    emit(Result("table", rows, title=t("robots.dh", name=f"{r.name}" + (f" — {r.title}" if r.title else "")),
+                notes=notes, meta=meta))
+
+
+# ---------------------------------------------------------------- fk
+
+def _fk_numeric(robot, qtext: str) -> None:
+    from robocalc.core.dh import partial_products
+
+    q = _joint_values(qtext, robot)
+    mats = robot.link_transforms(q)
+    T = robot.fk(q)
+    res = Result("transform", T, title=t("fk.title", n=robot.n, robot=robot.name),
+                 notes=_limit_notes(robot, q), meta={**_meta(robot), "q": _user_q(robot, q)})
+    for what, m in (("base", robot.base), ("tool", robot.tool)):
+        if m is not None:
+            res.notes.append(t("fk.with_base_tool", what=t(f"fk.{what}")))
+    if options.current.steps:
+        for i, A in enumerate(mats, 1):
+            res.step(t("fk.A", i=i, var=robot.joints[i - 1].name, val=_val_text(robot, i - 1, q[i - 1])),
+                     "transform", A)
+        for i, P in enumerate(partial_products(mats)[:-1] if robot.n > 1 else [], 1):
+            res.step(_partial_title(i), "transform", P)
+    if options.current.exact:
+        res.exact = _exact_fk(robot, qtext)
+    emit(res)
+
+
+def _exact_fk(robot, qtext: str):
+    """0T_n with exact joint values (bare degrees -> π/180 multiples); None when not exact-able."""
+    import sympy
+
+    from robocalc.core import symbolic
+
+    try:
+        m = _parsing().parse_matrix_exact(_parsing().read_input(qtext))
+    except Exception:  # noqa: BLE001 - --exact is best effort; the numeric answer stands
+        return None
+    vals = list(m)
+    if len(vals) != robot.n:
+        return None
+    subs = {}
+    for s, v, j in zip(symbolic.joint_symbols(robot), vals, robot.joints):
+        if j.revolute and not options.current.rad and not v.has(sympy.pi):
+            v = v * sympy.pi / 180
+        subs[s] = v
+    T = symbolic.raw_fk(robot, params=robot.params).subs(subs)
+    return T.applyfunc(lambda e: sympy.nsimplify(sympy.expand(e)) if e.is_number and e.is_Float else sympy.expand(e))
+
+
+def _fk_symbolic(robot, given_names: set[str]) -> None:
+    from robocalc.core import symbolic
+
+    exact = options.current.exact
+    prec = options.current.precision
+    given = {k: v for k, v in robot.params.items() if k in given_names}
+    links = symbolic.symbolic_links(robot, params=given)
+    T = symbolic.symbolic_fk(robot, params=given)
+    record: dict[str, Result] = {}
+    for i, A in enumerate(links, 1):
+        record[f"A{i}"] = _symbolic_result(t("fk.A_sym", i=i), symbolic.book_matrix(A, robot, exact=exact, precision=prec),
+                                           symbolic.sympy_matrix_text(A))
+    key = f"0T{robot.n}"
+    record[key] = _symbolic_result(key, symbolic.book_matrix(T, robot, exact=exact, precision=prec),
+                                   symbolic.sympy_matrix_text(T))
+    res = Result("record", record, title=t("fk.symbolic", robot=robot.name), meta=_meta(robot))
+    res.meta.pop("params", None)
+    if given:
+        res.meta["params"] = given
+    if options.current.steps:
+        for i in range(1, robot.n):
+            P = symbolic.symbolic_fk(robot, params=given, upto=i)
+            res.steps.append(_symbolic_result(_partial_title(i), symbolic.book_matrix(P, robot, exact=exact, precision=prec),
+                                              symbolic.sympy_matrix_text(P)))
+    emit(res)
+
+
+# ---------------------------------------------------------------- batch
+
+def _read_batch(source: str) -> str:
+    if source == "-":
+        data = sys.stdin.read(MAX_BATCH_BYTES + 1)
+        if len(data) > MAX_BATCH_BYTES:
+            raise LimitError(f"batch input from stdin larger than {MAX_BATCH_BYTES} bytes")
+        return data
+    path = os.path.expanduser(source[1:] if source.startswith("@") else source)
+    try:
+        size = os.path.getsize(path)
+        if size > MAX_BATCH_BYTES:
+            raise LimitError(f"batch file '{path}' larger than {MAX_BATCH_BYTES} bytes")
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_BATCH_BYTES + 1)
+    except OSError as e:
+        raise InputError(f"cannot read '{path}': {e.strerror or e}") from None
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise InputError(f"cannot read '{path}': not UTF-8 text") from None
+
+
+def _number(x, revolute: bool, where: str) -> float:
+    """One batch entry: a plain number fast, anything else through the safe parser."""
+    rad = options.current.rad
+    if isinstance(x, bool):
+        raise InputError(f"{where}: expected a number, got {x!r}")
+    if isinstance(x, (int, float)):
+        v = float(x)
+    else:
+        s = str(x).strip()
+        try:
+            v = float(s)
+        except ValueError:
+            p = _parsing()
+            try:
+                return float(p.parse_angle(s, rad=rad)) if revolute else float(p.parse_scalar(s))
+            except InputError as e:
+                raise InputError(f"{where}: {e}") from None
+    if not math.isfinite(v):
+        raise InputError(f"{where}: not a finite number")
+    return v * (math.pi / 180 if revolute and not rad else 1.0)
+
+
+def _batch_rows(text: str, n: int) -> tuple[list[list], str]:
+    """Configurations from CSV (optional header), a JSON array, or JSON lines; and the input format."""
+    s = text.strip()
+    if not s:
+        raise InputError("batch input is empty")
+    if s[0] in "[{":
+        try:
+            data = json.loads(s)
+            rows = data.get("q", data.get("value")) if isinstance(data, dict) else data
+            if isinstance(rows, list) and rows and not isinstance(rows[0], list):
+                rows = [rows]
+            fmt_in = "json"
+        except json.JSONDecodeError:
+            rows = []
+            for k, line in enumerate(s.splitlines(), 1):
+                if not line.strip():
+                    continue
+                try:
+                    item = json.loads(line)
+                except json.JSONDecodeError as e:
+                    raise InputError(f"batch line {k}: not JSON ({e.msg})") from None
+                rows.append(item.get("q") if isinstance(item, dict) else item)
+            fmt_in = "jsonl"
+        if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
+            raise InputError("JSON batch: a list of joint-value lists, or lines like {\"q\": [...]}")
+        return rows, fmt_in
+    rows = []
+    reader = csv.reader(io.StringIO(s))
+    for k, rec in enumerate(reader, 1):
+        rec = [c.strip() for c in rec]
+        if not rec or all(not c for c in rec) or rec[0].startswith("#"):
+            continue
+        if k == 1 and any(c and c[0].isalpha() and c.lower() not in ("pi", "nan", "inf") and not c.lower().startswith("pi")
+                          for c in rec):
+            continue  # header line (q1,q2,... or θ1,θ2,...)
+        rows.append(rec)
+    return rows, "csv"
+
+
+def _fk_batch(robot, source: str, out_format: str | None) -> None:
+    text = _read_batch(source)
+    rows, fmt_in = _batch_rows(text, robot.n)
+    if len(rows) > MAX_BATCH_ROWS:
+        raise LimitError(f"at most {MAX_BATCH_ROWS} configurations in one batch")
+    if not rows:
+        raise InputError("batch input has no configurations")
+    Q = np.empty((len(rows), robot.n))
+    rev = [j.revolute for j in robot.joints]
+    for k, rec in enumerate(rows):
+        if len(rec) != robot.n:
+            raise InputError(f"batch row {k + 1}: {robot.name} needs {robot.n} values, got {len(rec)}")
+        for i, x in enumerate(rec):
+            Q[k, i] = _number(x, rev[i], f"batch row {k + 1}, value {i + 1}")
+    T = robot.fk(Q)
+    out_format = (out_format or ("csv" if fmt_in == "csv" and not options.current.json else "jsonl")).lower()
+    digits = options.current.precision if options.current.precision_given else None
+    scale = np.array([180 / math.pi if (r and not options.current.rad) else 1.0 for r in rev])
+    Qu = np.array([float(f"{v:.12g}") for v in (Q * scale).ravel()]).reshape(Q.shape)
+    w = sys.stdout
+    if out_format == "csv":
+        qn = [f"q{i + 1}" for i in range(robot.n)]
+        cols = [f"{c}{ax}" for c in "noap" for ax in "xyz"]
+        w.write(",".join(qn + cols) + "\n")
+        flat = np.concatenate([Qu, T[:, :3, :].transpose(0, 2, 1).reshape(len(Q), 12)], axis=1)
+        if digits is not None:
+            flat = np.round(flat, digits)
+        flat = flat + 0.0
+        if digits is None:
+            w.write("".join(",".join(map(repr, row)) + "\n" for row in flat.tolist()))
+        else:
+            buf = io.StringIO()
+            np.savetxt(buf, flat, delimiter=",", fmt=f"%.{digits}f")
+            w.write(buf.getvalue())
+    elif out_format in ("jsonl", "json"):
+        Tl = np.round(T, digits) + 0.0 if digits is not None else T + 0.0
+        Ql = np.round(Qu, digits) + 0.0 if digits is not None else Qu
+        for k in range(len(Q)):
+            w.write(json.dumps({"q": Ql[k].tolist(), "T": Tl[k].tolist()}) + "\n")
+    else:
+        raise InputError(f"--format must be csv or jsonl, not {out_format!r}")
+
+
+def cmd_fk(
+    robot: Optional[str] = typer.Argument(None, help="Shipped robot (see 'robocalc robots') or a robot .toml file."),
+    q: Optional[str] = typer.Argument(None, help="Joint values q1,q2,...: degrees for R joints (unless --rad or a unit), lengths for P."),
+    dh: Optional[str] = typer.Option(None, "--dh", help="Inline D-H table 'θ d a α; ...' with q marking the joint "
+                                     "variable, e.g. 'q 0 0 -90; q 0 l2 -90; q 0 0 0' or the book's 'θ1* 0 0 -90; ...'."),
+    symbolic_: bool = typer.Option(False, "--symbolic", help="Symbolic A_i and 0T_n in the book's notation (C1, S23)."),
+    batch: Optional[str] = typer.Option(None, "--batch", help="Many configurations: a CSV/JSON file or - (stdin); poses out."),
+    out_format: Optional[str] = typer.Option(None, "--format", help="Batch output: csv or jsonl (default: csv for CSV input)."),
+    param: Optional[List[str]] = typer.Option(None, "--param", help="Value of a symbolic length, e.g. --param l2=0.5 (repeatable)."),
+    convention: Optional[str] = typer.Option(None, "--convention", help="For --dh: standard (default) or modified (Craig)."),
+) -> None:
+    """Forward kinematics 0T_n = A1·A2·…·An (2.195) of a robot's D-H table."""
+    name, qtext = robot, q
+    if dh is not None and qtext is None:
+        name, qtext = None, robot
+    elif dh is not None:
+        raise InputError("with --dh give only the joint values")
+    r = _robot(name, dh, convention, param)
+    if symbolic_:
+        if qtext is not None or batch is not None:
+            raise InputError("--symbolic shows 0T_n in symbols: give no joint values")
+        _fk_symbolic(r, set(_parse_params(param)))
+        return
+    if batch is not None:
+        if qtext is not None:
+            raise InputError("with --batch the joint values come from the file: give none on the line")
+        _fk_batch(r, batch, out_format)
+        return
+    if qtext is None:
+        raise InputError(f"give the joint values of {r.name}: {','.join(r.joint_names)} "
+                         f"(or --symbolic for 0T{r.n} in symbols)")
+    missing = r.missing_params()
+    if missing:
+        raise InputError(f"{r.name}: no value for {', '.join(missing)}; give --param {missing[0]}=...")
+    _fk_numeric(r, qtext)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("robots", context_settings=CTX)(cmd_robots)
+    app.command("fk", context_settings=CTX)(cmd_fk)
