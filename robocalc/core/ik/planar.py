@@ -23,8 +23,8 @@ def _elbows(x: float, y: float, l1: float, l2: float, trace, what="target"):
     if not ok[0]:
         raise NoSolutionError(reach_message(dist, abs(l1 - l2), l1 + l2, what))
     if trace is not None:
-        trace.append(("θ2 = ±acos C2", "angles", t2[0]))
-        trace.append(("θ1 = atan2(y, x) − atan2(l2·S2, l1 + l2·C2)", "angles", t1[0]))
+        trace.append(("θ2 = ±acos C2", "angles", t2[0], ["+acos", "−acos"]))
+        trace.append(("θ1 = atan2(y, x) − atan2(l2·S2, l1 + l2·C2)", "angles", t1[0], ["+acos", "−acos"]))
     out = []
     for k in range(2):
         a, b = float(t1[0, k]), float(t2[0, k])

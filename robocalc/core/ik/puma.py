@@ -71,7 +71,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     t1, t2, t3, up, ok, (X, Y, Z, w, u2, a2, L3) = _arm(wc, tab)
     if trace is not None:
         trace.append(("wrist centre p_c = p − d6·a (2.213)", "vector", wc[0].copy()))
-        trace.append(("θ1 (right, left arm)", "angles", t1[0]))
+        trace.append(("θ1 (right, left arm)", "angles", t1[0], ["right", "left"]))
     if u2[0] < -DOMAIN_TOL:
         raise NoSolutionError(f"target is out of reach: the wrist centre is {num(math.hypot(X[0], Y[0]))}"
                               f" from the base axis, less than the shoulder offset {num(abs(w))}")
@@ -80,8 +80,8 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         raise NoSolutionError(reach_message(dist, abs(a2 - L3), a2 + L3, "the wrist centre"))
     Q, okm, labels, code, upm = batch(robot, Tb)
     if trace is not None:
-        trace.append(("θ2 (right arm: two elbows)", "angles", t2[0, 0]))
-        trace.append(("θ3 (right arm: two elbows)", "angles", t3[0, 0]))
+        trace.append(("θ2 (right arm: two elbows)", "angles", t2[0, 0], ["+acos", "−acos"]))
+        trace.append(("θ3 (right arm: two elbows)", "angles", t3[0, 0], ["+acos", "−acos"]))
     out = []
     for k in range(8):
         if not okm[0, k]:

@@ -30,7 +30,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None,
         if r > 0:
             trace.append(("α = atan2(z − l1, d), β = acos((r² + l2² − l3²)/(2·l2·r)) (2.209)",
                           "angles", np.array([math.atan2(zz, d), math.acos(
-                              max(-1.0, min(1.0, (r * r + l2 * l2 - l3 * l3) / (2 * l2 * r))))])))
+                              max(-1.0, min(1.0, (r * r + l2 * l2 - l3 * l3) / (2 * l2 * r))))]), ["α", "β"]))
         trace.append(("cos θ3 = (r² − l2² − l3²)/(2·l2·l3) (2.210)", "scalar",
                       (r * r - l2 * l2 - l3 * l3) / (2 * l2 * l3)))
     t1 = math.atan2(y, x)

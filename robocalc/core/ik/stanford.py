@@ -84,8 +84,8 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     axis = r < 1e-12 and abs(d2) < 1e-12
     Lz = float(np.hypot(np.sqrt(max(r * r - d2 * d2, 0.0)), pz - tab[0, 1]))
     if trace is not None:
-        trace.append(("θ1 = atan2(p_y, p_x) − atan2(d2, ±√(r² − d2²)) (2.215)", "angles", t1[0, :2]))
-        trace.append(("θ2 = atan2(C1·p_x + S1·p_y, p_z) (2.216)", "angles", t2[0, :2]))
+        trace.append(("θ1 = atan2(p_y, p_x) − atan2(d2, ±√(r² − d2²)) (2.215)", "angles", t1[0, :2], ["+√", "−√"]))
+        trace.append(("θ2 = atan2(C1·p_x + S1·p_y, p_z) (2.216)", "angles", t2[0, :2], ["+√", "−√"]))
         trace.append(("d3 = S2(C1·p_x + S1·p_y) + C2·p_z (2.217)", "scalar", float(d3[0, 0])))
     out: list[Cand] = []
     if n == 3:
@@ -106,10 +106,10 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         trace.append(("3R6 = (0R3)⁻¹·0R6 (2.219), shoulder right", "rotation", R36[0, 0]))
         trace.append(("S5 > 0: θ4 = atan2(r23, r13), θ5 = atan2(√(1 − r33²), r33), "
                       "θ6 = atan2(r32, −r31) (2.220)–(2.222)", "angles",
-                      np.array([a[0, 0, 0], b[0, 0, 0], c[0, 0, 0]])))
+                      np.array([a[0, 0, 0], b[0, 0, 0], c[0, 0, 0]]), ["θ4", "θ5", "θ6"]))
         trace.append(("S5 < 0: θ4 = atan2(−r23, −r13), θ5 = atan2(−√(1 − r33²), r33), "
                       "θ6 = atan2(−r32, r31) (2.223)–(2.225)", "angles",
-                      np.array([a[0, 0, 1], b[0, 0, 1], c[0, 0, 1]])))
+                      np.array([a[0, 0, 1], b[0, 0, 1], c[0, 0, 1]]), ["θ4", "θ5", "θ6"]))
     for k in range(4):
         for w in (0, 1):
             v = np.array([t1[0, k], t2[0, k], d3[0, k], a[0, k, w], b[0, k, w], c[0, k, w]])

@@ -1,0 +1,182 @@
+"""``robocalc ik ROBOT TARGET``: every inverse-kinematics branch (§2.9, Examples 2.26–2.29)."""
+
+from __future__ import annotations
+
+import math
+from typing import List, Optional
+
+import numpy as np
+import typer
+
+from robocalc import i18n
+from robocalc.cli import options
+from robocalc.cli.output import Result, emit, fmt, fmt_angle
+from robocalc.errors import InputError
+
+t = i18n.t
+
+CTX = {"ignore_unknown_options": True}   # negative numbers in a target are values, not options
+
+i18n.register({
+    "ik.title": {"en": "Inverse kinematics of {robot} ({method})",
+                 "mk": "Инверзна кинематика на {robot} ({method})"},
+    "ik.analytic": {"en": "closed form", "mk": "аналитички"},
+    "ik.numeric": {"en": "numeric", "mk": "нумерички"},
+    "ik.branch": {"en": "branch", "mk": "гранка"},
+    "ik.residual": {"en": "FK residual", "mk": "FK грешка"},
+    "ik.target": {"en": "target", "mk": "цел"},
+    "ik.no_target": {"en": "give a target: a 4x4 pose (or - for stdin, @file), or --xy / --xyz",
+                     "mk": "дадете цел: 4x4 положба (или - за stdin, @датотека), или --xy / --xyz"},
+    "ik.two_targets": {"en": "give either a 4x4 target or --xy/--xyz, not both",
+                       "mk": "дадете или 4x4 цел или --xy/--xyz, не двете"},
+    "ik.param": {"en": "--param takes name=value, e.g. --param l2=0.5",
+                 "mk": "--param бара име=вредност, на пр. --param l2=0.5"},
+})
+
+# branch-label words in Macedonian (the book's terms, ch2c digest §7)
+_MK = [("shoulder right", "рамо десно"), ("shoulder left", "рамо лево"),
+       ("shoulder front", "рамо напред"), ("shoulder back", "рамо назад"),
+       ("right arm", "десна рака"), ("left arm", "лева рака"), ("elbow up", "лакт горе"),
+       ("elbow down", "лакт долу"), ("wrist flipped", "превртена дланка"),
+       ("wrist singular", "сингуларна дланка"), ("slide reversed", "обратно издолжување"),
+       ("the book's branch", "решението во книгата"), ("front", "напред"), ("back", "назад"),
+       ("numeric", "нумеричко")]
+
+
+def _label(text: str) -> str:
+    if i18n.get_lang() != "mk":
+        return text
+    for en, mk in _MK:
+        text = text.replace(en, mk)
+    return text
+
+
+def _parsing():
+    from robocalc import parsing
+
+    return parsing
+
+
+def _robot(name: str, params: list[str]):
+    from robocalc.core.robot import load_robot
+
+    robot = load_robot(name)
+    values = {}
+    for p in params:
+        if "=" not in p:
+            raise InputError(t("ik.param"))
+        k, v = p.split("=", 1)
+        values[k.strip()] = float(_parsing().parse_scalar(v.strip()))
+    return robot.with_params(**values) if values else robot
+
+
+def _target(text: str | None, xy: str | None, xyz: str | None):
+    P = _parsing()
+    given = [x for x in (text, xy, xyz) if x is not None]
+    if not given:
+        raise InputError(t("ik.no_target"))
+    if len(given) > 1:
+        raise InputError(t("ik.two_targets"))
+    if xy is not None:
+        return P.parse_vector(P.read_input(xy), n=2)
+    if xyz is not None:
+        return P.parse_vector(P.read_input(xyz), n=3)
+    s = P.read_input(text)
+    M = np.asarray(P.parse_matrix(s), dtype=float)
+    if M.ndim == 2 and M.shape[0] == 1 and M.shape[1] in (2, 3):
+        return M[0]
+    if M.ndim == 2 and M.shape[1] == 1 and M.shape[0] in (2, 3):
+        return M[:, 0]
+    if M.shape not in ((4, 4), (3, 4)):
+        raise InputError(f"an IK target is a 4x4 transform, got {M.shape[0]}x{M.shape[1]}")
+    return M
+
+
+def _value_text(robot, q) -> list[str]:
+    return [fmt_angle(v) if j.revolute else fmt(v) for v, j in zip(q, robot.joints)]
+
+
+def _entry(robot, sol) -> Result:
+    notes = [sol.family] if sol.family else []
+    meta = {"residual": sol.meta.get("residual"), "method": sol.meta.get("method")}
+    if sol.family:
+        meta["family"] = sol.family
+        meta["free"] = [robot.joint_names[i] for i in sol.free]
+    label = _label(sol.label)
+    if all(j.revolute for j in robot.joints):
+        return Result("angles", np.asarray(sol.values), title=label, labels=robot.joint_names,
+                      notes=notes, meta=meta)
+    value = {j.name: Result("angle" if j.revolute else "scalar", float(v), title=j.name)
+             for v, j in zip(sol.values, robot.joints)}
+    return Result("record", value, title=label, notes=notes, meta=meta)
+
+
+def _step(item) -> Result:
+    title, kind, value = item[:3]
+    labels = item[3] if len(item) > 3 else None
+    if kind == "angle":
+        kind, value, labels = "angles", np.array([value]), labels or [""]
+        return Result("angles", value, title=title, labels=None if labels == [""] else labels)
+    return Result(kind, value, title=title, labels=labels)
+
+
+def cmd_ik(
+    robot: str = typer.Argument(..., help="Shipped robot (puma560, stanford, simple-6r, spatial-3r, "
+                                          "planar-2r, ...; see `robocalc robots`) or a .toml file."),
+    target: Optional[str] = typer.Argument(None, help="4x4 target pose (any matrix syntax, robocalc "
+                                                      "--json output of fk), '-' = stdin, @file."),
+    method: str = typer.Option("auto", "--method", help="auto (closed form if the robot has one), "
+                                                        "analytic or numeric."),
+    param: List[str] = typer.Option([], "--param", help="Give a length a value: --param d2=0.3 (repeatable)."),
+    seeds: int = typer.Option(16, "--seeds", min=1, max=500, help="Numeric: number of seeded starts."),
+    seed: int = typer.Option(0, "--seed", help="Numeric: random seed of the starts (deterministic)."),
+    xy: Optional[str] = typer.Option(None, "--xy", help="Planar point target x,y (planar arms)."),
+    xyz: Optional[str] = typer.Option(None, "--xyz", help="Point target x,y,z (positional arms)."),
+    phi: Optional[str] = typer.Option(None, "--phi", help="With --xy: the heading φ = θ1 + θ2 (+ θ3)."),
+) -> None:
+    """Inverse kinematics (§2.9): every branch, each checked by forward kinematics.
+
+    Examples 2.26–2.29; e.g. `robocalc fk puma560 10,20,30,40,50,60 --json | robocalc ik puma560 -`.
+    """
+    from robocalc.core.ik import solve_ik_report
+
+    opts = options.current
+    rb = _robot(robot, param)
+    tgt = _target(target, xy, xyz)
+    ph = float(_parsing().parse_angle(phi, rad=opts.rad)) if phi is not None else None
+    rep = solve_ik_report(rb, tgt, method=method, phi=ph, seeds=seeds, rng_seed=seed,
+                          force=opts.force, steps=opts.steps)
+    title = t("ik.title", robot=rb.title or rb.name, method=t(f"ik.{rep.method}"))
+    steps = [_step(it) for it in rep.trace]
+    meta = {"robot": rb.name, "method": rep.method, "solver": rep.solver, "mode": rep.mode,
+            "joints": rb.joint_names, "types": rb.types}
+    if opts.json:
+        emit(Result("solutions", [_entry(rb, s) for s in rep.solutions], title=title,
+                    notes=list(rep.notes), meta=meta, steps=steps))
+        return
+    notes = list(rep.notes)
+    if rb.n <= 3:
+        cols = ["#", t("ik.branch"), *rb.joint_names, t("ik.residual")]
+        rows = []
+        for i, s in enumerate(rep.solutions, 1):
+            row = {"#": str(i), t("ik.branch"): _label(s.label)}
+            row.update(dict(zip(rb.joint_names, _value_text(rb, s.values))))
+            row[t("ik.residual")] = f"{s.meta.get('residual', math.nan):.0e}"
+            rows.append(row)
+            if s.family:
+                notes.append(f"[{i}] {s.family}")
+        emit(Result("table", rows, title=title, notes=notes, meta={**meta, "columns": cols},
+                    steps=steps))
+        return
+    # six joints do not fit an 80-column table: one line a branch
+    lines = []
+    for s in rep.solutions:
+        vals = ", ".join(f"{n} = {v}" for n, v in zip(rb.joint_names, _value_text(rb, s.values)))
+        res = f"{t('ik.residual')} {s.meta.get('residual', math.nan):.0e}"
+        lines.append(Result("text", f"{vals}  ({res})", title=_label(s.label),
+                            notes=[s.family] if s.family else []))
+    emit(Result("solutions", lines, title=title, notes=notes, meta=meta, steps=steps))
+
+
+def register(app: typer.Typer) -> None:
+    app.command("ik", context_settings=CTX)(cmd_ik)
