@@ -1,0 +1,345 @@
+"""Examples 2.1–2.16 through the command line, as a student types them, against values
+recomputed here with explicit numpy products (not the book's printed numbers where it errs)."""
+
+import numpy as np
+import pytest
+
+D = np.pi / 180
+
+
+def Rx(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def Ry(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
+
+
+def Rz(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def Tr(x, y, z):
+    T = np.eye(4)
+    T[:3, 3] = x, y, z
+    return T
+
+
+def H(p):
+    return np.r_[p, 1.0]
+
+
+def ok(r):
+    assert r.code == 0, r.err
+    return r.json
+
+
+# ---------------------------------------------------------------- 2.1–2.5
+
+def test_example_2_1_homogeneous_and_unit_vector(cli):
+    assert ok(cli("point 4,6,7 --w 3 --json"))["value"] == [12, 18, 21, 3]
+    v = ok(cli("point 4,6,7 --unit --json"))["value"]
+    p = np.array([4, 6, 7.0])
+    assert np.allclose(v, np.r_[p / np.linalg.norm(p), 0])       # 0.398, not the book's 0.4
+    assert np.allclose(ok(cli("point 4,6,7 --direction --json"))["value"], [4, 6, 7, 0])
+
+
+def test_example_2_2_frame_from_angle_and_origin(cli):
+    v = ok(cli("chain 'rot(z,30)' 'trans(6,8,4)' --json"))["value"]
+    assert np.allclose(v, Tr(6, 8, 4) @ Rz(30 * D))
+    r = ok(cli("chain 'rot(z,30)' 'trans(6,8,4)' --exact --json"))
+    assert r["exact"][0][:2] == ["sqrt(3)/2", "-1/2"]
+
+
+def test_example_2_3_frame_completion_right_handed_only(cli):
+    r = ok(cli("frame complete '[? 0 ? 7; 1/2 ? ? 4; ? 1 0 9; 0 0 0 1]' --json"))
+    mats = [np.array(s["value"]) for s in r["value"]]
+    assert len(mats) == 2
+    for sx in (1, -1):
+        n, o = np.array([sx * np.sqrt(3) / 2, 0.5, 0]), np.array([0, 0, 1.0])
+        F = np.eye(4)
+        F[:3, :3] = np.column_stack([n, o, np.cross(n, o)])
+        F[:3, 3] = 7, 4, 9
+        assert any(np.allclose(F, m) for m in mats)
+    book_226 = np.array([[-np.sqrt(3) / 2, 0, -0.5, 7], [0.5, 0, -np.sqrt(3) / 2, 4], [0, 1, 0, 9], [0, 0, 0, 1]])
+    assert not any(np.allclose(book_226, m) for m in mats)
+    r = ok(cli("frame complete '[? 0 ? 7; 1/2 ? ? 4; ? 1 0 9; 0 0 0 1]' --left-handed --json"))
+    assert len(r["value"]) == 4
+    assert any(np.allclose(book_226, s["value"]) and not s["meta"]["right_handed"] for s in r["value"])
+    # the book's (2.26) is rejected by the checker of frames
+    c = cli("frame check '" + str(book_226.tolist()) + "'")
+    assert c.code == 3 and "left-handed" in c.out
+
+
+def test_example_2_3_exact(cli):
+    r = ok(cli("frame complete '[? 0 ? 7; 1/2 ? ? 4; ? 1 0 9; 0 0 0 1]' --exact --json"))
+    assert r["value"][0]["exact"][0] == ["sqrt(3)/2", "0", "1/2", "7"]
+
+
+def test_example_2_4_translation_of_a_frame(cli):
+    F = np.array([[0, 0, -1, 5], [1, 0, 0, 3], [0, -1, 0, 6], [0, 0, 0, 1.0]])
+    v = ok(cli("chain 'trans(5,7,4)' --start '[0 0 -1 5; 1 0 0 3; 0 -1 0 6; 0 0 0 1]' --json"))["value"]
+    assert np.allclose(v, Tr(5, 7, 4) @ F)
+    assert np.allclose(ok(cli("trans 5 7 4 --json"))["value"], Tr(5, 7, 4))
+
+
+def test_example_2_5_rotation_of_attached_point(cli):
+    expect = (Ry(np.pi / 2) @ H([3, 1, 5]))[:3]
+    assert np.allclose(ok(cli("apply 'rot(y,pi/2)' 3,1,5 --json"))["value"], expect)
+    assert np.allclose(ok(cli("chain 'rot(y,90)' --apply 3,1,5 --json"))["value"], [5, 1, -3])
+    assert np.allclose(ok(cli("rot y 90 --3x3 --json"))["value"], Ry(np.pi / 2)[:3, :3])
+
+
+# ---------------------------------------------------------------- 2.6 axis–angle
+
+def test_example_2_6_axis_angle(cli):
+    R = np.array([[0.36, 0.48, -0.8], [-0.8, 0.6, 0], [0.48, 0.64, 0.6]])
+    r = ok(cli("axis-angle '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]' --json"))
+    (a, b) = r["value"]
+    th = np.degrees(np.arccos((np.trace(R) - 1) / 2))
+    assert a["value"]["angle"] == pytest.approx(th) and b["value"]["angle"] == pytest.approx(-th)
+    assert np.allclose(a["value"]["axis"], [1 / 3, -2 / 3, -2 / 3])
+    assert np.allclose(b["value"]["axis"], [-1 / 3, 2 / 3, 2 / 3])
+    # back through rot with a vector axis (2.59)
+    m = ok(cli(f"rot 1,-2,-2 {float(th)!r} --3x3 --json"))
+    assert np.allclose(m["value"], R, atol=1e-12)
+    ex = ok(cli("axis-angle '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]' --exact --json"))
+    assert ex["value"][0]["exact"][0] == ["1/3", "-2/3", "-2/3"]
+
+
+def test_axis_angle_180_and_identity(cli):
+    r = ok(cli("axis-angle '[-1 0 0; 0 1 0; 0 0 -1]' --json"))
+    assert [s["value"]["angle"] for s in r["value"]] == [pytest.approx(180)] * 2
+    r = ok(cli("axis-angle '[1 0 0; 0 1 0; 0 0 1]' --json"))
+    assert len(r["value"]) == 1 and r["value"][0]["meta"]["free"] == [0, 1, 2]
+
+
+# ---------------------------------------------------------------- 2.7–2.10 sequences
+
+def test_example_2_7_fixed_sequence(cli):
+    P = [4, 2, 6]                         # the book's (2.70) prints [7 3 2 1] (typo)
+    expect = (Ry(90 * D) @ Rx(180 * D) @ Tr(-4, -2, 0) @ H(P))[:3]
+    r = ok(cli("chain 'trans(-4,-2,0)' 'rot(x,180)' 'rot(y,90)' --apply 4,2,6 --json"))
+    assert np.allclose(r["value"], expect) and np.allclose(expect, [-6, 0, 0])
+    assert r["meta"]["product"] == "R(y,90°)·R(x,180°)·Trans(-4,-2,0)"
+    # with the printed vector the result is different: the book's vector is a typo
+    typo = ok(cli("chain 'trans(-4,-2,0)' 'rot(x,180)' 'rot(y,90)' --apply 7,3,2 --json"))["value"]
+    assert np.allclose(typo, [-2, -1, -3])
+
+
+def test_example_2_8_other_order(cli):
+    T = Tr(-4, -2, 0) @ Rx(180 * D) @ Ry(90 * D)
+    r = ok(cli("chain 'rot(y,90)' 'rot(x,180)' 'trans(-4,-2,0)' --apply 4,2,6 --steps --json"))
+    assert np.allclose(r["value"], (T @ H([4, 2, 6]))[:3]) and np.allclose(r["value"], [2, -4, 4])
+    assert np.allclose(r["meta"]["transform"], T)
+    assert np.allclose(r["steps"][1]["value"], Rx(180 * D) @ Ry(90 * D))    # partial product
+
+
+def test_example_2_9_moving_sequence(cli):
+    T = Ry(90 * D) @ Rx(180 * D) @ Tr(-4, -2, 0)      # post-multiplied in time order
+    r = ok(cli("chain 'rot(o,90)' 'rot(n,180)' 'moving:trans(-4,-2,0)' --apply 4,2,6 --json"))
+    assert np.allclose(r["value"], (T @ H([4, 2, 6]))[:3]) and np.allclose(r["value"], [-6, 0, 0])
+    typo = ok(cli("chain 'rot(o,90)' 'rot(n,180)' 'moving:trans(-4,-2,0)' --apply 6,2,4 --json"))["value"]
+    assert np.allclose(typo, [-4, 0, -2])                 # the printed (2.72) vector gives this
+    same = ok(cli("chain 'rot(o,90)' 'rot(n,180)' 'trans(-4,-2,0)' --default moving --apply 4,2,6 --json"))
+    assert np.allclose(same["value"], r["value"])
+
+
+def test_example_2_10_mixed_sequence(cli):
+    T = Tr(5, 0, 0) @ Ry(np.pi) @ Rz(-np.pi / 2) @ Tr(0, 0, 5)
+    line = "chain 'rot(y,pi)' 'rot(a,-pi/2)' 'trans(5,0,0)' 'moving:trans(0,0,5)'"
+    r = ok(cli(line + " --json"))
+    assert np.allclose(r["value"], T)
+    assert r["meta"]["product"] == "Trans(5,0,0)·R(y,180°)·R(a,-90°)·Trans(0,0,5)"
+    p = ok(cli(line + " --apply -3,5,-5 --steps --json"))
+    assert np.allclose(p["value"], (T @ H([-3, 5, -5]))[:3]) and np.allclose(p["value"], [0, 3, 0])
+    # the intermediate product the book misprints in (2.75): (3,3) is −1
+    inter = p["steps"][2]["value"]
+    assert np.allclose(inter, Tr(5, 0, 0) @ Ry(np.pi) @ Rz(-np.pi / 2)) and inter[2][2] == pytest.approx(-1)
+    assert np.allclose((Tr(5, 0, 0) @ Ry(np.pi))[2, 2], -1)
+
+
+def test_one_argument_with_several_steps(cli):
+    a = ok(cli("chain 'rot(z,90) trans(4,-3,7) rot(y,90)' --apply 7,3,2 --json"))["value"]
+    b = ok(cli("chain 'rot(z,90)' 'trans(4,-3,7)' 'rot(y,90)' --apply 7,3,2 --json"))["value"]
+    assert np.allclose(a, b) and np.allclose(a, (Ry(90 * D) @ Tr(4, -3, 7) @ Rz(90 * D) @ H([7, 3, 2]))[:3])
+
+
+def test_vector_axis_and_point_steps(cli):
+    k = np.array([1, 1, 0]) / np.sqrt(2)
+    r = ok(cli("chain 'rot([1,1,0],30)' --json"))
+    from robocalc.core.transforms import rot_axis3
+    assert np.allclose(np.array(r["value"])[:3, :3], rot_axis3(k, 30 * D))
+    r = ok(cli("rot z 90 --point 1,0,0 --json"))
+    assert np.allclose(r["value"], Tr(1, 0, 0) @ Rz(90 * D) @ Tr(-1, 0, 0))
+    r = cli("rot 1,1,1 120")
+    assert r.code == 0 and "normalised" in r.out
+
+
+# ---------------------------------------------------------------- 2.11–2.13 inverses, chains
+
+def test_example_2_11_inverse_of_rotation(cli):
+    r = ok(cli("inverse 'rot(x,30)' --json"))
+    assert np.allclose(r["value"], np.linalg.inv(Rx(30 * D))) and np.allclose(r["value"], Rx(-30 * D))
+    ex = ok(cli("chain 'rot(x,30)' --inverse --exact --json"))
+    assert ex["exact"][1] == ["0", "sqrt(3)/2", "1/2", "0"]
+
+
+def test_example_2_12_inverse_of_transform(cli):
+    T = np.array([[1, 0, 0, 4], [0, 0.707, -0.707, 5], [0, 0.707, 0.707, 7], [0, 0, 0, 1]])
+    r = ok(cli("inverse '[1 0 0 4; 0 0.707 -0.707 5; 0 0.707 0.707 7; 0 0 0 1]' --steps --json"))
+    R, p = T[:3, :3], T[:3, 3]
+    expect = np.eye(4)
+    expect[:3, :3], expect[:3, 3] = R.T, -R.T @ p                    # (2.83)
+    assert np.allclose(r["value"], expect)
+    assert np.round(np.array(r["value"])[:3, 3], 1).tolist() == [-4, -8.5, -1.4]
+    assert any("rounded" in n for n in r["notes"])                 # 0.707 is not exact: noted
+    assert len(r["steps"]) == 3
+
+
+def test_example_2_13_chain_equation(cli):
+    T0P = "[0 1 0 5; -1 0 0 1; 0 0 1 0; 0 0 0 1]"
+    TPK = "[0 1 0 -4; -1 0 0 0; 0 0 1 0; 0 0 0 1]"
+    r = ok(cli(f"frame solve 'T0H * THK = T0P * TPK' --let THK='rot(z,-90)' --let T0P='{T0P}' "
+               f"--let TPK='{TPK}' --json"))
+    a, b = np.array(eval_m(T0P)), np.array(eval_m(TPK))
+    expect = a @ b @ np.linalg.inv(Rz(-90 * D))
+    assert np.allclose(r["value"], expect)
+    assert np.allclose(expect, [[0, 1, 0, 5], [-1, 0, 0, 5], [0, 0, 1, 0], [0, 0, 0, 1]])
+    r2 = ok(cli(f"frame solve 'T0P = T0H * THK * inv(TPK)' --let THK='rot(z,-90)' --let T0P='{T0P}' "
+                f"--let TPK='{TPK}' --json"))
+    assert np.allclose(r2["value"], expect)
+
+
+def eval_m(text):
+    from robocalc.parsing import parse_matrix
+    return parse_matrix(text)
+
+
+# ---------------------------------------------------------------- 2.14–2.16 position kinematics
+
+def test_example_2_14_cartesian(cli):
+    assert np.allclose(ok(cli("coords cartesian 4 8 5 --json"))["value"], Tr(4, 8, 5))
+    (s,) = ok(cli("coords cartesian --inverse 4,8,5 --json"))["value"]
+    assert [s["value"][k]["value"] for k in ("px", "py", "pz")] == [4, 8, 5]
+
+
+def test_example_2_15_cylindrical(cli):
+    r = ok(cli("coords cylindrical --inverse 4,8,5 --json"))
+    (s,) = r["value"]
+    v = s["value"]
+    assert v["r"]["value"] == pytest.approx(np.hypot(4, 8)) and round(v["r"]["value"], 2) == 8.94  # book: 8.93
+    assert v["alpha"]["value"] == pytest.approx(np.degrees(np.arctan2(8, 4)))
+    assert v["l"]["value"] == 5
+    assert any("243.4349" in n and "rejected" in n for n in r["notes"])
+    # the un-rotated matrix (2.101) as input, and forward back to p
+    r2 = ok(cli("coords cylindrical --inverse '[1 0 0 4; 0 1 0 8; 0 0 1 5; 0 0 0 1]' --json"))
+    assert r2["value"][0]["value"]["r"]["value"] == pytest.approx(np.sqrt(80))
+    f = ok(cli(f"coords cylindrical {float(np.sqrt(80))!r} {float(np.degrees(np.arctan2(8, 4)))!r} 5 --json"))
+    assert np.allclose(np.array(f["value"])[:3, 3], [4, 8, 5])
+    ex = ok(cli("coords cylindrical --inverse 4,8,5 --exact --json"))
+    assert ex["value"][0]["value"]["r"]["exact"] == "4*sqrt(5)"
+
+
+def test_example_2_16_spherical_two_branches(cli):
+    r = ok(cli("coords spherical --inverse 4,8,5 --json"))
+    assert len(r["value"]) == 2
+    got = [[b["value"][k]["value"] for k in ("r", "beta", "gamma")] for b in r["value"]]
+    rr, rho = np.sqrt(105), np.hypot(4, 8)
+    assert np.allclose(got[0], [rr, np.degrees(np.arctan2(rho, 5)), np.degrees(np.arctan2(8, 4))])
+    assert np.allclose(got[1], [rr, -np.degrees(np.arctan2(rho, 5)), np.degrees(np.arctan2(8, 4)) + 180])
+    for r_, b, g in got:                   # both reach P: T_sph = R(z,γ)R(y,β)Trans(0,0,r) (2.103)
+        assert np.allclose((Rz(g * D) @ Ry(b * D) @ Tr(0, 0, r_))[:3, 3], [4, 8, 5])
+    u = ok(cli(f"coords spherical {got[1][0]!r} {got[1][1]!r} {got[1][2]!r} --unrotated --json"))
+    assert np.allclose(u["value"], Tr(4, 8, 5))                       # (2.104)
+
+
+def test_anthropomorphic_round_trip(cli):
+    f = ok(cli("coords anthropomorphic 30 45 -60 --a2 2 --a3 1.5 --json"))
+    p = np.array(f["value"])[:3, 3]
+    r = ok(cli(f"coords anthropomorphic --inverse {float(p[0])!r},{float(p[1])!r},{float(p[2])!r} --a2 2 --a3 1.5 --json"))
+    sols = [[b["value"][k]["value"] for k in ("theta1", "theta2", "theta3")] for b in r["value"]]
+    assert len(sols) == 4 and any(np.allclose(s, [30, 45, -60]) for s in sols)
+    out = cli("coords anthropomorphic --inverse 9,0,0 --a2 2 --a3 1.5")
+    assert out.code == 4 and "reach" in out.err
+
+
+def test_pose_example_2_20_shape(cli):
+    # T = T_cyl(5, 32°, 6)·R_ZXY(−47°, 10°, 78.76°) reproduces the matrix printed in Ex. 2.20
+    r = ok(cli("pose cylindrical 5 32 6 --orient 'rot(a,-47) rot(n,10) rot(o,78.76)' --json"))
+    T = Tr(0, 0, 6) @ Rz(32 * D) @ Tr(5, 0, 0) @ Rz(-47 * D) @ Rx(10 * D) @ Ry(78.76 * D)
+    assert np.allclose(r["value"], T)
+    assert np.allclose(np.array(r["value"])[:3, 3], [4.24, 2.65, 6], atol=0.01)
+    d = ok(cli("pose spherical --decompose '" + str(T.tolist()) + "' --json"))
+    for b in d["value"]:
+        v = b["value"]
+        Tp = Rz(v["gamma"]["value"] * D) @ Ry(v["beta"]["value"] * D) @ Tr(0, 0, v["r"]["value"])
+        Ro = np.eye(4)
+        Ro[:3, :3] = v["orientation"]["value"]
+        assert np.allclose(Tp @ Ro, T)
+
+
+# ---------------------------------------------------------------- errors, options
+
+def test_not_a_rotation_exits_3_naming_error_and_det(cli):
+    r = cli("axis-angle '[1 0 0; 0 2 0; 0 0 1]'")
+    assert r.code == 3 and "orthonormality error" in r.err and "det" in r.err
+    assert r.err.count("\n") == 1
+    r = cli("inverse '[1 0 0 1; 0 0.9 0 0; 0 0 1 0; 0 0 0 1]'")
+    assert r.code == 3 and "det = 0.9" in r.err
+
+
+def test_force_goes_on_with_the_nearest_rotation(cli):
+    r = cli("axis-angle '[0.9 0 0; 0 1 0; 0 0 1]' --force --json")
+    assert r.code == 0
+    j = r.json
+    assert any("--force" in n for n in j["notes"])
+    r = cli("inverse '[1 0 0 1; 0 0.9 0 0; 0 0 1 0; 0 0 0 1]' --force --json")
+    assert r.code == 0 and np.allclose(r.json["value"], Tr(-1, 0, 0))
+
+
+@pytest.mark.parametrize("line", [
+    "trans 1 2", "rot w 30", "rot z abc", "chain 'rot(z,90'", "chain 'spin(z,90)'", "chain 'fixed:rot(n,30)'",
+    "apply '[1 0; 0 1]' 1,2,3", "frame complete '[? 0; 1 ?; 0]'", "frame solve 'A*X = B'",
+    "frame solve 'A*X' --let A=I", "coords cylindrical 1 2", "point 1,2", "chain 'rot(z,90)' --default sideways",
+])
+def test_malformed_input_is_exit_2_one_line(cli, line):
+    r = cli(line)
+    assert r.code == 2, (line, r.code, r.err)
+    assert r.err.count("\n") == 1 and "Traceback" not in r.err
+
+
+def test_negative_numbers_are_values_not_options(cli):
+    assert np.allclose(ok(cli("trans -4 -2 0 --json"))["value"], Tr(-4, -2, 0))
+    assert np.allclose(ok(cli("apply I -3,5,-5 --json"))["value"], [-3, 5, -5])
+    assert np.allclose(ok(cli("rot z -90 --json"))["value"], Rz(-90 * D))
+
+
+def test_rad_and_units(cli):
+    assert np.allclose(ok(cli("rot z 0.5 --rad --json"))["value"], Rz(0.5))
+    assert np.allclose(ok(cli("rot z 0.5rad --json"))["value"], Rz(0.5))
+    a = ok(cli("axis-angle '[0 -1 0; 1 0 0; 0 0 1]' --rad --json"))
+    assert a["value"][0]["value"]["angle"] == pytest.approx(np.pi / 2) and a["value"][0]["unit"] == "rad"
+
+
+def test_macedonian_labels(cli):
+    r = cli("--lang mk coords spherical --inverse 4,8,5")
+    assert r.code == 0 and "сферни координати" in r.out
+    r = cli("frame complete '[? 0 ? 7; 1/2 ? ? 4; ? 1 0 9; 0 0 0 1]' --lang mk")
+    assert "левоориентиран" in r.out
+
+
+def test_stdin_and_json_round_trip(cli):
+    m = cli("rot x 30 --json").out
+    r = ok(cli("inverse - --json", stdin=m))
+    assert np.allclose(r["value"], Rx(-30 * D))
+
+
+def test_frame_check_report(cli):
+    r = cli("frame check '[0 0 -1 5; 1 0 0 3; 0 -1 0 6; 0 0 0 1]' --json")
+    assert r.code == 0 and r.json["meta"]["valid"]
+    r = cli("frame check '[1 0 0 0; 0 2 0 0; 0 0 1 0; 0 0 0 1]'")
+    assert r.code == 3 and "not a valid frame" in r.err
