@@ -239,6 +239,8 @@ class Parser:
                 add = mul = None
             elif _starts_operand(t):
                 prev = self.toks[self.i - 1]
+                if self._unit_at(self.i - 1) is not None:
+                    raise self.unexpected(t)
                 raise perr(f"implicit multiplication: write {prev.text}*{t.text}", t.line, t.col)
             else:
                 break
@@ -365,8 +367,9 @@ class Parser:
                     raise self.unexpected(t)
             after_comma = False
             self.units_in_group = False
-            rows[-1].append(self.item())
-            self.entries += 1
+            item = self.item()
+            rows[-1].append(item)
+            self.entries += not isinstance(item, ListVal)
             if self.entries > LIMITS.max_entries:
                 raise LimitError(f"more than {LIMITS.max_entries} entries")
         self.in_list, self.units_in_group = saved

@@ -27,7 +27,12 @@ def read_input(text: str) -> str:
     """``-`` reads stdin, ``@path`` reads a file (both at most LIMITS.max_input); else ``text``."""
     limit = LIMITS.max_input
     if text == "-":
-        data = sys.stdin.read(limit + 1)
+        if sys.stdin is None:
+            raise InputError("cannot read standard input: there is none")
+        try:
+            data = sys.stdin.read(limit + 1)
+        except UnicodeDecodeError:
+            raise InputError("cannot read standard input: not UTF-8 text") from None
         if len(data) > limit:
             raise LimitError(f"input from stdin larger than {limit} characters")
         return data
@@ -109,6 +114,8 @@ def _jgrid(value: Any) -> list[list[float]]:
     if not isinstance(value, list) or not value:
         raise InputError("expected a list of numbers in the JSON value")
     if all(not isinstance(v, list) for v in value):
+        if len(value) > LIMITS.max_entries:
+            raise LimitError(f"more than {LIMITS.max_entries} entries")
         return [[_jnum(v) for v in value]]
     rows = []
     for r in value:
@@ -116,6 +123,7 @@ def _jgrid(value: Any) -> list[list[float]]:
             raise InputError("expected a matrix (list of rows of numbers) in the JSON value")
         rows.append([_jnum(v) for v in r])
     _check_ragged(rows)
+    _check_size(rows)
     return rows
 
 
@@ -151,9 +159,14 @@ def _grid(rows: list[list]) -> list[list[Node]]:
     else:
         raise perr("cannot mix numbers and lists", lists[0].line, lists[0].col)
     _check_ragged(grid)
+    if len(grid) > 1:
+        _check_size(grid)
+    return grid
+
+
+def _check_size(grid: list[list]) -> None:
     if len(grid) > LIMITS.max_dim or len(grid[0]) > LIMITS.max_dim:
         raise LimitError(f"matrix larger than {LIMITS.max_dim}×{LIMITS.max_dim}")
-    return grid
 
 
 def _as_vector(grid: list[list]) -> list:
@@ -276,14 +289,28 @@ def parse_angles(text: str, *, rad: bool = False, n: int | Iterable[int] | None 
 
 # ---------------------------------------------------------------- vectors and matrices
 
+def _python_grid(value: Any) -> list[list]:
+    if isinstance(value, (list, tuple)) and value and all(isinstance(r, (list, tuple)) for r in value):
+        rows = [list(r) for r in value]
+    elif isinstance(value, (list, tuple)):
+        rows = [list(value)]
+    elif isinstance(value, np.ndarray) and value.ndim in (1, 2):
+        rows = value.reshape(1, -1).tolist() if value.ndim == 1 else value.tolist()
+    else:
+        raise InputError(f"expected text or a list of numbers, got {type(value).__name__}")
+    if not rows or not rows[0]:
+        raise InputError("empty list")
+    for r in rows:
+        for x in r:
+            if not (isinstance(x, str) or _is_number(x)):
+                raise InputError(f"expected a number or text, got {type(x).__name__}")
+    _check_ragged(rows)
+    return rows
+
+
 def _from_python(value: Any) -> list[list]:
     """Numbers / strings / nested lists (TOML arrays) -> a grid of floats."""
-    arr = np.asarray(value, dtype=object)
-    if arr.ndim == 1:
-        arr = arr.reshape(1, -1)
-    if arr.ndim != 2 or arr.size == 0:
-        raise InputError("expected a vector or matrix (list of numbers)")
-    return [[parse_scalar(x) for x in row] for row in arr.tolist()]
+    return [[parse_scalar(x) for x in row] for row in _python_grid(value)]
 
 
 def parse_vector(text: str, *, n: int | Iterable[int] | None = None) -> np.ndarray:
@@ -320,6 +347,7 @@ def parse_matrix(text: str, *, shape=None) -> np.ndarray:
             grid = _jgrid(obj["value"])
         else:
             grid = [[evaluate(x) for x in row] for row in _grid(parse_rows(s))]
+    _check_size(grid)
     m = np.array(grid, dtype=float)
     _check_shape(m.shape[0], m.shape[1], shape)
     return m
@@ -329,6 +357,13 @@ def parse_matrix_exact(text: str, *, shape=None):
     """Like :func:`parse_matrix` but a ``sympy.Matrix`` built from the AST (0.5 -> 1/2)."""
     import sympy
 
+    if not isinstance(text, str):
+        rows = [[x if isinstance(x, str) else repr(float(x)) for x in r]
+                for r in _python_grid(text)]
+        rows = [[parse_scalar(x, exact=True) for x in r] for r in rows]
+        _check_size(rows)
+        _check_shape(len(rows), len(rows[0]), shape)
+        return sympy.Matrix(rows)
     s = _text(text, LIMITS.max_input)
     obj = _json_obj(s)
     if obj is not None:
@@ -342,6 +377,7 @@ def parse_matrix_exact(text: str, *, shape=None):
             for x in row:
                 evaluate(x)   # domain and overflow checks before sympy sees anything
         rows = [[to_sympy(x) for x in row] for row in grid]
+    _check_size(rows)
     _check_shape(len(rows), len(rows[0]), shape)
     return sympy.Matrix(rows)
 
