@@ -272,15 +272,25 @@ def deadline(seconds: float = ANSWER_SECONDS) -> Iterator[None]:
     Elsewhere (threads, Windows) the parser's own size bounds are the only limit.
     """
     usable = (seconds and seconds > 0 and hasattr(signal, "setitimer")
-              and threading.current_thread() is threading.main_thread()
-              and signal.getitimer(signal.ITIMER_REAL)[0] == 0)
+              and threading.current_thread() is threading.main_thread())
     if not usable:
         yield
+        return
+    import time
+
+    outer = signal.getitimer(signal.ITIMER_REAL)[0]
+    if outer and outer <= seconds:
+        # an enclosing bound is tighter: run under it
+        try:
+            yield
+        except _Timeout:
+            raise LimitError(i18n.t("ans.time", s=seconds)) from None
         return
 
     def on_alarm(signum, frame):
         raise _Timeout()
 
+    start = time.monotonic()
     old = signal.signal(signal.SIGALRM, on_alarm)
     signal.setitimer(signal.ITIMER_REAL, seconds)
     try:
@@ -290,6 +300,8 @@ def deadline(seconds: float = ANSWER_SECONDS) -> Iterator[None]:
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
+        if outer:
+            signal.setitimer(signal.ITIMER_REAL, max(outer - (time.monotonic() - start), 1e-3))
 
 
 i18n.register({
@@ -317,3 +329,85 @@ i18n.register({
     "ans.did_you_mean": {"en": "Did you mean {key!r}?", "mk": "Дали мислевте на {key!r}?"},
     "ans.time": {"en": "time limit of {s} s exceeded", "mk": "надминато временско ограничување од {s} s"},
 })
+
+
+# ---------------------------------------------------------------- writing (robocalc key)
+
+_BARE = set("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-")
+
+
+def _toml_key(k: str) -> str:
+    return k if k and set(k) <= _BARE else _toml_str(k)
+
+
+def _toml_str(s: str) -> str:
+    out = ['"']
+    for ch in s:
+        if ch == '"':
+            out.append('\\"')
+        elif ch == "\\":
+            out.append("\\\\")
+        elif ch == "\n":
+            out.append("\\n")
+        elif ch == "\t":
+            out.append("\\t")
+        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
+            out.append(f"\\u{ord(ch):04x}")
+        else:
+            out.append(ch)
+    out.append('"')
+    return "".join(out)
+
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            raise ValueError("non-finite value in an answer file")
+        return repr(v)
+    if isinstance(v, str):
+        return _toml_str(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{ " + ", ".join(f"{_toml_key(str(k))} = {_toml_value(x)}" for k, x in v.items()) + " }"
+    raise TypeError(f"cannot write {type(v).__name__} to TOML")
+
+
+def dump_answer_file(answers: dict[str, dict[str, Any]], student: dict[str, str] | None = None,
+                     header: list[str] | None = None) -> str:
+    """Deterministic TOML text of an answer file (the order of ``answers`` is kept)."""
+    lines = [f"# {h}" if h else "#" for h in (header or [])]
+    if lines:
+        lines.append("")
+    if student:
+        lines.append("[student]")
+        lines += [f"{_toml_key(k)} = {_toml_str(str(v))}" for k, v in student.items()]
+        lines.append("")
+    for eid, parts in answers.items():
+        lines.append(f"[answers.{_toml_key(eid)}]")
+        lines += [f"{_toml_key(pid)} = {_toml_value(v)}" for pid, v in parts.items()]
+        lines.append("")
+    return "\n".join(lines).rstrip("\n") + "\n"
+
+
+def write_atomic(path: str | Path, data: str | bytes) -> None:
+    """Write ``path`` through a temporary file in the same directory and ``os.replace``."""
+    import os
+    import tempfile
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(raw)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise

@@ -182,6 +182,8 @@ def parse(kind: str, raw: Any, ctx: Ctx) -> Any:
         return float(_finite(p.parse_angle(_text(raw), rad=_unit(ctx) == "rad")))
     if kind in ("angles", "joints"):
         return np.asarray(_finite(p.parse_angles(_text(raw), rad=_unit(ctx) == "rad")), dtype=float)
+    if kind == "vector" and ctx.opt("joint_types"):
+        return _parse_joints(raw, ctx)
     if kind in ("vector", "polynomial", "quaternion"):
         v = np.asarray(_finite(p.parse_vector(_text(raw))), dtype=float)
         return v.ravel()
@@ -198,11 +200,9 @@ def parse(kind: str, raw: Any, ctx: Ctx) -> Any:
     if kind == "yesno":
         return _parse_yesno(raw)
     if kind == "symbolic":
-        from robocalc.checker import symbolic
-        return symbolic.parse(_text(raw), ctx)
+        return parse_symbolic(raw, ctx)
     if kind == "symbolic_matrix":
-        from robocalc.checker import symbolic
-        return symbolic.parse_matrix(raw, ctx)
+        return parse_symbolic_matrix(raw, ctx)
     raise AnswerError(i18n.t("chk.unknown_kind", kind=kind))
 
 
@@ -222,6 +222,22 @@ def _parse_yesno(raw: Any) -> bool:
     raise AnswerError(i18n.t("chk.yesno"))
 
 
+def joint_types(ctx: Ctx) -> str:
+    return str(ctx.opt("joint_types", "") or "").upper()
+
+
+def _parse_joints(raw: Any, ctx: Ctx) -> np.ndarray:
+    """A joint tuple: R entries are angles (radians inside), P entries lengths."""
+    p = _parsing()
+    rad = _unit(ctx) == "rad"
+    v = np.asarray(_finite(p.parse_angles(raw if isinstance(raw, (list, tuple)) else _text(raw), rad=rad)),
+                   dtype=float)
+    for i, jt in enumerate(joint_types(ctx)[: v.size]):
+        if jt == "P" and not rad:
+            v[i] = math.degrees(v[i])
+    return v
+
+
 def _parse_axis_angle(raw: Any, ctx: Ctx):
     p = _parsing()
     rad = _unit(ctx) == "rad"
@@ -231,11 +247,9 @@ def _parse_axis_angle(raw: Any, ctx: Ctx):
         k = p.parse_vector(_text(raw["axis"]))
         ang_raw = raw["angle"]
     elif isinstance(raw, str):
-        i = raw.rfind("]")
-        if i < 0 or "," not in raw[i:]:
-            raise AnswerError(i18n.t("chk.axis_angle_form"))
-        k = p.parse_vector(raw[: i + 1])
-        ang_raw = raw[i + 1:].lstrip().lstrip(",")
+        k, theta = p.parse_axis_angle(_text(raw), rad=rad)
+        k = np.asarray(_finite(k), dtype=float).ravel()
+        return k, float(_finite(theta))
     else:
         raise AnswerError(i18n.t("chk.axis_angle_form"))
     k = np.asarray(_finite(k), dtype=float).ravel()
@@ -324,8 +338,9 @@ def cmp_integer(s: int, t: int, ctx: Ctx) -> Verdict:
 
 def angle_tol(ctx: Ctx) -> float:
     """Absolute angle tolerance in radians (``angle`` in degrees; else ``atol`` in the part's unit)."""
-    if ctx.tol("angle", -1) >= 0:
-        return math.radians(ctx.tol("angle", ANGLE_TOL_DEG))
+    for name in ("deg", "angle"):
+        if ctx.tol(name, -1) >= 0:
+            return math.radians(ctx.tol(name, ANGLE_TOL_DEG))
     a = ctx.tol("atol", -1)
     if a >= 0:
         return a if _unit(ctx) == "rad" else math.radians(a)
@@ -333,7 +348,8 @@ def angle_tol(ctx: Ctx) -> float:
 
 
 def rot_tol(ctx: Ctx) -> float:
-    return math.radians(ctx.tol("rot", ROT_TOL_DEG))
+    """Geodesic tolerance (radians): ``rot`` or ``deg`` (degrees), default 0.25°."""
+    return math.radians(ctx.tol("rot", ctx.tol("deg", ROT_TOL_DEG)))
 
 
 def angle_close(s: float, t: float, ctx: Ctx) -> tuple[bool, float, float]:
@@ -376,6 +392,8 @@ def _entry_verdict(s: np.ndarray, t: np.ndarray, ctx: Ctx, names: list[str]) -> 
 
 
 def cmp_vector(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
+    if joint_types(ctx):
+        return cmp_joints(s, t, ctx)
     s, t = np.asarray(s, float).ravel(), np.asarray(t, float).ravel()
     if s.shape != t.shape:
         return invalid(i18n.t("chk.shape", want=str(t.size), got=str(s.size)), code="shape")
@@ -409,7 +427,13 @@ def _rotation_check(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
         v = Verdict("incorrect", 0.0, i18n.t("chk.reflection", det=num(det)), code="R.left_handed",
                     details={"metric": "det R", "error": det, "threshold": 0.0, "near_miss": False})
         return v
-    olim = ctx.tol("ortho", ORTHO_TOL)
+    explicit_atol = ctx.tol("atol", -1)
+    if explicit_atol >= 0:
+        # the part states the printed precision of entries: entries that close pass (book rounding)
+        err, thr, bad = _entries(s, t, ctx)
+        if not bad.any():
+            return numeric(True, "max |Δ|", float(err.max()), float(thr.flat[int(np.argmax(err))]))
+    olim = ctx.tol("ortho", max(ORTHO_TOL, 3 * max(explicit_atol, 0.0)))
     if ortho > olim:
         return Verdict("incorrect", 0.0,
                        i18n.t("chk.not_rotation", err=num(ortho), thr=num(olim)), code="R.not_orthonormal",
@@ -503,6 +527,7 @@ def cmp_joints(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
     if s.shape != t.shape:
         return invalid(i18n.t("chk.shape", want=str(t.size), got=str(s.size)), code="shape")
     pris = {int(i) - 1 for i in (ctx.opt("prismatic", []) or [])}
+    pris |= {i for i, jt in enumerate(joint_types(ctx)) if jt == "P"}
     d = _wrap(s - t)
     thr = np.full(t.shape, angle_tol(ctx))
     for i in pris:
@@ -557,7 +582,11 @@ def cmp_axis_angle(s, t, ctx: Ctx) -> Verdict:
     v = numeric(ang <= thr * (1 + 1e-12), "∠(Rot(k,θ), R_key)", ang, thr, fmt=deg)
     if n > 1e-9 and abs(n - 1) > 1e-2:
         v.hint = i18n.t("chk.not_unit_k", n=num(n))
-    if not v.ok and isinstance(ctx.raw, dict) and not has_unit(ctx.raw.get("angle")):
+    if isinstance(ctx.raw, dict):
+        ang_raw = ctx.raw.get("angle")
+    else:
+        ang_raw = ctx.raw[ctx.raw.rfind("]") + 1:] if isinstance(ctx.raw, str) else None
+    if not v.ok and ang_raw is not None and not has_unit(ang_raw):
         alt = math.degrees(th) if _unit(ctx) == "deg" else math.radians(th)
         if geodesic(rodrigues(tk, tth), rodrigues(k, alt)) <= thr:
             v.hint = i18n.t("chk.looks_rad" if _unit(ctx) == "deg" else "chk.looks_deg")
@@ -584,7 +613,7 @@ def cmp_polynomial(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
 
 
 def cmp_choice(s: str, t: str, ctx: Ctx) -> Verdict:
-    choices = [str(c).strip().casefold() for c in (ctx.opt("choices", []) or [])]
+    choices = [str(c).strip().casefold() for c in (ctx.opt("choices", []) or [])]   # list or {id: text}
     if choices and s not in choices:
         return invalid(i18n.t("chk.not_a_choice", got=s, choices=", ".join(choices)), code="choice")
     ok = s == str(t).strip().casefold()
@@ -680,14 +709,242 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     return v
 
 
+# ---- symbolic expressions: equivalence by evaluation at seeded random points
+
+SYM_POINTS = 12
+_SPECIAL = (0.0, math.pi / 2, -math.pi / 2, math.pi)
+
+
+def _canon(name: str, shorthand: bool) -> str | None:
+    if not shorthand:
+        return name
+    from robocalc.parsing.shorthand import canonical
+    c = canonical(name)
+    return c if isinstance(c, str) else None
+
+
+def _sym_domains(ctx: Ctx) -> dict[str, Any]:
+    """{canonical name: [lo, hi] | "angle" | "length" ...} declared by the part."""
+    shorthand = bool(ctx.opt("shorthand", True))
+    v = ctx.opt("variables", None)
+    out: dict[str, Any] = {}
+    if isinstance(v, dict):
+        items = v.items()
+    elif isinstance(v, (list, tuple)):
+        items = ((n, None) for n in v)
+    else:
+        return out
+    for name, dom in items:
+        c = _canon(str(name), shorthand)
+        if c:
+            out[c] = dom
+    return out
+
+
+def _sym_resolver(ctx: Ctx):
+    doms = _sym_domains(ctx)
+    return sorted(doms) if doms else None
+
+
+def _sym_node(text: str, ctx: Ctx):
+    p = _parsing()
+    return p.parse_expr(text, symbols=_sym_resolver(ctx), shorthand=bool(ctx.opt("shorthand", True)))
+
+
+def parse_symbolic(raw: Any, ctx: Ctx):
+    if isinstance(raw, (int, float)) and not isinstance(raw, bool):
+        raw = _text(raw)
+    if not isinstance(raw, str):
+        raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
+    return _sym_node(_text(raw), ctx)
+
+
+def parse_symbolic_matrix(raw: Any, ctx: Ctx) -> list[list[Any]]:
+    if isinstance(raw, str):
+        from robocalc.parsing.expr import parse_rows, symbol_resolver
+        from robocalc.parsing.nodes import ListVal
+
+        resolve = symbol_resolver(_sym_resolver(ctx), bool(ctx.opt("shorthand", True)))
+        rows = parse_rows(_text(raw), resolve)
+        if len(rows) == 1 and all(isinstance(x, ListVal) for x in rows[0]):
+            rows = [x.rows[0] if len(x.rows) == 1 else sum(x.rows, []) for x in rows[0]]
+        if any(isinstance(x, ListVal) for r in rows for x in r):
+            raise AnswerError(i18n.t("chk.sym_matrix_form"))
+        grid = rows
+    elif isinstance(raw, (list, tuple)):
+        rows = [r if isinstance(r, (list, tuple)) else [r] for r in raw]
+        grid = [[parse_symbolic(x, ctx) for x in r] for r in rows]
+    else:
+        raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
+    if not grid or len({len(r) for r in grid}) != 1:
+        raise AnswerError(i18n.t("chk.ragged"))
+    return [list(r) for r in grid]
+
+
+def _domain(name: str, dom: Any) -> tuple[float, float, bool]:
+    """(lo, hi, is_angle) of a variable."""
+    if isinstance(dom, (list, tuple)) and len(dom) == 2:
+        lo, hi = float(dom[0]), float(dom[1])
+        return lo, hi, False
+    kind = str(dom).lower() if isinstance(dom, str) else ""
+    if kind == "angle" or (not kind and re.fullmatch(r"(theta|alpha|phi|psi|beta|gamma)\d*", name)):
+        return -math.pi, math.pi, True
+    if kind in ("length", "mass", "positive") or (not kind and re.fullmatch(r"[lLdamr]\d*|m\d*", name)):
+        return 0.2, 2.0, False
+    return -2.0, 2.0, False
+
+
+def _points(names: list[str], doms: dict[str, Any], n: int, seed: int, round_: int) -> dict[str, np.ndarray]:
+    rng = np.random.default_rng([seed, round_])
+    env = {}
+    for j, name in enumerate(names):
+        lo, hi, is_angle = _domain(name, doms.get(name))
+        if is_angle:
+            # one point per quadrant per angle (stratified), then a few special angles
+            q = (np.arange(n) + j) % 4
+            x = -math.pi + (q + rng.random(n)) * (math.pi / 2)
+            if round_ == 0 and n > 8:
+                x[-len(_SPECIAL):] = np.roll(_SPECIAL, j)
+        else:
+            x = lo + (hi - lo) * rng.random(n)
+        env[name] = x
+    return env
+
+
+def _seed(ctx: Ctx) -> int:
+    import zlib
+    pid = f"{getattr(ctx.part, 'id', '')}:{getattr(ctx.part, 'kind', '')}"
+    return zlib.crc32(pid.encode())
+
+
+def _eval(node, env, n):
+    p = _parsing()
+    v = p.evaluate(node, env, strict=False)
+    return np.broadcast_to(np.asarray(v, dtype=float), (n,))
+
+
+def _sym_compare_values(pairs: list[tuple[Any, Any]], ctx: Ctx):
+    """Evaluate (student, key) node pairs at shared points: per pair (ok, bad_info) or None (undecided)."""
+    p = _parsing()
+    names = sorted(set().union(*[p.free_symbols(a) | p.free_symbols(b) for a, b in pairs]) if pairs else set())
+    doms = _sym_domains(ctx)
+    rtol = ctx.tol("sym", 1e-8)
+    need = int(ctx.opt("samples", SYM_POINTS))
+    results = []
+    for a, b in pairs:
+        results.append({"ok": 0, "bad": None, "mismatch": None})
+    done = [False] * len(pairs)
+    for rnd in range(10):
+        env = _points(names, doms, need, _seed(ctx), rnd)
+        for k, (a, b) in enumerate(pairs):
+            if done[k]:
+                continue
+            sv, tv = _eval(a, env, need), _eval(b, env, need)
+            valid = np.isfinite(tv)
+            bad_dom = valid & ~np.isfinite(sv)
+            if bad_dom.any():
+                i = int(np.flatnonzero(bad_dom)[0])
+                results[k]["mismatch"] = ({nm: float(env[nm][i]) for nm in names}, float(tv[i]))
+                done[k] = True
+                continue
+            diff = np.abs(sv - tv)
+            off = valid & (diff > rtol * (1 + np.abs(tv)))
+            if off.any():
+                i = int(np.flatnonzero(off)[0])
+                pi_off = bool(np.all(np.abs(np.abs(sv[off] - tv[off]) - math.pi) < 1e-6))
+                results[k]["bad"] = ({nm: float(env[nm][i]) for nm in names}, float(sv[i]), float(tv[i]),
+                                     pi_off)
+                done[k] = True
+                continue
+            results[k]["ok"] += int(valid.sum())
+            if results[k]["ok"] >= need:
+                done[k] = True
+        if all(done):
+            break
+    return results, need
+
+
+def _at(point: dict[str, float]) -> str:
+    return ", ".join(f"{k} = {num(v)}" for k, v in point.items()) or "—"
+
+
+def _sym_verdict(r: dict, need: int, ctx: Ctx) -> Verdict:
+    if r["mismatch"] is not None:
+        pt, tv = r["mismatch"]
+        return Verdict("incorrect", 0.0, i18n.t("chk.sym_domain", at=_at(pt), want=num(tv)),
+                       code="sym.domain", details={"metric": "points", "error": 1, "threshold": 0,
+                                                   "near_miss": False, "counterexample": pt})
+    if r["bad"] is not None:
+        pt, sv, tv, pi_off = r["bad"]
+        reveal = not bool(ctx.opt("hide_key", False))
+        msg = i18n.t("chk.sym_counter", at=_at(pt), got=num(sv), want=num(tv) if reveal else "…")
+        v = Verdict("incorrect", 0.0, msg, details={"metric": "|Δ| at a sample point", "error": abs(sv - tv),
+                                                     "threshold": ctx.tol("sym", 1e-8) * (1 + abs(tv)),
+                                                     "near_miss": False, "counterexample": pt})
+        if pi_off:
+            v.hint, v.code = i18n.t("chk.sym_atan"), "angle.atan"
+        return v
+    if r["ok"] < need:
+        return Verdict("undecided", 0.0, i18n.t("chk.sym_points", n=r["ok"], need=need), code="sym.points")
+    return Verdict("correct", 1.0, i18n.t("chk.sym_equiv", n=need),
+                   details={"metric": "points", "error": 0, "threshold": 0, "near_miss": False})
+
+
+def _key_node(t: Any, ctx: Ctx):
+    if isinstance(t, str):
+        return _sym_node(t, Ctx(ctx.part, None))     # the key may use every declared name
+    return t
+
+
+def _prove(a, b, seconds: float) -> bool | None:
+    """Optional sympy proof of a − b = 0 within ``seconds`` (None = could not decide)."""
+    from robocalc.checker.answers import deadline
+    from robocalc.errors import LimitError
+    try:
+        with deadline(seconds):
+            import sympy
+            p = _parsing()
+            d = sympy.simplify(sympy.trigsimp(sympy.expand_trig(p.to_sympy(a) - p.to_sympy(b))))
+            return bool(d == 0) or None
+    except (LimitError, RecursionError, TypeError, ValueError, InputError):
+        return None
+
+
 def _symbolic(s, t, ctx):
-    from robocalc.checker import symbolic
-    return symbolic.compare(s, t, ctx)
+    tn = _key_node(t, ctx)
+    res, need = _sym_compare_values([(s, tn)], ctx)
+    v = _sym_verdict(res[0], need, ctx)
+    if v.ok and ctx.opt("prove", False):
+        if _prove(s, tn, float(ctx.opt("prove_seconds", 2.0))):
+            v.message = i18n.t("chk.sym_proved")
+    return v
 
 
 def _symbolic_matrix(s, t, ctx):
-    from robocalc.checker import symbolic
-    return symbolic.compare_matrix(s, t, ctx)
+    tn = [[_key_node(x, ctx) for x in row] for row in t]
+    shape_t = (len(tn), len(tn[0]) if tn else 0)
+    shape_s = (len(s), len(s[0]) if s else 0)
+    if shape_s != shape_t:
+        return invalid(i18n.t("chk.shape", want=f"{shape_t[0]}×{shape_t[1]}", got=f"{shape_s[0]}×{shape_s[1]}"),
+                       code="shape")
+    pairs = [(s[i][j], tn[i][j]) for i in range(shape_t[0]) for j in range(shape_t[1])]
+    res, need = _sym_compare_values(pairs, ctx)
+    verdicts = [_sym_verdict(r, need, ctx) for r in res]
+    names = _matrix_names(shape_t)
+    wrong = [names[k] for k, v in enumerate(verdicts) if v.status == "incorrect"]
+    undecided = [names[k] for k, v in enumerate(verdicts) if v.status == "undecided"]
+    details = {"metric": "entries", "error": len(wrong), "threshold": 0, "near_miss": False,
+               "entries": wrong}
+    if wrong:
+        first = next(v for v in verdicts if v.status == "incorrect")
+        msg = i18n.t("chk.wrong_entries", entries=", ".join(wrong[:8]), n=len(wrong), total=len(pairs))
+        msg += f" — {names[[v.status for v in verdicts].index('incorrect')]}: {first.message}"
+        details["counterexample"] = first.details.get("counterexample")
+        return Verdict("incorrect", 0.0, msg, hint=first.hint, code=first.code or "sym.entries", details=details)
+    if undecided:
+        return Verdict("undecided", 0.0, i18n.t("chk.sym_points", n=0, need=need) + f" ({', '.join(undecided)})",
+                       code="sym.points", details=details)
+    return Verdict("correct", 1.0, i18n.t("chk.sym_equiv", n=need) + f" ({len(pairs)})", details=details)
 
 
 _COMPARE: dict[str, Callable[[Any, Any, Ctx], Verdict]] = {
@@ -782,7 +1039,72 @@ i18n.register({
     "chk.set_missing": {"en": "missing: {names}", "mk": "недостасува: {names}"},
     "chk.set_extra": {"en": "{n} given solution(s) match no branch", "mk": "{n} дадени решенија не одговараат на ниедна гранка"},
     "chk.set_item": {"en": "solution {i}", "mk": "решение {i}"},
+    "chk.sym_matrix_form": {"en": "a matrix of expressions: [c1 -s1; s1 c1] or an array of rows of strings",
+                            "mk": "матрица од изрази: [c1 -s1; s1 c1] или низа редици од текстови"},
+    "chk.ragged": {"en": "rows of different lengths", "mk": "редици со различна должина"},
+    "chk.sym_domain": {"en": "undefined at {at}, where the expected value is {want}",
+                       "mk": "недефинирано во {at}, каде очекуваната вредност е {want}"},
+    "chk.sym_counter": {"en": "not equivalent: at {at} yours = {got}, expected {want}",
+                        "mk": "не е еквивалентно: во {at} вашиот = {got}, очекувано {want}"},
+    "chk.sym_atan": {"en": "off by π where the angle is in another quadrant: use atan2",
+                     "mk": "разлика π во друг квадрант: користете atan2"},
+    "chk.sym_points": {"en": "undecided: only {n} of {need} sample points are valid",
+                       "mk": "неодлучено: само {n} од {need} точки се валидни"},
+    "chk.sym_equiv": {"en": "equivalent (numerically, {n} points)", "mk": "еквивалентно (нумерички, {n} точки)"},
+    "chk.sym_proved": {"en": "equivalent (proved)", "mk": "еквивалентно (докажано)"},
     "chk.limit": {"en": "input beyond a safety bound: {msg}", "mk": "влезот ја надминува безбедносната граница: {msg}"},
     "chk.fix_format": {"en": "fix the format of this answer and check again",
                        "mk": "поправете го форматот на одговорот и проверете повторно"},
 })
+
+
+# ---------------------------------------------------------------- key values as answers
+
+def _g(x: float) -> str:
+    x = float(x)
+    s = f"{x:.15g}"
+    return "0" if s in ("-0", "0") else s
+
+
+def _vec_text(v) -> str:
+    return "[" + ", ".join(_g(x) for x in np.asarray(v, float).ravel()) + "]"
+
+
+def key_to_raw(kind: str, value: Any, part: Any) -> Any:
+    """A key value written as an answer (calculator syntax, full precision) — ``robocalc key``."""
+    ctx = Ctx(part, None)
+    rad = _unit(ctx) == "rad"
+    ang = (lambda x: _g(x)) if rad else (lambda x: _g(math.degrees(x)))
+    if kind == "scalar":
+        return _g(value)
+    if kind == "integer":
+        return int(value)
+    if kind == "angle":
+        return ang(value)
+    if kind in ("angles", "joints"):
+        return "[" + ", ".join(ang(x) for x in np.asarray(value, float).ravel()) + "]"
+    if kind == "vector" and joint_types(ctx):
+        jt = joint_types(ctx)
+        vals = np.asarray(value, float).ravel()
+        return "[" + ", ".join(_g(x) if i < len(jt) and jt[i] == "P" else ang(x)
+                               for i, x in enumerate(vals)) + "]"
+    if kind in ("vector", "polynomial", "quaternion"):
+        return _vec_text(value)
+    if kind in ("matrix", "rotation", "transform"):
+        m = np.atleast_2d(np.asarray(value, float))
+        return "[" + ", ".join(_vec_text(r) for r in m) + "]"
+    if kind == "axis_angle":
+        k, th = value
+        return {"axis": _vec_text(k), "angle": ang(th)}
+    if kind == "solution_set":
+        el = str(ctx.opt("element", "vector"))
+        return [key_to_raw(el, v, part) for v in value]
+    if kind == "choice":
+        return str(value)
+    if kind == "yesno":
+        return "yes" if value else "no"
+    if kind == "symbolic":
+        return str(value)
+    if kind == "symbolic_matrix":
+        return [[str(x) for x in row] for row in value]
+    raise AnswerError(i18n.t("chk.unknown_kind", kind=kind))

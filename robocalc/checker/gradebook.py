@@ -1,0 +1,181 @@
+"""Batch grading: many answer files -> a gradebook (CSV, JSON Lines, Markdown reports).
+
+Deterministic: files are graded in sorted path order (in parallel across processes, results
+kept in that order), no timestamps are written, and every file is replaced atomically, so a
+rerun gives byte-identical output. An unreadable or hostile file becomes an ``invalid`` row.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import re
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+from robocalc import i18n
+from robocalc.checker.answers import write_atomic
+from robocalc.checker.verdict import status_label
+
+ANSWER_SUFFIXES = (".toml", ".json")
+
+
+def collect(paths: Iterable[str]) -> list[str]:
+    """Answer files named or found (recursively) in the directories named, sorted, unique."""
+    from robocalc.errors import InputError
+
+    out: set[str] = set()
+    for p in paths:
+        pp = Path(p)
+        if pp.is_dir():
+            out.update(str(f) for f in pp.rglob("*") if f.is_file() and f.suffix.lower() in ANSWER_SUFFIXES)
+        elif pp.exists() or p == "-":
+            out.add(str(pp) if p != "-" else "-")
+        else:
+            raise InputError(i18n.t("gb.no_such", path=p))
+    return sorted(out)
+
+
+# ---------------------------------------------------------------- grading (one process each)
+
+_worker_bank = None
+
+
+def _init(root: str | None, lang: str | None) -> None:
+    global _worker_bank
+    from robocalc.checker.bank import load_bank
+
+    i18n.set_lang(lang)
+    _worker_bank = load_bank(root)
+
+
+def grade_path(path: str, bank=None) -> dict[str, Any]:
+    """Grade one file into a plain dict (never raises for a bad file)."""
+    from robocalc.checker.answers import load_submission
+    from robocalc.checker.grading import grade_submission
+
+    bank = bank if bank is not None else _worker_bank
+    sub = load_submission(path, bank)
+    try:
+        res = grade_submission(sub, bank)
+    except Exception as e:  # a file that trips the engine is reported, the batch goes on
+        from robocalc.checker.grading import SubmissionResult
+        res = SubmissionResult(path, sub.student_id, sub.student_name, error=f"{type(e).__name__}: {e}")
+    return res.to_dict()
+
+
+def _grade_in_worker(path: str) -> dict[str, Any]:
+    return grade_path(path)
+
+
+def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None = None,
+                progress: Callable[[int], None] | None = None) -> list[dict[str, Any]]:
+    """Grade ``paths`` (in this order) on ``jobs`` processes (default: all cores)."""
+    from robocalc.checker.bank import load_bank
+
+    jobs = max(1, jobs or os.cpu_count() or 1)
+    lang = i18n.get_lang()
+    out: list[dict[str, Any]] = []
+    if jobs == 1 or len(paths) < 2 * jobs:
+        bank = load_bank(root)
+        for p in paths:
+            out.append(grade_path(p, bank))
+            if progress:
+                progress(1)
+        return out
+    chunk = max(1, len(paths) // (jobs * 8))
+    with ProcessPoolExecutor(max_workers=jobs, initializer=_init, initargs=(root, lang)) as ex:
+        for r in ex.map(_grade_in_worker, paths, chunksize=chunk):
+            out.append(r)
+            if progress:
+                progress(1)
+    return out
+
+
+# ---------------------------------------------------------------- outputs
+
+def _score(x: float) -> str:
+    s = f"{x:.4f}".rstrip("0").rstrip(".")
+    return "0" if s in ("", "-0") else s
+
+
+def csv_text(results: list[dict[str, Any]], columns: list[str]) -> str:
+    """One row per submission: student, name, file, status, a score per exercise.part, totals."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["student", "name", "file", "status", *columns, "total", "max", "percent", "error"])
+    for r in results:
+        scores = {f"{p['exercise']}.{p['part']}": p["score"] for p in r["parts"]}
+        maxs = sum(p["points"] for p in r["parts"]) if r["parts"] else 0.0
+        pct = 100.0 * r["score"] / maxs if maxs else 0.0
+        w.writerow([r["student"], r["name"], r["file"], r["status"],
+                    *[_score(scores.get(c, 0.0)) for c in columns],
+                    _score(r["score"]), _score(r["max"]), _score(pct), r.get("error", "")])
+    return buf.getvalue()
+
+
+def jsonl_text(results: list[dict[str, Any]]) -> str:
+    return "".join(json.dumps(r, ensure_ascii=False, sort_keys=True) + "\n" for r in results)
+
+
+def report_markdown(r: dict[str, Any]) -> str:
+    """A student's feedback report: one section per exercise, a line per part."""
+    lines = [f"# {i18n.t('gb.report')}: {r['student']}" + (f" ({r['name']})" if r["name"] else ""), ""]
+    lines.append(f"- {i18n.t('gb.file')}: `{r['file']}`")
+    lines.append(f"- {i18n.t('gb.total')}: {_score(r['score'])} / {_score(r['max'])}")
+    if r.get("error"):
+        lines.append(f"- {status_label('invalid')}: {r['error']}")
+    for w in r.get("warnings", []):
+        lines.append(f"- {i18n.t('warning')}: {w}")
+    current = None
+    for p in r["parts"]:
+        if p["exercise"] != current:
+            current = p["exercise"]
+            lines += ["", f"## {current}", ""]
+        line = f"- **{p['part']}** — {status_label(p['status'])} ({_score(p['score'])}): {p['message']}"
+        if p.get("hint"):
+            line += f" — *{p['hint']}*"
+        lines.append(line)
+    return "\n".join(lines) + "\n"
+
+
+def _safe_name(s: str) -> str:
+    s = re.sub(r"[^A-Za-z0-9._-]+", "_", s).strip("._") or "student"
+    return s[:80]
+
+
+def report_names(results: list[dict[str, Any]]) -> list[str]:
+    """File names of the reports: the answer file's stem, made unique in order."""
+    seen: dict[str, int] = {}
+    names = []
+    for r in results:
+        base = _safe_name(Path(r["file"]).stem if r["file"] != "-" else r["student"])
+        n = seen.get(base, 0)
+        seen[base] = n + 1
+        names.append(f"{base}.md" if n == 0 else f"{base}-{n + 1}.md")
+    return names
+
+
+def write_outputs(results: list[dict[str, Any]], columns: list[str], *, out: str | None,
+                  jsonl: str | None = None, reports: str | None = None) -> str | None:
+    """Write the gradebook files (atomically); returns the CSV text if ``out`` is None."""
+    text = csv_text(results, columns)
+    if out:
+        write_atomic(out, text)
+    if jsonl:
+        write_atomic(jsonl, jsonl_text(results))
+    if reports:
+        for r, name in zip(results, report_names(results)):
+            write_atomic(Path(reports) / name, report_markdown(r))
+    return None if out else text
+
+
+i18n.register({
+    "gb.no_such": {"en": "{path}: no such file or directory", "mk": "{path}: нема таква датотека или папка"},
+    "gb.report": {"en": "Feedback", "mk": "Повратна информација"},
+    "gb.file": {"en": "file", "mk": "датотека"},
+    "gb.total": {"en": "total", "mk": "вкупно"},
+})
