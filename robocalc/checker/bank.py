@@ -305,7 +305,10 @@ def _resolve_ref(value: Any, exercise: Exercise, overrides: dict[str, Any] | Non
             return Computed(value)
         if ref not in exercise.given:
             raise InputError(f"{exercise.id}: {value!r} names no given value")
-        return exercise.given[ref]
+        g = exercise.given[ref]
+        if isinstance(g, dict) and "op" in g:      # a derived given value: computed data
+            return _resolve_ref(g, exercise, None, None, ())
+        return g
     if isinstance(value, list):
         return [_resolve_ref(v, exercise, overrides, done, stack) for v in value]
     if isinstance(value, dict):
@@ -363,7 +366,7 @@ def _named_values(exercise: Exercise, part: Part, field_name: str,
     out: dict[str, Any] = {}
     for name, spec in (part.options.get(field_name) or {}).items():
         if "op" in spec:
-            out[name] = evaluate_spec(exercise, spec, overrides, {}, (part.id,))
+            out[name] = evaluate_spec(exercise, spec, overrides, {}, ())   # may use "$parts.<own id>"
         else:
             out[name] = operations.literal(part.kind, _resolve_ref(spec["value"], exercise, overrides, {}, ()),
                                            part.options)
@@ -420,6 +423,12 @@ def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
     seen: set[str] = set()
     if check_ops:
         from robocalc.checker import operations
+
+        for name, g in ex.given.items():
+            for call in _nested_calls(g):
+                problems.extend(f"given {name}: {msg}"
+                                for msg in operations.check_call(call["op"], call.get("args", {})))
+            _check_refs(ex, g, f"given {name}", "value", problems)
     for p in ex.parts:
         where = f"part {p.id}"
         if p.id in seen:

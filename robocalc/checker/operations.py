@@ -532,13 +532,14 @@ def _pose_orientation_angles(T, system, seq, axes="moving", force=False):
     """Angles of R_orient = R_posᵀ·R, T = T_pos·R_orient (§2.7.3), e.g. Ex. 2.20 (θ1 = θ1' − α).
 
     For every position branch, every orientation branch (position branch 1 first)."""
-    from robocalc.core import euler, pose
+    from robocalc.core import coordinates, euler
 
-    T = np.asarray(T, dtype=float).copy()
-    T[:3, :3] = _rotation_part(T, force)
+    T = np.asarray(T, dtype=float)
+    R = _rotation_part(T, force)
     out = []
-    for s in pose.decompose_pose(T, system, tol=1e-6):
-        out.extend(euler.matrix_to_angles(s.meta["orientation"], seq, axes))
+    for s in coordinates.inverse(system, T[:3, 3]):
+        Rp = coordinates.orientation_part(system, s.values)
+        out.extend(euler.matrix_to_angles(Rp.T @ R, seq, axes))
     return out
 
 
@@ -566,3 +567,186 @@ def _quat_conj(q):
     from robocalc.core import quaternion
 
     return quaternion.conjugate(q)
+
+
+# ---------------------------------------------------------------- small helpers for typical mistakes
+
+@op("angle.add", angle="angle", delta="angle")
+def _angle_add(angle, delta):
+    """θ + Δ wrapped to (−180°, 180°] (e.g. the atan-instead-of-atan2 mistake, θ ± 180°)."""
+    from robocalc.core.solutions import wrap_angle
+
+    return float(wrap_angle(angle + delta))
+
+
+@op("angles.add", angles="angles", delta="angles")
+def _angles_add(angles, delta):
+    """Each angle plus its Δ, wrapped to (−180°, 180°]."""
+    from robocalc.core.solutions import wrap_angle
+
+    return np.asarray(wrap_angle(np.asarray(angles) + np.asarray(delta)), dtype=float)
+
+
+
+@op("symbolic.euler_matrix", seq="str", names="strings")
+def _symbolic_euler(seq, names):
+    """R = R1(φ)·R2(θ)·R3(ψ) about moving axes, symbolic (2.110, 2.115, 2.123, 2.135), as rows of
+    text in calculator syntax. The elementary matrices are those of (2.44)–(2.46); sympy is
+    imported here only."""
+    import sympy
+
+    from robocalc.core.euler import _check_seq
+
+    seq = _check_seq(seq, "moving")
+    if len(names) != 3:
+        raise InputError("three angle names are needed")
+
+    def R(axis, t):
+        c, s = sympy.cos(t), sympy.sin(t)
+        i = "xyz".index(axis)
+        M = sympy.eye(3)
+        j, k = (i + 1) % 3, (i + 2) % 3
+        M[j, j], M[j, k], M[k, j], M[k, k] = c, -s, s, c
+        return M
+
+    syms = [sympy.Symbol(n, real=True) for n in names]
+    M = R(seq[0], syms[0]) * R(seq[1], syms[1]) * R(seq[2], syms[2])
+    return [[str(sympy.expand(M[i, k])) for k in range(3)] for i in range(3)]
+
+
+# ---------------------------------------------------------------- robots: D-H, FK, IK (§2.8–2.9)
+
+def _joint_values(robot, q: Any) -> np.ndarray:
+    """Joint values: revolute entries are angles (bare numbers = degrees), prismatic are lengths."""
+    if isinstance(q, Computed):
+        return np.asarray(q.value, dtype=float)
+    if isinstance(q, str):
+        q = [x for x in q.strip().strip("[]").replace(";", ",").split(",") if x.strip()]
+    if len(q) != robot.n:
+        raise InputError(f"{robot.name} has {robot.n} joints, got {len(q)} value(s)")
+    return np.array([_angle(v) if j.revolute else _scalar(v) for v, j in zip(q, robot.joints)])
+
+
+@op("robot.fk", robot="robot", q="raw")
+def _robot_fk(robot, q):
+    """⁰T_n = A_1(q_1)·…·A_n(q_n) (2.190)/(2.195)."""
+    return robot.fk(_joint_values(robot, q))
+
+
+def _canonical_symbols(M):
+    """sympy matrix -> rows of text with the parser's canonical names (θ1 -> theta1, L2 -> l2)."""
+    import sympy
+
+    from robocalc.parsing.shorthand import canonical
+
+    subs = {}
+    for s in M.free_symbols:
+        c = canonical(s.name)
+        if isinstance(c, str) and c != s.name:
+            subs[s] = sympy.Symbol(c, real=True)
+    M = M.xreplace(subs)
+    return [[str(M[i, k]) for k in range(M.shape[1])] for i in range(M.shape[0])]
+
+
+@op("robot.fk_symbolic", robot="robot", params="any?", upto="int?")
+def _robot_fk_symbolic(robot, params=None, upto=None):
+    """⁰T_n with symbolic joint variables and lengths (2.197, 2.199, 2.202, 2.204), as text rows
+    in calculator syntax (theta1, d3, l2 ...). ``params`` fixes some lengths (e.g. a5 = 0)."""
+    from robocalc.core import symbolic
+
+    p = {k: _scalar(v) for k, v in (params or {}).items()}
+    M = symbolic.symbolic_fk(robot, params=p, upto=upto)
+    return _canonical_symbols(M)
+
+
+@op("robot.link_symbolic", robot="robot", i="int", params="any?")
+def _robot_link_symbolic(robot, i, params=None):
+    """A_i with its joint variable as a symbol (2.189), text rows."""
+    from robocalc.core import symbolic
+
+    p = {k: _scalar(v) for k, v in (params or {}).items()}
+    links = symbolic.symbolic_links(robot, params=p)
+    if not 1 <= i <= len(links):
+        raise InputError(f"{robot.name} has links 1..{len(links)}")
+    return _canonical_symbols(links[i - 1])
+
+
+@op("robot.partial_symbolic", robot="robot", first="int", last="int?", params="any?", subs="any?",
+    rotation="bool?")
+def _robot_partial_symbolic(robot, first, last=None, params=None, subs=None, rotation=False):
+    """A_first·…·A_last, symbolic, in the book's merged form (C234 ...): e.g. A2·…·A6, the right
+    side of (2.227), or the wrist ³R₆ of (2.218) with ``rotation``. ``subs`` sets joint
+    variables to angles ({theta5 = 0})."""
+    from dataclasses import replace
+
+    import sympy
+
+    from robocalc.core import symbolic
+
+    last = last or robot.n
+    if not 1 <= first <= last <= robot.n:
+        raise InputError(f"{robot.name} has links 1..{robot.n}")
+    sub = replace(robot, joints=[replace(j) for j in robot.joints[first - 1:last]], base=None, tool=None)
+    p = {k: _scalar(v) for k, v in (params or {}).items()}
+    M = symbolic.symbolic_fk(sub, params=p)
+    if subs:
+        from robocalc.parsing.shorthand import canonical
+
+        table = {}
+        for s in M.free_symbols:
+            c = canonical(s.name)
+            if isinstance(c, str) and c in subs:
+                table[s] = sympy.nsimplify(_angle(subs[c]) / math.pi) * sympy.pi
+        M = M.xreplace(table)
+    if rotation:
+        M = M[:3, :3]
+    return _canonical_symbols(M)
+
+
+@op("ik.solve", solutions=True, robot="robot", target="any", phi="angle?", min_d="scalar?")
+def _ik_solve(robot, target, phi=None, min_d=None):
+    """Every IK branch (§2.9), each verified by FK; ``target`` a 4x4 pose or a point.
+    ``min_d`` drops branches whose prismatic joints are shorter (e.g. d3 ≥ 0)."""
+    from robocalc.core import ik
+
+    T = target if isinstance(target, np.ndarray) else _matrix(target)
+    if T.ndim == 2 and T.shape[0] == 1:          # a point written as a row "[x, y]"
+        T = T.ravel()
+    sols = ik.solve_ik(robot, T, phi=phi, method="analytic")
+    if min_d is not None:
+        pris = [i for i, j in enumerate(robot.joints) if not j.revolute]
+        sols = [s for s in sols if all(s.values[i] >= min_d - 1e-12 for i in pris)]
+    return sols
+
+
+# ---------------------------------------------------------------- chapter 1: reach of a 2-link arm
+
+@op("workspace.reach_interval", l1="scalar", l2="scalar")
+def _reach(l1, l2):
+    """[|l1 − l2|, l1 + l2]: distances a 2-link arm without joint limits reaches (§1.12)."""
+    return np.array([abs(l1 - l2), l1 + l2])
+
+
+@op("workspace.reaches_point", l1="scalar", l2="scalar", distance="scalar")
+def _reaches(l1, l2, distance):
+    """Whether a point at ``distance`` from the shoulder is in the annulus (§1.12)."""
+    lo, hi = _reach(l1, l2)
+    return bool(lo - 1e-12 <= distance <= hi + 1e-12)
+
+
+@op("workspace.highest_on_plane", l1="scalar", l2="scalar", offset="scalar", top="scalar")
+def _highest_on_plane(l1, l2, offset, top):
+    """Highest reachable height (relative to the shoulder) on a vertical plane ``offset`` away
+    whose top edge is at height ``top``: the annulus |l1 − l2| ≤ √(offset² + y²) ≤ l1 + l2."""
+    lo, hi = _reach(l1, l2)
+    if offset > hi:
+        raise InputError("the plane is out of reach")
+    y_in = math.sqrt(max(lo * lo - offset * offset, 0.0))    # |y| ≥ y_in
+    y_out = math.sqrt(hi * hi - offset * offset)             # |y| ≤ y_out
+    if top >= y_in:
+        return float(min(top, y_out))
+    if top >= -y_in:
+        return -y_in
+    if top >= -y_out:
+        return float(top)
+    raise InputError("no point of the plane is reachable")
