@@ -165,3 +165,18 @@ def test_limits_are_configurable(monkeypatch):
 def test_odd_characters(text):
     with pytest.raises(ParseError):
         parse_scalar(text)
+
+
+def test_recursion_never_escapes_even_with_a_raised_depth_limit(monkeypatch):
+    monkeypatch.setattr(LIMITS, "max_depth", 10 ** 9)
+    for text in ("(" * 20_000 + "1" + ")" * 20_000, "-" * 20_000 + "1", "2^" * 20_000 + "2"):
+        with pytest.raises(LimitError):
+            parse_scalar(text)
+        with pytest.raises(LimitError):
+            parse_expr(text)
+
+
+@pytest.mark.parametrize("text", ["tan(10^300*pi/2 + pi/2)", "cot(10^20*pi)"])
+def test_exact_poles_are_domain_errors(text):
+    with pytest.raises(InputError, match="math domain error"):
+        parse_scalar(text, exact=True)

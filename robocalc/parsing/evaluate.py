@@ -53,7 +53,10 @@ def evaluate(node: Node, env: Mapping[str, Any] | None = None, *, strict: bool =
     """
     env = {} if env is None else env
     with np.errstate(all="ignore"):
-        v = _ev(node, env, strict)
+        try:
+            v = _ev(node, env, strict)
+        except RecursionError:
+            raise LimitError("expression nested too deeply") from None
     if isinstance(v, np.ndarray) and v.ndim == 0:
         return float(v)
     if isinstance(v, np.generic):
@@ -269,4 +272,17 @@ def to_sympy(node: Node):
             return v * sympy.pi / 180 if n.unit == "deg" else v
         raise TypeError(f"not an expression node: {n!r}")  # pragma: no cover
 
-    return go(node)
+    try:
+        return go(node)
+    except RecursionError:
+        raise LimitError("expression nested too deeply") from None
+
+
+def check_exact(value, line: int = 1, col: int = 1):
+    """``value`` if it is a finite real sympy number (no zoo, nan, oo, I), else DomainError."""
+    import sympy
+
+    if value.has(sympy.zoo, sympy.nan, sympy.oo, sympy.I) or value.is_extended_real is False:
+        raise DomainError("math domain error: the exact value is not a finite real number",
+                          line, col)
+    return value

@@ -392,7 +392,10 @@ def parse_node(text: str, resolve: Resolver = numeric_resolver, *, angle: bool =
     p = Parser(text, resolve, angle=angle)
     if p.cur.kind == "end":
         raise perr("empty input", p.cur.line, p.cur.col)
-    node = p.expr(0)
+    try:
+        node = p.expr(0)
+    except RecursionError:   # only if LIMITS.max_depth was raised too far
+        raise LimitError("nesting too deep") from None
     p.expect_end()
     return node
 
@@ -402,7 +405,10 @@ def parse_rows(text: str, resolve: Resolver = numeric_resolver, *, angle: bool =
     p = Parser(text, resolve, angle=angle)
     if p.cur.kind == "end":
         raise perr("empty input", p.cur.line, p.cur.col)
-    rows = p.list_body(None)
+    try:
+        rows = p.list_body(None)
+    except RecursionError:
+        raise LimitError("nesting too deep") from None
     if len(rows) == 1 and len(rows[0]) == 1 and isinstance(rows[0][0], ListVal):
         rows = rows[0][0].rows
     return rows

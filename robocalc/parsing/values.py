@@ -11,7 +11,8 @@ from typing import Any, Iterable
 import numpy as np
 
 from robocalc.errors import InputError, LimitError
-from robocalc.parsing.evaluate import evaluate, exact_number, has_unit, rad_dim, to_sympy
+from robocalc.parsing.evaluate import (check_exact, evaluate, exact_number, has_unit, rad_dim,
+                                       to_sympy)
 from robocalc.parsing.expr import parse_node, parse_rows
 from robocalc.parsing.lexer import perr
 from robocalc.parsing.limits import LIMITS
@@ -225,14 +226,18 @@ def parse_scalar(text: str, *, exact: bool = False):
         return _jnum(v)
     node = parse_node(s)
     value = evaluate(node)
-    return to_sympy(node) if exact else float(value)
+    return _exact(node) if exact else float(value)
+
+
+def _exact(node: Node):
+    return check_exact(to_sympy(node), node.line, node.col)
 
 
 def _angle(node: Node, rad: bool, exact: bool):
     value = float(evaluate(node))
     degrees = not (rad or has_unit(node) or rad_dim(node) != 0)
     if exact:
-        e = to_sympy(node)
+        e = _exact(node)
         if degrees:
             import sympy
 
@@ -376,7 +381,7 @@ def parse_matrix_exact(text: str, *, shape=None):
         for row in grid:
             for x in row:
                 evaluate(x)   # domain and overflow checks before sympy sees anything
-        rows = [[to_sympy(x) for x in row] for row in grid]
+        rows = [[_exact(x) for x in row] for row in grid]
     _check_size(rows)
     _check_shape(len(rows), len(rows[0]), shape)
     return sympy.Matrix(rows)
