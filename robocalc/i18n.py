@@ -57,6 +57,8 @@ register({
     "result": {"en": "Result", "mk": "Резултат"},
     "solution": {"en": "solution", "mk": "решение"},
     "solutions": {"en": "Solutions", "mk": "Решенија"},
+    "n_solutions_1": {"en": "1 solution", "mk": "1 решение"},
+    "n_solutions": {"en": "{n} solutions", "mk": "{n} решенија"},
     "branch": {"en": "branch", "mk": "гранка"},
     "note": {"en": "note", "mk": "забелешка"},
     "internal": {"en": "internal error (please report): {msg}",

@@ -224,7 +224,9 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
         out.append(Text(f"{title}: {body}" if title else body))
     elif r.kind == "solutions":
         head = title or i18n.t("solutions")
-        out.append(Text(f"{head} ({len(r.value)})", style="bold"))
+        n = len(r.value)
+        count = i18n.t("n_solutions_1") if n == 1 else i18n.t("n_solutions", n=n)
+        out.append(Text(f"{head} — {count}", style="bold"))
         for i, sol in enumerate(r.value, 1):
             label = sol.title or f"{i18n.t('solution')} {i}"
             sub = Result(**{**sol.__dict__, "title": f"[{i}] {label}"})
