@@ -343,3 +343,25 @@ def test_frame_check_report(cli):
     assert r.code == 0 and r.json["meta"]["valid"]
     r = cli("frame check '[1 0 0 0; 0 2 0 0; 0 0 1 0; 0 0 0 1]'")
     assert r.code == 3 and "not a valid frame" in r.err
+
+
+# ---------------------------------------------------------------- the documented commands run
+
+def _doc_commands(path):
+    import pathlib
+    import re
+    text = (pathlib.Path(__file__).resolve().parent.parent / path).read_text(encoding="utf-8")
+    return [c[len("robocalc "):] for c in re.findall(r"`(robocalc [^`]*)`", text) if "..." not in c]
+
+
+@pytest.mark.parametrize("line", _doc_commands("docs/commands/ch2a.md"))
+def test_commands_doc_examples_run(cli, line):
+    r = cli(line)
+    assert r.code == 0, (line, r.err)
+
+
+@pytest.mark.parametrize("line", _doc_commands("docs/errata/ch2a.md"))
+def test_errata_commands_run(cli, line):
+    r = cli(line)
+    # `frame check` of the book's left-handed (2.26) is meant to exit 3
+    assert r.code == (3 if line.startswith("frame check") else 0), (line, r.err)
