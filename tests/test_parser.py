@@ -96,8 +96,13 @@ SPELLINGS = [
     ("vector", "[[1],[2],[3]]", [1, 2, 3]),
     ("vector", '{"kind": "point", "title": "p", "value": [5, 7, 4], "notes": [], "meta": {}}',
      [5, 7, 4]),
+    ("vector", "(5, 7, 4)", [5, 7, 4]),
+    ("vector", "[(1+2) 3]", [3, 3]),
+    ("scalar", "√3/2", S3 / 2),
+    ("scalar", "2*√(4)", 4.0),
     # matrices
     ("matrix", "[[1,0],[0,1]]", [[1, 0], [0, 1]]),
+    ("matrix", "[(1, 0), (0, 1)]", [[1, 0], [0, 1]]),
     ("matrix", "[1 0; 0 1]", [[1, 0], [0, 1]]),
     ("matrix", "[1, 0; 0, 1]", [[1, 0], [0, 1]]),
     ("matrix", "[1 0;0 1;]", [[1, 0], [0, 1]]),
@@ -402,6 +407,11 @@ ERRORS = [
     (parse_vector, "[1 2)]", "unexpected ')' at column 5"),
     (parse_matrix, "[1 2; 3 4]\n[5 6; 7 x]", "unknown name 'x' at line 2, column 9"),
     (parse_angle, "deg", "unit 'deg' without a number at column 1"),
+    (parse_angle, "30deg 45", "unexpected '45' at column 7"),
+    (parse_scalar, "(1,2)", "unexpected ',' at column 3"),
+    (parse_vector, "(1, 2]", "unexpected ']' at column 6"),
+    (parse_scalar, "сos(0)",
+     "unexpected character 'с' at column 1 (a Cyrillic letter: type names in Latin letters)"),
 ]
 
 

@@ -27,6 +27,7 @@ UNITS = {"deg": "deg", "degree": "deg", "degrees": "deg",
 
 _ADD, _MUL, _UNARY, _POW = 10, 20, 25, 30
 _CLOSERS = (")", "]", ",", ";")
+_CLOSE = {"[": "]", "(": ")"}
 
 # A name resolver turns an identifier token into a node (or raises ParseError).
 Resolver = Callable[[Token], Node]
@@ -135,8 +136,10 @@ class Parser:
         if t.kind == "end":
             return perr("unexpected end of input", t.line, t.col)
         hint = None
+        before = self.toks[self.i - 2] if self.i > 1 else None
         if t.text == "," and self.i > 0 and self.toks[self.i - 1].kind == "num" and not t.sp \
-                and self.toks[self.i + 1].kind == "num" and not self.toks[self.i + 1].sp:
+                and self.toks[self.i + 1].kind == "num" and not self.toks[self.i + 1].sp \
+                and not (before is not None and before.text in ("(", "[", ",")):
             hint = f"use a decimal point: {self.toks[self.i - 1].text}.{self.toks[self.i + 1].text}"
         return perr(f"unexpected '{t.text}'", t.line, t.col, hint)
 
@@ -260,6 +263,9 @@ class Parser:
                 self.advance()
                 operand = self.expr(_UNARY)
                 return Neg(operand, t.line, t.col) if t.text == "-" else operand
+            if t.text == "√":
+                self.advance()
+                return Call("sqrt", [self.expr(_POW)], t.line, t.col)
             if t.text == "[":
                 raise perr("unexpected '[' (a list is not allowed here)", t.line, t.col)
         raise self.unexpected(t)
@@ -338,12 +344,12 @@ class Parser:
             t = self.cur
             if t.kind == "end":
                 if open_ is not None:
-                    raise perr("unclosed '['", open_.line, open_.col)
+                    raise perr(f"unclosed '{open_.text}'", open_.line, open_.col)
                 if after_comma:
                     raise self.unexpected(t)
                 break
-            if t.kind == "op" and t.text == "]":
-                if open_ is None or after_comma:
+            if t.kind == "op" and t.text in ("]", ")"):
+                if open_ is None or after_comma or t.text != _CLOSE[open_.text]:
                     raise self.unexpected(t)
                 self.advance()
                 break
@@ -375,9 +381,26 @@ class Parser:
         self.in_list, self.units_in_group = saved
         return [r for r in rows if r]
 
+    def _is_tuple(self, j: int) -> bool:
+        """Is the '(' at ``j`` a tuple like ``(5, 7, 4)`` (a comma at its own level)?"""
+        depth = 0
+        for t in self.toks[j:]:
+            if t.kind == "op":
+                if t.text in "([":
+                    depth += 1
+                elif t.text in ")]":
+                    depth -= 1
+                    if depth == 0:
+                        return False
+                elif t.text == "," and depth == 1:
+                    return True
+            elif t.kind == "end":
+                return False
+        return False
+
     def item(self):
         t = self.cur
-        if t.kind == "op" and t.text == "[":
+        if t.kind == "op" and (t.text == "[" or (t.text == "(" and self._is_tuple(self.i))):
             self._enter(t)
             self.advance()
             try:

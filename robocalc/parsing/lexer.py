@@ -24,7 +24,7 @@ _TOKEN = re.compile(
     r"(?P<ws>[ \n]+)"
     r"|(?P<num>(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)"
     r"|(?P<name>[A-Za-z\u0370-\u03ff][A-Za-z0-9_\u0370-\u03ff\u0307\u0308]*)"
-    r"|(?P<op>\*\*|[-+*/^()\[\],;°])"
+    r"|(?P<op>\*\*|[-+*/^()\[\],;°√])"
 )
 
 
@@ -79,7 +79,8 @@ def tokenize(text: str) -> list[Token]:
             if ch == "." and prev is not None and not sp and (
                     prev.kind == "name" or prev.text in (")", "]")):
                 raise perr("attribute access is not allowed", line, col)
-            raise perr(f"unexpected character {ch!r}", line, col)
+            hint = "a Cyrillic letter: type names in Latin letters" if "\u0400" <= ch <= "\u04ff" else None
+            raise perr(f"unexpected character {ch!r}", line, col, hint)
         kind = m.lastgroup
         s = m.group()
         end = m.end()
