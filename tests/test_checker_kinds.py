@@ -1,0 +1,342 @@
+"""Answer kinds: every comparison, its explained verdict, and the student-text parsing."""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+import pytest
+
+from robocalc.checker import kinds
+from robocalc.checker.bank import Part
+from robocalc.checker.verdict import STATUSES, Verdict
+from robocalc.core.euler import angles_to_matrix, matrix_to_angles
+
+
+def P(kind, *, tolerance=None, labels=None, **options):
+    return Part(id="a", kind=kind, prompt={}, key_spec={"value": 0}, tolerance=tolerance or {},
+                labels=labels or [], options=options)
+
+
+def grade(kind, raw, key, **opts) -> Verdict:
+    return kinds.grade_value(kind, raw, key, kinds.Ctx(P(kind, **opts), raw))
+
+
+def Rz(deg):
+    return angles_to_matrix(np.radians([deg, 0, 0]), "zyz", "moving")
+
+
+def T_of(R, p):
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, p
+    return T
+
+
+def mat_text(M, digits=6):
+    return "[" + "; ".join(" ".join(f"{x:.{digits}f}" for x in row) for row in np.asarray(M)) + "]"
+
+
+# ---------------------------------------------------------------- verdict model
+
+def test_statuses_are_exactly_the_six():
+    assert STATUSES == ("correct", "partial", "incorrect", "invalid", "missing", "undecided")
+
+
+def test_verdict_details_have_metric_error_threshold_near_miss():
+    v = grade("scalar", "0.5032", 0.5)
+    assert v.status == "incorrect"
+    assert set(v.details) >= {"metric", "error", "threshold", "near_miss"}
+    assert v.details["near_miss"] is True
+    assert v.message == "|Δ| = 3.2e-3 > 2.5e-3"
+
+
+# ---------------------------------------------------------------- scalar (B1, B2)
+
+def test_scalar_accepts_expressions_and_tolerance_boundary():
+    assert grade("scalar", "sqrt(3)/2", math.sqrt(3) / 2).ok
+    assert grade("scalar", "0.866", math.sqrt(3) / 2).ok
+    # exactly at max(atol, rtol·|t|) is accepted; just beyond is not
+    assert grade("scalar", "1.001", 1.0, tolerance={"atol": 1e-3, "rtol": 0}).ok
+    assert not grade("scalar", "1.0011", 1.0, tolerance={"atol": 1e-3, "rtol": 0}).ok
+    assert grade("scalar", "205", 200.0, tolerance={"atol": 1e-3, "rtol": 0.025}).ok
+    assert grade("scalar", "1e-17", 0.0).ok           # near-zero key vs a computed zero
+
+
+def test_scalar_rounded_answers_and_too_few_sig_figs():
+    tol = {"atol": 1e-9, "rtol": 1e-4}
+    v = grade("scalar", "0.00298", 0.0029809, tolerance=tol)
+    assert v.ok and "correctly rounded to 5 decimals" in v.message
+    v = grade("scalar", "0.003", 0.0029809, tolerance=tol)
+    assert v.status == "incorrect" and v.hint == "give at least 3 significant figures"
+
+
+def test_scalar_text_is_kept_1200_vs_12():
+    assert kinds.precision_of("1.200") == (3, 4)
+    assert kinds.precision_of("1.2") == (1, 2)
+    assert kinds.precision_of("2.98e-3") == (5, 3)
+
+
+def test_integer_kind():
+    assert grade("integer", "6", 6).ok
+    assert grade("integer", 6, 6).ok
+    assert grade("integer", "5", 6).status == "incorrect"
+    assert grade("integer", "2.5", 6).status == "invalid"
+
+
+# ---------------------------------------------------------------- angles (C1, C2)
+
+@pytest.mark.parametrize("raw,key,tol", [("359.95", -0.05, 0.1), ("190", -170, 0.1), ("180.2", -179.9, 0.5),
+                                         ("pi/6", 30, 0.1), ("30deg", 30, 0.1), ("0.5236rad", 30, 0.1)])
+def test_angle_modulo_360(raw, key, tol):
+    assert grade("angle", raw, math.radians(key), tolerance={"deg": tol}).ok
+
+
+def test_angle_tolerance_is_absolute_not_relative():
+    v = grade("angle", "300.2", math.radians(300))
+    assert v.status == "incorrect" and "0.1°" in v.message
+
+
+def test_angle_looks_like_radians_and_degrees():
+    v = grade("angle", "0.5236", math.radians(30))
+    assert v.code == "unit.radians" and "looks like radians" in v.hint
+    v = grade("angle", "30", math.radians(30), unit="rad")
+    assert v.code == "unit.degrees" and "looks like degrees" in v.hint
+    # an explicit unit wins: no "looks like" hint, but the factor is still named
+    v = grade("angle", "0.5236deg", math.radians(30))
+    assert "looks like" not in v.hint and v.code == "unit.radians"
+
+
+# ---------------------------------------------------------------- vectors and matrices
+
+def test_vector_names_offending_entries():
+    v = grade("vector", "[1, 2.5, 3]", np.array([1.0, 2, 3]))
+    assert v.status == "incorrect" and "wrong: 2 (1 of 3)" in v.message
+    assert v.details["entries"] == ["2"]
+    assert grade("vector", "[1 2]", np.array([1.0, 2, 3])).status == "invalid"
+
+
+def test_matrix_per_entry_and_shape():
+    key = np.array([[1.0, 2], [3, 4]])
+    assert grade("matrix", "[1 2; 3 4]", key).ok
+    assert grade("matrix", [[1, 2], [3, 4]], key).ok            # TOML nested arrays
+    v = grade("matrix", "[1 2; 3 5]", key)
+    assert v.details["entries"] == ["(2,2)"] and "(2,2)" in v.message
+    v = grade("matrix", "[1 2 0; 3 4 0]", key)
+    assert v.status == "invalid" and "2×2" in v.message and "2×3" in v.message
+
+
+# ---------------------------------------------------------------- rotations and transforms (C3, C4)
+
+def test_rotation_rounded_passes_reflection_and_non_orthonormal_explained():
+    R = Rz(30)
+    assert grade("rotation", mat_text(R, 3), R).ok
+    bad = R.copy()
+    bad[:, 0] *= -1
+    v = grade("rotation", mat_text(bad), R)
+    assert v.status == "incorrect" and "reflection" in v.message and v.code == "R.left_handed"
+    v = grade("rotation", mat_text(2 * R), R)
+    assert "not a rotation" in v.message
+
+
+def test_transform_parts_and_3x4():
+    T = T_of(Rz(30), [1, 2, 3])
+    assert grade("transform", mat_text(T), T).ok
+    v = grade("transform", mat_text(T[:3]), T)
+    assert v.status == "invalid" and "[0 0 0 1]" in v.message
+    T2 = T.copy()
+    T2[3] = [0, 0, 1, 1]
+    assert "last row" in grade("transform", mat_text(T2), T).message
+    T3 = T.copy()
+    T3[:3, 3] = [1, 2, 4]
+    v = grade("transform", mat_text(T3), T)
+    assert v.status == "partial" and v.score == 0.5 and "position" in v.hint
+
+
+# ---------------------------------------------------------------- angle triples (C5)
+
+def test_angles_both_branches_through_the_rotation():
+    t = np.radians([30, 45, 60])
+    R = angles_to_matrix(t, "zyz", "moving")
+    for sol in matrix_to_angles(R, "zyz", "moving"):
+        raw = "[" + ", ".join(f"{x:.6f}" for x in np.degrees(sol.values)) + "]"
+        assert grade("angles", raw, t, convention="zyz").ok
+
+
+def test_angles_gimbal_family_any_member():
+    t = np.radians([10, 90, 20])      # RPY pitch 90°: only φ − η... is determined
+    R = angles_to_matrix(t, "zyx", "moving")
+    sol = matrix_to_angles(R, "zyx", "moving")[0]
+    raw = "[" + ", ".join(f"{x:.6f}" for x in np.degrees(sol.values)) + "]"
+    assert grade("angles", raw, t, convention="rpy").ok
+    shifted = np.degrees(t) + np.array([25, 0, 25])    # φ and η moved together
+    assert grade("angles", "[" + ", ".join(map(str, shifted)) + "]", t, convention="rpy").ok
+
+
+def test_angles_other_convention_is_named():
+    t = np.radians([30, 45, 60])
+    R = angles_to_matrix(t, "zyz", "moving")
+    s = np.degrees(matrix_to_angles(R, "zyx", "moving")[0].values)
+    v = grade("angles", "[" + ", ".join(f"{x:.6f}" for x in s) + "]", t, convention="zyz")
+    assert v.status == "incorrect" and v.code == "angles.convention" and "ZYX" in v.hint
+
+
+def test_joint_angles_without_convention_mod_360():
+    t = np.radians([10, -20, 30])
+    assert grade("angles", "[370, -20, 30]", t).ok
+    assert grade("angles", "[10, 20, 30]", t).details["entries"] == ["2"]
+
+
+# ---------------------------------------------------------------- quaternion, axis-angle (C6, C7)
+
+def test_quaternion_sign_order_conjugate():
+    q = np.array([math.cos(math.pi / 8), 0, 0, math.sin(math.pi / 8)])
+    assert grade("quaternion", "[0.92388, 0, 0, 0.382683]", q).ok
+    assert grade("quaternion", "[-0.92388, 0, 0, -0.382683]", q).ok
+    assert grade("quaternion", "[0, 0, 0.382683, 0.92388]", q).code == "Q.scalar_last"
+    assert grade("quaternion", "[0.92388, 0, 0, -0.382683]", q).code == "Q.conjugate"
+    v = grade("quaternion", "[1.84776, 0, 0, 0.765367]", q)
+    assert v.ok and "not a unit quaternion" in v.hint
+
+
+@pytest.mark.parametrize("raw", ["[0,0,1], 90deg", "[0,0,-1], -90deg", "[0,0,1], 450deg",
+                                 {"axis": "[0, 0, 1]", "angle": "90"}])
+def test_axis_angle_equivalences(raw):
+    assert grade("axis_angle", raw, (np.array([0.0, 0, 1]), math.pi / 2)).ok
+
+
+def test_axis_angle_theta_zero_any_axis_and_pi_either_sign():
+    assert grade("axis_angle", "[1,0,0], 0deg", (np.array([0.0, 0, 1]), 0.0)).ok
+    assert grade("axis_angle", "[0,0,-1], 180deg", (np.array([0.0, 0, 1]), math.pi)).ok
+    assert grade("axis_angle", "[0,0,1], -90deg", (np.array([0.0, 0, 1]), math.pi / 2)).code == "K.opposite"
+
+
+# ---------------------------------------------------------------- solution sets (D1, D2)
+
+def test_solution_set_any_order_and_missing_branch_named():
+    key = [np.radians([10, 20, 30]), np.radians([190, -20, 210]), np.radians([0, 0, 0]), np.radians([90, 0, 0])]
+    labels = ["elbow up", "elbow down", "home", "turned"]
+    v = grade("solution_set", ["[90, 0, 0]", "[10, 20, 30]"], key, element="angles", labels=labels)
+    assert v.status == "partial" and v.score == 0.5
+    assert "elbow down" in v.hint and "home" in v.hint
+    assert "190" not in v.hint                       # the missing value is not revealed
+    v = grade("solution_set", ["[190, -20, 210]", "[10, 20, 30]", "[0,0,0]", "[90,0,0]"], key, element="angles")
+    assert v.ok
+
+
+def test_solution_set_extras_cost_credit_and_duplicates_count_once():
+    key = [np.array([1.0, 0]), np.array([0.0, 1])]
+    v = grade("solution_set", ["[1, 0]", "[0, 1]", "[5, 5]"], key, element="vector")
+    assert v.status == "partial" and abs(v.score - 2 / 3) < 1e-9
+    v = grade("solution_set", ["[1, 0]", "[1, 0]"], key, element="vector")
+    assert v.score == 0.5
+
+
+def test_optimal_matching_beats_greedy():
+    # student 0 matches both keys, student 1 only key 0: greedy (0->0) leaves 1 unmatched
+    adj = [[True, True], [True, False]]
+    m = kinds.max_matching(adj)
+    assert sorted(m) == [0, 1]
+    key = [np.array([0.0]), np.array([0.004])]
+    v = grade("solution_set", ["[0.002]", "[-0.002]"], key, element="vector", tolerance={"atol": 0.003})
+    assert v.ok
+
+
+def test_solution_set_verified_by_a_hook():
+    key = [np.array([1.0, 0]), np.array([0.0, 1])]
+    part = P("solution_set", element="vector")
+    ctx = kinds.Ctx(part, None, verify=lambda v: abs(np.linalg.norm(v) - 1) < 1e-3)
+    s = kinds.parse("solution_set", ["[1, 0]", "[0.6, 0.8]"], ctx)
+    assert kinds.compare("solution_set", s, key, ctx).ok
+
+
+# ---------------------------------------------------------------- polynomial, choice, yesno
+
+def test_polynomial_reversed_and_leading_zero():
+    assert grade("polynomial", "[0, 1, 0, -3]", np.array([1.0, 0, -3])).ok
+    v = grade("polynomial", "[-3, 0, 1]", np.array([1.0, 0, -3]))
+    assert v.code == "poly.order"
+    assert grade("polynomial", "[-3, 0, 1]", np.array([-3.0, 0, 1]), order="ascending").ok
+
+
+def test_choice_and_yesno():
+    choices = {"sum": {"en": "θ1 + θ3"}, "difference": {"en": "θ1 − θ3"}}
+    assert grade("choice", "Sum", "sum", choices=choices).ok
+    assert grade("choice", "difference", "sum", choices=choices).status == "incorrect"
+    assert grade("choice", "product", "sum", choices=choices).status == "invalid"
+    for yes in ("yes", "да", "True", True):
+        assert grade("yesno", yes, True).ok
+    for no in ("no", "не", "false", False):
+        assert grade("yesno", no, True).status == "incorrect"
+    assert grade("yesno", "maybe", True).status == "invalid"
+
+
+# ---------------------------------------------------------------- symbolic (E1-E4)
+
+def test_symbolic_shorthand_equivalence_and_counterexample():
+    vars_ = {"theta1": "angle", "theta2": "angle", "l1": "length", "l2": "length"}
+    assert grade("symbolic", "c1*c2 - s1*s2", "cos(theta1 + theta2)", variables=vars_).ok
+    assert grade("symbolic", "c12", "cos(th1)*cos(q2) - sin(theta1)*sin(theta2)", variables=vars_).ok
+    v = grade("symbolic", "l1*c1 - l2*c12", "l1*cos(theta1) + l2*cos(theta1+theta2)", variables=vars_)
+    assert v.status == "incorrect" and "theta1 = " in v.message and "counterexample" in v.details
+
+
+def test_symbolic_atan_vs_atan2_quadrant():
+    vars_ = {"x": [-2, 2], "y": [-2, 2]}
+    v = grade("symbolic", "atan(y/x)", "atan2(y, x)", variables=vars_)
+    assert v.status == "incorrect" and v.code == "angle.atan"
+
+
+def test_symbolic_unknown_variable_is_invalid_with_suggestion():
+    v = grade("symbolic", "cos(theta4)", "cos(theta1)", variables={"theta1": "angle"})
+    assert v.status == "invalid" and "not a variable" in v.message
+
+
+def test_symbolic_matrix_names_the_wrong_entry():
+    key = [["c1", "-s1"], ["s1", "c1"]]
+    opts = {"variables": {"theta1": "angle"}}
+    assert grade("symbolic_matrix", [["cos(q1)", "-sin(q1)"], ["sin(q1)", "cos(q1)"]], key, **opts).ok
+    assert grade("symbolic_matrix", "[c1 -s1; s1 c1]", key, **opts).ok
+    v = grade("symbolic_matrix", [["c1", "s1"], ["s1", "c1"]], key, **opts)
+    assert v.status == "incorrect" and v.details["entries"] == ["(1,2)"]
+    assert grade("symbolic_matrix", [["c1", "s1"]], key, **opts).status == "invalid"
+
+
+def test_symbolic_undefined_key_everywhere_is_undecided_not_wrong():
+    v = grade("symbolic", "x", "sqrt(-1 - x*x)", variables={"x": [-1, 1]})
+    assert v.status == "undecided"
+
+
+def test_symbolic_proof_is_optional_and_bounded():
+    v = grade("symbolic", "c1*c2 - s1*s2", "cos(theta1+theta2)", variables={"theta1": "angle", "theta2": "angle"},
+              prove=True)
+    assert v.ok and v.message in ("equivalent (proved)", "equivalent (numerically, 12 points)")
+
+
+def test_numeric_grading_does_not_import_sympy():
+    import subprocess
+
+    code = ("import sys, numpy as np\n"
+            "from robocalc.checker import kinds, grading, answers, gradebook, feedback\n"
+            "from robocalc.checker.bank import Part\n"
+            "p = Part(id='a', kind='rotation', prompt={}, key_spec={'value': 0})\n"
+            "v = kinds.grade_value('rotation', '[1 0 0; 0 1 0; 0 0 1]', np.eye(3), kinds.Ctx(p, None))\n"
+            "assert v.ok\n"
+            "print('sympy' in sys.modules)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_every_kind_has_a_comparison():
+    from robocalc.checker.bank import KINDS
+    assert set(KINDS) <= set(kinds.KINDS)
+
+
+def test_messages_in_macedonian():
+    from robocalc import i18n
+    i18n.set_lang("mk")
+    try:
+        v = grade("transform", mat_text(np.eye(4)[:3]), np.eye(4))
+        assert "последниот ред" in v.message
+    finally:
+        i18n.set_lang(None)
