@@ -370,8 +370,15 @@ def _printer_class():
 
 
 def _printer(robot: Robot, precision: int, exact: bool):
+    import re
+
     syms = joint_symbols(robot)
-    index = {s: i + 1 for i, s in enumerate(syms) if robot.joints[i].revolute}
+    index = {}
+    for i, s in enumerate(syms):
+        if robot.joints[i].revolute:
+            # θ4 of a sub-chain A4·A5·A6 still prints as C4
+            m = re.search(r"(\d+)$", robot.joints[i].name)
+            index[s] = int(m.group(1)) if m else i + 1
     return _printer_class()(index, set(syms), precision, exact)
 
 
