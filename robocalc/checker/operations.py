@@ -750,3 +750,43 @@ def _highest_on_plane(l1, l2, offset, top):
     if top >= -y_out:
         return float(top)
     raise InputError("no point of the plane is reachable")
+
+
+def _angle_text(rad: float) -> str:
+    """An angle as exact text: 0, pi/2, -pi/2, pi, or radians when not a round fraction of π."""
+    from fractions import Fraction
+
+    fr = Fraction(math.degrees(rad) / 180).limit_denominator(360)
+    if abs(float(fr) * math.pi - rad) > 1e-12:
+        return repr(float(rad))
+    if fr == 0:
+        return "0"
+    num, den = fr.numerator, fr.denominator
+    head = "pi" if abs(num) == 1 else f"{abs(num)}*pi"
+    return ("-" if num < 0 else "") + (head if den == 1 else f"{head}/{den}")
+
+
+@op("robot.dh_table_symbolic", robot="robot")
+def _dh_table(robot):
+    """The D-H table rows [θ_i, d_i, a_i, α_i] (2.189), joint variables as symbols (theta1, d3),
+    lengths as their names, α exact; text in calculator syntax."""
+    from robocalc.parsing.shorthand import canonical
+
+    def name(v):
+        if isinstance(v, str):
+            sign = "-" if v.strip().startswith("-") else ""
+            c = canonical(v.strip().lstrip("+-").strip())
+            return sign + (c if isinstance(c, str) else v)
+        return repr(float(v)) if not float(v).is_integer() else str(int(v))
+
+    rows = []
+    for i, j in enumerate(robot.joints, 1):
+        if j.revolute:
+            th = f"theta{i}" + (f" + {_angle_text(j.offset)}" if j.offset else "")
+            d = name(j.d)
+        else:
+            th = _angle_text(j.theta) if not isinstance(j.theta, str) else name(j.theta)
+            d = f"d{i}" + (f" + {name(j.offset)}" if j.offset else "")
+        al = _angle_text(j.alpha) if not isinstance(j.alpha, str) else name(j.alpha)
+        rows.append([th, d, name(j.a), al])
+    return rows
