@@ -365,3 +365,26 @@ def test_errata_commands_run(cli, line):
     r = cli(line)
     # `frame check` of the book's left-handed (2.26) is meant to exit 3
     assert r.code == (3 if line.startswith("frame check") else 0), (line, r.err)
+
+
+def test_pose_with_angles_examples_2_17_and_2_20(cli):
+    # Ex. 2.20: T = T_cyl(r, α, l)·R_ZXY(θ1, θ2, θ3) about moving axes; decompose the printed matrix
+    M = "[0.233 0.255 0.939 4.24; 0.113 0.951 -0.287 2.65; -0.966 0.173 0.192 6; 0 0 0 1]"
+    T = np.array(eval_m(M))
+    d = ok(cli(f"pose cylindrical --decompose '{M}' --seq zxy --json"))
+    assert len(d["value"]) == 2
+    for b in d["value"]:
+        v = b["value"]
+        t1, t2, t3 = np.array(v["angles"]["value"]) * D
+        Tb = (Tr(0, 0, v["l"]["value"]) @ Rz(v["alpha"]["value"] * D) @ Tr(v["r"]["value"], 0, 0)
+              @ Rz(t1) @ Rx(t2) @ Ry(t3))
+        assert np.allclose(Tb, T, atol=3e-3)              # the printed entries are rounded
+    assert any(abs(b["value"]["angles"]["value"][1] - 170.04) < 0.01 for b in d["value"])
+    # forward with the same angles
+    f = ok(cli("pose cylindrical 5 32 6 --seq zxy --angles -47,10,78.76 --json"))
+    assert np.allclose(f["value"], T, atol=3e-3)
+    # Ex. 2.17: Cartesian-Euler, ZYZ: branch 2 has θ = −45°, not the book's 225°
+    M17 = "[-0.1268 -0.78 0.6124 4; 0.9268 0.1268 0.3535 8; -0.3535 0.6124 0.7071 5; 0 0 0 1]"
+    e = ok(cli(f"pose cartesian --decompose '{M17}' --seq zyz --json"))
+    thetas = sorted(round(b["value"]["angles"]["value"][1]) for b in e["value"])
+    assert thetas == [-45, 45]

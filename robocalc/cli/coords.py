@@ -280,14 +280,20 @@ def cmd_pose(
                                                                  "steps like 'rot(a,30) rot(o,45)'."),
     decompose: Optional[str] = typer.Option(None, "--decompose", help="A 4x4 pose: give every "
                                                                        "(position, R_orient) branch."),
+    seq: Optional[str] = typer.Option(None, "--seq", help="Orientation as angles: zyz (Euler), zxz, rpy, "
+                                                           "zxy, ... (robocalc.core.euler sequences)."),
+    angles: Optional[str] = typer.Option(None, "--angles", help="The three orientation angles for --seq."),
+    axes: str = typer.Option("moving", "--axes", help="Axes of --seq: moving (the book's) or fixed."),
     a2: str = typer.Option("1", "--a2"), a3: str = typer.Option("1", "--a3"), d1: str = typer.Option("0", "--d1"),
 ) -> None:
     """Pose T = T_pos·R_orient (2.124), (2.130), (2.134); or --decompose T into its branches.
 
-    robocalc pose cylindrical 5 32 6 --orient 'rot(a,-47) rot(n,10) rot(o,78.76)'
-    robocalc pose spherical --decompose '[...4x4...]'
+    robocalc pose cylindrical 5 32 6 --seq zxy --angles -47,10,78.76
+    robocalc pose cartesian --decompose '[...4x4...]' --seq zyz
     """
     from robocalc.core.pose import pose
+
+    seq_key, names = _sequence(seq) if seq else (None, None)
 
     system = system.strip().lower()
     if system not in C.SYSTEMS:
@@ -303,9 +309,19 @@ def cmd_pose(
         for s in C.inverse(system, T[:3, 3], **kw):
             Rp = C.orientation_part(system, s.values, **kw)
             Ro = Rp.T @ T[:3, :3]
-            rec = branch_result(system, s)
-            rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
-            out.value.append(rec)
+            if seq_key is None:
+                rec = branch_result(system, s)
+                rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
+                out.value.append(rec)
+                continue
+            from robocalc.core.euler import matrix_to_angles
+
+            for o in matrix_to_angles(Ro, seq_key, axes, names=names):   # T was checked above
+                rec = branch_result(system, s, title=f"{s.label}; {o.label}" if s.label else o.label)
+                rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
+                rec.value["angles"] = Result("angles", o.values, title=f"{seq} ({axes})", labels=names,
+                                             notes=[o.family] if o.family else [])
+                out.value.append(rec)
         emit(out)
         return
     if not params:
@@ -313,6 +329,14 @@ def cmd_pose(
     vals, _ = _params(system, params)
     Tpos = C.forward(system, vals, **kw)
     R = np.eye(3)
+    if (seq_key is None) != (angles is None):
+        raise InputError("--seq and --angles go together (e.g. --seq zyz --angles 30,45,60)")
+    if orient is not None and seq_key is not None:
+        raise InputError("give the orientation once: --orient R or --seq/--angles")
+    if seq_key is not None:
+        from robocalc.core.euler import angles_to_matrix
+
+        R = angles_to_matrix(parsing().parse_angles(read(angles), rad=options.current.rad, n=3), seq_key, axes)
     if orient is not None:
         Rm = read_matrix(orient)
         R = require_rotation(Rm[:3, :3] if Rm.shape == (4, 4) else Rm, notes)
@@ -321,6 +345,17 @@ def cmd_pose(
     r.step(t(f"co.fwd.{system}"), "transform", Tpos)
     r.step("R_orient", "rotation", R)
     emit(r)
+
+
+def _sequence(seq: str) -> tuple[str, list[str]]:
+    """``rpy`` is the book's Rz(φa)·Ry(φo)·Rx(φn) (2.123); other names are euler.py sequences."""
+    s = seq.strip().lower()
+    if s == "rpy":
+        return "zyx", ["φa", "φo", "φn"]
+    if s == "euler":
+        s = "zyz"
+    names = ["φ", "θ", "ψ"] if len(s) == 3 and s[0] == s[2] else ["θ1", "θ2", "θ3"]
+    return s, names
 
 
 def register(app: typer.Typer) -> None:

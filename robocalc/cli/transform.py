@@ -60,8 +60,9 @@ i18n.register({
     "tf.aa_4x4": {"en": "the rotation part of the 4x4 matrix was used", "mk": "искористен е ротацискиот дел од матрицата 4x4"},
 })
 
-#: rotations entered with rounded entries (0.707, 0.866) pass with a note up to this ‖RᵀR − I‖
-ROUNDED_TOL = 1e-3
+#: rotations entered with rounded entries pass with a note up to this ‖RᵀR − I‖_F: the book's
+#: 3-decimal matrices reach ~2e-3 (Ex. 2.20), 2-decimal ones (0.71) need --force
+ROUNDED_TOL = 1e-2
 #: below this the matrix is a rotation to working precision, no note
 EXACT_TOL = 1e-9
 
