@@ -190,7 +190,7 @@ def build_submission(obj: dict, path: str, bank=None) -> Submission:
     sub = Submission(path=path)
     unknown_top = sorted(set(obj) - {"student", "answers", "meta"})
     for k in unknown_top:
-        sub.warnings.append(i18n.t("ans.unknown_top", key=k))
+        sub.warnings.append(i18n.t("ans.unknown_top", name=k))
     st = obj.get("student", {})
     if not isinstance(st, dict):
         raise InputError(i18n.t("ans.student"))
@@ -236,7 +236,7 @@ def _resolve(bank, eid: str) -> str | None:
 def _unknown(msg: str, got: str, valid: list[str]) -> str:
     close = difflib.get_close_matches(got, valid, n=1, cutoff=0.5)
     if close:
-        return msg + " " + i18n.t("ans.did_you_mean", key=close[0])
+        return msg + " " + i18n.t("ans.did_you_mean", name=close[0])
     return msg
 
 
@@ -322,11 +322,11 @@ i18n.register({
                            "mk": "answers.{eid} мора да биде табела на делови (a = \"...\")"},
     "ans.not_finite": {"en": "{what}: NaN or infinity is not an answer", "mk": "{what}: NaN или бесконечност не е одговор"},
     "ans.bad_value": {"en": "{where}: a {got} is not an answer value", "mk": "{where}: {got} не е вредност на одговор"},
-    "ans.unknown_top": {"en": "unknown table {key!r} ignored", "mk": "непозната табела {key!r} е игнорирана"},
+    "ans.unknown_top": {"en": "unknown table {name!r} ignored", "mk": "непозната табела {name!r} е игнорирана"},
     "ans.unknown_ex": {"en": "no exercise {eid!r}: answers ignored.", "mk": "нема задача {eid!r}: одговорите се игнорирани."},
     "ans.unknown_part": {"en": "{eid} has no part {pid!r}: answer ignored.",
                          "mk": "{eid} нема дел {pid!r}: одговорот е игнориран."},
-    "ans.did_you_mean": {"en": "Did you mean {key!r}?", "mk": "Дали мислевте на {key!r}?"},
+    "ans.did_you_mean": {"en": "Did you mean {name!r}?", "mk": "Дали мислевте на {name!r}?"},
     "ans.time": {"en": "time limit of {s} s exceeded", "mk": "надминато временско ограничување од {s} s"},
 })
 

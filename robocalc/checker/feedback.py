@@ -57,7 +57,8 @@ def diagnose(kind: str, s: Any, t: Any, ctx) -> Finding | None:
 
 
 def _slug(name: str) -> str:
-    return "".join(c if c.isalnum() else "_" for c in str(name).lower()).strip("_") or "alt"
+    import re
+    return re.sub(r"_+", "_", "".join(c if c.isalnum() else "_" for c in str(name).lower())).strip("_") or "alt"
 
 
 # ---------------------------------------------------------------- matrices

@@ -284,12 +284,13 @@ def compare(kind: str, s: Any, t: Any, ctx: Ctx) -> Verdict:
     if fn is None:
         return invalid(i18n.t("chk.unknown_kind", kind=kind))
     v = fn(s, t, ctx)
-    if v.status in ("incorrect", "partial") and not v.hint:
+    soft = v.details.pop("_soft_hint", False)     # a generic hint a named mistake may replace
+    if v.status in ("incorrect", "partial") and (not v.hint or soft):
         f = feedback.diagnose(kind, s, t, ctx)
         if f is not None:
             v.hint, v.code = f.message, f.code
-            v.details.setdefault("mistake", f.code)
-        else:
+            v.details["mistake"] = f.code
+        elif not v.hint:
             v.hint = _hints(ctx)
     return v
 
@@ -477,8 +478,10 @@ def cmp_transform(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
         credit = float(ctx.opt("partial_credit", 0.5))
         which = "chk.only_rotation_wrong" if pv.ok else "chk.only_translation_wrong"
         st = "partial" if credit > 0 else "incorrect"
-        return Verdict(st, credit, msg, details=details, code=rv.code if not rv.ok else "T.translation",
-                       hint="" if rv.code else i18n.t(which))
+        v = Verdict(st, credit, msg, details=details, code=rv.code if not rv.ok else "T.translation",
+                    hint="" if rv.code else i18n.t(which))
+        v.details["_soft_hint"] = True
+        return v
     return Verdict("incorrect", 0.0, msg, details=details, code=rv.code)
 
 
@@ -1044,8 +1047,8 @@ i18n.register({
     "chk.ragged": {"en": "rows of different lengths", "mk": "редици со различна должина"},
     "chk.sym_domain": {"en": "undefined at {at}, where the expected value is {want}",
                        "mk": "недефинирано во {at}, каде очекуваната вредност е {want}"},
-    "chk.sym_counter": {"en": "not equivalent: at {at} yours = {got}, expected {want}",
-                        "mk": "не е еквивалентно: во {at} вашиот = {got}, очекувано {want}"},
+    "chk.sym_counter": {"en": "not equivalent: at {at}: yours = {got}, expected {want}",
+                        "mk": "не е еквивалентно: во {at}: вашиот = {got}, очекувано {want}"},
     "chk.sym_atan": {"en": "off by π where the angle is in another quadrant: use atan2",
                      "mk": "разлика π во друг квадрант: користете atan2"},
     "chk.sym_points": {"en": "undecided: only {n} of {need} sample points are valid",

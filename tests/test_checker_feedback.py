@@ -1,0 +1,168 @@
+"""Feedback rules: each typical mistake is recognised and named (one fixture per rule)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from robocalc.checker import kinds
+from robocalc.checker.bank import Part
+from robocalc.checker.feedback import RULE_CODES, homogeneous_inverse
+from robocalc.core.euler import angles_to_matrix, matrix_to_angles
+
+
+def P(kind, **options):
+    tol = options.pop("tolerance", {})
+    return Part(id="a", kind=kind, prompt={}, key_spec={"value": 0}, tolerance=tol, options=options)
+
+
+def verdict(kind, s, t, raw=None, alternatives=None, **opts):
+    return kinds.compare(kind, s, t, kinds.Ctx(P(kind, **opts), raw, alternatives or {}))
+
+
+R = angles_to_matrix(np.radians([30, 45, 60]), "zyz", "moving")
+T = np.eye(4)
+T[:3, :3], T[:3, 3] = R, [1, 2, 3]
+
+seen: set[str] = set()
+
+
+def check(v, code, text=None):
+    assert v.status in ("incorrect", "partial"), v
+    assert v.code == code, (v.code, v.hint)
+    if text:
+        assert text in v.hint, v.hint
+    seen.add(code)
+
+
+def test_transposed_matrix():
+    M = np.array([[1.0, 2], [3, 4]])
+    check(verdict("matrix", M.T, M), "M.transposed", "transposed matrix")
+
+
+def test_inverse_matrix():
+    M = np.array([[2.0, 1], [0, 1]])
+    check(verdict("matrix", np.linalg.inv(M), M), "M.inverse", "inverse")
+
+
+def test_one_entry_sign_flipped():
+    M = np.array([[2.0, 1], [5, 1]])
+    S = M.copy()
+    S[1, 0] = -5
+    check(verdict("matrix", S, M), "sign.entry", "entry (2,1)")
+
+
+def test_rotation_transposed_is_the_inverse():
+    check(verdict("rotation", R.T, R), "R.transposed", "ᴮR_A instead of ᴬR_B")
+
+
+def test_left_handed_frame():
+    S = R.copy()
+    S[:, 1] *= -1
+    v = verdict("rotation", S, R)
+    check(v, "R.left_handed", "the o column has the wrong sign")
+    assert "det R = -1" in v.message
+
+
+def test_inverse_transform():
+    check(verdict("transform", homogeneous_inverse(T), T), "T.inverse", "ᴮT_A instead of ᴬT_B")
+
+
+def test_transform_rotation_block_transposed():
+    S = T.copy()
+    S[:3, :3] = R.T
+    check(verdict("transform", S, T), "T.rot_transposed", "rotation part is transposed")
+
+
+def test_reversed_multiplication_order_from_bank_alternatives():
+    A = np.eye(4)
+    A[:3, :3] = angles_to_matrix(np.radians([90, 0, 0]), "zyz", "moving")
+    B = np.eye(4)
+    B[:3, 3] = [5, 0, 0]
+    key, wrong = A @ B, B @ A
+    v = verdict("transform", wrong, key, alternatives={"reversed order (fixed vs moving frame)": wrong})
+    check(v, "alt.reversed_order_fixed_vs_moving_frame", "reversed order")
+
+
+def test_vector_negated():
+    check(verdict("vector", -np.array([1.0, 2, 3]), np.array([1.0, 2, 3])), "sign.all")
+
+
+def test_scalar_sign_and_decimal_point():
+    check(verdict("scalar", -0.75, 0.75), "sign.value", "sign")
+    check(verdict("scalar", 7.5, 0.75), "decimal_point", "decimal point")
+
+
+def test_scalar_degrees_for_radians():
+    check(verdict("scalar", math.degrees(0.6), 0.6), "unit.degrees", "degrees")
+
+
+def test_angle_degrees_radians_both_ways():
+    t = math.radians(40)
+    check(verdict("angle", 40.0, t, raw="40rad"), "unit.degrees", "degrees given")
+    check(verdict("angle", math.radians(t), t, raw="0.698deg"), "unit.radians", "radians given")
+
+
+def test_atan_instead_of_atan2():
+    t = math.radians(120)
+    check(verdict("angle", math.radians(-60), t, raw="-60"), "angle.atan", "atan2")
+
+
+def test_angle_sign():
+    t = math.radians(35)
+    check(verdict("angle", -t, t, raw="-35"), "sign.value")
+
+
+def test_wrong_euler_convention():
+    t = np.radians([30, 45, 60])
+    s = matrix_to_angles(angles_to_matrix(t, "zyx", "moving"), "zyz", "moving")[0].values
+    check(verdict("angles", s, t, raw="[..]", convention="rpy"), "angles.convention",
+          "these are ZYZ (moving axes) angles; the exercise asks for ZYX (moving axes)")
+
+
+def test_one_angle_off_by_180_in_a_triple():
+    t = np.radians([30, 45, 60])
+    s = t.copy()
+    s[0] += math.pi
+    check(verdict("angles", s, t, raw="[..]", convention="zyz"), "angle.atan", "angle 1 is off by 180°")
+
+
+def test_one_angle_sign_in_a_triple():
+    t = np.radians([30, 45, 60])
+    check(verdict("angles", t * [1, 1, -1], t, raw="[..]", convention="zyz"), "sign.angle", "angle 3")
+
+
+def test_angles_in_reverse_order_joint_tuple():
+    t = np.radians([10, 20, 30])
+    check(verdict("angles", t[::-1], t, raw="[..]"), "angles.order", "reverse order")
+
+
+def test_quaternion_order_and_conjugate():
+    q = np.array([math.cos(0.3), math.sin(0.3) * 0.6, 0, math.sin(0.3) * 0.8])
+    check(verdict("quaternion", np.roll(q, -1), q), "Q.scalar_last", "[w, x, y, z]")
+    check(verdict("quaternion", q * [1, -1, -1, -1], q), "Q.conjugate", "conjugate")
+
+
+def test_axis_angle_opposite_and_units():
+    k = np.array([0.0, 0.6, 0.8])
+    check(verdict("axis_angle", (k, -1.0), (k, 1.0)), "K.opposite")
+    check(verdict("axis_angle", (k, math.degrees(1.0)), (k, 1.0), raw={"axis": "[0,0.6,0.8]", "angle": "57.3rad"}),
+          "unit.degrees")
+
+
+def test_polynomial_order():
+    check(verdict("polynomial", np.array([5.0, 0, 2, 1]), np.array([1.0, 2, 0, 5])), "poly.order", "reverse order")
+
+
+def test_unrecognised_mistake_gets_the_parts_hint():
+    part = Part(id="a", kind="scalar", prompt={}, key_spec={"value": 0}, hints={"en": ["Use (2.12)."]})
+    v = kinds.compare("scalar", 3.3, 1.0, kinds.Ctx(part, "3.3"))
+    assert v.hint == "Use (2.12)." and v.code == ""
+
+
+def test_every_rule_has_a_fixture():
+    # runs last in this file: the fixtures above covered every built-in rule code
+    missing = set(RULE_CODES) - seen
+    assert not missing, missing
