@@ -10,6 +10,7 @@ and, on request, modified (Craig, proximal) D-H: ``Rot(x,α)·Trans(a,0,0)·Rot(
 
 from __future__ import annotations
 
+import math
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -25,13 +26,36 @@ _SNAP = 1e-15
 
 def _cs(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     c, s = np.cos(x), np.sin(x)
-    if c.ndim == 0:
-        c = c if abs(c) >= _SNAP else np.float64(0.0)
-        s = s if abs(s) >= _SNAP else np.float64(0.0)
-    else:
-        c[np.abs(c) < _SNAP] = 0.0
-        s[np.abs(s) < _SNAP] = 0.0
+    if c.size <= 64:   # constants and small arrays; a big batch is not worth two more passes
+        c = np.where(np.abs(c) < _SNAP, 0.0, c)
+        s = np.where(np.abs(s) < _SNAP, 0.0, s)
     return c, s
+
+
+def _scalar(x) -> bool:
+    return isinstance(x, (float, int, np.floating, np.integer)) or (isinstance(x, np.ndarray) and x.ndim == 0)
+
+
+def _cs1(x: float) -> tuple[float, float]:
+    c, s = math.cos(x), math.sin(x)
+    return (0.0 if abs(c) < _SNAP else c), (0.0 if abs(s) < _SNAP else s)
+
+
+def _dh_scalar(theta: float, d: float, a: float, alpha: float, convention: str) -> np.ndarray:
+    """One A_i from plain floats: the common single-configuration case, without array overhead."""
+    ct, st = _cs1(theta)
+    ca, sa = _cs1(alpha)
+    if convention == "standard":
+        rows = [[ct, -st * ca, st * sa, a * ct],
+                [st, ct * ca, -ct * sa, a * st],
+                [0.0, sa, ca, d]]
+    else:
+        rows = [[ct, -st, 0.0, a],
+                [st * ca, ct * ca, -sa, -sa * d],
+                [st * sa, ct * sa, ca, ca * d]]
+    A = np.array(rows + [[0.0, 0.0, 0.0, 1.0]])
+    A += 0.0   # no -0.0 in printed matrices
+    return A
 
 
 def check_convention(convention: str) -> str:
@@ -49,7 +73,10 @@ def dh_matrix(theta, d, a, alpha, convention: str = "standard") -> np.ndarray:
 
     ``convention="modified"`` gives Craig's Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d).
     """
-    convention = check_convention(convention)
+    if convention != "standard":
+        convention = check_convention(convention)
+    if _scalar(theta) and _scalar(d) and _scalar(a) and _scalar(alpha):
+        return _dh_scalar(float(theta), float(d), float(a), float(alpha), convention)
     theta = np.asarray(theta, dtype=float)
     d = np.asarray(d, dtype=float)
     a = np.asarray(a, dtype=float)
@@ -83,8 +110,8 @@ def dh_matrix(theta, d, a, alpha, convention: str = "standard") -> np.ndarray:
         A[..., 2, 2] = ca
         A[..., 2, 3] = ca * d
     A[..., 3, 3] = 1.0
-    # -0.0 from products of snapped zeros would print as "-0" in JSON
-    A += 0.0
+    if A.size <= 1024:
+        A += 0.0   # -0.0 from products of snapped zeros would print as "-0"
     return A
 
 
