@@ -6,15 +6,14 @@ to-axis-angle, from-euler, to-euler. No sympy unless ``--exact``.
 
 from __future__ import annotations
 
-import math
-from typing import List, Optional
+from typing import List
 
 import numpy as np
 import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt
+from robocalc.cli.output import Result, emit
 from robocalc.cli.rotation import (VALUE_CONTEXT, _norm_seq, _parsing, angles_result, exact_angle, read_angles,
                                    read_axis, read_rotation)
 from robocalc.errors import InputError

@@ -54,10 +54,10 @@ i18n.register({
                         "mk": "блиску до сингуларитет ({measure} = {value}): аглите се чувствителни на заокружување"},
     "rot.from_transform": {"en": "4x4 transform: its rotation part is used (p = [{p}] is not part of the answer)",
                            "mk": "трансформациска матрица 4x4: се користи ротацискиот дел (p = [{p}] не влегува во одговорот)"},
-    "rot.rounded": {"en": "R is a rounded rotation (‖RᵀR−I‖ = {err}, det = {det}); the angles come from its "
-                          "entries as printed, as in the book",
-                    "mk": "R е заокружена ротациска матрица (‖RᵀR−I‖ = {err}, det = {det}); аглите се пресметани "
-                          "од елементите како што се дадени, како во книгата"},
+    "rot.rounded": {"en": "R is a rounded rotation (‖RᵀR−I‖ = {err}, det = {det}); its entries are used as "
+                          "printed, as in the book",
+                    "mk": "R е заокружена ротациска матрица (‖RᵀR−I‖ = {err}, det = {det}); елементите се "
+                          "користат како што се дадени, како во книгата"},
     "rot.steps.differs": {"en": "on this rounded matrix the book's sequential formulas differ from the result "
                                 "(general formula) by up to {d}",
                           "mk": "за оваа заокружена матрица формулите од книгата се разликуваат од резултатот "
@@ -312,7 +312,7 @@ def _exact_axis_angle_matrix(k, th):
 # ---------------------------------------------------------------- commands
 
 def _matrix_arg(help_: str = "Rotation matrix (3x3) or homogeneous transform (4x4): "
-                             "'[r11 r12 r13; r21 r22 r23; r31 r32 r33]', JSON, '-' (stdin) or @file."):
+                             "'\\[r11 r12 r13; r21 r22 r23; r31 r32 r33]', JSON, '-' (stdin) or @file."):
     return typer.Argument(..., help=help_, show_default=False)
 
 
