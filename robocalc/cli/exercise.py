@@ -1,0 +1,298 @@
+"""``robocalc exercise list | show | template``: the exercise bank (exercises/*.toml).
+
+Ids may be written ``ex-2.4``, ``example-2.17``, ``e2.17`` or just ``2.4`` (a bare number
+means the end-of-chapter exercise when there is one, else the worked example).
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import List, Optional
+
+import typer
+
+from robocalc import i18n
+from robocalc.cli.output import Result, emit
+from robocalc.errors import InputError
+
+t = i18n.t
+
+i18n.register({
+    "exr.list.title": {"en": "Exercises and worked examples", "mk": "Задачи и решени примери"},
+    "exr.col.id": {"en": "id", "mk": "ознака"},
+    "exr.col.type": {"en": "type", "mk": "вид"},
+    "exr.col.title": {"en": "title", "mk": "наслов"},
+    "exr.col.parts": {"en": "parts", "mk": "делови"},
+    "exr.col.auto": {"en": "auto", "mk": "авт."},
+    "exr.type.exercise": {"en": "exercise", "mk": "задача"},
+    "exr.type.example": {"en": "example", "mk": "пример"},
+    "exr.statement": {"en": "Statement", "mk": "Задача"},
+    "exr.given": {"en": "Given", "mk": "Дадено"},
+    "exr.notes": {"en": "Notes", "mk": "Забелешки"},
+    "exr.parts": {"en": "Parts", "mk": "Делови"},
+    "exr.part": {"en": "({id}) {prompt}", "mk": "({id}) {prompt}"},
+    "exr.kind": {"en": "answer kind", "mk": "вид на одговор"},
+    "exr.format": {"en": "write", "mk": "запишете"},
+    "exr.branches": {"en": "solutions", "mk": "решенија"},
+    "exr.choices": {"en": "choices", "mk": "избори"},
+    "exr.key": {"en": "key", "mk": "клуч"},
+    "exr.hints": {"en": "hints", "mk": "совети"},
+    "exr.ecf": {"en": "uses your answer to ({p})", "mk": "го користи вашиот одговор на ({p})"},
+    "exr.not_gradable": {"en": "not auto-gradable: {reason}", "mk": "не се оценува автоматски: {reason}"},
+    "exr.none": {"en": "no exercise matches", "mk": "ниту една задача не одговара"},
+    "exr.template.head": {"en": "Answer file for robocalc (fill in the values; `robocalc check` grades it).",
+                          "mk": "Датотека со одговори за robocalc (пополнете ги вредностите; `robocalc check` ја оценува)."},
+    "exr.template.angles": {"en": "Bare angles are degrees (or write 30deg, pi/6).",
+                            "mk": "Аглите без единица се во степени (или 30deg, pi/6)."},
+    "exr.template.no_parts": {"en": "not auto-gradable: {reason}", "mk": "не се оценува автоматски: {reason}"},
+    # how to write each kind
+    "exr.fmt.scalar": {"en": "a number, e.g. 8.944 or sqrt(80)", "mk": "број, на пр. 8.944 или sqrt(80)"},
+    "exr.fmt.integer": {"en": "a whole number, e.g. 6", "mk": "цел број, на пр. 6"},
+    "exr.fmt.angle": {"en": "an angle, e.g. 63.43 (degrees) or 1.107rad", "mk": "агол, на пр. 63.43 (степени) или 1.107rad"},
+    "exr.fmt.angle_rad": {"en": "an angle in radians, e.g. 1.107", "mk": "агол во радијани, на пр. 1.107"},
+    "exr.fmt.vector": {"en": "a vector, e.g. [1, 2, 3]", "mk": "вектор, на пр. [1, 2, 3]"},
+    "exr.fmt.matrix": {"en": "a matrix, e.g. [1 0 0; 0 1 0; 0 0 1]", "mk": "матрица, на пр. [1 0 0; 0 1 0; 0 0 1]"},
+    "exr.fmt.angles": {"en": "angles in degrees, e.g. [30, 45, 60]", "mk": "агли во степени, на пр. [30, 45, 60]"},
+    "exr.fmt.joints": {"en": "joint values [{jt}]: angles in degrees, lengths as numbers",
+                       "mk": "вредности на зглобовите [{jt}]: аглите во степени, должините како броеви"},
+    "exr.fmt.quaternion": {"en": "a quaternion, scalar first, e.g. [0.7071, 0, 0, 0.7071]",
+                           "mk": "кватернион, скаларот прв, на пр. [0.7071, 0, 0, 0.7071]"},
+    "exr.fmt.axis_angle": {"en": "axis and angle, e.g. \"[0, 0, 1], 90\"", "mk": "оска и агол, на пр. \"[0, 0, 1], 90\""},
+    "exr.fmt.solution_set": {"en": "a list of {n} solution(s), each {el}", "mk": "листа од {n} решение(ија), секое {el}"},
+    "exr.fmt.polynomial": {"en": "coefficients, highest power first, e.g. [1, 0, -3]",
+                           "mk": "коефициенти, од највисокиот степен, на пр. [1, 0, -3]"},
+    "exr.fmt.choice": {"en": "one of: {choices}", "mk": "едно од: {choices}"},
+    "exr.fmt.yesno": {"en": "yes or no (да / не)", "mk": "да или не (yes / no)"},
+    "exr.fmt.symbolic": {"en": "an expression in {vars}", "mk": "израз во {vars}"},
+    "exr.fmt.symbolic_matrix": {"en": "rows of expressions in {vars}, e.g. [[\"C1\", \"-S1\"], [\"S1\", \"C1\"]]",
+                                "mk": "редови изрази во {vars}, на пр. [[\"C1\", \"-S1\"], [\"S1\", \"C1\"]]"},
+    "exr.fmt.shorthand": {"en": " (C1 = cos θ1, S23 = sin(θ2+θ3) allowed)", "mk": " (дозволено C1 = cos θ1, S23 = sin(θ2+θ3))"},
+})
+
+exercise_app = typer.Typer(
+    name="exercise",
+    help="The book's exercises and worked examples: list, show (with --key), answer templates.",
+    no_args_is_help=True,
+    add_completion=False,
+)
+
+
+# ---------------------------------------------------------------- helpers
+
+def _bank():
+    from robocalc.checker.bank import load_bank
+
+    return load_bank()
+
+
+def _lang() -> str:
+    return i18n.get_lang()
+
+
+def _txt(d: dict, lang: str | None = None) -> str:
+    lang = lang or _lang()
+    return (d.get(lang) or d.get("en") or "").strip()
+
+
+def _one_line(text: str) -> str:
+    return " ".join(text.split())
+
+
+def _type_name(kind: str) -> str:
+    return t(f"exr.type.{kind}")
+
+
+def how_to_write(part) -> str:
+    """One line telling a student how to write an answer to ``part`` (its kind and options)."""
+    kind = part.kind
+    o = part.options
+    if kind == "solution_set":
+        el = o.get("element", "vector")
+        el_part = type(part)(id=part.id, kind=el, prompt=part.prompt, key_spec=part.key_spec,
+                             options={k: v for k, v in o.items() if k != "element"})
+        return t("exr.fmt.solution_set", n=len(part.labels) or "?", el=how_to_write(el_part))
+    if kind == "vector" and o.get("joint_types"):
+        return t("exr.fmt.joints", jt=", ".join(o["joint_types"]))
+    if kind in ("rotation", "transform", "matrix"):
+        return t("exr.fmt.matrix")
+    if kind == "angle" and o.get("unit") == "rad":
+        return t("exr.fmt.angle_rad")
+    if kind == "choice":
+        ch = o.get("choices") or {}
+        return t("exr.fmt.choice", choices=", ".join(f"{k} = {_txt(v) if isinstance(v, dict) else v}"
+                                                      for k, v in ch.items()))
+    if kind in ("symbolic", "symbolic_matrix"):
+        names = ", ".join(sorted((o.get("variables") or {}).keys()))
+        s = t(f"exr.fmt.{kind}", vars=names)
+        return s + (t("exr.fmt.shorthand") if o.get("shorthand") else "")
+    return t(f"exr.fmt.{kind}")
+
+
+def _given_text(v) -> str:
+    if isinstance(v, dict) and "op" in v:
+        return f"{v['op']}(…)"
+    if isinstance(v, dict):
+        return ", ".join(f"{k} = {_given_text(x)}" for k, x in v.items())
+    if isinstance(v, list):
+        return "[" + ", ".join(_given_text(x) for x in v) + "]"
+    return str(v)
+
+
+def _key_raw(ex, part, key):
+    from robocalc.checker.kinds import key_to_raw
+
+    return key_to_raw(part.kind, key[part.id], part)
+
+
+# ---------------------------------------------------------------- list
+
+def cmd_list(
+    chapter: Optional[int] = typer.Option(None, "--chapter", "-c", help="Only this chapter (1 or 2)."),
+    type_: Optional[str] = typer.Option(None, "--type", "-t",
+                                        help="exercise (end-of-chapter, ex-N) or example (worked example)."),
+) -> None:
+    """List the bank: id, type, title, number of parts, auto-gradable.
+
+    robocalc exercise list --chapter 2 --type example
+    """
+    if type_ is not None:
+        ty = type_.strip().lower()
+        ty = {"ex": "exercise", "exercises": "exercise", "examples": "example"}.get(ty, ty)
+        if ty not in ("exercise", "example"):
+            raise InputError(f"--type is exercise or example, not {type_!r}")
+    else:
+        ty = None
+    bank = _bank()
+    rows = []
+    for ex in bank.filter(chapter=chapter, type=ty):
+        rows.append({
+            t("exr.col.id"): ex.id,
+            t("exr.col.type"): _type_name(ex.type),
+            t("exr.col.title"): _txt(ex.title),
+            t("exr.col.parts"): len(ex.parts),
+            t("exr.col.auto"): "✓" if ex.auto_gradable else "—",
+        })
+    r = Result("table", rows, title=t("exr.list.title"),
+               meta={"columns": [t("exr.col.id"), t("exr.col.type"), t("exr.col.title"),
+                                 t("exr.col.parts"), t("exr.col.auto")],
+                     "count": len(rows)})
+    if not rows:
+        r.notes.append(t("exr.none"))
+    emit(r)
+
+
+# ---------------------------------------------------------------- show
+
+def cmd_show(
+    ident: str = typer.Argument(..., metavar="ID", help="ex-2.4, example-2.17, e2.17 or 2.4"),
+    key: bool = typer.Option(False, "--key", help="Also show the key (computed by robocalc's core)."),
+) -> None:
+    """Show an exercise: statement, given data, parts (and the key with --key).
+
+    robocalc exercise show example-2.17 --key --lang mk
+    """
+    bank = _bank()
+    ex = bank.get_exercise(ident)
+    keys = bank.key(ex.id) if key else None
+    value: dict = {t("exr.statement"): _one_line(_txt(ex.statement))}
+    if ex.given:
+        value[t("exr.given")] = Result("record", {k: _given_text(v) for k, v in ex.given.items()},
+                                       title=t("exr.given"))
+    parts = {}
+    for p in ex.parts:
+        body: dict = {t("exr.kind"): p.kind, t("exr.format"): how_to_write(p)}
+        if p.labels:
+            body[t("exr.branches")] = "; ".join(p.labels)
+        if p.ecf:
+            body["ecf"] = t("exr.ecf", p=p.ecf)
+        if keys is not None:
+            raw = _key_raw(ex, p, keys)
+            body[t("exr.key")] = raw if isinstance(raw, str) else _given_text(raw)
+        title = t("exr.part", id=p.id, prompt=_txt(p.prompt))
+        parts[p.id] = Result("record", body, title=title,
+                             meta={"id": p.id, "kind": p.kind, "prompt": _txt(p.prompt),
+                                   "labels": p.labels, "ecf": p.ecf,
+                                   **({"key": _key_raw(ex, p, keys)} if keys is not None else {})})
+    if parts:
+        value[t("exr.parts")] = Result("record", parts, title=t("exr.parts"))
+    notes = []
+    if _txt(ex.notes):
+        notes.append(_one_line(_txt(ex.notes)))
+    if not ex.auto_gradable:
+        notes.append(t("exr.not_gradable", reason=ex.reason))
+    head = f"{ex.id} — {_txt(ex.title)} ({_type_name(ex.type)} {ex.number}, §{ex.section})"
+    emit(Result("record", value, title=head, notes=notes,
+                meta={"id": ex.id, "number": ex.number, "type": ex.type, "chapter": ex.chapter,
+                      "section": ex.section, "source": ex.source, "auto_gradable": ex.auto_gradable,
+                      "given": ex.given, "lang": _lang()}))
+
+
+# ---------------------------------------------------------------- template
+
+def _q(s: str) -> str:
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _key_name(k: str) -> str:
+    import re
+
+    return k if re.fullmatch(r"[A-Za-z0-9_-]+", k) else _q(k)
+
+
+def template_text(exercises, lang: str | None = None) -> str:
+    """A blank answer file (TOML) for ``exercises``, one commented line per part."""
+    lines = [f"# {t('exr.template.head')}", f"# {t('exr.template.angles')}", "",
+             "[student]", 'id = ""', 'name = ""', ""]
+    for ex in exercises:
+        lines.append(f"# {ex.id}: {_txt(ex.title, lang)}")
+        if not ex.auto_gradable or not ex.parts:
+            lines.append(f"# {t('exr.template.no_parts', reason=ex.reason)}")
+            lines.append("")
+            continue
+        lines.append(f"[answers.{_q(ex.id)}]")
+        for p in ex.parts:
+            lines.append(f"# ({p.id}) {_one_line(_txt(p.prompt, lang))} — {how_to_write(p)}")
+            if p.kind == "solution_set" and p.labels:
+                lines.append("#     " + "; ".join(p.labels))
+            blank = "[]" if p.kind in ("solution_set", "symbolic_matrix") else '""'
+            lines.append(f"{_key_name(p.id)} = {blank}")
+        lines.append("")
+    return "\n".join(lines).rstrip("\n") + "\n"
+
+
+def cmd_template(
+    idents: List[str] = typer.Argument(..., metavar="ID...", help="ex-2.4, example-2.17, 2.4 ..."),
+    out: Optional[str] = typer.Option(None, "--out", "-o", help="Write the file here (default: stdout)."),
+) -> None:
+    """Print a blank answer file (TOML) for the given exercises.
+
+    robocalc exercise template 2.4 example-2.17 --out answers.toml
+    """
+    bank = _bank()
+    seen: list[str] = []
+    for ident in idents:
+        eid = bank.resolve(ident)
+        if eid not in seen:
+            seen.append(eid)
+    text = template_text([bank[e] for e in seen])
+    from robocalc.cli import options
+
+    if out:
+        from pathlib import Path
+
+        try:
+            Path(out).write_text(text, encoding="utf-8")
+        except OSError as e:
+            raise InputError(f"cannot write {out}: {e.strerror}") from None
+        sys.stderr.write(f"{out}: {len(seen)} exercise(s)\n")
+    elif options.current.json:
+        emit(Result("text", text, title="template", meta={"ids": seen}))
+    else:
+        sys.stdout.write(text)
+
+
+def register(app: typer.Typer) -> None:
+    exercise_app.command("list")(cmd_list)
+    exercise_app.command("show")(cmd_show)
+    exercise_app.command("template")(cmd_template)
+    app.add_typer(exercise_app, name="exercise")
