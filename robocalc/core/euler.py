@@ -336,12 +336,34 @@ def matrices_to_angles(R, seq: str = "zyz", axes: str = "moving",
     if axes == "fixed":
         first, second = first[..., ::-1].copy(), second[..., ::-1].copy()
     if np.any(gimbal):
-        for n in np.flatnonzero(gimbal.ravel()):
-            idx = np.unravel_index(n, gimbal.shape)
-            v = matrix_to_angles(R[idx], seq, axes, gimbal_tol=gimbal_tol)[0].values
-            first[idx] = v
-            second[idx] = v
+        v = _gimbal_rows(R[gimbal], mseq, proper, axes)
+        first[gimbal] = v
+        second[gimbal] = v
     return AnglesBatch(first, second, gimbal)
+
+
+def _gimbal_rows(Rg: np.ndarray, mseq: str, proper: bool, axes: str) -> np.ndarray:
+    """Vectorised gimbal-lock representatives (same values as :func:`matrix_to_angles`), user order."""
+    i, j = _IDX[mseq[0]], _IDX[mseq[1]]
+    e = _parity(i, j)
+    if proper:
+        up = Rg[:, i, i] > 0
+        locked = np.where(up, 0.0, np.pi)
+        s = np.where(up, 1.0, -1.0)
+    else:
+        k = _IDX[mseq[2]]
+        sb = np.where(e * Rg[:, i, k] > 0, 1.0, -1.0)
+        locked = sb * (np.pi / 2)
+        s = e * sb
+    M = Rg @ np.swapaxes(elementary(mseq[1], locked), -1, -2)
+    j1, k1 = (i + 1) % 3, (i + 2) % 3
+    t = wrap_angle(np.arctan2(M[:, k1, j1], M[:, j1, j1]))
+    zero = np.zeros_like(t)
+    if axes == "moving":      # the user's first angle is moving index 0
+        vals = np.stack((zero, locked, s * t), axis=-1)
+    else:                     # user order is reversed; the user's first angle is moving index 2
+        vals = np.stack((zero, locked, t), axis=-1)
+    return np.atleast_2d(wrap_angle(vals))
 
 
 def rpy_batch(R) -> AnglesBatch:
