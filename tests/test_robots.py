@@ -317,3 +317,13 @@ def test_puma560_table_is_robotics_toolbox_standard_dh():
     np.testing.assert_allclose(np.degrees(tab[:, 3]), [90, 0, -90, 90, -90, 0])
     np.testing.assert_allclose(tab[:, 0], 0)
     assert r.convention == "standard" and r.base is None and r.tool is None
+
+
+@pytest.mark.parametrize("name, q", [("puma560", [30, 45, 60, 90, 15, 30]), ("stanford", [30, 60, "4/5", 45, 90, 0]),
+                                     ("simple-6r", [30, -45, 60, 0, 90, 120])])
+def test_exact_fk_equals_numeric(name, q):
+    r = load_robot(name)
+    qe = [sympy.pi * sympy.Rational(v) / 180 if j.revolute else sympy.Rational(v) for v, j in zip(q, r.joints)]
+    T = symbolic.exact_fk(r, qe)
+    assert all(e.is_number for e in T)
+    np.testing.assert_allclose(np.array(T.evalf(), dtype=float), r.fk([float(v) for v in qe]), atol=1e-12)

@@ -291,13 +291,9 @@ def _exact_fk(robot, qtext: str):
     vals = list(m)
     if len(vals) != robot.n:
         return None
-    subs = {}
-    for s, v, j in zip(symbolic.joint_symbols(robot), vals, robot.joints):
-        if j.revolute and not options.current.rad and not v.has(sympy.pi):
-            v = v * sympy.pi / 180
-        subs[s] = v
-    T = symbolic.raw_fk(robot, params=robot.params).subs(subs)
-    return T.applyfunc(lambda e: sympy.nsimplify(sympy.expand(e)) if e.is_number and e.is_Float else sympy.expand(e))
+    q = [v * sympy.pi / 180 if (j.revolute and not options.current.rad and not v.has(sympy.pi)) else v
+         for v, j in zip(vals, robot.joints)]
+    return symbolic.exact_fk(robot, q)
 
 
 def _fk_symbolic(robot, given_names: set[str]) -> None:

@@ -403,3 +403,24 @@ def book_matrix(M: Any, robot: Robot, *, exact: bool = False, precision: int = 4
 def sympy_matrix_text(M: Any) -> list[list[str]]:
     """Rows of sympy's own text (cos(θ1 + θ2)), for machines to read back."""
     return [[str(M[i, k]) for k in range(M.shape[1])] for i in range(M.shape[0])]
+
+
+def exact_fk(robot: Robot, q: list, *, params: dict | None = None):
+    """0T_n for exact joint values (sympy numbers, θ in radians): √ and π kept (--exact).
+
+    The joint values go into each A_i before multiplying, so sympy evaluates cos(π/6) = √3/2
+    at once and each partial product is expanded while it is small.
+    """
+    import sympy
+
+    if len(q) != robot.n:
+        raise ValueError(f"{robot.n} joint values needed")
+    syms = joint_symbols(robot)
+    subs = dict(zip(syms, (sympy.sympify(v) for v in q)))
+    T = sympy.eye(4) if robot.base is None else _exact_transform(robot.base)
+    for row in _rows(robot, params if params is not None else robot.params):
+        A = _A(*(sympy.sympify(x).xreplace(subs) for x in row), robot.convention)
+        T = (T * A).applyfunc(sympy.expand)
+    if robot.tool is not None:
+        T = (T * _exact_transform(robot.tool)).applyfunc(sympy.expand)
+    return T
