@@ -1,0 +1,116 @@
+"""Batch grading into a gradebook: CSV, JSON Lines, reports; deterministic and atomic."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import pytest
+
+from robocalc.checker.answers import dump_answer_file
+from robocalc.checker.gradebook import collect, csv_text, report_names
+
+BANK = Path(__file__).parent / "data" / "checker" / "bank"
+T_KEY = "[0 -1 0 5; -1 0 0 0; 0 0 -1 -5; 0 0 0 1]"
+D_KEY = ["[-26.568, 52.236, 99.230]", "[153.432, -52.236, -80.770]"]
+
+
+@pytest.fixture
+def folder(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROBOCALC_EXERCISES", str(BANK))
+    d = tmp_path / "subs"
+    d.mkdir()
+    files = {
+        "ana.toml": ({"id": "201234", "name": "Ana Petrovska"},
+                     {"ex-9.1": {"a": T_KEY, "b": "[0, 3, 0]", "c": "30", "d": D_KEY},
+                      "ex-9.2": {"a": "2", "b": "yes"}}),
+        "boris.toml": ({"id": "201235", "name": "Борис"},
+                       {"ex-9.1": {"a": "[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]", "b": "[-3, 5, -5]", "c": "0.5236",
+                                   "d": D_KEY[:1]}}),
+        "cvete.toml": ({"id": "201236"}, {"ex-9.2": {"a": "3", "b": "не"}}),
+    }
+    for name, (st, ans) in files.items():
+        (d / name).write_text(dump_answer_file(ans, st), encoding="utf-8")
+    (d / "broken.toml").write_text("[answers\n", encoding="utf-8")
+    sub = d / "late"
+    sub.mkdir()
+    (sub / "dana.json").write_text(json.dumps({"student": {"id": "201237"}, "answers": {"ex-9.2": {"a": 2}}}))
+    (d / "notes.txt").write_text("not an answer file")
+    return d
+
+
+def test_collect_finds_toml_and_json_recursively_sorted(folder):
+    files = collect([str(folder)])
+    assert [Path(f).name for f in files] == ["ana.toml", "boris.toml", "broken.toml", "cvete.toml", "dana.json"]
+
+
+def test_gradebook_csv_rows_columns_totals(cli, folder, tmp_path):
+    out = tmp_path / "gb.csv"
+    r = cli(f"grade {folder} --out {out} --jobs 1")
+    assert r.code == 1 and "graded 5 file(s)" in r.err
+    rows = list(csv.DictReader(out.open(encoding="utf-8")))
+    assert [row["student"] for row in rows] == ["201234", "201235", "broken", "201236", "201237"]
+    cols = list(rows[0])
+    assert cols[:4] == ["student", "name", "file", "status"]
+    assert cols[4:10] == ["ex-9.1.a", "ex-9.1.b", "ex-9.1.c", "ex-9.1.d", "ex-9.2.a", "ex-9.2.b"]
+    assert "ex-9.3.a" not in cols                       # not auto-gradable
+    ana, boris, broken, cvete, dana = rows
+    assert ana["status"] == "correct" and ana["total"] == "6" and ana["percent"] == "100"
+    # boris: identity for a; b consistent with his a (ECF); c in radians; one branch of d
+    assert boris["ex-9.1.a"] == "0" and boris["ex-9.1.b"] == "1" and boris["ex-9.1.c"] == "0"
+    assert boris["ex-9.1.d"] == "0.5" and boris["name"] == "Борис"
+    assert broken["status"] == "invalid" and "TOML" in broken["error"] and broken["total"] == "0"
+    assert cvete["ex-9.2.a"] == "1" and cvete["ex-9.2.b"] == "0"
+    assert dana["ex-9.2.a"] == "1" and dana["ex-9.2.b"] == "0"
+
+
+def test_rerun_is_byte_identical_and_parallel_equals_serial(cli, folder, tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    for d, jobs in ((a, 1), (b, 2)):
+        r = cli(f"grade {folder} --out {d}/gb.csv --jsonl {d}/gb.jsonl --reports {d}/reports --jobs {jobs}")
+        assert r.code == 1
+    for name in ("gb.csv", "gb.jsonl"):
+        assert (a / name).read_bytes() == (b / name).read_bytes()
+    ra = sorted(p.name for p in (a / "reports").iterdir())
+    assert ra == sorted(p.name for p in (b / "reports").iterdir())
+    for n in ra:
+        assert (a / "reports" / n).read_bytes() == (b / "reports" / n).read_bytes()
+    again = cli(f"grade {folder} --out {a}/gb.csv --jobs 2")
+    assert again.code == 1 and (a / "gb.csv").read_bytes() == (b / "gb.csv").read_bytes()
+    assert not [p for p in a.iterdir() if p.name.endswith(".tmp")]      # atomic: no temp files left
+
+
+def test_jsonl_and_report_contents(cli, folder, tmp_path):
+    r = cli(f"grade {folder} --out {tmp_path}/gb.csv --jsonl {tmp_path}/gb.jsonl --reports {tmp_path}/rep")
+    lines = (tmp_path / "gb.jsonl").read_text(encoding="utf-8").splitlines()
+    assert len(lines) == 5
+    boris = json.loads(lines[1])
+    c = next(p for p in boris["parts"] if p["exercise"] == "ex-9.1" and p["part"] == "c")
+    assert c["status"] == "incorrect" and c["answer"] == "0.5236" and "radians" in c["hint"]
+    b = next(p for p in boris["parts"] if p["part"] == "b" and p["exercise"] == "ex-9.1")
+    assert b["code"] == "ecf"
+    rep = (tmp_path / "rep" / "boris.md").read_text(encoding="utf-8")
+    assert rep.startswith("# Feedback: 201235 (Борис)") and "## ex-9.1" in rep and "looks like radians" in rep
+
+
+def test_csv_to_stdout_and_usage_errors(cli, folder, tmp_path):
+    r = cli(f"grade {folder}/ana.toml")
+    assert r.code == 0 and r.out.startswith("student,name,file,status,")
+    r = cli(f"grade {tmp_path}/nowhere")
+    assert r.code == 2
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert cli(f"grade {empty}").code == 2
+
+
+def test_report_names_are_unique():
+    rs = [{"file": "a/x.toml", "student": "1"}, {"file": "b/x.toml", "student": "2"}, {"file": "-", "student": "s 3"}]
+    assert report_names(rs) == ["x.md", "x-2.md", "s_3.md"]
+
+
+def test_csv_per_question_scores_never_missing():
+    text = csv_text([{"student": "s", "name": "", "file": "f", "status": "invalid", "score": 0, "max": 0,
+                      "parts": [], "error": "bad"}], ["ex-1.1.a", "ex-1.1.b"])
+    row = text.splitlines()[1].split(",")
+    assert row[4:6] == ["0", "0"]

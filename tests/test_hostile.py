@@ -1,0 +1,77 @@
+"""Hostile answer files: each is `invalid` with a reason, nothing runs, a batch goes on."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from robocalc.checker.gradebook import grade_path
+
+HOSTILE = Path(__file__).parent / "data" / "hostile"
+FILES = sorted(p for p in HOSTILE.iterdir() if p.suffix in (".toml", ".json"))
+MARKER = Path("/tmp/robocalc-pwned")
+
+
+@pytest.fixture(scope="module")
+def bank():
+    from robocalc.checker.bank import load_bank
+    return load_bank()
+
+
+def _invalid_everywhere(r):
+    if r["status"] == "invalid":
+        return bool(r.get("error"))
+    answered = [p for p in r["parts"] if p["status"] != "missing"]
+    return answered and all(p["status"] == "invalid" and p["message"] for p in answered)
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
+def test_each_hostile_file_is_invalid_with_a_reason(path, bank):
+    r = grade_path(str(path), bank)
+    assert _invalid_everywhere(r), r
+    assert not MARKER.exists()
+
+
+def test_fifty_megabytes_is_refused_unread(tmp_path, bank, cli):
+    big = tmp_path / "big.toml"
+    with open(big, "wb") as f:
+        f.truncate(50 * 1024 * 1024)
+    r = grade_path(str(big), bank)
+    assert r["status"] == "invalid" and "too large" in r["error"]
+    res = cli(f"check {big}")
+    assert res.code == 6 and "too large" in res.err and res.err.count("\n") == 1
+
+
+def test_check_of_hostile_files_never_shows_a_traceback(cli):
+    for p in FILES:
+        r = cli(f"check {p}")
+        assert r.code in (1, 2, 6), (p, r)
+        assert "Traceback" not in r.err and r.err.strip(), p
+    assert not MARKER.exists()
+
+
+def test_stdin_is_bounded(cli):
+    r = cli("check -", stdin="x = \"" + "1" * (300 * 1024) + "\"\n")
+    assert r.code == 6 and "too large" in r.err
+
+
+def test_batch_goes_on_after_hostile_and_corrupt_files(cli, tmp_path):
+    key = Path(__file__).resolve().parents[1] / "answers" / "key.toml"
+    d = tmp_path / "batch"
+    d.mkdir()
+    for i in range(3):
+        (d / f"good{i}.toml").write_bytes(key.read_bytes().replace(b'id = "key"', f'id = "good{i}"'.encode()))
+    (d / "corrupt.toml").write_bytes(b"[answers.\n\x00\x01")
+    for p in FILES[:6]:
+        (d / p.name).write_bytes(p.read_bytes())
+    out = tmp_path / "gb.csv"
+    r = cli(f"grade {d} --out {out} --jobs 2")
+    assert r.code == 1, r.err
+    rows = out.read_text().splitlines()[1:]
+    assert len(rows) == 3 + 1 + 6
+    by_file = {Path(row.split(",")[2]).name: row.split(",")[3] for row in rows}
+    assert all(by_file[f"good{i}.toml"] == "correct" for i in range(3))
+    assert by_file["corrupt.toml"] == "invalid"
+    assert not MARKER.exists()
