@@ -2,6 +2,14 @@
 
 Nothing is ever passed to eval/exec/sympify/parse_expr. Importing this package costs numpy only;
 sympy is imported inside the exact/symbolic functions.
+
+Grammar: numbers (``2``, ``.5``, ``1e-3``), ``+ - * / ^ **`` (``^`` right-associative, ``-2^2``
+= -4), ``− × · ÷`` as their ASCII forms, ``√x``, parentheses, whitelisted functions
+(:data:`FUNCTIONS`, aliases ``tg ctg ln arcsin arctg ...``), ``pi π e``, units ``deg ° rad``
+(a unit that ends an entry applies to all of it: ``1/2 rad``; in angles ``180^0`` = 180°).
+Lists: ``1,2,3`` ``[1 2 3]`` ``(5, 7, 4)`` ``[1 0; 0 1]`` ``[[1,0],[0,1]]``, rows on lines;
+inside a list ``[1 -2]`` is two entries and ``[1 - 2]`` one (MATLAB's rule). ``2x`` is an error.
+Bounds: :data:`LIMITS`.
 """
 
 from __future__ import annotations

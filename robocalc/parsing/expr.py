@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import difflib
 from typing import Callable, Iterable
 
 from robocalc.errors import LimitError, ParseError
@@ -52,6 +51,8 @@ def _known_words() -> list[str]:
 
 def suggest(word: str, candidates: Iterable[str]) -> str | None:
     """``"did you mean 'x'?"`` for a close match, else None."""
+    import difflib   # only on the error path
+
     m = difflib.get_close_matches(word, list(candidates), n=1, cutoff=0.6)
     if not m and word.lower() != word:
         m = difflib.get_close_matches(word.lower(), list(candidates), n=1, cutoff=0.6)
@@ -69,6 +70,9 @@ def symbol_resolver(symbols=None, shorthand: bool = False) -> Resolver:
     ``raw name -> canonical name | None``.
     """
     allowed = None if symbols is None or callable(symbols) else set(symbols)
+    if allowed is not None and shorthand:
+        # the exercise may list "θ1" or "L1": compare canonical names
+        allowed |= {c for c in map(_sh.canonical, allowed) if isinstance(c, str)}
 
     def check(name: str, tok: Token) -> None:
         if allowed is not None and name not in allowed:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import sys
@@ -71,6 +70,8 @@ def _json_obj(text: str) -> dict | None:
     s = text.strip()
     if not s.startswith("{"):
         return None
+    import json   # only for JSON input
+
     try:
         obj = json.loads(s)
     except RecursionError:
@@ -95,7 +96,7 @@ def _jnum(x: Any) -> float:
     if x is None:
         raise InputError("the JSON value holds null (a number that was not finite)")
     if not _is_number(x):
-        raise InputError(f"expected a number in the JSON value, got {json.dumps(x)[:40]}")
+        raise InputError(f"expected a number in the JSON value, got {str(x)[:40]!r}")
     return float(x)
 
 
