@@ -316,3 +316,23 @@ def test_rpy_does_not_import_sympy():
             "print('SYMPY' if 'sympy' in sys.modules else 'NOSYMPY', file=sys.stderr)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stderr.strip().endswith("NOSYMPY"), out.stderr
+
+
+def test_quat_from_matrix_magnitudes_2_170(cli):
+    """For Rx(60°) the steps show |x| = sin(30°) = 0.5 (the book's (2.170) prints sin φ / 2)."""
+    res = cli("quat from-matrix '[1 0 0; 0 0.5 -0.866; 0 0.866 0.5]' --steps --json")
+    mags = res.json["steps"][1]["value"]
+    assert mags[1] == pytest.approx(math.sin(math.radians(30)), abs=1e-4)
+    assert mags[0] == pytest.approx(math.cos(math.radians(30)), abs=1e-4)
+
+
+def test_quat_macedonian(cli):
+    res = cli("quat from-matrix '[0 -1 0; 1 0 0; 0 0 1]' --lang mk")
+    assert res.code == 0 and "единичен кватернион" in res.out
+
+
+def test_fixed_axes_gimbal_frees_first_angle(cli):
+    R = product([20, 90, 30], "xyz", "fixed")
+    (b,), obj = branches(cli(["angles", json.dumps(R.tolist()), "--seq", "xyz", "--axes", "fixed", "--json"]))
+    assert b[0] == 0 and obj["value"][0]["meta"]["free"] == [0]
+    np.testing.assert_allclose(product(b, "xyz", "fixed"), R, atol=1e-9)

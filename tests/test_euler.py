@@ -207,3 +207,17 @@ def test_example_2_17_branches_core():
     np.testing.assert_allclose(np.degrees(s2.values), [-150, -45, -120], atol=1e-9)   # 210°, −45°, 240°
     # the book's second triple (210°, 225°, 240°) is not this rotation
     assert np.abs(euler.euler_zyz(*np.radians([210, 225, 240])) - R).max() > 1
+
+
+@pytest.mark.parametrize("seq,axes", COMBOS)
+def test_all_sequences_against_sympy_products(seq, axes):
+    """Independent symbolic products (sympy's own rot_ccw_axis matrices) for all 24 combinations."""
+    import sympy as sp
+
+    rot = {"x": sp.rot_ccw_axis1, "y": sp.rot_ccw_axis2, "z": sp.rot_ccw_axis3}
+    a, b, c = sp.symbols("a b c")
+    M = [rot[seq[0]](a), rot[seq[1]](b), rot[seq[2]](c)]
+    P = M[0] * M[1] * M[2] if axes == "moving" else M[2] * M[1] * M[0]
+    vals = (0.7, -0.4, 2.5)
+    num = np.array(P.subs(dict(zip((a, b, c), vals))).evalf(), dtype=float)
+    np.testing.assert_allclose(angles_to_matrix(vals, seq, axes), num, atol=1e-14)

@@ -147,3 +147,13 @@ def test_vectorised_shapes():
     assert Q.to_matrix(q).shape == (5, 7, 3, 3)
     assert Q.from_matrix(Q.to_matrix(q)).shape == (5, 7, 4)
     assert Q.multiply(q, q).shape == (5, 7, 4)
+
+
+def test_frame_relation_2_183_corrected():
+    """v_ref = R(q)·v_local (the book's (2.183) has it the other way round)."""
+    q = Q.about_axis("z", math.pi / 2)          # a frame turned +90° about z
+    v_ref = np.array([1.0, 0, 0])
+    v_local = Q.to_matrix(q).T @ v_ref
+    np.testing.assert_allclose(v_local, [0, -1, 0], atol=1e-15)
+    np.testing.assert_allclose(Q.rotate(Q.conjugate(q), v_ref), v_local, atol=1e-15)
+    np.testing.assert_allclose(Q.to_matrix(q) @ v_local, v_ref, atol=1e-15)
