@@ -500,3 +500,8 @@ def test_random_points_shorthand_consistency():
     for _ in range(20):
         env = {"theta1": rnd.uniform(-3, 3), "theta2": rnd.uniform(-3, 3)}
         assert abs(evaluate(node, env)) < 1e-12
+
+
+def test_variable_list_in_book_spelling_is_canonicalised():
+    node = parse_expr("q1 + L1*c1", symbols=["θ1", "L1"], shorthand=True)
+    assert free_symbols(node) == {"theta1", "l1"}
