@@ -11,7 +11,7 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt
 from robocalc.cli.transform import (CTX, angle, fmt_deg, fmtv, parsing, read, read_matrix, require_rotation,
-                                    require_transform, scalar, values_from)
+                                    require_transform, scalar, tl, values_from)
 from robocalc.core import coordinates as C
 from robocalc.errors import InputError
 
@@ -93,9 +93,9 @@ def branch_result(system: str, sol, title: str | None = None) -> Result:
     for (name, is_angle), v in zip(C.PARAMS[system], sol.values):
         rec[name] = Result("angle" if is_angle else "scalar", float(v), title=SYMBOL[name],
                            labels=[SYMBOL[name]] if is_angle else None)
-    r = Result("record", rec, title=title if title is not None else sol.label)
+    r = Result("record", rec, title=title if title is not None else tl(sol.label))
     if sol.family:
-        r.notes.append(sol.family)
+        r.notes.append(tl(sol.family))
         r.meta.update(family=sol.family, free=[C.PARAMS[system][i][0] for i in sol.free])
     return r
 
@@ -317,7 +317,7 @@ def cmd_pose(
             from robocalc.core.euler import matrix_to_angles
 
             for o in matrix_to_angles(Ro, seq_key, axes, names=names):   # T was checked above
-                rec = branch_result(system, s, title=f"{s.label}; {o.label}" if s.label else o.label)
+                rec = branch_result(system, s, title=f"{tl(s.label)}; {o.label}" if s.label else o.label)
                 rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
                 rec.value["angles"] = Result("angles", o.values, title=f"{seq} ({axes})", labels=names,
                                              notes=[o.family] if o.family else [])

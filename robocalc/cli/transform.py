@@ -54,11 +54,38 @@ i18n.register({
                     "mk": "(2.60) Trag R = {tr}, cos θ = (Trag R − 1)/2 = {c}, θ ∈ [0°, 180°]"},
     "tf.aa_skew": {"en": "(2.62) sin θ = {s}, 2 sin θ · k = [r32−r23, r13−r31, r21−r12]",
                    "mk": "(2.62) sin θ = {s}, 2 sin θ · k = [r32−r23, r13−r31, r21−r12]"},
-    "tf.aa_180": {"en": "θ = 180°: sin θ = 0, k from (R + Rᵀ)/2 + I = 2·k·kᵀ; k and −k give the same rotation",
-                  "mk": "θ = 180°: sin θ = 0, k од (R + Rᵀ)/2 + I = 2·k·kᵀ; k и −k ја даваат истата ротација"},
+    "tf.aa_180": {"en": "θ = 180°: sin θ = 0, k from R + I = 2·k·kᵀ; k and −k give the same rotation",
+                  "mk": "θ = 180°: sin θ = 0, k од R + I = 2·k·kᵀ; k и −k ја даваат истата ротација"},
     "tf.aa_same": {"en": "(k, θ) and (−k, −θ) are the same rotation", "mk": "(k, θ) и (−k, −θ) се истата ротација"},
     "tf.aa_4x4": {"en": "the rotation part of the 4x4 matrix was used", "mk": "искористен е ротацискиот дел од матрицата 4x4"},
 })
+
+# the core's branch labels and family sentences, in Macedonian
+_LABELS_MK = {
+    "θ = 0": "θ = 0",
+    "θ = 0: the identity, every axis k gives it": "θ = 0: единична матрица, секоја оска k ја дава",
+    "r ≥ 0": "r ≥ 0",
+    "r = 0": "r = 0",
+    "r < 0 (α + 180°)": "r < 0 (α + 180°)",
+    "r = 0 (point on the z-axis): α is arbitrary": "r = 0 (точка на z-оската): α е произволен",
+    "on the z-axis": "на z-оската",
+    "point on the z-axis: γ is arbitrary": "точка на z-оската: γ е произволен",
+    "point on the z-axis: θ1 is arbitrary": "точка на z-оската: θ1 е произволен",
+    "r = 0 (the origin): β and γ are arbitrary": "r = 0 (координатниот почеток): β и γ се произволни",
+    "front, elbow up": "напред, лакот горе", "front, elbow down": "напред, лакот долу",
+    "back, elbow up": "назад, лакот горе", "back, elbow down": "назад, лакот долу",
+    "p_x, p_y, p_z": "p_x, p_y, p_z",
+}
+i18n.register({f"label:{k}": {"en": k, "mk": v} for k, v in _LABELS_MK.items()})
+
+
+def tl(text: str) -> str:
+    """A core label in the current language (unknown labels pass through)."""
+    if not text:
+        return text
+    out = t(f"label:{text}")
+    return text if out == f"label:{text}" else out
+
 
 #: rotations entered with rounded entries pass with a note up to this ‖RᵀR − I‖_F: the book's
 #: 3-decimal matrices reach ~2e-3 (Ex. 2.20), 2-decimal ones (0.71) need --force
@@ -625,9 +652,9 @@ def cmd_axis_angle(
     out.step(t("tf.aa_skew", v=fmtv(v), s=fmt(np.linalg.norm(v) / 2)), "vector", v)
     for sol in sols:
         k, th = sol.values[:3], float(sol.values[3])
-        sub = Result("axis_angle", (k, th), title=sol.label)
+        sub = Result("axis_angle", (k, th), title=tl(sol.label))
         if sol.family:
-            sub.notes.append(sol.family)
+            sub.notes.append(tl(sol.family))
             sub.meta.update(family=sol.family, free=list(sol.free))
         out.value.append(sub)
     if len(sols) == 2 and abs(abs(sols[0].values[3]) - np.pi) < 1e-9:
