@@ -2,8 +2,8 @@
 
 Used where no closed form exists (the book, §2.9: "numerical methods are used"). Several
 seeded starts run together (vectorised); every converged start is wrapped, fitted into the
-joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz) is
-taken by central differences of ``robot.fk`` so base, tool and modified D-H need no extra code.
+joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz) comes
+from the same pass over the link matrices A_i as the pose (standard or modified D-H, base, tool).
 """
 
 from __future__ import annotations
@@ -15,7 +15,6 @@ import numpy as np
 from robocalc.errors import NoSolutionError
 
 RES_TOL = 1e-10      # position and orientation residual a start must reach
-H = 1e-6             # finite-difference step (radians or length units)
 
 
 def _log_rot(R: np.ndarray) -> np.ndarray:
@@ -53,28 +52,6 @@ def _error(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
     return np.concatenate([ep, eo], axis=-1)
 
 
-def _jacobian(robot, q: np.ndarray, mode: str) -> np.ndarray:
-    """Geometric Jacobian rows for ``mode`` at each row of q (S, n) -> (S, m, n)."""
-    S, n = q.shape
-    E = np.eye(n) * H
-    qq = np.concatenate([q[:, None, :] + E, q[:, None, :] - E], axis=1).reshape(-1, n)
-    T = robot.fk(qq).reshape(S, 2, n, 4, 4)
-    Tp, Tm = T[:, 0], T[:, 1]
-    Jv = (Tp[..., :3, 3] - Tm[..., :3, 3]) / (2 * H)                  # (S, n, 3)
-    Rd = Tp[..., :3, :3] @ np.swapaxes(Tm[..., :3, :3], -1, -2)
-    Jw = np.stack([Rd[..., 2, 1] - Rd[..., 1, 2], Rd[..., 0, 2] - Rd[..., 2, 0],
-                   Rd[..., 1, 0] - Rd[..., 0, 1]], axis=-1) / (4 * H)
-    if mode == "xyz":
-        J = Jv
-    elif mode == "xy":
-        J = Jv[..., :2]
-    elif mode == "xyphi":
-        J = np.concatenate([Jv[..., :2], Jw[..., 2:3]], axis=-1)
-    else:
-        J = np.concatenate([Jv, Jw], axis=-1)
-    return np.swapaxes(J, 1, 2)
-
-
 def _limits(robot):
     lo = np.full(robot.n, -np.inf)
     hi = np.full(robot.n, np.inf)
@@ -102,36 +79,84 @@ def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
     return np.vstack([first[None], rest])
 
 
-def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int = 200):
-    """Levenberg–Marquardt from every row of q (S, n); returns q (S, n) and residuals (S, 2)."""
+def _frames(robot, q: np.ndarray):
+    """End pose (S, 4, 4) and the geometric Jacobian (S, 6, n) from one pass over the A_i."""
+    mats = robot.link_transforms(q)
+    S = q.shape[0]
+    F = np.broadcast_to(robot.base if robot.base is not None else np.eye(4), (S, 4, 4))
+    axes, origins = [], []
+    std = robot.convention == "standard"
+    for A in mats:
+        if std:                              # joint i turns about z_(i-1) (2.189)
+            axes.append(F[:, :3, 2])
+            origins.append(F[:, :3, 3])
+        F = F @ A
+        if not std:                          # modified D-H: about z_i
+            axes.append(F[:, :3, 2])
+            origins.append(F[:, :3, 3])
+    Te = F @ robot.tool if robot.tool is not None else F
+    pe = Te[:, :3, 3]
+    J = np.zeros((S, 6, robot.n))
+    for i, j in enumerate(robot.joints):
+        z = axes[i]
+        if j.revolute:
+            r = pe - origins[i]
+            J[:, 0, i] = z[:, 1] * r[:, 2] - z[:, 2] * r[:, 1]
+            J[:, 1, i] = z[:, 2] * r[:, 0] - z[:, 0] * r[:, 2]
+            J[:, 2, i] = z[:, 0] * r[:, 1] - z[:, 1] * r[:, 0]
+            J[:, 3:, i] = z
+        else:
+            J[:, :3, i] = z
+    return Te, J
+
+
+_ROWS = {"pose": [0, 1, 2, 3, 4, 5], "xyz": [0, 1, 2], "xy": [0, 1], "xyphi": [0, 1, 5]}
+
+
+def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int = 100):
+    """Levenberg–Marquardt from every row of q (S, n); returns q (S, n) and residuals (S, 2).
+
+    Only prismatic limits are enforced while iterating: clamping angles stalls the descent, and
+    a revolute result is fitted into its limits (mod 360°) afterwards, or dropped.
+    """
     lo, hi = _limits(robot)
+    rev = np.array([j.revolute for j in robot.joints])
+    lo, hi = np.where(rev, -np.inf, lo), np.where(rev, np.inf, hi)
+    rows = _ROWS[mode]
     q = np.clip(np.array(q, dtype=float), lo, hi)
     S, n = q.shape
     lam = np.full(S, 1e-3)
-    e = _error(robot.fk(q), Tt, mode)
+    Tq, J = _frames(robot, q)
+    J = J[:, rows]
+    e = _error(Tq, Tt, mode)
     cost = np.sum(e * e, axis=-1)
     active = np.ones(S, dtype=bool)
     stall = np.zeros(S, dtype=int)
-    for _ in range(max_iter):
+    eye = np.eye(n)
+    for it in range(max_iter):
+        if it == 40:
+            # a start still far off after 40 steps sits in a local minimum: stop it
+            active &= np.sqrt(cost) < 1e-3
         idx = np.nonzero(active)[0]
         if idx.size == 0:
             break
-        J = _jacobian(robot, q[idx], mode)
-        JT = np.swapaxes(J, 1, 2)
-        A = JT @ J
+        Ji = J[idx]
+        JT = np.swapaxes(Ji, 1, 2)
+        A = JT @ Ji
         g = (JT @ e[idx][..., None])[..., 0]
         diag = np.einsum("sii->si", A)
-        A2 = A + (lam[idx][:, None] * (diag + 1e-9))[..., None] * np.eye(n)
+        A2 = A + (lam[idx][:, None] * (diag + 1e-9))[..., None] * eye
         try:
             dq = np.linalg.solve(A2, g[..., None])[..., 0]
         except np.linalg.LinAlgError:
             dq = (np.linalg.pinv(A2) @ g[..., None])[..., 0]
         qn = np.clip(q[idx] + dq, lo, hi)
-        en = _error(robot.fk(qn), Tt, mode)
+        Tn, Jn = _frames(robot, qn)
+        en = _error(Tn, Tt, mode)
         cn = np.sum(en * en, axis=-1)
         better = cn < cost[idx]
         bi = idx[better]
-        q[bi], e[bi], cost[bi] = qn[better], en[better], cn[better]
+        q[bi], e[bi], cost[bi], J[bi] = qn[better], en[better], cn[better], Jn[better][:, rows]
         lam[bi] = np.maximum(lam[bi] / 3, 1e-12)
         wi = idx[~better]
         lam[wi] = lam[wi] * 4
@@ -139,7 +164,7 @@ def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int =
         stall[bi] = 0
         done = np.sqrt(cost[idx]) < RES_TOL * 1e-2
         active[idx[done]] = False
-        active[idx[(stall[idx] > 12) | (lam[idx] > 1e8)]] = False
+        active[idx[(stall[idx] > 8) | (lam[idx] > 1e8)]] = False
     return q, _residuals(e, mode)
 
 
@@ -192,7 +217,7 @@ def distinct(robot, qs: list[np.ndarray], tol: float = 1e-6) -> list[int]:
 
 
 def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 16, rng_seed: int = 0,
-                  q0=None, max_iter: int = 200):
+                  q0=None, max_iter: int = 100):
     """Distinct joint vectors reaching T (residual ≤ 1e-10 in position and orientation).
 
     Returns a list of (q, residual pair); raises NoSolutionError when no start converges.
