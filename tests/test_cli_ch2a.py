@@ -388,3 +388,10 @@ def test_pose_with_angles_examples_2_17_and_2_20(cli):
     e = ok(cli(f"pose cartesian --decompose '{M17}' --seq zyz --json"))
     thetas = sorted(round(b["value"]["angles"]["value"][1]) for b in e["value"])
     assert thetas == [-45, 45]
+
+
+def test_axis_angle_to_matrix(cli):
+    th = float(np.degrees(np.arccos(0.28)))
+    r = ok(cli(f"axis-angle --to-matrix 1,-2,-2 {th!r} --json"))
+    assert np.allclose(r["value"], [[0.36, 0.48, -0.8], [-0.8, 0.6, 0], [0.48, 0.64, 0.6]])
+    assert cli("axis-angle 1,1,1 30").code == 2

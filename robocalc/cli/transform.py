@@ -625,16 +625,25 @@ def cmd_inverse(
 
 
 def cmd_axis_angle(
-    R: str = typer.Argument(..., help="A rotation matrix (3x3, or the rotation part of a 4x4)."),
+    R: str = typer.Argument(..., help="A rotation matrix (3x3, or the rotation part of a 4x4); "
+                                      "with --to-matrix the axis k."),
+    theta: Optional[str] = typer.Argument(None, metavar="[THETA]", help="With --to-matrix: the angle."),
+    to_matrix: bool = typer.Option(False, "--to-matrix", help="The other way: k, θ -> R(k, θ) (2.59), "
+                                                              "same as 'rot K THETA --3x3'."),
 ) -> None:
     """Axis k and angle θ of a rotation (2.60)–(2.63), both (k, θ) and (−k, −θ); Example 2.6.
 
     robocalc axis-angle '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]'
-    The other way (k, θ -> matrix) is: robocalc rot 1,-2,-2 73.74 --3x3
+    robocalc axis-angle --to-matrix 1,-2,-2 73.74
     """
     from robocalc.core.axis_angle import angle_from_trace, axis_angle_from_matrix, skew_vector
     from robocalc.cli.output import fmt
 
+    if to_matrix or theta is not None:
+        if not (to_matrix and theta is not None):
+            raise InputError("k and θ go with --to-matrix: robocalc axis-angle --to-matrix 1,1,0 30")
+        cmd_rot(R, theta, point=None, three=True)
+        return
     notes: list[str] = []
     s = read(R)
     M = read_matrix(s)
