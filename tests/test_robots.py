@@ -327,3 +327,48 @@ def test_exact_fk_equals_numeric(name, q):
     T = symbolic.exact_fk(r, qe)
     assert all(e.is_number for e in T)
     np.testing.assert_allclose(np.array(T.evalf(), dtype=float), r.fk([float(v) for v in qe]), atol=1e-12)
+
+
+@pytest.mark.parametrize("text, types, table", [
+    ("θ1* 0 0 -90; θ2* d2 0 90; 0 d3* 0 0", "RRP", [(0, "d2", 0, -90), (0, "d2", 0, 90), (0, 0, 0, 0)]),
+    ("q 0 l1 0\nq 0 l2 0", "RR", None),
+    ("[q+90, 0, 0, 90]; [0, q, 0, 0]", "RP", None),
+    ("q-30 0.5 1 pi/2", "R", None),
+])
+def test_robot_from_table_syntax(text, types, table):
+    from robocalc.core.robot import robot_from_table
+
+    r = robot_from_table(text)
+    assert r.types == types
+    if table:
+        assert r.joints[1].d == "d2" and r.joints[2].type == "P"
+        assert math.degrees(r.joints[0].alpha) == pytest.approx(-90)
+    if text.startswith("[q+90"):
+        assert math.degrees(r.joints[0].offset) == pytest.approx(90)
+    if text.startswith("q-30"):
+        assert math.degrees(r.joints[0].offset) == pytest.approx(-30)
+        assert r.joints[0].alpha == pytest.approx(math.pi / 2) and r.joints[0].d == 0.5
+
+
+def test_robot_from_table_rad_and_modified():
+    from robocalc.core.robot import robot_from_table
+
+    r = robot_from_table("q 0 1 1.5", rad=True, convention="modified")
+    assert r.joints[0].alpha == pytest.approx(1.5) and r.convention == "modified"
+
+
+@pytest.mark.parametrize("text, msg", [
+    ("", "empty"),
+    ("q 0 1", "4 entries"),
+    ("0 0 1 0", "exactly one joint variable"),
+    ("q q 0 0", "exactly one joint variable"),
+    ("0 0 q 0", "exactly one joint variable"),
+    ("0 q 0 th", "th has no value"),
+    ("q 0 0 0; 0 q 0 0; q d2 0 0", "d2 is both a length"),
+])
+def test_robot_from_table_errors(text, msg):
+    from robocalc.core.robot import robot_from_table
+
+    with pytest.raises(InputError, match=msg):
+        r = robot_from_table(text)
+        r.fk(np.zeros(r.n))

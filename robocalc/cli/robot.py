@@ -219,14 +219,12 @@ def cmd_robots(name: Optional[str] = typer.Argument(None, help="A shipped robot 
     from robocalc.core.robot import list_robots, load_robot
 
     if name is None:
-        rows = []
-        for n in list_robots():
-            r = load_robot(n)
-            rows.append({t("robots.col.name"): n, t("robots.col.joints"): r.types,
-                         t("robots.col.example"): r.example, t("robots.col.title"): r.title})
+        robots = [load_robot(n) for n in list_robots()]
         if options.current.json:
-            rows = [{"name": n, "joints": load_robot(n).types, "example": load_robot(n).example,
-                     "title": load_robot(n).title} for n in list_robots()]
+            rows = [{"name": r.name, "joints": r.types, "example": r.example, "title": r.title} for r in robots]
+        else:
+            rows = [{t("robots.col.name"): r.name, t("robots.col.joints"): r.types,
+                     t("robots.col.example"): r.example, t("robots.col.title"): r.title} for r in robots]
         emit(Result("table", rows, title=t("robots.title"),
                     meta={"columns": list(rows[0].keys()) if rows else []}))
         return

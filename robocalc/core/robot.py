@@ -107,6 +107,12 @@ class Robot:
         for i, j in enumerate(self.joints):
             if not j.name:
                 j.name = (f"θ{i + 1}" if j.revolute else f"d{i + 1}")
+        names = [j.name for j in self.joints]
+        if len(set(names)) != len(names):
+            raise InputError(f"joint names must differ: {', '.join(names)}")
+        clash = sorted(self.symbols() & set(names))
+        if clash:
+            raise InputError(f"{clash[0]} is both a length of the table and a joint variable; rename the length")
         self._numeric: np.ndarray | None = None
 
     # ------------------------------------------------------------ description
@@ -156,7 +162,7 @@ class Robot:
             raise InputError(f"{what}: {v!r} is not a number or a length name")
         sign, name = m.groups()
         if name not in self.params:
-            raise InputError(f"{self.name}: length {name} has no value; give it with --param {name}=...")
+            raise InputError(f"{self.name}: {name} has no value; give it with --param {name}=...")
         x = float(self.params[name])
         return -x if sign == "-" else x
 
