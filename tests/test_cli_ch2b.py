@@ -336,3 +336,20 @@ def test_fixed_axes_gimbal_frees_first_angle(cli):
     (b,), obj = branches(cli(["angles", json.dumps(R.tolist()), "--seq", "xyz", "--axes", "fixed", "--json"]))
     assert b[0] == 0 and obj["value"][0]["meta"]["free"] == [0]
     np.testing.assert_allclose(product(b, "xyz", "fixed"), R, atol=1e-9)
+
+
+def test_near_gimbal_note(cli):
+    R = product([10, 0.01, 20], "zyz")
+    sols, obj = branches(cli(["euler", json.dumps(R.tolist()), "--json"]))
+    assert len(sols) == 2 and any("close to gimbal lock" in n for n in obj["value"][0]["notes"])
+
+
+@pytest.mark.parametrize("seq", ["zyz", "zxz", "zyx", "xyz", "yxy"])
+def test_exact_angles_agree_with_numbers(cli, seq):
+    m = cli(f"convert angles matrix 30,45,60 --seq {seq} --exact --json")
+    exact_matrix = "[" + "; ".join(" ".join(r) for r in m.json["exact"]) + "]"
+    res = cli(["angles", exact_matrix, "--seq", seq, "--exact", "--json"])
+    assert res.code == 0, res.err
+    first = res.json["value"][0]
+    assert "exact" in first
+    np.testing.assert_allclose(first["value"], [30, 45, 60], atol=1e-9)

@@ -222,7 +222,7 @@ def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, note
                 sub_notes.append(i18n.t("rot.near_gimbal", measure=measure, value=f"{s.meta['middle_measure']:.2g}"))
             _steps_for_branch(out, R, seq, axes, s, names)
         sub = Result("angles", s.values, title=title, labels=labels, notes=sub_notes, meta=meta)
-        if exact is not None:
+        if exact is not None and _agrees(exact[n], s.values):
             sub.exact = exact[n]
             sub.notes.append(f"{i18n.t('rot.exact')}: " + ", ".join(
                 f"{nm} = {e}" for nm, e in zip(names, exact[n])))
@@ -249,6 +249,15 @@ def _steps_for_branch(out: Result, R, seq: str, axes: str, s, names) -> None:
     notes = [i18n.t("rot.steps.differs", d=fmt_angle(worst))] if worst > 1e-9 else []
     out.step(f"{i18n.t('rot.steps.branch', label=s.label)} — {how}", "table", rows, notes=notes,
              meta={"columns": ["angle", "formula", "y", "x", "value"], "unit": "rad" if options.current.rad else "deg"})
+
+
+def _agrees(exact_values, values) -> bool:
+    """The exact triple evaluates to the numeric one (mod 2π): a guard on the symbolic path."""
+    try:
+        d = np.array([float(e) for e in exact_values]) - np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return bool(np.all(np.abs((d + math.pi) % (2 * math.pi) - math.pi) < 1e-9))
 
 
 def _exact_angles(raw: str, seq: str, axes: str, count: int, notes: list[str]):
