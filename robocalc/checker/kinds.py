@@ -657,6 +657,13 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     el = str(ctx.opt("element", "vector"))
     labels = list(getattr(ctx.part, "labels", None) or ctx.opt("labels", []) or [])
     sub = [Ctx(ctx.part, None) for _ in s]
+    if t:
+        # an element of the wrong shape is a format error, not an unmatched solution
+        for i, si in enumerate(s):
+            fn = _COMPARE.get(el)
+            probe = fn(si, t[0], sub[i]) if fn else None
+            if probe is not None and probe.status == "invalid":
+                return invalid(i18n.t("chk.element", i=i + 1, msg=probe.message), code=probe.code)
     adj = [[matches(el, si, tj, sub[i]) for tj in t] for i, si in enumerate(s)]
     match = max_matching(adj)
     matched = {i for i in match if i >= 0}
