@@ -1,5 +1,7 @@
 """Frames (§2.2.3–2.2.4): validity, completion of Example 2.3, chain solving of Example 2.13."""
 
+from functools import reduce
+
 import numpy as np
 import pytest
 from hypothesis import given, strategies as st
@@ -98,3 +100,21 @@ def test_example_2_13_chain():
     A, B = tf.rot("x", 0.3), tf.trans(1, 2, 3)
     Y = tf.rot("y", 0.8) @ tf.trans(0, 1, 0)
     assert np.allclose(solve_chain([A, None, B], [A @ Y @ B]), Y)
+
+
+rigid = st.tuples(st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)).filter(lambda v: np.linalg.norm(v) > .1),
+                  st.floats(-3, 3), st.tuples(st.floats(-9, 9), st.floats(-9, 9), st.floats(-9, 9)))
+
+
+@given(st.lists(rigid, min_size=2, max_size=5), st.integers(0, 4), st.integers(1, 3))
+def test_solve_chain_recovers_any_factor(mats, pos, n_rhs):
+    Ts = [tf.homogeneous(tf.rot_axis3(k, th), p) for k, th, p in mats]
+    pos = pos % len(Ts)
+    prod = lambda ms: reduce(np.matmul, ms, np.eye(4))
+    lhs_prod = prod(Ts)
+    # split the right-hand side into n_rhs factors whose product is the lhs product
+    rhs = [tf.rot("z", 0.1 * i) for i in range(n_rhs - 1)]
+    rest = np.linalg.inv(prod(rhs)) @ lhs_prod
+    rhs.append(rest)
+    lhs = [None if i == pos else T for i, T in enumerate(Ts)]
+    assert np.allclose(solve_chain(lhs, rhs), Ts[pos], atol=1e-7)
