@@ -264,3 +264,29 @@ def test_numeric_fk_does_not_import_sympy():
             "print(rc, rc2, 'sympy' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip().splitlines()[-1] == "0 0 False"
+
+
+# ---------------------------------------------------------------- dh (one link)
+
+def test_dh_numeric_symbolic_and_exact(cli):
+    from robocalc.core.dh import dh_matrix
+
+    r = cli("dh 30 0.2 1 -90 --json")
+    assert r.code == 0, r.err
+    np.testing.assert_allclose(r.json["value"], dh_matrix(math.radians(30), 0.2, 1, -math.pi / 2), atol=1e-15)
+    r = cli("dh 30 0.2 1 -90 --convention modified --json")
+    np.testing.assert_allclose(r.json["value"], dh_matrix(math.radians(30), 0.2, 1, -math.pi / 2, "modified"),
+                               atol=1e-15)
+    r = cli("dh θ2 0 L2 -90 --json")       # A2 of (2.196)
+    assert r.json["kind"] == "matrix"
+    assert r.json["value"][:3] == [["C2", "0", "-S2", "L2C2"], ["S2", "0", "C2", "L2S2"], ["0", "-1", "0", "0"]]
+    r = cli("dh 30 0 1 -90 --exact --json")
+    assert r.json["exact"][0] == ["sqrt(3)/2", "0", "-1/2", "sqrt(3)/2"]
+    r = cli("dh q3 0 a3 45 --exact")
+    assert "(√2/2)·S3" in r.out
+
+
+def test_dh_errors(cli):
+    assert cli("dh 30 0 1").code == 2
+    assert cli("dh 30 0 1 -90 --convention sideways").code == 2
+    assert cli("dh 30 0 1+ -90").code == 2

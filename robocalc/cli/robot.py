@@ -53,6 +53,10 @@ i18n.register({
                   "mk": "зглобот {name} = {val} е надвор од границите [{lo}, {hi}]"},
     "fk.base": {"en": "base", "mk": "основа"},
     "fk.tool": {"en": "tool", "mk": "алат"},
+    "dh.title": {"en": "A = Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α) (2.189)",
+                 "mk": "A = Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α) (2.189)"},
+    "dh.title_mod": {"en": "A = Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d) (modified D-H)",
+                     "mk": "A = Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d) (модифицирана D-H)"},
     "fk.with_base_tool": {"en": "includes the {what} transform", "mk": "вклучена е трансформацијата {what}"},
 })
 
@@ -485,6 +489,54 @@ def cmd_fk(
     _fk_numeric(r, qtext)
 
 
+def _dh_entry(text: str, angle: bool):
+    """A name (θ2, l2) stays a name; anything else goes through the safe parser."""
+    from robocalc.core.robot import _is_number_word
+
+    s = text.strip()
+    if s.isidentifier() and not _is_number_word(s):
+        return s
+    p = _parsing()
+    return float(p.parse_angle(s, rad=options.current.rad)) if angle else float(p.parse_scalar(s))
+
+
+def cmd_dh(
+    theta: str = typer.Argument(..., help="θ: an angle (degrees unless a unit or --rad) or a name like θ1."),
+    d: str = typer.Argument(..., help="d: a length or a name like d2."),
+    a: str = typer.Argument(..., help="a: a length or a name like l2."),
+    alpha: str = typer.Argument(..., help="α: an angle or a name."),
+    convention: str = typer.Option("standard", "--convention", help="standard (2.189) or modified (Craig)."),
+) -> None:
+    """One D-H link matrix A = Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α) (2.189); names give it in symbols."""
+    from robocalc.core.dh import check_convention, dh_matrix
+
+    conv = check_convention(convention)
+    vals = [_dh_entry(theta, True), _dh_entry(d, False), _dh_entry(a, False), _dh_entry(alpha, True)]
+    title = t("dh.title" if conv == "standard" else "dh.title_mod")
+    meta = {"convention": conv, "theta": theta, "d": d, "a": a, "alpha": alpha}
+    if any(isinstance(v, str) for v in vals):
+        from robocalc.core import symbolic
+
+        M, rows = symbolic.link_symbolic(*vals, conv, exact=options.current.exact,
+                                         precision=options.current.precision)
+        meta["sympy"] = symbolic.sympy_matrix_text(M)
+        emit(Result("matrix", rows, title=title, meta=meta))
+        return
+    res = Result("transform", dh_matrix(*vals, convention=conv), title=title, meta=meta)
+    if options.current.exact:
+        from robocalc.core import symbolic
+
+        p = _parsing()
+        try:
+            ex = [p.parse_angle(theta, rad=options.current.rad, exact=True), p.parse_scalar(d, exact=True),
+                  p.parse_scalar(a, exact=True), p.parse_angle(alpha, rad=options.current.rad, exact=True)]
+            res.exact = symbolic._A(*ex, conv)
+        except Exception:  # noqa: BLE001 - exact view is best effort; the numbers stand
+            pass
+    emit(res)
+
+
 def register(app: typer.Typer) -> None:
+    app.command("dh", context_settings=CTX)(cmd_dh)
     app.command("robots", context_settings=CTX)(cmd_robots)
     app.command("fk", context_settings=CTX)(cmd_fk)

@@ -424,3 +424,39 @@ def exact_fk(robot: Robot, q: list, *, params: dict | None = None):
     if robot.tool is not None:
         T = (T * _exact_transform(robot.tool)).applyfunc(sympy.expand)
     return T
+
+
+def link_symbolic(theta, d, a, alpha, convention: str = "standard", *, exact: bool = False,
+                  precision: int = 4):
+    """One A_i (2.189) from entries that are numbers (radians, lengths) or names ("θ2", "l2").
+
+    Returns (sympy matrix, rows of book-notation strings); a name θk/thetak/qk prints as Ck, Sk.
+    """
+    import re
+
+    import sympy
+
+    from robocalc.core.dh import check_convention
+
+    convention = check_convention(convention)
+    index = {}
+
+    def ent(v, angle: bool):
+        if isinstance(v, str):
+            m = re.match(r"^(?:θ|theta|q|th)(\d+)$", v, re.IGNORECASE)
+            s = sympy.Symbol(f"θ{m.group(1)}" if m else v, real=True)
+            if m:
+                index[s] = int(m.group(1))
+            return s
+        return _exact_angle(float(v)) if angle else _exact_number(float(v))
+
+    M = _A(ent(theta, True), ent(d, False), ent(a, False), ent(alpha, True), convention)
+    printer = _printer_class()(index, set(index), precision, exact)
+
+    def text(e):
+        if not exact:
+            e = e.evalf(15)
+            e = e.xreplace({f: sympy.Integer(int(f)) for f in e.atoms(sympy.Float) if float(f).is_integer()})
+        return printer.doprint(e)
+
+    return M, [[text(M[i, k]) for k in range(4)] for i in range(4)]
