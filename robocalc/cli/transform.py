@@ -500,8 +500,9 @@ def cmd_chain(
 ) -> None:
     """Compose motions (2.67)–(2.69), §2.5; Examples 2.7–2.10.
 
-    Quote each step (the shell treats parentheses specially). A step is rot(axis,angle[,point]),
-    trans(dx,dy,dz) or a 4x4 matrix, optionally prefixed fixed: or moving:.
+    Quote each step (the shell treats parentheses specially).
+
+    A step: rot(axis,angle[,point]), trans(dx,dy,dz) or a 4x4 matrix; prefix fixed: or moving:.
 
     robocalc chain 'trans(-4,-2,0)' 'rot(x,180)' 'rot(y,90)' --apply 4,2,6
     robocalc chain 'rot(y,pi)' 'rot(a,-pi/2)' 'trans(5,0,0)' 'moving:trans(0,0,5)' --apply -3,5,-5
