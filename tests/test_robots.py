@@ -372,3 +372,16 @@ def test_robot_from_table_errors(text, msg):
     with pytest.raises(InputError, match=msg):
         r = robot_from_table(text)
         r.fk(np.zeros(r.n))
+
+
+def test_modified_puma_merges_parallel_joints():
+    # Craig's Puma table: joints 2 and 3 parallel (α2 = 0) -> C23 as in Craig (3.14)
+    from robocalc.core.robot import robot_from_table
+
+    r = robot_from_table("q 0 0 0; q 0 0 -90; q d3 a2 0; q d4 a3 -90; q 0 0 90; q 0 0 -90", convention="modified")
+    r = r.with_params(d3=0.15, a2=0.43, d4=0.43, a3=0.02)
+    T = symbolic.symbolic_fk(r)
+    rows = symbolic.book_matrix(T, r)
+    assert rows[0][3] == "C1(a2C2 + a3C23 - d4S23) - d3S1"
+    _numeric_check(r, T, np.random.default_rng(9))
+    _numeric_check(r, symbolic.raw_fk(r), np.random.default_rng(9))

@@ -78,7 +78,7 @@ class Joint:
         return self.type == "R"
 
 
-@dataclass
+@dataclass(eq=False)
 class Robot:
     """A serial arm: D-H joints, convention, base/tool, IK solver name, symbolic-length defaults."""
 

@@ -152,10 +152,51 @@ def _run_block(rows):
                          [0, 0, 0, 1]])
 
 
+def _planar(ops) -> Any:
+    """Product of Trans(x)/Rot(z)/Trans(z) motions: Rot(z, Σθ) and p built from the running angle."""
+    import sympy
+
+    phi = 0
+    px = py = pz = 0
+    for kind, v in ops:
+        if kind == "tx":
+            px = px + v * sympy.cos(phi)
+            py = py + v * sympy.sin(phi)
+        elif kind == "rz":
+            phi = phi + v
+        else:
+            pz = pz + v
+    c, s = sympy.cos(phi), sympy.sin(phi)
+    return sympy.Matrix([[c, -s, 0, px], [s, c, 0, py], [0, 0, 1, pz], [0, 0, 0, 1]])
+
+
+def _rotx(alpha):
+    import sympy
+
+    c, s = sympy.cos(alpha), sympy.sin(alpha)
+    return sympy.Matrix([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+
+
+def _blocks_modified(rows) -> list:
+    """Craig's chain Rot(x,α)·Trans(a,0,0)·Rot(z,θ)·Trans(0,0,d) per joint, cut at each Rot(x,α ≠ 0);
+    between the cuts the motions are planar and merge into angle sums as in the standard case."""
+    out, ops = [], []
+    for theta, d, a, alpha in rows:
+        if alpha != 0:
+            if ops:
+                out.append(_planar(ops))
+                ops = []
+            out.append(_rotx(alpha))
+        ops += [("tx", a), ("rz", theta), ("tz", d)]
+    if ops:
+        out.append(_planar(ops))
+    return out
+
+
 def _blocks(robot: Robot, rows) -> list:
-    """The chain as matrices, parallel revolute runs merged (standard D-H only)."""
+    """The chain as matrices, parallel revolute runs merged into angle sums."""
     if robot.convention != "standard":
-        return [_A(*r, robot.convention) for r in rows]
+        return _blocks_modified(rows)
     out = []
     i = 0
     n = len(rows)
@@ -186,10 +227,10 @@ def _tidy(expr):
 
 
 def symbolic_fk(robot: Robot, *, params: dict | None = None, upto: int | None = None,
-                tidy: bool | None = None):
+                tidy: bool = False):
     """0T_n (or 0T_upto) simplified in the book's way, (2.197)/(2.199)/(2.202)/(2.204).
 
-    ``tidy`` (default: only for the modified convention) runs sympy's TR10i on each entry.
+    ``tidy`` runs sympy's TR10i on each entry (off by default: the block form needs none).
     """
     import sympy
 
@@ -203,8 +244,6 @@ def symbolic_fk(robot: Robot, *, params: dict | None = None, upto: int | None = 
         T = B * T
     if robot.base is not None:
         T = _exact_transform(robot.base) * T
-    if tidy is None:
-        tidy = robot.convention != "standard"
     if tidy:
         T = T.applyfunc(_tidy)
     return sympy.Matrix(T)
