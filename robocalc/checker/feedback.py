@@ -38,7 +38,7 @@ def diagnose(kind: str, s: Any, t: Any, ctx) -> Finding | None:
     def same(cand: Any, as_kind: str | None = None) -> bool:
         return kinds.matches(as_kind or kind, s, cand, plain)
 
-    alts = getattr(ctx, "alternatives", None) or {}
+    alts = ctx.get_alternatives() if hasattr(ctx, "get_alternatives") else {}
     for name, val in alts.items():
         try:
             if same(val):

@@ -84,24 +84,28 @@ def _lang_text(v: Any) -> str:
     return str(v or "")
 
 
+_NAMED: dict[tuple, dict[str, Any]] = {}     # (what, exercise, part) -> values; keys repeat across students
+
+
+def _named(bank_mod, fn_name: str, option: str, ex, part) -> dict[str, Any]:
+    fn = getattr(bank_mod, fn_name, None)
+    if fn is None or not part.options.get(option):
+        return {}
+    k = (fn_name, ex.id, part.id, id(ex))
+    if k not in _NAMED:
+        try:
+            _NAMED[k] = fn(ex, part)
+        except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
+            _NAMED[k] = {}
+    return _NAMED[k]
+
+
 def _alternatives(bank_mod, ex, part) -> dict[str, Any]:
-    fn = getattr(bank_mod, "compute_alternatives", None)
-    if fn is None or not part.options.get("alternatives"):
-        return {}
-    try:
-        return fn(ex, part)
-    except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
-        return {}
+    return _named(bank_mod, "compute_alternatives", "alternatives", ex, part)
 
 
 def _accepted(bank_mod, ex, part) -> dict[str, Any]:
-    fn = getattr(bank_mod, "compute_accepted", None)
-    if fn is None or not part.options.get("accept_any_of"):
-        return {}
-    try:
-        return fn(ex, part)
-    except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
-        return {}
+    return _named(bank_mod, "compute_accepted", "accept_any_of", ex, part)
 
 
 def grade_exercise(ex, answers: dict[str, Any], bank, *, time_limit: float = 2.0) -> list[PartResult]:
@@ -134,7 +138,7 @@ def grade_exercise(ex, answers: dict[str, Any], bank, *, time_limit: float = 2.0
 
 
 def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
-    ctx = kinds.Ctx(part, raw, _alternatives(bank_mod, ex, part))
+    ctx = kinds.Ctx(part, raw, lambda: _alternatives(bank_mod, ex, part))
     try:
         with deadline(time_limit):
             val = kinds.parse(part.kind, raw, ctx)

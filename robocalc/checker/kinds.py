@@ -45,8 +45,14 @@ class Ctx:
 
     part: Any = None
     raw: Any = None                          # the student's raw value (text) as written
-    alternatives: dict[str, Any] = field(default_factory=dict)   # name -> typical wrong value
-    verify: Callable[[Any], bool] | None = None                   # "any solution whose FK reaches"
+    alternatives: Any = field(default_factory=dict)   # {name: typical wrong value} or a callable giving it
+    verify: Callable[[Any], bool] | None = None        # "any solution whose FK reaches the target"
+
+    def get_alternatives(self) -> dict[str, Any]:
+        """The bank's typical wrong values, computed only when a wrong answer needs naming."""
+        if callable(self.alternatives):
+            self.alternatives = self.alternatives() or {}
+        return self.alternatives or {}
 
     def opt(self, name: str, default: Any = None) -> Any:
         return opt(self.part, name, default)
@@ -733,8 +739,20 @@ def _canon(name: str, shorthand: bool) -> str | None:
     return c if isinstance(c, str) else None
 
 
+_DOMAINS: dict[int, tuple[Any, dict[str, Any]]] = {}
+
+
 def _sym_domains(ctx: Ctx) -> dict[str, Any]:
-    """{canonical name: [lo, hi] | "angle" | "length" ...} declared by the part."""
+    """{canonical name: [lo, hi] | "angle" | "length" ...} declared by the part (cached per part)."""
+    hit = _DOMAINS.get(id(ctx.part))
+    if hit is not None and hit[0] is ctx.part:
+        return hit[1]
+    out = _sym_domains_uncached(ctx)
+    _DOMAINS[id(ctx.part)] = (ctx.part, out)
+    return out
+
+
+def _sym_domains_uncached(ctx: Ctx) -> dict[str, Any]:
     shorthand = bool(ctx.opt("shorthand", True))
     v = ctx.opt("variables", None)
     out: dict[str, Any] = {}
@@ -756,9 +774,22 @@ def _sym_resolver(ctx: Ctx):
     return sorted(doms) if doms else None
 
 
-def _sym_node(text: str, ctx: Ctx):
+_KEY_NODES: dict[tuple, Any] = {}
+
+
+def _sym_node(text: str, ctx: Ctx, cache: bool = False):
     p = _parsing()
-    return p.parse_expr(text, symbols=_sym_resolver(ctx), shorthand=bool(ctx.opt("shorthand", True)))
+    names = _sym_resolver(ctx)
+    shorthand = bool(ctx.opt("shorthand", True))
+    if not cache:
+        return p.parse_expr(text, symbols=names, shorthand=shorthand)
+    k = (text, tuple(names) if names else None, shorthand)
+    node = _KEY_NODES.get(k)
+    if node is None:
+        if len(_KEY_NODES) > 20_000:
+            _KEY_NODES.clear()
+        node = _KEY_NODES[k] = p.parse_expr(text, symbols=names, shorthand=shorthand)
+    return node
 
 
 def parse_symbolic(raw: Any, ctx: Ctx):
@@ -902,7 +933,7 @@ def _sym_verdict(r: dict, need: int, ctx: Ctx) -> Verdict:
 
 def _key_node(t: Any, ctx: Ctx):
     if isinstance(t, str):
-        return _sym_node(t, Ctx(ctx.part, None))     # the key may use every declared name
+        return _sym_node(t, Ctx(ctx.part, None), cache=True)   # keys repeat across students
     return t
 
 
