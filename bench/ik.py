@@ -46,7 +46,7 @@ def analytic(name: str, n: int = 10_000) -> None:
           f"original recovered {recovered:.1%}, max residual {b.residual[b.valid].max():.1e})")
 
 
-def numeric(name: str = "puma560", n: int = 1000, seeds: int = 8, budget: float = 40.0) -> None:
+def numeric(name: str = "puma560", n: int = 1000, seeds: int = 16, budget: float = 40.0) -> None:
     from robocalc.core.ik.numeric import solve_numeric
     from robocalc.core.robot import load_robot
     from robocalc.errors import NoSolutionError

@@ -221,3 +221,37 @@ def test_batch_matches_scalar_and_recovers():
         assert np.all(b.residual[b.valid] < 1e-9)
         for i in range(3):
             assert b.valid[i].sum() == len(solve_ik(r, T[i]))
+
+
+# ------------------------------------------------------------ edge cases: near-singular, boundary, axis
+
+@pytest.mark.parametrize("name,q", [
+    ("puma560", D([10, 20, 30, 40, 1e-7, 60])),          # wrist nearly singular: θ4 + θ6 from the sum
+    ("stanford", [D(30), D(60), 0.8, D(40), 1e-8, D(20)]),
+    ("spatial-3r", D([30, 90, 0])),                       # stretched arm on the base axis
+    ("spatial-3r", D([30, 20, 0])),                       # stretched arm (acos at 1)
+    ("planar-2r", D([30, 180])),                          # folded onto the shoulder
+    ("cylindrical", [0.3, 0.2, 0.0]),                     # on the axis: θ1 from the orientation
+    ("simple-6r", D([30, 40, 0, 20, 60, 10])),            # elbow straight
+])
+def test_edge_poses_recover_the_joints(name, q):
+    r = load_robot(name)
+    q = np.asarray(q, dtype=float)
+    T = r.fk(q)
+    sols = solve_ik(r, T)
+    assert any(wrapped(s.values, q, r) for s in sols)
+    assert all(fk_err(r, s.values, T) < 1e-9 for s in sols)
+
+
+def test_stanford_wrist_at_shoulder_is_a_theta2_family():
+    r = load_robot("stanford")
+    T = r.fk(np.array([D(30), D(60), 0.0, D(40), D(50), D(20)]))
+    sols = solve_ik(r, T)
+    assert sols and all(s.family and 1 in s.free for s in sols)
+    assert all(fk_err(r, s.values, T) < 1e-9 for s in sols)
+
+
+def test_point_on_axis_is_a_theta1_family():
+    r = load_robot("spatial-3r")
+    sols = solve_ik(r, np.array([0.0, 0.0, 2.0]))
+    assert sols and all(s.free == (0,) for s in sols)

@@ -134,6 +134,14 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str) -> 
     Q = np.array([_joint_values(robot, np.asarray(c.values, dtype=float)) for c in cands])
     res = residual(robot.fk(Q), T, mode)
     tol = FK_TOL * _scale(robot)
+    # at a workspace boundary (arm stretched) acos loses half the digits; a few damped
+    # Newton steps from the closed form restore them (the branch is unchanged)
+    near = np.nonzero((res > tol) & (res < 1e-5))[0]
+    if near.size:
+        Qp, _ = numeric.lm(robot, T, Q[near], mode, max_iter=8)
+        rp = residual(robot.fk(Qp), T, mode)
+        better = rp < res[near]
+        Q[near[better]], res[near[better]] = Qp[better], rp[better]
     kept: list[tuple[Cand, np.ndarray, float]] = []
     n_fk = n_lim = 0
     pos_only = residual(robot.fk(Q), T, "xyz") if mode == "pose" else res

@@ -156,6 +156,13 @@ def zyz_branches(R: np.ndarray):
     a = np.stack([np.arctan2(r23, r13), np.arctan2(-r23, -r13)], axis=-1)
     bb = np.stack([b, -b], axis=-1)
     c = np.stack([np.arctan2(r32, -r31), np.arctan2(-r32, r31)], axis=-1)
+    # Near b = 0 (or 180°) a and c from (2.220)/(2.222) are each noisy, but their sum (difference)
+    # is well defined: (1 + Cb)·(S(a+c), C(a+c)) = (r21 − r12, r11 + r22) and
+    # (1 − Cb)·(S(a−c), C(a−c)) = (−r21 − r12, r22 − r11). Take c from the better one.
+    r11, r12, r21, r22 = R[..., 0, 0], R[..., 0, 1], R[..., 1, 0], R[..., 1, 1]
+    sig = np.arctan2(r21 - r12, r11 + r22)
+    dlt = np.arctan2(-r21 - r12, r22 - r11)
+    c = np.where((r33 >= 0)[..., None], sig[..., None] - a, a - dlt[..., None])
     sing = sb < SING_TOL
     up = r33 > 0
     s_sum = np.arctan2(R[..., 1, 0], R[..., 0, 0])      # a + c at b = 0, from (2.226) corrected

@@ -43,9 +43,23 @@ def solve_2r(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
              phi: float | None = None) -> list[Cand]:
     """Planar 2R: both elbows for a point; with an orientation only the matching one survives."""
     tab = expect(robot, "planar_2r", "RR", [0, 0])
+    l1, l2 = tab[0, 2], tab[1, 2]
     x, y = float(T[0, 3]), float(T[1, 3])
-    return [Cand(np.array([a, b]), lab)
-            for a, b, lab in _elbows(x, y, tab[0, 2], tab[1, 2], trace)]
+    if mode in ("pose", "xyphi"):
+        # the heading fixes the branch: θ1 = atan2(y − l2·Sφ, x − l2·Cφ), θ2 = φ − θ1 (Exercise 2.6)
+        ph = _heading(T, mode, phi)
+        t1 = math.atan2(y - l2 * math.sin(ph), x - l2 * math.cos(ph))
+        if trace is not None:
+            trace.append(("φ = θ1 + θ2 = atan2(n_y, n_x)", "angle", ph))
+            trace.append(("θ1 = atan2(y − l2·Sφ, x − l2·Cφ)", "angle", t1))
+        out = [Cand(np.array([t1, ph - t1]), "heading φ")]
+        if math.hypot(x, y) > 1e-12:
+            out += [Cand(np.array([a, b]), lab) for a, b, lab in _elbows(x, y, l1, l2, None)]
+        return out
+    if math.hypot(x, y) < 1e-12 and abs(l1 - l2) < 1e-12:
+        return [Cand(np.array([0.0, math.pi]), "folded (θ2 = 180°)",
+                     "target at the shoulder: θ1 is arbitrary (shown with θ1 = 0)", (0,))]
+    return [Cand(np.array([a, b]), lab) for a, b, lab in _elbows(x, y, l1, l2, trace)]
 
 
 def solve_3r(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None,

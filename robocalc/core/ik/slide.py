@@ -41,6 +41,16 @@ def _rot_slide(c: np.ndarray, w: np.ndarray, x: float, y: float, z: float | None
     return out
 
 
+def _theta_from_orientation(robot, T: np.ndarray) -> float:
+    """θ1 (D-H) from R = Rot(z,θ1)·R0, R0 the orientation at θ1 = 0 (the slides do not turn)."""
+    tab = robot.numeric_table()
+    R0 = np.eye(3)
+    for i, j in enumerate(robot.joints):
+        R0 = R0 @ rz3(0.0 if i == 0 else tab[i, 0]) @ rx3(tab[i, 3])
+    M = T[:3, :3] @ R0.T
+    return math.atan2(M[1, 0], M[0, 0])
+
+
 def solve_rp(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None,
              phi: float | None = None) -> list[Cand]:
     """Example 2.26: θ = atan2(y, x), d = √(x² + y²) (2.205)–(2.206), and (θ + 180°, −d)."""
@@ -59,7 +69,9 @@ def solve_rp(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
     out = []
     for th, d in sols:
         fam, free = None, ()
-        if math.hypot(x, y) < 1e-12:
+        if math.hypot(x, y) < 1e-12 and mode == "pose":
+            th = _theta_from_orientation(robot, T)
+        elif math.hypot(x, y) < 1e-12:
             fam, free = "target on the joint axis: θ is arbitrary (shown with θ = 0)", (0,)
         out.append(Cand(np.array([th, d]), "d > 0" if d > 0 else ("d < 0 (θ + 180°)" if d < 0
                                                                    else "d = 0"), fam, free))
@@ -91,7 +103,9 @@ def solve_cylindrical(robot, T: np.ndarray, mode: str = "pose", trace: list | No
     out = []
     for th, d3 in sols:
         fam, free = None, ()
-        if math.hypot(x, y) < 1e-12:
+        if math.hypot(x, y) < 1e-12 and mode == "pose":
+            th = _theta_from_orientation(robot, T)
+        elif math.hypot(x, y) < 1e-12:
             fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0)", (0,)
         out.append(Cand(np.array([th, d2, d3]), "d3 > 0" if d3 >= 0 else "d3 < 0 (θ1 + 180°)",
                         fam, free))

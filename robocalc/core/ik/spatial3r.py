@@ -33,24 +33,28 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None,
                               max(-1.0, min(1.0, (r * r + l2 * l2 - l3 * l3) / (2 * l2 * r))))]), ["α", "β"]))
         trace.append(("cos θ3 = (r² − l2² − l3²)/(2·l2·l3) (2.210)", "scalar",
                       (r * r - l2 * l2 - l3 * l3) / (2 * l2 * l3)))
-    t1 = math.atan2(y, x)
-    out = []
     axis = d < 1e-12
-    for sh, th1, dd in (("front", t1, d), ("back", t1 + math.pi, -d)):
-        if axis and sh == "back":
-            break
-        a, b, ok = two_link(np.array([dd]), np.array([zz]), l2, l3)
-        if not ok[0]:
-            raise NoSolutionError(reach_message(r, abs(l2 - l3), l2 + l3))
-        for k in range(2):
-            th2, th3 = float(a[0, k]), float(b[0, k])
-            up = bool(elbow_up(dd, zz, l2 * math.cos(th2), l2 * math.sin(th2)))
-            lab = f"{sh}, elbow {'up' if up else 'down'}"
-            if sh == "front" and k == 0:
-                lab += " (the book's branch)"
-            fam, free = None, ()
-            if axis:
-                fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0)", (0,)
-                th1 = 0.0
-            out.append(Cand(np.array([th1, th2, th3]), lab, fam, free))
+    fam, free = None, ()
+    if axis and mode == "pose":
+        t1 = math.atan2(T[0, 2], -T[1, 2])      # z3 = (S1, −C1, 0): the arm's plane
+    elif axis:
+        t1 = 0.0
+        fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0° / 180°)", (0,)
+    else:
+        t1 = math.atan2(y, x)
+    a, b, ok = two_link(np.array([d]), np.array([zz]), l2, l3)
+    if not ok[0]:
+        raise NoSolutionError(reach_message(r, abs(l2 - l3), l2 + l3))
+    out = []
+    for k in range(2):
+        th2, th3 = float(a[0, k]), float(b[0, k])
+        up = bool(elbow_up(d, zz, l2 * math.cos(th2), l2 * math.sin(th2)))
+        lab = f"front, elbow {'up' if up else 'down'}" + (" (the book's branch)" if k == 0 else "")
+        out.append(Cand(np.array([t1, th2, th3]), lab, fam, free))
+    # the base turned by 180° mirrors the arm's plane: (θ1 + 180°, 180° − θ2, −θ3)
+    for k in range(2):
+        th2, th3 = math.pi - float(a[0, k]), -float(b[0, k])
+        up = bool(elbow_up(-d if d else -1e-300, zz, l2 * math.cos(th2), l2 * math.sin(th2)))
+        lab = f"back, elbow {'up' if up else 'down'}"
+        out.append(Cand(np.array([t1 + math.pi, th2, th3]), lab, fam, free))
     return out

@@ -91,7 +91,10 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     if n == 3:
         for k in range(4):
             fam, free = None, ()
-            if axis:
+            if axis and mode == "pose":
+                # the position leaves θ1 free but the orientation Rot(z,θ1)·Rot(y,θ2) fixes it
+                t1[0, k] = np.arctan2(T[1, 0], T[0, 0]) + (0.0 if k in (0, 2) else np.pi)
+            elif axis:
                 fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0)", (0,)
                 t1[0, k] = 0.0 if k in (0, 2) else np.pi
             if Lz < 1e-12:
@@ -114,11 +117,15 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         for w in (0, 1):
             v = np.array([t1[0, k], t2[0, k], d3[0, k], a[0, k, w], b[0, k, w], c[0, k, w]])
             fam, free = None, ()
+            if Lz < 1e-12:
+                fam, free = ("the wrist centre is at the shoulder (d3 = −d4): θ2 is arbitrary "
+                             "(shown with θ2 = 0)"), (1,)
             cd = int(code[0, k])
             lab = f"{POS_LABELS[k]}, {'S5 > 0' if (w == 0) == (s > 0) else 'S5 < 0'}"
             if cd:
                 combo = c[0, k, w] if cd > 0 else -c[0, k, w]
-                fam, free = wrist_family(cd, combo)
+                wf, wfree = wrist_family(cd, combo)
+                fam, free = (f"{fam}; {wf}", free + wfree) if fam else (wf, wfree)
                 lab = f"{POS_LABELS[k]}, S5 = 0"
             out.append(Cand(v, lab, fam, free))
     return out
