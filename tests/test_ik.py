@@ -196,7 +196,7 @@ def test_roundtrip_every_branch(name, seed):
     if name in ("planar-3r",):
         target, phi = T[:2, 3], float(np.sum(q))
     sols = solve_ik(r, target, phi=phi)
-    assert any(wrapped(s.values, q, r) for s in sols if not s.family) or any(s.family for s in sols)
+    assert any(wrapped(s.values, q, r) for s in sols)
     for s in sols:
         Tq = r.fk(s.values)
         if phi is None:

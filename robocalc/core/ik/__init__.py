@@ -146,10 +146,13 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str) -> 
     n_fk = n_lim = 0
     pos_only = residual(robot.fk(Q), T, "xyz") if mode == "pose" else res
     n_orient = 0
+    orient_q: list[np.ndarray] = []
     for c, q, r, rp in zip(cands, Q, res, pos_only):
         if not np.isfinite(r) or r > tol:
             if mode == "pose" and rp <= tol:
-                n_orient += 1
+                if not any(np.allclose(q, o, atol=1e-9) for o in orient_q):
+                    orient_q.append(q)
+                    n_orient += 1
             else:
                 n_fk += 1
             continue

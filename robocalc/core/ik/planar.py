@@ -52,10 +52,15 @@ def solve_2r(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
         if trace is not None:
             trace.append(("φ = θ1 + θ2 = atan2(n_y, n_x)", "angle", ph))
             trace.append(("θ1 = atan2(y − l2·Sφ, x − l2·Cφ)", "angle", t1))
-        out = [Cand(np.array([t1, ph - t1]), "heading φ")]
+        out = []
         if math.hypot(x, y) > 1e-12:
-            out += [Cand(np.array([a, b]), lab) for a, b, lab in _elbows(x, y, l1, l2, None)]
-        return out
+            try:
+                out = [Cand(np.array([a, b]), lab) for a, b, lab in _elbows(x, y, l1, l2, None)]
+            except NoSolutionError:
+                if math.hypot(x, y) > l1 + l2 + 1e-9 or math.hypot(x, y) < abs(l1 - l2) - 1e-9:
+                    raise
+        # the heading's own solution, exact even where acos loses digits (arm stretched)
+        return out + [Cand(np.array([t1, ph - t1]), "heading φ")]
     if math.hypot(x, y) < 1e-12 and abs(l1 - l2) < 1e-12:
         return [Cand(np.array([0.0, math.pi]), "folded (θ2 = 180°)",
                      "target at the shoulder: θ1 is arbitrary (shown with θ1 = 0)", (0,))]
