@@ -253,6 +253,18 @@ class Bank(Mapping):
             self._keys[eid] = compute_key(self._ex[eid])
         return self._keys[eid]
 
+    def branch_labels(self, eid: str, part_id: str) -> list[str] | None:
+        """The core's own labels of a solution-set part's branches (None when the key's
+        operation does not return labelled branches)."""
+        from robocalc.checker import operations
+
+        ex = self._ex[self.resolve(eid)]
+        spec = ex.part(part_id).key_spec
+        if "op" not in spec:
+            return None
+        args = _resolve_ref(spec.get("args", {}), ex, None, {}, (part_id,))
+        return operations.branch_labels(spec["op"], args)
+
     def filter(self, chapter: int | None = None, type: str | None = None) -> list[Exercise]:
         return [e for e in self._ex.values()
                 if (chapter is None or e.chapter == chapter) and (type is None or e.type == type)]

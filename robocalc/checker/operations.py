@@ -224,6 +224,22 @@ def call(name: str, args: dict) -> Any:
     return out
 
 
+def branch_labels(name: str, args: dict) -> list[str] | None:
+    """The core's labels of the branches an operation returns, in key order (None if it returns
+    no labelled branches); used to check that an exercise's ``labels`` follow the core."""
+    from robocalc.core.solutions import Solution
+
+    o = OPS[name]
+    if not o.solutions:
+        return None
+    kw = {p: _PARSERS[t.rstrip("?")](args[p]) for p, t in o.params.items() if p in args}
+    out = o.func(**kw)
+    labels = [s.label for s in out if isinstance(s, Solution)]
+    if args.get("branch") is not None:
+        return [labels[int(args["branch"])]]
+    return labels or None
+
+
 def _values(out: Any) -> list[np.ndarray]:
     from robocalc.core.solutions import Solution
 
@@ -509,13 +525,14 @@ def _rotation_part(R, force: bool) -> np.ndarray:
     return R
 
 
-@op("euler.from_matrix", solutions=True, R="matrix", seq="str", axes="str?", force="bool?")
-def _euler_from_matrix(R, seq, axes="moving", force=False):
+@op("euler.from_matrix", solutions=True, R="matrix", seq="str", axes="str?", force="bool?", names="strings?")
+def _euler_from_matrix(R, seq, axes="moving", force=False, names=None):
     """All angle triples of R for a sequence (2.112 ZYZ, 2.120–2.122 ZXZ, 2.128 RPY, 2.138 ZXY),
-    applied to the printed entries (rounded matrices within 2e-3 of a rotation)."""
+    applied to the printed entries (rounded matrices within 2e-3 of a rotation); ``names`` word
+    the branch labels (e.g. φ, ϑ, η for RPY)."""
     from robocalc.core import euler
 
-    return euler.matrix_to_angles(_rotation_part(R, force), seq, axes)
+    return euler.matrix_to_angles(_rotation_part(R, force), seq, axes, names=names)
 
 
 @op("euler.to_matrix", angles="angles", seq="str", axes="str?")
