@@ -385,3 +385,11 @@ def test_modified_puma_merges_parallel_joints():
     assert rows[0][3] == "C1(a2C2 + a3C23 - d4S23) - d3S1"
     _numeric_check(r, T, np.random.default_rng(9))
     _numeric_check(r, symbolic.raw_fk(r), np.random.default_rng(9))
+
+
+def test_joint_variable_column_holds_no_constant():
+    with pytest.raises(InputError, match="offset"):
+        Joint("P", d=0.3)
+    with pytest.raises(InputError, match="offset"):
+        Joint("R", theta=0.5)
+    assert Joint("P", d="q").type == "P"

@@ -72,6 +72,12 @@ class Joint:
         if t not in ("R", "P"):
             raise InputError(f"joint type must be R or P, not {self.type!r}")
         self.type = t
+        # the variable's own column holds no constant: that is what offset is for
+        var = self.theta if t == "R" else self.d
+        if not (_is_var(var) or (not isinstance(var, str) and float(var) == 0.0)):
+            col = "θ" if t == "R" else "d"
+            raise InputError(f"{col} is the variable of a {'revolute' if t == 'R' else 'prismatic'} joint; "
+                             "put a constant part in offset")
 
     @property
     def revolute(self) -> bool:
@@ -172,8 +178,7 @@ class Robot:
             rows = []
             for i, j in enumerate(self.joints, 1):
                 th = j.offset if j.revolute else self._value(j.theta, f"joint {i} θ")
-                d = self._value(j.d, f"joint {i} d") if j.revolute else j.offset + (
-                    0.0 if _is_var(j.d) else self._value(j.d, f"joint {i} d"))
+                d = self._value(j.d, f"joint {i} d") if j.revolute else j.offset
                 rows.append((th, d, self._value(j.a, f"joint {i} a"), self._value(j.alpha, f"joint {i} α")))
             self._numeric = np.array(rows, dtype=float)
         return self._numeric
