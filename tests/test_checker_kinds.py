@@ -340,3 +340,47 @@ def test_messages_in_macedonian():
         assert "последниот ред" in v.message
     finally:
         i18n.set_lang(None)
+
+
+# ---------------------------------------------------------------- properties
+
+from hypothesis import given, strategies as st  # noqa: E402
+
+angles3 = st.tuples(*[st.floats(-179, 179, allow_nan=False)] * 3)
+
+
+@given(angles3, st.sampled_from(["zyz", "zyx", "zxz", "zxy", "xyz"]), st.sampled_from(["moving", "fixed"]))
+def test_every_branch_of_any_rotation_is_accepted(a, seq, axes):
+    t = np.radians(a)
+    R = angles_to_matrix(t, seq, axes)
+    for sol in matrix_to_angles(R, seq, axes):
+        raw = "[" + ", ".join(repr(float(x)) for x in np.degrees(sol.values)) + "]"
+        assert grade("angles", raw, t, convention=seq, axes=axes).ok
+
+
+@given(st.floats(-720, 720, allow_nan=False), st.integers(-3, 3))
+def test_angle_is_periodic(a, k):
+    assert grade("angle", repr(a + 360 * k), math.radians(a)).ok
+
+
+@given(st.floats(-1e3, 1e3, allow_nan=False), st.floats(0, 0.999))
+def test_scalar_within_threshold_is_correct(t, frac):
+    thr = max(1e-3, 5e-3 * abs(t))
+    assert grade("scalar", repr(t + frac * thr), t).ok
+
+
+def test_angle_rounded_too_coarsely_gets_more_digits_hint():
+    v = grade("angle", "63", math.radians(63.4349), tolerance={"deg": 0.05})
+    assert v.status == "incorrect" and v.code == "precision"
+
+
+def test_empty_answers_are_missing():
+    from robocalc.checker.answers import build_submission
+    from robocalc.checker.bank import load_bank
+    from robocalc.checker.grading import grade_submission
+
+    bank = load_bank(__import__("pathlib").Path(__file__).parent / "data" / "checker" / "bank")
+    sub = build_submission({"answers": {"ex-9.1": {"a": "", "d": []}}}, "x.toml", bank)
+    res = grade_submission(sub, bank, answered_only=True)
+    assert {p.part: p.verdict.status for p in res.parts} == {"a": "missing", "b": "missing", "c": "missing",
+                                                             "d": "missing"}

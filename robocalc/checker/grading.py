@@ -123,8 +123,9 @@ def grade_exercise(ex, answers: dict[str, Any], bank, *, time_limit: float = 2.0
     for part in ex.parts:
         raw = answers.get(part.id)
         points = float(getattr(part, "points", 1.0) or 1.0)
-        if raw is None:
+        if raw is None or (isinstance(raw, (str, list, dict)) and not (raw.strip() if isinstance(raw, str) else raw)):
             v = missing()
+            raw = None
         elif key_error is not None or part.id not in key:
             v = Verdict("undecided", 0.0, i18n.t("grd.no_key", msg=key_error or part.id), code="key")
         else:

@@ -368,6 +368,10 @@ def angle_close(s: float, t: float, ctx: Ctx) -> tuple[bool, float, float]:
 def cmp_angle(s: float, t: float, ctx: Ctx) -> Verdict:
     ok, err, thr = angle_close(s, t, ctx)
     v = numeric(ok, "|Δθ| (mod 360°)", err, thr, fmt=deg)
+    pr = precision_of(ctx.raw) if _unit(ctx) == "deg" else None
+    if not ok and pr is not None and math.degrees(err) <= 0.5 * 10.0 ** (-pr[0]) * (1 + 1e-9):
+        v.hint, v.code = i18n.t("chk.more_digits"), "precision"     # right, but rounded too coarsely
+        return v
     if not ok and not has_unit(ctx.raw):
         # C2: a bare number is read in the part's unit; say so if the other unit fits
         if _unit(ctx) == "deg" and angle_close(math.degrees(s), t, ctx)[0]:
@@ -1042,6 +1046,7 @@ i18n.register({
     "chk.element": {"en": "solution {i}: {msg}", "mk": "решение {i}: {msg}"},
     "chk.unknown_kind": {"en": "unknown answer kind {kind!r}", "mk": "непознат вид одговор {kind!r}"},
     "chk.rounded": {"en": "(correctly rounded to {d} decimals)", "mk": "(точно заокружено на {d} децимали)"},
+    "chk.more_digits": {"en": "rounded too coarsely: give more decimals", "mk": "премногу грубо заокружено: дајте повеќе децимали"},
     "chk.more_sig": {"en": "give at least {n} significant figures", "mk": "дајте најмалку {n} значајни цифри"},
     "chk.looks_rad": {"en": "this looks like radians: a bare number is read as degrees here (write e.g. 0.5236rad)",
                       "mk": "ова личи на радијани: број без единица овде се чита во степени (напишете на пр. 0.5236rad)"},
