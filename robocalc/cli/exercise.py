@@ -185,9 +185,9 @@ def cmd_list(
 
 def cmd_show(
     ident: str = typer.Argument(..., metavar="ID", help="ex-2.4, example-2.17, e2.17 or 2.4"),
-    key: bool = typer.Option(False, "--key", help="Also show the key (computed by robocalc's core)."),
+    key: bool = typer.Option(False, "--key", help="Also show the key (computed by robocalc's core) and the notes."),
 ) -> None:
-    """Show an exercise: statement, given data, parts (and the key with --key).
+    """Show an exercise: statement, given data, parts (with --key: the key and the notes on the data).
 
     robocalc exercise show example-2.17 --key --lang mk
     """
@@ -216,7 +216,7 @@ def cmd_show(
     if parts:
         value[t("exr.parts")] = Result("record", parts, title=t("exr.parts"))
     notes = []
-    if _txt(ex.notes):
+    if key and _txt(ex.notes):          # notes discuss the answers: shown with the key only
         notes.append(_one_line(_txt(ex.notes)))
     if not ex.auto_gradable:
         notes.append(t("exr.not_gradable", reason=ex.reason))
