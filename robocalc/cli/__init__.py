@@ -134,8 +134,9 @@ def main(argv: list[str] | None = None) -> int:
     args = options.hoist_global_flags(args)
     debug = bool(os.environ.get("ROBOCALC_DEBUG"))
     try:
-        _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
-        return 0
+        rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
+        # non-standalone click returns the code of a `raise typer.Exit(n)` instead of raising
+        return rv if isinstance(rv, int) else 0
     except Exit as e:
         return e.exit_code
     except NoArgsIsHelpError as e:  # bare group: help text, usage exit code

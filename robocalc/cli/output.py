@@ -214,7 +214,8 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
         vals = np.atleast_1d(np.asarray(r.value, dtype=float))
         labels = r.labels or [f"θ{i + 1}" for i in range(len(vals))]
         body = ", ".join(f"{lab} = {fmt_angle(v)}" for lab, v in zip(labels, vals))
-        out.append(Text(f"{title}: {body}" if title else body))
+        single = len(vals) == 1 and r.labels and r.labels[0] == title
+        out.append(Text(f"{title}: {body}" if title and not single else body))
     elif r.kind == "axis_angle":
         k, theta = r.value
         body = "k = [" + ", ".join(fmt(v) for v in np.asarray(k, float)) + f"], θ = {fmt_angle(theta)}"

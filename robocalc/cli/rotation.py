@@ -19,10 +19,11 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle
+from robocalc.core.transforms import ROUNDED_ROTATION_TOL
 from robocalc.errors import InputError
 
 #: ‖RᵀR − I‖_F accepted without --force (the book's 3–4 decimal matrices: ≤ 2.5e-3).
-ROTATION_TOL = 5e-3
+ROTATION_TOL = ROUNDED_ROTATION_TOL   # one limit for every command
 #: below this |sin θ| (proper) or |cos θ| (Tait-Bryan) the answer gets a "close to gimbal lock" note
 NEAR_GIMBAL = 1e-3
 

@@ -87,9 +87,9 @@ def tl(text: str) -> str:
     return text if out == f"label:{text}" else out
 
 
-#: rotations entered with rounded entries pass with a note up to this ‖RᵀR − I‖_F: the book's
-#: 3-decimal matrices reach ~2e-3 (Ex. 2.20), 2-decimal ones (0.71) need --force
-ROUNDED_TOL = 1e-2
+#: rotations entered with rounded entries pass with a note up to this ‖RᵀR − I‖_F (one limit
+#: for every command, see core.transforms)
+ROUNDED_TOL = tf.ROUNDED_ROTATION_TOL
 #: below this the matrix is a rotation to working precision, no note
 EXACT_TOL = 1e-9
 

@@ -17,6 +17,11 @@ AXES = {"x": 0, "y": 1, "z": 2, "n": 0, "o": 1, "a": 2}
 MOVING_AXES = frozenset("noa")
 FIXED_AXES = frozenset("xyz")
 
+#: ‖RᵀR − I‖_F up to which a matrix counts as a rotation written with rounded entries.
+#: The book prints 3-decimal matrices, whose rounding stays below 2.5e-3 (Ex. 2.20: 1.8e-3);
+#: 2-decimal ones (0.71) are off by more and need an explicit --force.
+ROUNDED_ROTATION_TOL = 5e-3
+
 
 def _axis_index(axis: str) -> int:
     try:
