@@ -94,7 +94,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         trace.append(("θ1 = atan2(p_y, p_x), θ1 + 180° (from p_x·S1 − p_y·C1 = 0)", "angles", t1, ["θ1", "θ1 + 180°"]))
         t234 = Q[0, [0, 2, 4, 6], 1] + Q[0, [0, 2, 4, 6], 2] + Q[0, [0, 2, 4, 6], 3]
         trace.append(("θ234 = atan2(a_z, C1·a_x + S1·a_y), + 180° (2.230) for each θ1",
-                      "angles", t234, ["front", "front + 180°", "back", "back + 180°"]))
+                      "angles", (t234 + np.pi) % (2 * np.pi) - np.pi, ["front", "front + 180°", "back", "back + 180°"]))
         C1, S1 = np.cos(t1), np.sin(t1)
         c3 = []
         for i in range(2):
