@@ -133,7 +133,7 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str) -> 
         raise NoSolutionError("no inverse-kinematics solution")
     Q = np.array([_joint_values(robot, np.asarray(c.values, dtype=float)) for c in cands])
     res = residual(robot.fk(Q), T, mode)
-    tol = FK_TOL * _scale(robot)
+    tol = FK_TOL * max(1.0, _scale(robot) / 10)
     # at a workspace boundary (arm stretched) acos loses half the digits; a few damped
     # Newton steps from the closed form restore them (the branch is unchanged)
     near = np.nonzero((res > tol) & (res < 1e-5))[0]
@@ -283,7 +283,7 @@ def solve_ik_batch(robot, T: np.ndarray, *, verify: bool = True) -> IKBatch:
         Tq = robot.fk(Q.reshape(-1, n)).reshape(N, B, 4, 4)
         r = residual(Tq, T[:, None], "pose")
         res = np.where(ok, r, np.inf)
-        valid &= res <= FK_TOL * _scale(robot)
+        valid &= res <= FK_TOL * max(1.0, _scale(robot) / 10)
     return IKBatch(Q, valid, labels, res, up)
 
 
