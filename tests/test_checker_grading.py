@@ -175,3 +175,11 @@ def test_repo_key_file_is_current(cli):
     assert r.code == 0
     assert repo.exists(), "run: robocalc key --out answers/key.toml"
     assert repo.read_text(encoding="utf-8") == r.out, "answers/key.toml is stale: robocalc key --out answers/key.toml"
+
+
+def test_ik_tuple_verified_by_forward_kinematics(bank):
+    # the key lists two branches; a third real branch reaches the same tip and fills a slot
+    v, _ = grade(bank, {"ex-9.4": {"a": ["[30, 20, 50]", "[-150, 160, -50]"]}})
+    assert v["ex-9.4.a"].ok, v["ex-9.4.a"]
+    v, _ = grade(bank, {"ex-9.4": {"a": ["[30, 20, 50]", "[-150, 150, -50]"]}})
+    assert v["ex-9.4.a"].status == "partial" and "elbow up" in v["ex-9.4.a"].hint

@@ -24,7 +24,8 @@ def folder(tmp_path, monkeypatch):
     files = {
         "ana.toml": ({"id": "201234", "name": "Ana Petrovska"},
                      {"ex-9.1": {"a": T_KEY, "b": "[0, 3, 0]", "c": "30", "d": D_KEY},
-                      "ex-9.2": {"a": "2", "b": "yes"}}),
+                      "ex-9.2": {"a": "2", "b": "yes"},
+                      "ex-9.4": {"a": ["[30, 62.3777, -50]", "[30, 20, 50]"]}}),
         "boris.toml": ({"id": "201235", "name": "Борис"},
                        {"ex-9.1": {"a": "[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]", "b": "[-3, 5, -5]", "c": "0.5236",
                                    "d": D_KEY[:1]}}),
@@ -53,10 +54,10 @@ def test_gradebook_csv_rows_columns_totals(cli, folder, tmp_path):
     assert [row["student"] for row in rows] == ["201234", "201235", "broken", "201236", "201237"]
     cols = list(rows[0])
     assert cols[:4] == ["student", "name", "file", "status"]
-    assert cols[4:10] == ["ex-9.1.a", "ex-9.1.b", "ex-9.1.c", "ex-9.1.d", "ex-9.2.a", "ex-9.2.b"]
+    assert cols[4:11] == ["ex-9.1.a", "ex-9.1.b", "ex-9.1.c", "ex-9.1.d", "ex-9.2.a", "ex-9.2.b", "ex-9.4.a"]
     assert "ex-9.3.a" not in cols                       # not auto-gradable
     ana, boris, broken, cvete, dana = rows
-    assert ana["status"] == "correct" and ana["total"] == "6" and ana["percent"] == "100"
+    assert ana["status"] == "correct" and ana["total"] == "7" and ana["percent"] == "100"
     # boris: identity for a; b consistent with his a (ECF); c in radians; one branch of d
     assert boris["ex-9.1.a"] == "0" and boris["ex-9.1.b"] == "1" and boris["ex-9.1.c"] == "0"
     assert boris["ex-9.1.d"] == "0.5" and boris["name"] == "Борис"

@@ -10,6 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from robocalc import i18n
 from robocalc.checker import kinds
 from robocalc.checker.answers import Submission, deadline, raw_text
@@ -138,8 +140,41 @@ def grade_exercise(ex, answers: dict[str, Any], bank, *, time_limit: float = 2.0
     return out
 
 
+def _fk_verifier(bank_mod, ex, part, key):
+    """``verify = "fk"`` on a solution set of joint tuples: a tuple whose forward kinematics
+    reaches what the key's first branch reaches (the pose, or the position when the key's
+    branches differ in orientation) counts as a solution even if it is not listed (D3)."""
+    if str(part.options.get("verify", "")).lower() != "fk" or not key:
+        return None
+    from robocalc.checker import operations
+
+    try:
+        ref = part.options.get("robot") or (part.key_spec.get("args") or {}).get("robot")
+        robot = bank_mod._resolve_ref(ref, ex, None, {}, ())
+
+        def fk(q):
+            return np.asarray(operations.call("robot.fk", {"robot": robot, "q": operations.Computed(np.asarray(q, float))}))
+
+        Ts = [fk(q) for q in key]
+        pose = all(np.allclose(T[:3, :3], Ts[0][:3, :3], atol=1e-6) for T in Ts)
+    except (RobocalcError, ValueError, TypeError, KeyError, AttributeError, ArithmeticError):
+        return None
+    ctx = kinds.Ctx(part, None)
+    pos_tol = max(ctx.tol("atol", kinds.ATOL), ctx.tol("rtol", kinds.RTOL) * float(np.linalg.norm(Ts[0][:3, 3])))
+
+    def verify(q) -> bool:
+        T = fk(q)
+        if float(np.linalg.norm(T[:3, 3] - Ts[0][:3, 3])) > pos_tol:
+            return False
+        return not pose or kinds.geodesic(Ts[0][:3, :3], T[:3, :3]) <= kinds.rot_tol(ctx)
+
+    return verify
+
+
 def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
     ctx = kinds.Ctx(part, raw, lambda: _alternatives(bank_mod, ex, part))
+    if part.kind == "solution_set":
+        ctx.verify = _fk_verifier(bank_mod, ex, part, key)
     try:
         with deadline(time_limit):
             val = kinds.parse(part.kind, raw, ctx)
