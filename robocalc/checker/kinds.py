@@ -989,7 +989,7 @@ def _symbolic_matrix(s, t, ctx):
     if undecided:
         return Verdict("undecided", 0.0, i18n.t("chk.sym_points", n=0, need=need) + f" ({', '.join(undecided)})",
                        code="sym.points", details=details)
-    return Verdict("correct", 1.0, i18n.t("chk.sym_equiv", n=need) + f" ({len(pairs)})", details=details)
+    return Verdict("correct", 1.0, i18n.t("chk.sym_matrix_equiv", k=len(pairs), n=need), details=details)
 
 
 _COMPARE: dict[str, Callable[[Any, Any, Ctx], Verdict]] = {
@@ -1097,6 +1097,8 @@ i18n.register({
     "chk.sym_points": {"en": "undecided: only {n} of {need} sample points are valid",
                        "mk": "неодлучено: само {n} од {need} точки се валидни"},
     "chk.sym_equiv": {"en": "equivalent (numerically, {n} points)", "mk": "еквивалентно (нумерички, {n} точки)"},
+    "chk.sym_matrix_equiv": {"en": "all {k} entries equivalent (numerically, {n} points)",
+                             "mk": "сите {k} елементи се еквивалентни (нумерички, {n} точки)"},
     "chk.sym_proved": {"en": "equivalent (proved)", "mk": "еквивалентно (докажано)"},
     "chk.limit": {"en": "input beyond a safety bound: {msg}", "mk": "влезот ја надминува безбедносната граница: {msg}"},
     "chk.fix_format": {"en": "fix the format of this answer and check again",
