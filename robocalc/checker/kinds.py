@@ -631,14 +631,18 @@ def cmp_choice(s: str, t: str, ctx: Ctx) -> Verdict:
         return invalid(i18n.t("chk.not_a_choice", got=s, choices=", ".join(choices)), code="choice")
     ok = s == str(t).strip().casefold()
     return Verdict("correct" if ok else "incorrect", float(ok),
-                   i18n.t("chk.choice_ok" if ok else "chk.choice_no", got=s))
+                   i18n.t("chk.choice_ok" if ok else "chk.choice_no", got=s), details=_eq_details(ok))
+
+
+def _eq_details(ok: bool) -> dict[str, Any]:
+    return {"metric": "equal", "error": 0 if ok else 1, "threshold": 0, "near_miss": False}
 
 
 def cmp_yesno(s: bool, t: bool, ctx: Ctx) -> Verdict:
     ok = bool(s) == bool(t)
     word = i18n.t("chk.yes" if s else "chk.no")
     return Verdict("correct" if ok else "incorrect", float(ok),
-                   i18n.t("chk.choice_ok" if ok else "chk.choice_no", got=word))
+                   i18n.t("chk.choice_ok" if ok else "chk.choice_no", got=word), details=_eq_details(ok))
 
 
 # ---- several valid solutions
@@ -1109,9 +1113,18 @@ i18n.register({
 # ---------------------------------------------------------------- key values as answers
 
 def _g(x: float) -> str:
+    """Shortest text that reads back to the same double; floating noise (|x| < 1e-13) is 0."""
     x = float(x)
-    s = f"{x:.15g}"
-    return "0" if s in ("-0", "0") else s
+    if abs(x) < 1e-13:
+        return "0"
+    s = repr(x)
+    return s[:-2] if s.endswith(".0") else s
+
+
+def _gdeg(x_rad: float) -> str:
+    """Degrees to 15 significant digits: 30, not 30.000000000000004 (radians → degrees rounds)."""
+    s = f"{math.degrees(float(x_rad)):.15g}"
+    return "0" if s in ("-0", "0") or abs(math.degrees(float(x_rad))) < 1e-11 else s
 
 
 def _vec_text(v) -> str:
@@ -1122,7 +1135,7 @@ def key_to_raw(kind: str, value: Any, part: Any) -> Any:
     """A key value written as an answer (calculator syntax, full precision) — ``robocalc key``."""
     ctx = Ctx(part, None)
     rad = _unit(ctx) == "rad"
-    ang = (lambda x: _g(x)) if rad else (lambda x: _g(math.degrees(x)))
+    ang = _g if rad else _gdeg
     if kind == "scalar":
         return _g(value)
     if kind == "integer":
