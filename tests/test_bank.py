@@ -233,7 +233,7 @@ def test_loading_and_numeric_keys_do_not_import_sympy():
 def test_no_code_in_exercise_files():
     for path in (ROOT / "exercises").glob("*.toml"):
         text = path.read_text(encoding="utf-8")
-        assert not re.search(r"\b(eval|exec|lambda|import|__)\b", text), path.name
+        assert not re.search(r"\b(eval|exec|lambda|import)\b|__\w+__", text), path.name
 
 
 # ---------------------------------------------------------------- references, ECF, readings
