@@ -69,7 +69,17 @@ def _root(
 
 # Top-level command name -> the module that registers it. Start-up matters: a command
 # loads only its own module (tests check this index against what the modules register).
-COMMAND_INDEX: dict[str, str] = {}
+COMMAND_INDEX: dict[str, str] = {
+    **dict.fromkeys(["point", "trans", "rot", "chain", "apply", "inverse", "axis-angle"], "transform"),
+    "frame": "frame",
+    **dict.fromkeys(["euler", "rpy", "angles", "convert"], "rotation"),
+    "quat": "quaternion",
+    **dict.fromkeys(["coords", "pose"], "coords"),
+    **dict.fromkeys(["robots", "fk", "dh"], "robot"),
+    "ik": "ik",
+    "exercise": "exercise",
+    **dict.fromkeys(["check", "grade", "key"], "checker"),
+}
 
 _loaded: set[str] = set()
 

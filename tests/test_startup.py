@@ -1,0 +1,55 @@
+"""Start-up discipline: a command loads only its own module, and numeric ones never sympy."""
+
+import importlib
+import json
+import subprocess
+import sys
+
+import pytest
+import typer
+from typer.main import get_command
+
+from robocalc.cli import COMMAND_INDEX, COMMAND_MODULES
+
+
+def _registered(module: str) -> set[str]:
+    app = typer.Typer()
+    app.callback()(lambda: None)   # a group even when the module adds a single command
+    importlib.import_module(f"robocalc.cli.{module}").register(app)
+    return set(get_command(app).commands)
+
+
+def test_command_index_matches_what_modules_register():
+    actual = {name: mod for mod in COMMAND_MODULES for name in _registered(mod)}
+    assert actual == COMMAND_INDEX
+
+
+NUMERIC_LINES = [
+    ["rpy", "[0.354 -0.573 0.739; 0.612 0.739 0.281; -0.707 0.354 0.612]"],
+    ["euler", "[1 0 0; 0 1 0; 0 0 1]"],
+    ["convert", "rpy", "quat", "10,20,30"],
+    ["trans", "5", "7", "4"],
+    ["chain", "rot(z,90)", "trans(4,-3,7)", "--apply", "7,3,2"],
+    ["fk", "puma560", "10,20,30,40,50,60"],
+    ["ik", "planar-2r", "--xy", "1.2,0.5"],
+    ["coords", "spherical", "--inverse", "4,8,5"],
+]
+
+
+@pytest.mark.parametrize("argv", NUMERIC_LINES, ids=lambda a: a[0])
+def test_numeric_commands_do_not_import_sympy_or_other_command_modules(argv):
+    code = (
+        "import sys\n"
+        "from robocalc.cli import main, COMMAND_INDEX\n"
+        f"rc = main({argv!r})\n"
+        "mine = 'robocalc.cli.' + COMMAND_INDEX[sys.argv[1]]\n"
+        "others = [m for m in sys.modules if m.startswith('robocalc.cli.') and m != mine\n"
+        "          and m not in ('robocalc.cli.options', 'robocalc.cli.output')]\n"
+        "import json; print(json.dumps([rc, 'sympy' in sys.modules, sorted(others)]))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code, argv[0]], capture_output=True, text=True, check=True)
+    rc, sympy_loaded, others = json.loads(out.stdout.strip().splitlines()[-1])
+    assert rc == 0, out.stdout + out.stderr
+    assert not sympy_loaded
+    # a command may reuse helpers of a sibling module (frame -> transform), never all of them
+    assert len(others) <= 1, others
