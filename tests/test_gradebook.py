@@ -115,3 +115,28 @@ def test_csv_per_question_scores_never_missing():
                       "parts": [], "error": "bad"}], ["ex-1.1.a", "ex-1.1.b"])
     row = text.splitlines()[1].split(",")
     assert row[4:6] == ["0", "0"]
+
+
+def test_a_file_that_kills_its_worker_becomes_an_invalid_row(folder, monkeypatch):
+    import multiprocessing
+    import os
+
+    from robocalc.checker import gradebook
+
+    if multiprocessing.get_start_method() != "fork":
+        pytest.skip("the patched worker reaches the pool only with fork")
+    real = gradebook._grade_in_worker
+
+    def fragile(path):
+        if path.endswith("boris.toml"):
+            os._exit(3)
+        return real(path)
+
+    # pickled by reference: make the patched function findable under the real name
+    fragile.__module__, fragile.__qualname__ = gradebook.__name__, "_grade_in_worker"
+    monkeypatch.setattr(gradebook, "_grade_in_worker", fragile)
+    files = collect([str(folder)]) * 2
+    res = gradebook.grade_files(sorted(files), root=str(BANK), jobs=2)
+    assert len(res) == len(files)
+    statuses = {(Path(r["file"]).name, r["status"]) for r in res}
+    assert ("boris.toml", "invalid") in statuses and ("ana.toml", "correct") in statuses

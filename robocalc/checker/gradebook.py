@@ -13,6 +13,7 @@ import json
 import os
 import re
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
@@ -87,12 +88,29 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
                 progress(1)
         return out
     chunk = max(1, len(paths) // (jobs * 8))
-    with ProcessPoolExecutor(max_workers=jobs, initializer=_init, initargs=(root, lang)) as ex:
-        for r in ex.map(_grade_in_worker, paths, chunksize=chunk):
-            out.append(r)
+    try:
+        with ProcessPoolExecutor(max_workers=jobs, initializer=_init, initargs=(root, lang)) as ex:
+            for r in ex.map(_grade_in_worker, paths, chunksize=chunk):
+                out.append(r)
+                if progress:
+                    progress(1)
+    except BrokenProcessPool:
+        # a worker died (killed, out of memory): grade the rest one file per process, so the
+        # file that kills its process becomes an invalid row and the batch goes on
+        for p in paths[len(out):]:
+            out.append(_grade_isolated(p, root, lang))
             if progress:
                 progress(1)
     return out
+
+
+def _grade_isolated(path: str, root: str | None, lang: str) -> dict[str, Any]:
+    try:
+        with ProcessPoolExecutor(max_workers=1, initializer=_init, initargs=(root, lang)) as ex:
+            return ex.submit(_grade_in_worker, path).result()
+    except BrokenProcessPool:
+        from robocalc.checker.grading import SubmissionResult
+        return SubmissionResult(path, Path(path).stem, error=i18n.t("gb.crashed")).to_dict()
 
 
 # ---------------------------------------------------------------- outputs
@@ -175,6 +193,8 @@ def write_outputs(results: list[dict[str, Any]], columns: list[str], *, out: str
 
 i18n.register({
     "gb.no_such": {"en": "{path}: no such file or directory", "mk": "{path}: нема таква датотека или папка"},
+    "gb.crashed": {"en": "grading this file stopped its process (resource limit?)",
+                   "mk": "оценувањето на оваа датотека го запре процесот (ограничување на ресурси?)"},
     "gb.report": {"en": "Feedback", "mk": "Повратна информација"},
     "gb.file": {"en": "file", "mk": "датотека"},
     "gb.total": {"en": "total", "mk": "вкупно"},
