@@ -21,7 +21,7 @@ def test_list_all_and_filters(cli):
     assert len(cli("exercise list --type example --json").json["value"]) == 29
     r = cli("exercise list --chapter 2 --type exercise --json")
     assert [row["id"] for row in r.json["value"]] == [f"ex-2.{i}" for i in range(1, 8)]
-    manual = [row["id"] for row in cli("exercise list -c 1 --json").json["value"] if row["auto"] != "✓"]
+    manual = [row["id"] for row in cli("exercise list -c 1 --json").json["value"] if not row["auto"]]
     assert manual == ["ex-1.7", "ex-1.8", "ex-1.10"]
 
 
@@ -30,6 +30,17 @@ def test_list_text_and_macedonian(cli):
     assert r.code == 0 and "ex-2.4" in r.out and "RPY angles" in r.out
     r = cli("exercise list --chapter 2 --type exercise --lang mk")
     assert r.code == 0 and "задача" in r.out and "RPY агли" in r.out
+
+
+def test_json_keeps_stable_names_in_any_language(cli):
+    en = cli("exercise list --chapter 2 --json").json["value"]
+    mk = cli("exercise list --chapter 2 --json --lang mk").json["value"]
+    assert set(mk[0]) == set(en[0]) == {"id", "type", "title", "parts", "auto"}
+    assert mk[0]["type"] == "exercise" and mk[0]["title"] != en[0]["title"]
+    obj = cli("exercise show ex-2.4 --key --json --lang mk").json
+    assert set(obj["value"]) == {"statement", "given", "parts"}
+    assert obj["value"]["parts"]["value"]["b"]["value"]["kind"] == "solution_set"
+    assert "Задача 2.4" in obj["value"]["statement"]
 
 
 def test_list_rejects_a_bad_type(cli):
@@ -42,7 +53,7 @@ def test_show_with_key(cli):
     assert r.code == 0, r.err
     obj = r.json
     assert obj["kind"] == "record" and obj["meta"]["id"] == "example-2.17"
-    parts = obj["value"]["Parts"]["value"]
+    parts = obj["value"]["parts"]["value"]
     b = parts["b"]["meta"]
     assert b["kind"] == "solution_set" and b["labels"] == ["θ ∈ (0°, 180°)", "θ ∈ (−180°, 0°)"]
     first, second = (re.findall(r"-?\d+\.?\d*", x) for x in b["key"])
@@ -54,7 +65,7 @@ def test_show_with_key(cli):
 def test_show_without_key_reveals_nothing(cli):
     r = cli("exercise show example-2.17 --json")
     assert r.code == 0
-    assert all("key" not in p["meta"] for p in r.json["value"]["Parts"]["value"].values())
+    assert all("key" not in p["meta"] for p in r.json["value"]["parts"]["value"].values())
     text = cli("exercise show example-2.17").out
     assert "Statement" in text and "key:" not in text and "−45°" not in text     # notes come with --key
 
@@ -98,7 +109,7 @@ def test_template_to_file_then_filled_with_the_key_grades_correct(cli, tmp_path)
     r = cli(f"exercise template ex-2.4 example-2.15 --out {out}")
     assert r.code == 0 and out.exists()
     text = out.read_text(encoding="utf-8")
-    key = cli("exercise show ex-2.4 --key --json").json["value"]["Parts"]["value"]
+    key = cli("exercise show ex-2.4 --key --json").json["value"]["parts"]["value"]
     text = text.replace('a = ""', f'a = "{key["a"]["meta"]["key"]}"', 1)
     text = text.replace("b = []", "b = [" + ", ".join(f'"{x}"' for x in key["b"]["meta"]["key"]) + "]", 1)
     out.write_text(text, encoding="utf-8")

@@ -12,6 +12,7 @@ from typing import List, Optional
 import typer
 
 from robocalc import i18n
+from robocalc.cli import options
 from robocalc.cli.output import Result, emit
 from robocalc.errors import InputError
 
@@ -99,7 +100,14 @@ def _one_line(text: str) -> str:
 
 
 def _type_name(kind: str) -> str:
+    if options.current.json:             # JSON keeps stable values; people read the language
+        return kind
     return t(f"exr.type.{kind}")
+
+
+def _label(key: str, stable: str) -> str:
+    """A field name: the stable English name in JSON, the translated label for people."""
+    return stable if options.current.json else t(key)
 
 
 def how_to_write(part) -> str:
@@ -166,16 +174,15 @@ def cmd_list(
     rows = []
     for ex in bank.filter(chapter=chapter, type=ty):
         rows.append({
-            t("exr.col.id"): ex.id,
-            t("exr.col.type"): _type_name(ex.type),
-            t("exr.col.title"): _txt(ex.title),
-            t("exr.col.parts"): len(ex.parts),
-            t("exr.col.auto"): "✓" if ex.auto_gradable else "—",
+            _label("exr.col.id", "id"): ex.id,
+            _label("exr.col.type", "type"): _type_name(ex.type),
+            _label("exr.col.title", "title"): _txt(ex.title),
+            _label("exr.col.parts", "parts"): len(ex.parts),
+            _label("exr.col.auto", "auto"): ("✓" if ex.auto_gradable else "—") if not options.current.json
+            else ex.auto_gradable,
         })
-    r = Result("table", rows, title=t("exr.list.title"),
-               meta={"columns": [t("exr.col.id"), t("exr.col.type"), t("exr.col.title"),
-                                 t("exr.col.parts"), t("exr.col.auto")],
-                     "count": len(rows)})
+    cols = [_label(f"exr.col.{c}", c) for c in ("id", "type", "title", "parts", "auto")]
+    r = Result("table", rows, title=t("exr.list.title"), meta={"columns": cols, "count": len(rows)})
     if not rows:
         r.notes.append(t("exr.none"))
     emit(r)
@@ -194,27 +201,27 @@ def cmd_show(
     bank = _bank()
     ex = bank.get_exercise(ident)
     keys = bank.key(ex.id) if key else None
-    value: dict = {t("exr.statement"): _one_line(_txt(ex.statement))}
+    value: dict = {_label("exr.statement", "statement"): _one_line(_txt(ex.statement))}
     if ex.given:
-        value[t("exr.given")] = Result("record", {k: _given_text(v) for k, v in ex.given.items()},
-                                       title=t("exr.given"))
+        value[_label("exr.given", "given")] = Result("record", {k: _given_text(v) for k, v in ex.given.items()},
+                                                     title=t("exr.given"))
     parts = {}
     for p in ex.parts:
-        body: dict = {t("exr.kind"): p.kind, t("exr.format"): how_to_write(p)}
+        body: dict = {_label("exr.kind", "kind"): p.kind, _label("exr.format", "write"): how_to_write(p)}
         if p.labels:
-            body[t("exr.branches")] = "; ".join(p.labels)
+            body[_label("exr.branches", "solutions")] = "; ".join(p.labels)
         if p.ecf:
             body["ecf"] = t("exr.ecf", p=p.ecf)
         if keys is not None:
             raw = _key_raw(ex, p, keys)
-            body[t("exr.key")] = raw if isinstance(raw, str) else _given_text(raw)
+            body[_label("exr.key", "key")] = raw if isinstance(raw, str) else _given_text(raw)
         title = t("exr.part", id=p.id, prompt=_txt(p.prompt))
         parts[p.id] = Result("record", body, title=title,
                              meta={"id": p.id, "kind": p.kind, "prompt": _txt(p.prompt),
                                    "labels": p.labels, "ecf": p.ecf,
                                    **({"key": _key_raw(ex, p, keys)} if keys is not None else {})})
     if parts:
-        value[t("exr.parts")] = Result("record", parts, title=t("exr.parts"))
+        value[_label("exr.parts", "parts")] = Result("record", parts, title=t("exr.parts"))
     notes = []
     if key and _txt(ex.notes):          # notes discuss the answers: shown with the key only
         notes.append(_one_line(_txt(ex.notes)))
@@ -275,8 +282,6 @@ def cmd_template(
         if eid not in seen:
             seen.append(eid)
     text = template_text([bank[e] for e in seen])
-    from robocalc.cli import options
-
     if out:
         from pathlib import Path
 
