@@ -140,3 +140,39 @@ def test_a_file_that_kills_its_worker_becomes_an_invalid_row(folder, monkeypatch
     assert len(res) == len(files)
     statuses = {(Path(r["file"]).name, r["status"]) for r in res}
     assert ("boris.toml", "invalid") in statuses and ("ana.toml", "correct") in statuses
+
+
+def test_item_analysis_summary(cli, folder, tmp_path):
+    r = cli(f"grade {folder} --out {tmp_path}/gb.csv --summary {tmp_path}/sum.csv")
+    assert r.code == 1
+    rows = {row["part"]: row for row in csv.DictReader((tmp_path / "sum.csv").open(encoding="utf-8"))}
+    c = rows["ex-9.1.c"]
+    assert c["answered"] == "2" and c["correct"] == "1" and c["incorrect"] == "1" and c["missing"] == "2"
+    assert "unit.radians: 1" in c["mistakes"]
+
+
+def test_key_self_test_finds_an_accepted_mistake(cli, tmp_path, monkeypatch):
+    import shutil
+
+    bank = tmp_path / "bank"
+    shutil.copytree(BANK, bank)
+    (bank / "ex-9.5.toml").write_text('''id = "ex-9.5"
+number = "9.5"
+type = "exercise"
+chapter = 9
+title = { en = "Test: a mistake within the tolerance" }
+statement = { en = "Test." }
+[[parts]]
+id = "a"
+kind = "scalar"
+prompt = { en = "x" }
+key = { value = 2.0 }
+[parts.alternatives."rounded to one decimal"]
+value = 2.004
+''', encoding="utf-8")
+    monkeypatch.setenv("ROBOCALC_EXERCISES", str(bank))
+    r = cli("key --self-test")
+    assert r.code == 1 and "ex-9.5.a" in r.out and "rounded to one decimal" in r.out
+    monkeypatch.setenv("ROBOCALC_EXERCISES", str(BANK))
+    r = cli("key --self-test")
+    assert r.code == 0, r.out

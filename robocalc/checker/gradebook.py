@@ -135,6 +135,32 @@ def csv_text(results: list[dict[str, Any]], columns: list[str]) -> str:
     return buf.getvalue()
 
 
+def summary_text(results: list[dict[str, Any]], columns: list[str]) -> str:
+    """Item analysis: per exercise.part the mean score, the count of each status and of each
+    recognised mistake (answer note ``code``), most frequent first."""
+    from robocalc.checker.verdict import STATUSES
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["part", "answered", "mean_score", *STATUSES, "mistakes"])
+    stats: dict[str, dict[str, Any]] = {c: {"n": 0, "sum": 0.0, "st": {}, "codes": {}} for c in columns}
+    for r in results:
+        for p in r["parts"]:
+            c = stats.setdefault(f"{p['exercise']}.{p['part']}", {"n": 0, "sum": 0.0, "st": {}, "codes": {}})
+            c["st"][p["status"]] = c["st"].get(p["status"], 0) + 1
+            if p["status"] != "missing":
+                c["n"] += 1
+                c["sum"] += p["score"]
+            code = p.get("code")
+            if code and p["status"] != "correct" and code not in ("missing", "invalid"):
+                c["codes"][code] = c["codes"].get(code, 0) + 1
+    for col, c in stats.items():
+        codes = "; ".join(f"{k}: {v}" for k, v in sorted(c["codes"].items(), key=lambda kv: (-kv[1], kv[0])))
+        w.writerow([col, c["n"], _score(c["sum"] / c["n"]) if c["n"] else "",
+                    *[c["st"].get(s, 0) for s in STATUSES], codes])
+    return buf.getvalue()
+
+
 def jsonl_text(results: list[dict[str, Any]]) -> str:
     return "".join(json.dumps(r, ensure_ascii=False, sort_keys=True) + "\n" for r in results)
 
@@ -178,11 +204,14 @@ def report_names(results: list[dict[str, Any]]) -> list[str]:
 
 
 def write_outputs(results: list[dict[str, Any]], columns: list[str], *, out: str | None,
-                  jsonl: str | None = None, reports: str | None = None) -> str | None:
+                  jsonl: str | None = None, reports: str | None = None,
+                  summary: str | None = None) -> str | None:
     """Write the gradebook files (atomically); returns the CSV text if ``out`` is None."""
     text = csv_text(results, columns)
     if out:
         write_atomic(out, text)
+    if summary:
+        write_atomic(summary, summary_text(results, columns))
     if jsonl:
         write_atomic(jsonl, jsonl_text(results))
     if reports:

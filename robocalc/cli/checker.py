@@ -33,6 +33,14 @@ i18n.register({
     "ck.not_all": {"en": "{bad} of {n} {what} not correct", "mk": "{bad} од {n} {what} не се точни"},
     "ck.parts": {"en": "parts", "mk": "делови"},
     "ck.files": {"en": "files", "mk": "датотеки"},
+    "ck.st_no_key": {"en": "the key cannot be computed", "mk": "клучот не може да се пресмета"},
+    "ck.st_alt_error": {"en": "a typical mistake cannot be computed", "mk": "типичната грешка не може да се пресмета"},
+    "ck.st_alt_accepted": {"en": "the typical mistake {name!r} would be graded correct",
+                           "mk": "типичната грешка {name!r} би била оценета како точна"},
+    "ck.st_key_wrong": {"en": "the key is not graded correct", "mk": "клучот не е оценет како точен"},
+    "ck.st_problems": {"en": "{n} problem(s) in the bank", "mk": "{n} проблем(и) во збирката"},
+    "ck.st_ok": {"en": "{n} exercises: every key graded correct, no typical mistake accepted",
+                 "mk": "{n} задачи: секој клуч е точен, ниедна типична грешка не е прифатена"},
     "ck.key_written": {"en": "key of {n} exercises written to {out}", "mk": "клучот за {n} задачи е запишан во {out}"},
 })
 
@@ -127,6 +135,7 @@ def cmd_grade(
     out: Optional[str] = typer.Option(None, "--out", "-o", help="Gradebook CSV (default: print to stdout)."),
     jsonl: Optional[str] = typer.Option(None, "--jsonl", help="Also write one JSON object per student."),
     reports: Optional[str] = typer.Option(None, "--reports", help="Also write a Markdown report per student here."),
+    summary: Optional[str] = typer.Option(None, "--summary", help="Also write item analysis: per part, statuses and mistakes."),
     jobs: Optional[int] = typer.Option(None, "--jobs", "-j", min=1, max=256, help="Processes (default: all cores)."),
 ) -> None:
     """Grade many answer files into a gradebook (a row per student, a column per exercise.part).
@@ -154,7 +163,7 @@ def cmd_grade(
     finally:
         if bar:
             bar.stop()
-    text = write_outputs(results, cols, out=out, jsonl=jsonl, reports=reports)
+    text = write_outputs(results, cols, out=out, jsonl=jsonl, reports=reports, summary=summary)
     if text is not None:
         sys.stdout.write(text)
     else:
@@ -193,8 +202,52 @@ def key_text(bank) -> str:
     return dump_answer_file(answers, {"id": "key", "name": "robocalc key"}, header)
 
 
+def key_self_test(bank) -> list[str]:
+    """Problems of the bank's keys: the key not graded correct, or a declared typical mistake
+    (``alternatives``) that the tolerance would accept as correct (K1)."""
+    from robocalc.checker import bank as bank_mod
+    from robocalc.checker.answers import build_submission
+    from robocalc.checker.grading import grade_submission
+    from robocalc.checker.kinds import Ctx, grade_value, key_to_raw
+
+    problems: list[str] = []
+    answers = {}
+    for eid in bank:
+        ex = bank[eid]
+        if not ex.auto_gradable:
+            continue
+        try:
+            key = bank.key(eid)
+            answers[eid] = {p.id: key_to_raw(p.kind, key[p.id], p) for p in ex.parts}
+        except (errors.RobocalcError, ValueError, TypeError, KeyError, ArithmeticError) as e:
+            problems.append(f"{eid}: {t('ck.st_no_key')}: {e}")
+            continue
+        for p in ex.parts:
+            try:
+                alts = bank_mod.compute_alternatives(ex, p) if p.options.get("alternatives") else {}
+            except (errors.RobocalcError, ValueError, TypeError, KeyError, ArithmeticError) as e:
+                problems.append(f"{eid}.{p.id}: {t('ck.st_alt_error')}: {e}")
+                continue
+            for name, val in alts.items():
+                try:
+                    raw = key_to_raw(p.kind, val, p)
+                except (errors.RobocalcError, ValueError, TypeError):
+                    continue
+                v = grade_value(p.kind, raw, key[p.id], Ctx(p, raw, alts))
+                if v.ok:
+                    problems.append(f"{eid}.{p.id}: {t('ck.st_alt_accepted', name=name)} ({v.message})")
+    sub = build_submission({"answers": answers}, "key", bank)
+    res = grade_submission(sub, bank, answered_only=True)
+    for r in res.parts:
+        if not r.verdict.ok:
+            problems.append(f"{r.column}: {t('ck.st_key_wrong')}: {r.verdict.status} — {r.verdict.message}")
+    return problems
+
+
 def cmd_key(
     out: Optional[str] = typer.Option(None, "--out", "-o", help="Write here (default: print to stdout)."),
+    self_test: bool = typer.Option(False, "--self-test", help="Check the bank instead: every key graded correct, "
+                                                              "no typical mistake accepted (exit 1 if not)."),
 ) -> None:
     """Write the key of every auto-gradable exercise in the answer-file format.
 
@@ -203,6 +256,14 @@ def cmd_key(
     from robocalc.checker.answers import write_atomic
 
     bank = _bank()
+    if self_test:
+        problems = key_self_test(bank)
+        for line in problems:
+            sys.stdout.write(line + "\n")
+        if problems:
+            raise NotAllCorrect(t("ck.st_problems", n=len(problems)))
+        sys.stdout.write(t("ck.st_ok", n=len(bank)) + "\n")
+        return
     text = key_text(bank)
     if out:
         write_atomic(out, text)
