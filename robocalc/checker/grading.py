@@ -232,8 +232,9 @@ def _ecf(ex, part, val, ctx, parsed, status, bank_mod) -> Verdict | None:
 
 
 def _apply_alternative_meta(part, v: Verdict) -> None:
-    """A bank-declared typical mistake may carry its own message and credit."""
-    if not v.code.startswith("alt."):
+    """A bank-declared typical mistake carries its own message and credit (default 0), which
+    replaces any generic partial credit (e.g. half a transform)."""
+    if not v.code.startswith("alt.") or v.status == "correct":
         return
     from robocalc.checker.feedback import _slug
 
@@ -242,9 +243,9 @@ def _apply_alternative_meta(part, v: Verdict) -> None:
             msg = _lang_text(spec.get("message"))
             if msg:
                 v.hint = msg
-            credit = float(spec.get("credit", 0) or 0)
-            if 0 < credit < 1 and v.status == "incorrect":
-                v.status, v.score = "partial", credit
+            credit = min(max(float(spec.get("credit", 0) or 0), 0.0), 1.0)
+            v.score = credit if credit < 1 else 0.0
+            v.status = "partial" if 0 < credit < 1 else "incorrect"
             return
 
 

@@ -188,7 +188,7 @@ def parse(kind: str, raw: Any, ctx: Ctx) -> Any:
         return float(_finite(p.parse_angle(_text(raw), rad=_unit(ctx) == "rad")))
     if kind in ("angles", "joints"):
         return np.asarray(_finite(p.parse_angles(_text(raw), rad=_unit(ctx) == "rad")), dtype=float)
-    if kind == "vector" and ctx.opt("joint_types"):
+    if kind in ("vector", "angles", "joints") and ctx.opt("joint_types"):
         return _parse_joints(raw, ctx)
     if kind in ("vector", "polynomial", "quaternion"):
         v = np.asarray(_finite(p.parse_vector(_text(raw))), dtype=float)
@@ -220,7 +220,7 @@ def _parse_yesno(raw: Any) -> bool:
     if isinstance(raw, bool):
         return raw
     if isinstance(raw, str):
-        s = raw.strip().casefold()
+        s = raw.strip().rstrip(".!").strip().casefold()
         if s in _YES:
             return True
         if s in _NO:
