@@ -384,3 +384,10 @@ def test_empty_answers_are_missing():
     res = grade_submission(sub, bank, answered_only=True)
     assert {p.part: p.verdict.status for p in res.parts} == {"a": "missing", "b": "missing", "c": "missing",
                                                              "d": "missing"}
+
+
+def test_toml_arrays_of_strings_and_numbers():
+    assert grade("vector", ["1/2", "sqrt(3)/2", 0], np.array([0.5, math.sqrt(3) / 2, 0])).ok
+    assert grade("matrix", [["1", "0"], [0, "cos(0)"]], np.eye(2)).ok
+    assert grade("angles", ["30deg", 45, "pi/3"], np.radians([30, 45, 60])).ok
+    assert grade("vector", [1, True, 3], np.array([1.0, 1, 3])).status == "invalid"

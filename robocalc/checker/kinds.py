@@ -97,6 +97,26 @@ def _text(raw: Any) -> str:
     raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
 
 
+def _arg(raw: Any) -> Any:
+    """What the parser reads: text, or a TOML/JSON array (numbers or strings) checked first."""
+    if isinstance(raw, (list, tuple)):
+        _check_finite_nested(raw)
+        if sum(1 for _ in _leaves(raw)) > 10_000:
+            raise AnswerError(i18n.t("chk.too_many", n="> 10000", max=10_000))
+        if any(isinstance(x, str) and len(x) > MAX_TEXT for x in _leaves(raw)):
+            raise AnswerError(i18n.t("chk.too_long", n="> 5000", max=MAX_TEXT))
+        return list(raw)
+    return _text(raw)
+
+
+def _leaves(v: Any):
+    for x in v:
+        if isinstance(x, (list, tuple)):
+            yield from _leaves(x)
+        else:
+            yield x
+
+
 def _check_finite_nested(v: Any, depth: int = 0) -> None:
     if depth > 4:
         raise AnswerError(i18n.t("chk.too_deep"))
@@ -187,14 +207,14 @@ def parse(kind: str, raw: Any, ctx: Ctx) -> Any:
     if kind == "angle":
         return float(_finite(p.parse_angle(_text(raw), rad=_unit(ctx) == "rad")))
     if kind in ("angles", "joints"):
-        return np.asarray(_finite(p.parse_angles(_text(raw), rad=_unit(ctx) == "rad")), dtype=float)
+        return np.asarray(_finite(p.parse_angles(_arg(raw), rad=_unit(ctx) == "rad")), dtype=float)
     if kind in ("vector", "angles", "joints") and ctx.opt("joint_types"):
         return _parse_joints(raw, ctx)
     if kind in ("vector", "polynomial", "quaternion"):
-        v = np.asarray(_finite(p.parse_vector(_text(raw))), dtype=float)
+        v = np.asarray(_finite(p.parse_vector(_arg(raw))), dtype=float)
         return v.ravel()
     if kind in ("matrix", "rotation", "transform"):
-        return np.asarray(_finite(p.parse_matrix(_text(raw))), dtype=float)
+        return np.asarray(_finite(p.parse_matrix(_arg(raw))), dtype=float)
     if kind == "axis_angle":
         return _parse_axis_angle(raw, ctx)
     if kind == "solution_set":
@@ -236,7 +256,7 @@ def _parse_joints(raw: Any, ctx: Ctx) -> np.ndarray:
     """A joint tuple: R entries are angles (radians inside), P entries lengths."""
     p = _parsing()
     rad = _unit(ctx) == "rad"
-    v = np.asarray(_finite(p.parse_angles(raw if isinstance(raw, (list, tuple)) else _text(raw), rad=rad)),
+    v = np.asarray(_finite(p.parse_angles(_arg(raw), rad=rad)),
                    dtype=float)
     for i, jt in enumerate(joint_types(ctx)[: v.size]):
         if jt == "P" and not rad:
