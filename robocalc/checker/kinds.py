@@ -15,7 +15,6 @@ metric, the error and the threshold. Tolerances (a part's ``tolerance`` table):
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 import re
