@@ -168,80 +168,97 @@ def _exact_entry(v: Any) -> str:
     return str(v)
 
 
-def _matrix_table(m: Any, exact: Any = None):
-    from rich import box
-    from rich.table import Table
-
+def _matrix_rows(m: Any, exact: Any = None) -> list[list[str]]:
     import numpy as np
 
-    tbl = Table(show_header=False, box=box.SQUARE, pad_edge=True, padding=(0, 1))
     if exact is not None and options.current.exact:
-        rows = [[_exact_entry(e) for e in row] for row in exact.tolist()]
-    else:
-        arr = np.asarray(m)
-        if arr.ndim == 1:
-            arr = arr.reshape(-1, 1)
-        rows = [[fmt(e) for e in row] for row in arr.tolist()]
-    for _ in rows[0] if rows else []:
-        tbl.add_column(justify="right")
-    for row in rows:
-        tbl.add_row(*row)
-    return tbl
+        return [[_exact_entry(e) for e in row] for row in exact.tolist()]
+    arr = np.asarray(m, dtype=object)
+    if arr.ndim == 1:
+        arr = arr.reshape(-1, 1)
+    return [[fmt(e) if not isinstance(e, str) else e for e in row] for row in arr.tolist()]
+
+
+def matrix_lines(rows: list[list[str]]) -> list[str]:
+    """A matrix drawn with brackets, columns right-aligned (as in the book's printed matrices)."""
+    if not rows or not rows[0]:
+        return ["[ ]"]
+    cols = [_align_decimals([r[j] for r in rows]) for j in range(len(rows[0]))]
+    body = ["│ " + "  ".join(col[i] for col in cols) + " │" for i in range(len(rows))]
+    inner = len(body[0]) - 2
+    return ["┌" + " " * inner + "┐", *body, "└" + " " * inner + "┘"]
+
+
+def _align_decimals(column: list[str]) -> list[str]:
+    """Pad a column of numbers so that the decimal points line up."""
+    import re
+
+    num = re.compile(r"^-?\d+(\.\d+)?$")
+    if not all(num.match(e) for e in column):
+        w = max(len(e) for e in column)
+        return [e.rjust(w) for e in column]
+    heads = [e.split(".")[0] for e in column]
+    tails = [e.split(".")[1] if "." in e else "" for e in column]
+    hw, tw = max(map(len, heads)), max(map(len, tails))
+    return [h.rjust(hw) + (("." + t).ljust(tw + 1) if t else " " * (tw + 1 if tw else 0))
+            for h, t in zip(heads, tails)]
+
+
+# Renderables are plain (text, style) lines, except tables: rich is imported only for those.
+_Line = tuple  # (text, style)
 
 
 def _renderables(r: Result, depth: int = 0) -> list[Any]:
     import numpy as np
-    from rich.text import Text
 
     out: list[Any] = []
     title = r.title
     if r.kind in ("matrix", "transform", "rotation"):
         if title:
-            out.append(Text(title, style="bold"))
-        out.append(_matrix_table(r.value, r.exact))
+            out.append((title, "bold"))
+        out.extend((line, "") for line in matrix_lines(_matrix_rows(r.value, r.exact)))
     elif r.kind in ("vector", "point", "quaternion"):
-        vals = np.asarray(r.value, dtype=float).ravel()
         if options.current.exact and r.exact is not None:
             parts = [_exact_entry(e) for e in list(r.exact)]
         else:
-            parts = [fmt(v) for v in vals]
+            parts = [fmt(v) for v in np.asarray(r.value, dtype=float).ravel()]
         if r.labels:
             body = ", ".join(f"{lab} = {p}" for lab, p in zip(r.labels, parts))
         else:
             body = "[" + ", ".join(parts) + "]"
-        out.append(Text(f"{title}: {body}" if title else body))
+        out.append((f"{title}: {body}" if title else body, ""))
     elif r.kind in ANGLE_KINDS:
         vals = np.atleast_1d(np.asarray(r.value, dtype=float))
         labels = r.labels or [f"θ{i + 1}" for i in range(len(vals))]
         body = ", ".join(f"{lab} = {fmt_angle(v)}" for lab, v in zip(labels, vals))
         single = len(vals) == 1 and r.labels and r.labels[0] == title
-        out.append(Text(f"{title}: {body}" if title and not single else body))
+        out.append((f"{title}: {body}" if title and not single else body, ""))
     elif r.kind == "axis_angle":
         k, theta = r.value
         body = "k = [" + ", ".join(fmt(v) for v in np.asarray(k, float)) + f"], θ = {fmt_angle(theta)}"
-        out.append(Text(f"{title}: {body}" if title else body))
+        out.append((f"{title}: {body}" if title else body, ""))
     elif r.kind == "scalar":
         body = _exact_entry(r.exact) if (options.current.exact and r.exact is not None) else fmt(r.value)
-        out.append(Text(f"{title}: {body}" if title else body))
+        out.append((f"{title}: {body}" if title else body, ""))
     elif r.kind == "solutions":
         head = title or i18n.t("solutions")
         n = len(r.value)
         count = i18n.t("n_solutions_1") if n == 1 else i18n.t("n_solutions", n=n)
-        out.append(Text(f"{head} — {count}", style="bold"))
+        out.append((f"{head} — {count}", "bold"))
         for i, sol in enumerate(r.value, 1):
             label = sol.title or f"{i18n.t('solution')} {i}"
             sub = Result(**{**sol.__dict__, "title": f"[{i}] {label}"})
             out.extend(_renderables(sub, depth + 1))
     elif r.kind == "record":
         if title:
-            out.append(Text(title, style="bold"))
+            out.append((title, "bold"))
         for name, sub in r.value.items():
             if isinstance(sub, Result):
                 if not sub.title:
                     sub = Result(**{**sub.__dict__, "title": name})
                 out.extend(_renderables(sub, depth + 1))
             else:
-                out.append(Text(f"{name}: {sub if isinstance(sub, str) else fmt(sub)}"))
+                out.append((f"{name}: {sub if isinstance(sub, str) else fmt(sub)}", ""))
     elif r.kind == "table":
         from rich.table import Table
 
@@ -254,32 +271,61 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
             tbl.add_row(*[v if isinstance(v, str) else fmt(v) for v in (row.get(c, "") for c in cols)])
         out.append(tbl)
     else:
-        out.append(Text(f"{title}: {r.value}" if title else str(r.value)))
+        out.append((f"{title}: {r.value}" if title else str(r.value), ""))
     for note in r.notes:
-        out.append(Text(f"  {i18n.t('note')}: {note}", style="yellow"))
+        out.append((f"  {i18n.t('note')}: {note}", "yellow"))
     return out
 
 
-def render(r: Result) -> list[Any]:
-    """Rich renderables for ``r``: its steps first (with ``--steps``), then the result."""
-    from rich.rule import Rule
+def _rule(label: str) -> _Line:
+    return (f"── {label} " + "─" * max(0, 60 - len(label)), "dim")
 
+
+def render(r: Result) -> list[Any]:
+    """What to print for ``r``: its steps first (with ``--steps``), then the result."""
     out: list[Any] = []
     if options.current.steps and r.steps:
-        out.append(Rule(i18n.t("steps"), align="left"))
+        out.append(_rule(i18n.t("steps")))
         for s in r.steps:
             out.extend(_renderables(s))
-        out.append(Rule(i18n.t("result"), align="left"))
+        out.append(_rule(i18n.t("result")))
     out.extend(_renderables(r))
     return out
 
 
+_ANSI = {"bold": "1", "yellow": "33", "dim": "2", "": ""}
+
+
+def _colour() -> bool:
+    import os
+
+    if os.environ.get("NO_COLOR"):
+        return False
+    if os.environ.get("FORCE_COLOR"):
+        return True
+    return hasattr(sys.stdout, "isatty") and sys.stdout.isatty()
+
+
 def emit(r: Result) -> None:
-    """Print ``r`` to stdout: JSON with ``--json``, rich text otherwise."""
+    """Print ``r`` to stdout: JSON with ``--json``, text (rich only for tables) otherwise."""
     if options.current.json:
         sys.stdout.write(json.dumps(to_json_obj(r), ensure_ascii=False) + "\n")
         return
-    console().print(*render(r), sep="\n")
+    items = render(r)
+    if all(isinstance(it, tuple) for it in items):
+        colour = _colour()
+        for text, style in items:
+            code = _ANSI.get(style, "") if colour else ""
+            sys.stdout.write(f"\x1b[{code}m{text}\x1b[0m\n" if code else text + "\n")
+        return
+    from rich.text import Text
+
+    con = console()
+    for it in items:
+        if isinstance(it, tuple):
+            con.print(Text(it[0], style=it[1] or ""))
+        else:
+            con.print(it)
 
 
 _console = None
