@@ -34,6 +34,11 @@ def _time_command(argv: list[str], runs: int) -> float:
 
 def startup(runs: int = 15) -> None:
     py = sys.executable
+    # numpy, typer and rich were byte-compiled by pip at install; the editable robocalc was not,
+    # and PYTHONDONTWRITEBYTECODE may be set: compile it too, so both sides start alike
+    import compileall
+
+    compileall.compile_dir(str(HERE.parent / "robocalc"), quiet=1)
     base_min, base_med = _time_command([py, "-c", "import numpy, typer, rich"], runs)
     cmd = [py, "-m", "robocalc", "rpy", RPY_MATRIX]
     cli_min, cli_med = _time_command(cmd, runs)
