@@ -44,19 +44,15 @@ i18n.register({
     "ck.key_written": {"en": "key of {n} exercises written to {out}", "mk": "клучот за {n} задачи е запишан во {out}"},
 })
 
-class NotAllCorrect(errors.RobocalcError):
-    """Exit 1 after a check/grade whose answers are not all correct.
-
-    (``typer.Exit(1)`` is swallowed by ``main`` — click returns it in non-standalone mode —
-    so the code travels as a RobocalcError; its message is the one summary line on stderr.)
-    """
-
-    exit_code = errors.EXIT_NOT_ALL_CORRECT
+def _not_all_correct(summary: str) -> None:
+    """Exit 1 (not every answer correct) with the summary on stderr: a result, not an error."""
+    sys.stderr.write(f"robocalc: {summary}\n")
+    raise typer.Exit(errors.EXIT_NOT_ALL_CORRECT)
 
 
 def _finish(ok: bool, n_bad: int, n: int, what: str) -> None:
     if not ok:
-        raise NotAllCorrect(t("ck.not_all", bad=n_bad, n=n, what=t(what)))
+        _not_all_correct(t("ck.not_all", bad=n_bad, n=n, what=t(what)))
 
 
 _STYLE = {"correct": "green", "partial": "yellow", "incorrect": "red", "invalid": "magenta",
@@ -261,7 +257,7 @@ def cmd_key(
         for line in problems:
             sys.stdout.write(line + "\n")
         if problems:
-            raise NotAllCorrect(t("ck.st_problems", n=len(problems)))
+            _not_all_correct(t("ck.st_problems", n=len(problems)))
         sys.stdout.write(t("ck.st_ok", n=len(bank)) + "\n")
         return
     text = key_text(bank)
