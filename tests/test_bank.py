@@ -510,27 +510,9 @@ def test_every_key_grades_correct_against_itself(bank):
 KEY_LINE = re.compile(r"^- \*\*Key\*\*:\s*(.*)$", re.M)
 KEY_REF = re.compile(r"((?:ex|example)-\d+\.\d+)\s*/\s*([A-Za-z0-9_]+)")
 
-#: known differences between docs/errata/*.md and grading answers/book.toml, each a request to the
-#: errata's author (see the bank engineer's report); the test turns green once they are applied
-PENDING = {
-    ("example-2.1", "b"): "ch2a.md: the book's one-decimal unit vector is right at its precision and "
-                          "grades correct (atol 0.005); its Key line should read '—'",
-    ("example-2.24", "a"): "ch2c-fk.md: (2.202) is right for the a5 = 0 the book adopts and grades "
-                           "correct; its Key line should read '—'",
-    ("example-2.18", "a"): "ch2b.md: the (2,1) misprint of (2.116) is gradable; its entry needs "
-                           "'- **Key**: example-2.18 / a'",
-}
-
-
 def errata_keys() -> set[tuple[str, str]]:
-    texts = [p.read_text(encoding="utf-8") for p in sorted((ROOT / "docs" / "errata").glob("*.md"))]
-    if (ROOT / "docs" / "errata.md").exists():
-        texts.append((ROOT / "docs" / "errata.md").read_text(encoding="utf-8"))
-    out = set()
-    for text in texts:
-        for line in KEY_LINE.findall(text):
-            out.update(KEY_REF.findall(line))
-    return out
+    text = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
+    return {ref for line in KEY_LINE.findall(text) for ref in KEY_REF.findall(line)}
 
 
 def book_not_correct(bank) -> set[tuple[str, str]]:
@@ -554,7 +536,5 @@ def test_book_answers_reproduce_the_errata(bank):
             ("example-2.19", "b"), ("example-2.20", "d"), ("example-2.25", "a"), ("example-2.27", "a"),
             ("example-2.28", "b"), ("example-2.29", "a"), ("example-2.29", "b")} == graded
     diff = graded ^ listed
-    if diff and diff <= set(PENDING):
-        pytest.xfail("errata Key lines pending: " + "; ".join(PENDING[d] for d in sorted(diff)))
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"

@@ -360,13 +360,6 @@ def test_commands_doc_examples_run(cli, line):
     assert r.code == 0, (line, r.err)
 
 
-@pytest.mark.parametrize("line", _doc_commands("docs/errata/ch2a.md"))
-def test_errata_commands_run(cli, line):
-    r = cli(line)
-    # `frame check` of the book's left-handed (2.26) is meant to exit 3
-    assert r.code == (3 if line.startswith("frame check") else 0), (line, r.err)
-
-
 def test_pose_with_angles_examples_2_17_and_2_20(cli):
     # Ex. 2.20: T = T_cyl(r, α, l)·R_ZXY(θ1, θ2, θ3) about moving axes; decompose the printed matrix
     M = "[0.233 0.255 0.939 4.24; 0.113 0.951 -0.287 2.65; -0.966 0.173 0.192 6; 0 0 0 1]"

@@ -176,3 +176,25 @@ value = 2.004
     monkeypatch.setenv("ROBOCALC_EXERCISES", str(BANK))
     r = cli("key --self-test")
     assert r.code == 0, r.out
+
+
+def test_default_assignment_is_what_the_batch_answered(cli, tmp_path):
+    """The gradebook's columns are the exercises answered in some file, not the whole bank."""
+    import csv
+
+    out = tmp_path / "gb.csv"
+    r = cli(f"grade answers/samples --out {out} --jobs 1")
+    assert r.code == 1
+    rows = list(csv.DictReader(out.open(encoding="utf-8")))
+    parts = [c for c in rows[0] if "." in c and c not in ("student", "name", "file")]
+    exercises = {c.rsplit(".", 1)[0] for c in parts}
+    assert "example-2.17" in exercises and "ex-2.7" not in exercises
+    right = next(row for row in rows if row["file"].endswith("01-all-right.toml"))
+    assert right["status"] == "correct" and right["percent"] == "100"
+    # --exercises narrows it, and 'all' is the whole bank
+    r = cli(f"grade answers/samples/01-all-right.toml --out {out} --exercises 2.4,example-2.17 --jobs 1")
+    assert r.code == 0
+    header = out.read_text(encoding="utf-8").splitlines()[0]
+    assert header.split(",")[4:-4] == ["ex-2.4.a", "ex-2.4.b", "example-2.17.a", "example-2.17.b"]
+    r = cli(f"grade answers/samples/01-all-right.toml --out {out} --exercises all --jobs 1")
+    assert r.code == 1 and "ex-2.7.b" in out.read_text(encoding="utf-8").splitlines()[0]

@@ -261,7 +261,7 @@ def test_book_notation_matches_the_book():
     st_ = load_robot("stanford")
     m = symbolic.book_matrix(symbolic.symbolic_fk(st_), st_)
     assert m[0][0] == "C1[C2(C4C5C6 - S4S6) - S2S5C6] - S1(C4S6 + S4C5C6)"    # (2.204)
-    # o_y as it must be (the book prints C4C5C6 in the bracket, see docs/errata/ch2c-fk.md)
+    # o_y as it must be (the book prints C4C5C6 in the bracket, see docs/errata.md)
     assert m[1][1] == "C1(C4C6 - S4C5S6) + S1[-C2(C4C5S6 + S4C6) + S2S5S6]"
     assert m[0][3] == "C1S2d3 - d2S1"
 

@@ -113,6 +113,44 @@ def _grade_isolated(path: str, root: str | None, lang: str) -> dict[str, Any]:
         return SubmissionResult(path, Path(path).stem, error=i18n.t("gb.crashed")).to_dict()
 
 
+# ---------------------------------------------------------------- the assignment
+
+def assignment(results: list[dict[str, Any]]) -> list[str]:
+    """Exercises answered in at least one file of the batch (in book order): the assignment.
+
+    A gradebook over the whole bank would give every student 0 for the exercises nobody was set.
+    """
+    seen: dict[str, None] = {}
+    for r in results:
+        for p in r["parts"]:
+            if p["status"] != "missing":
+                seen.setdefault(p["exercise"], None)
+    order = {}
+    for r in results:
+        for p in r["parts"]:
+            order.setdefault(p["exercise"], len(order))
+    return sorted(seen, key=order.__getitem__)
+
+
+def restrict(results: list[dict[str, Any]], exercises: Iterable[str]) -> list[dict[str, Any]]:
+    """Keep only the parts of ``exercises``; score, max and status recomputed from them."""
+    keep = set(exercises)
+    out = []
+    for r in results:
+        r = dict(r)
+        r["parts"] = [p for p in r["parts"] if p["exercise"] in keep]
+        r["score"] = round(sum(p["points"] * p["score"] for p in r["parts"]), 6)
+        r["max"] = round(sum(p["points"] for p in r["parts"]), 6)
+        if r.get("error"):
+            r["status"] = "invalid"
+        elif r["parts"] and all(p["status"] == "correct" for p in r["parts"]):
+            r["status"] = "correct"
+        else:
+            r["status"] = "partial" if r["score"] > 0 else "incorrect"
+        out.append(r)
+    return out
+
+
 # ---------------------------------------------------------------- outputs
 
 def _score(x: float) -> str:

@@ -133,19 +133,21 @@ def cmd_grade(
     reports: Optional[str] = typer.Option(None, "--reports", help="Also write a Markdown report per student here."),
     summary: Optional[str] = typer.Option(None, "--summary", help="Also write item analysis: per part, statuses and mistakes."),
     jobs: Optional[int] = typer.Option(None, "--jobs", "-j", min=1, max=256, help="Processes (default: all cores)."),
+    exercises: Optional[str] = typer.Option(
+        None, "--exercises", "-e",
+        help="The assignment: exercise ids (2.4,example-2.17,...) or 'all' "
+             "(default: every exercise answered in at least one file)."),
 ) -> None:
     """Grade many answer files into a gradebook (a row per student, a column per exercise.part).
 
     robocalc grade answers/samples --out gradebook.csv --jsonl gradebook.jsonl
     """
-    from robocalc.checker.gradebook import collect, grade_files, write_outputs
-    from robocalc.checker.grading import columns
+    from robocalc.checker.gradebook import assignment, collect, grade_files, restrict, write_outputs
 
     files = collect(paths)
     if not files:
         raise errors.InputError(t("ck.no_files"))
     bank = _bank()
-    cols = columns(bank)
     bar = None
     if sys.stderr.isatty() and not options.current.json:
         from rich.progress import Progress
@@ -159,6 +161,14 @@ def cmd_grade(
     finally:
         if bar:
             bar.stop()
+    if exercises is None:
+        chosen = assignment(results)
+    elif exercises.strip().lower() == "all":
+        chosen = [e for e in bank if bank[e].auto_gradable]
+    else:
+        chosen = [bank.resolve(e.strip()) for e in exercises.split(",") if e.strip()]
+    results = restrict(results, chosen)
+    cols = [f"{e}.{p.id}" for e in chosen if bank[e].auto_gradable for p in bank[e].parts]
     text = write_outputs(results, cols, out=out, jsonl=jsonl, reports=reports, summary=summary)
     if text is not None:
         sys.stdout.write(text)
