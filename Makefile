@@ -19,7 +19,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 demo: $(STAMP)
-	$(BIN)/python -m robocalc.demo
+	bash scripts/demo.sh
 
 bench: $(STAMP)
 	$(BIN)/python bench/run.py

@@ -120,10 +120,15 @@ def test_non_rigid_exit_3(cli):
     assert r.code == 3 and "rotation" in r.err
 
 
-def test_book_rounding_needs_force(cli):
+def test_book_rounding_is_solved_for_the_nearest_rotation(cli):
+    # the book's 4-decimal pose (the same limit as every other command): solved, with a note
     T = "[[-0.7599,-0.4272,0.49,0.5],[0.3122,0.4214,0.8515,0.5196],[-0.5702,0.7999,-0.1868,0.4],[0,0,0,1]]"
-    assert cli(f"ik stanford '{T}'").code == 3
-    r = cli(f"ik stanford '{T}' --force --json")
+    r = cli(f"ik stanford '{T}' --json")
+    assert r.code == 0 and any("rounded entries" in n for n in r.json["notes"])
+    # the 2-decimal pose is too far from any rotation: exit 3, unless --force
+    T2 = "[[-0.76,-0.43,0.49,0.5],[0.31,0.42,0.85,0.52],[-0.57,0.8,-0.19,0.4],[0,0,0,1]]"
+    assert cli(f"ik stanford '{T2}'").code == 3
+    r = cli(f"ik stanford '{T2}' --force --json")
     assert r.code == 0 and any("nearest rotation" in n for n in r.json["notes"])
 
 

@@ -61,7 +61,7 @@ def solver_name(robot) -> str | None:
 
 def make_target(target, *, phi: float | None = None, force: bool = False):
     """(T 4x4, mode, notes) from a 4x4 pose or a point of 2 or 3 coordinates."""
-    from robocalc.core.transforms import check_transform
+    from robocalc.core.transforms import ROUNDED_ROTATION_TOL, check_transform, rotation_error
 
     arr = np.asarray(target, dtype=float)
     notes: list[str] = []
@@ -70,6 +70,14 @@ def make_target(target, *, phi: float | None = None, force: bool = False):
     if arr.shape == (4, 4):
         if phi is not None:
             raise InputError("--phi goes with a point target (--xy), not with a 4x4 pose")
+        err, det = rotation_error(arr[:3, :3])
+        if 1e-6 < err <= ROUNDED_ROTATION_TOL and det > 0 and not force:
+            # a pose typed with the book's rounded entries (0.866): solve for the nearest rigid
+            # pose, say so; the branches then reproduce it, not the rounded numbers
+            T, _ = check_transform(arr, force=True)
+            notes.append(f"the target's rotation has rounded entries (‖RᵀR−I‖ = {err:.2g}): "
+                         "solved for the nearest rotation")
+            return T, "pose", notes
         T, warning = check_transform(arr, force=force)
         if warning:
             notes.append(warning)

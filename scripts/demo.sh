@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# `make demo`: a short tour of the calculator on the book's examples, then the main job —
+# grading the bundled answer files (answers/samples/) into a gradebook.
+set -u
+cd "$(dirname "$0")/.."
+RC=".venv/bin/robocalc"
+OUT="out/demo"
+mkdir -p "$OUT"
+
+show() {  # print the command as a student would type it, then run it
+  printf '\n\033[1m$ robocalc %s\033[0m\n' "$*"
+  "$RC" "$@"
+}
+
+echo "== robocalc: a tour of chapter 2 =="
+show chain 'rot(z,90)' 'rot(y,90)' 'trans(4,-3,7)' --apply 7,3,2
+show axis-angle '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]'
+show euler '[-0.1268 -0.78 0.6124; 0.9268 0.1268 0.3535; -0.3535 0.6124 0.7071]'
+show rpy '[-0.1268 -0.78 0.6124; 0.9268 0.1268 0.3535; -0.3535 0.6124 0.7071]' --lang mk
+show coords spherical --inverse 4,8,5
+show fk stanford 30,60,0.8,40,50,20
+show ik planar-2r --xy 1.2,0.5
+
+echo
+echo "== Grading the bundled answer files (answers/samples/) =="
+"$RC" grade answers/samples --out "$OUT/gradebook.csv" --jsonl "$OUT/gradebook.jsonl" \
+      --reports "$OUT/reports" --summary "$OUT/summary.csv"
+status=$?
+# exit 1 means "not every student got everything right", which is what a batch looks like
+if [ "$status" -gt 1 ]; then exit "$status"; fi
+echo
+echo "gradebook ($OUT/gradebook.csv), totals:"
+python3 - "$OUT/gradebook.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], encoding="utf-8")))
+print(f"  {'student':<8} {'name':<20} {'status':<10} {'score':>7} {'max':>5} {'%':>7}")
+for r in rows:
+    print(f"  {r['student']:<8} {r['name'][:20]:<20} {r['status']:<10} {r['total']:>7} {r['max']:>5} {r['percent']:>7}")
+PY
+echo
+echo "one student's feedback (robocalc check answers/samples/03-missing-branch-and-sign.toml):"
+"$RC" check answers/samples/03-missing-branch-and-sign.toml
+echo
+echo "reports: $OUT/reports/   item analysis: $OUT/summary.csv   JSON lines: $OUT/gradebook.jsonl"
+exit 0
