@@ -1132,12 +1132,13 @@ i18n.register({
 # ---------------------------------------------------------------- key values as answers
 
 def _g(x: float) -> str:
-    """Shortest text that reads back to the same double; floating noise (|x| < 1e-13) is 0."""
+    """15 significant digits (5, not 5.000000000000001: the last bits are rounding noise, far
+    below any tolerance); floating noise (|x| < 1e-13) is 0."""
     x = float(x)
     if abs(x) < 1e-13:
         return "0"
-    s = repr(x)
-    return s[:-2] if s.endswith(".0") else s
+    s = f"{x:.15g}"
+    return "0" if s == "-0" else s
 
 
 def _gdeg(x_rad: float) -> str:
