@@ -16,6 +16,7 @@ from robocalc.checker import operations
 from robocalc.checker.bank import (KINDS, compute_accepted, compute_alternatives, compute_key,
                                    compute_part_key, exercise_from_dict, load_bank, validate_exercise)
 from robocalc.errors import InputError
+from reference import Rx, Ry, Rz
 
 ROOT = Path(__file__).resolve().parents[1]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
@@ -32,20 +33,6 @@ def deg(*xs):
 
 
 # ---------------------------------------------------------------- independent numpy helpers
-
-def Rx(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
-
-
-def Ry(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-
-
-def Rz(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
 ELEM = {"x": Rx, "y": Ry, "z": Rz}

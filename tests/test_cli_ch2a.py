@@ -3,23 +3,9 @@ recomputed here with explicit numpy products (not the book's printed numbers whe
 
 import numpy as np
 import pytest
+from reference import rotx as Rx, roty as Ry, rotz as Rz
 
 D = np.pi / 180
-
-
-def Rx(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
-
-
-def Ry(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
-
-
-def Rz(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
 
 
 def Tr(x, y, z):

@@ -11,25 +11,10 @@ from hypothesis import strategies as st
 
 from robocalc.core.dh import chain, dh_matrix, dh_reference, fk_dh, partial_products
 from robocalc.errors import InputError
+from reference import rotx, rotz, trans
 
 angles = st.floats(-2 * math.pi, 2 * math.pi, allow_nan=False)
 lengths = st.floats(-3, 3, allow_nan=False)
-
-
-def rotz(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
-
-
-def rotx(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
-
-
-def trans(x, y, z):
-    T = np.eye(4)
-    T[:3, 3] = x, y, z
-    return T
 
 
 @given(angles, lengths, lengths, angles)

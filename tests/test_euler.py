@@ -12,24 +12,12 @@ from robocalc.core import euler
 from robocalc.core.euler import (AXES, PROPER, SEQUENCES, TAIT_BRYAN, angles_to_matrix, matrices_to_angles,
                                  matrix_to_angles)
 from robocalc.core.solutions import wrap_angle
+from reference import Rx, Ry, Rz
 
 COMBOS = [(s, a) for s in SEQUENCES for a in AXES]
 
 
-# independent elementary rotations, written out here rather than taken from the module
-def Rx(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
-
-
-def Ry(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-
-
-def Rz(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+# Rx, Ry, Rz come from tests/reference.py: written out, not taken from the module
 
 
 ROT = {"x": Rx, "y": Ry, "z": Rz}

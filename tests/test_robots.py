@@ -13,25 +13,10 @@ import sympy
 from robocalc.core import symbolic
 from robocalc.core.robot import DATA_DIR, Joint, Robot, list_robots, load_robot
 from robocalc.errors import InputError
+from reference import rotx, rotz, trans
 
 SHIPPED = ["cylindrical", "planar-2r", "planar-3r", "planar-rp", "puma560", "rrr", "scara",
            "simple-6r", "spatial-3r", "spherical", "stanford"]
-
-
-def rotz(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
-
-
-def rotx(t):
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
-
-
-def trans(x, y, z):
-    T = np.eye(4)
-    T[:3, 3] = x, y, z
-    return T
 
 
 def explicit_fk(name: str, q) -> np.ndarray:
