@@ -157,15 +157,13 @@ def fmt_angle(rad: float) -> str:
 
 
 def _exact_entry(v: Any) -> str:
-    try:
-        import sympy
+    """One-line exact text as the book writes it: √3/2, π/6, 2·√2 (sympy's str, prettified)."""
+    import re
 
-        s = sympy.pretty(v, use_unicode=True)
-        if "\n" not in s:
-            return s
-    except Exception:  # pragma: no cover - pretty printing is best effort
-        pass
-    return str(v)
+    s = str(v)
+    s = re.sub(r"sqrt\((\d+)\)", r"√\1", s)
+    s = s.replace("sqrt(", "√(").replace("**", "^").replace("*", "·")
+    return re.sub(r"\bpi\b", "π", s)
 
 
 def _matrix_rows(m: Any, exact: Any = None) -> list[list[str]]:
