@@ -117,6 +117,15 @@ def _command(args: list[str]):
     return typer.main.get_command(app)
 
 
+def _early_lang(args: list[str]) -> None:
+    """Set the language before parsing, so that usage errors are in it too."""
+    for i, a in enumerate(args):
+        value = a.split("=", 1)[1] if a.startswith("--lang=") else (
+            args[i + 1] if a == "--lang" and i + 1 < len(args) else None)
+        if value in i18n.LANGUAGES:
+            i18n.set_lang(value)
+
+
 def _click_exceptions():
     """Typer >= 0.25 vendors click as ``typer._click``; older releases use click itself."""
     try:
@@ -142,6 +151,7 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdout.write(f"robocalc {__version__}\n")
         return 0
     args = options.hoist_global_flags(args)
+    _early_lang(args)
     debug = bool(os.environ.get("ROBOCALC_DEBUG"))
     try:
         rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)

@@ -340,8 +340,8 @@ def console():
 
 def error_line(message: str) -> None:
     """One line on stderr: ``robocalc: error: ...``."""
-    sys.stderr.write(f"robocalc: {i18n.t('error')}: {message}\n")
+    sys.stderr.write(f"robocalc: {i18n.t('error')}: {i18n.translate_message(message)}\n")
 
 
 def warn(message: str) -> None:
-    sys.stderr.write(f"robocalc: {i18n.t('warning')}: {message}\n")
+    sys.stderr.write(f"robocalc: {i18n.t('warning')}: {i18n.translate_message(message)}\n")
