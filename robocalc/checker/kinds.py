@@ -7,7 +7,8 @@ metric, the error and the threshold. Tolerances (a part's ``tolerance`` table):
   ``atol`` (default 1e-3) and ``rtol`` (default 5e-3); close iff |s − t| ≤ max(atol, rtol·|t|).
   A scalar written to d decimals with ≥ ``min_sig`` (3) significant figures is also accepted when
   |s − t| ≤ ½·10⁻ᵈ (a correctly rounded answer).
-* angles: ``angle`` in degrees (default 0.1°), absolute, modulo 360°.
+* angles: ``angle`` in degrees (default 0.1°), absolute, modulo 360°; degrees correctly rounded
+  to ≥ ``min_sig`` significant figures are also accepted (in joint tuples and angle triples too).
 * rotations, transforms' rotation part, angle triples, quaternions, axis-angle: ``rot`` in degrees
   (default 0.25°), the geodesic angle between the two rotations; ``ortho`` (default 0.02) bounds
   ‖RᵀR − I‖_F.
@@ -166,6 +167,28 @@ def precision_of(raw: Any) -> tuple[int, int] | None:
     e = int(ex.replace("−", "-")) if ex else 0
     digits = (ip + fp).lstrip("0")
     return len(fp) - e, max(len(digits), 1 if digits == "" else len(digits))
+
+
+def rounding_halves(raw: Any, n: int, min_sig: int = MIN_SIG) -> np.ndarray | None:
+    """Half a unit in the last written decimal of each entry of a plain list of numbers
+    (``"[-150, 118, 50.0]"`` or a TOML array), 0 for an entry with fewer than ``min_sig``
+    significant figures (taken as exact); None if the answer is not such a list of ``n``."""
+    if isinstance(raw, (list, tuple)):
+        toks = list(raw)
+    elif isinstance(raw, str):
+        toks = [x for x in re.split(r"[,;\s]+", raw.strip().strip("[]()")) if x]
+    else:
+        return None
+    if len(toks) != n:
+        return None
+    out = np.zeros(n)
+    for i, tok in enumerate(toks):
+        pr = precision_of(tok)
+        if pr is None:
+            return None
+        if pr[1] >= min_sig:
+            out[i] = 0.5 * 10.0 ** (-pr[0]) * (1 + 1e-9)
+    return out
 
 
 def _unit(ctx: Ctx) -> str:
@@ -389,6 +412,11 @@ def cmp_angle(s: float, t: float, ctx: Ctx) -> Verdict:
     v = numeric(ok, "|Δθ| (mod 360°)", err, thr, fmt=deg)
     pr = precision_of(ctx.raw) if _unit(ctx) == "deg" else None
     if not ok and pr is not None and math.degrees(err) <= 0.5 * 10.0 ** (-pr[0]) * (1 + 1e-9):
+        if pr[1] >= int(ctx.opt("min_sig", MIN_SIG)):
+            v = numeric(True, "|Δθ| (mod 360°)", err, math.radians(0.5 * 10.0 ** (-pr[0])), fmt=deg)
+            v.message += " " + i18n.t("chk.rounded", d=pr[0])
+            v.details["rule"] = "rounded"
+            return v
         v.hint, v.code = i18n.t("chk.more_digits"), "precision"     # right, but rounded too coarsely
         return v
     if not ok and not has_unit(ctx.raw):
@@ -543,6 +571,10 @@ def cmp_angles(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
         return cmp_joints(s, t, ctx)
     seq, axes = conv
     ang, thr = geodesic(angles_matrix(t, seq, axes), angles_matrix(s, seq, axes)), rot_tol(ctx)
+    halves = rounding_halves(ctx.raw, s.size, int(ctx.opt("min_sig", MIN_SIG))) if _unit(ctx) == "deg" else None
+    if halves is not None and ang > thr:
+        # angles correctly rounded (≥ 3 significant figures): each moves R by at most its rounding
+        thr = max(thr, math.radians(float(halves.sum())))
     v = numeric(ang <= thr * (1 + 1e-12), "∠(R(angles), R_key)", ang, thr, fmt=deg,
                 extra={"convention": f"{seq} {axes}"})
     if not v.ok and not has_unit(ctx.raw):
@@ -566,6 +598,11 @@ def cmp_joints(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
         if 0 <= i < t.size:
             d[i] = s[i] - t[i]
             thr[i] = max(ctx.tol("atol", ATOL), ctx.tol("rtol", RTOL) * abs(t[i]))
+    halves = rounding_halves(ctx.raw, t.size, int(ctx.opt("min_sig", MIN_SIG))) if _unit(ctx) == "deg" else None
+    if halves is not None:
+        # an entry correctly rounded to ≥ 3 significant figures is right (angles in degrees)
+        rev = np.array([i not in pris for i in range(t.size)])
+        thr = np.maximum(thr, np.where(rev, np.radians(halves), halves))
     err = np.abs(d)
     bad = err > thr * (1 + 1e-12)
     w = int(np.argmax(err / thr))
@@ -689,7 +726,8 @@ def max_matching(adj: list[list[bool]]) -> list[int]:
 def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     el = str(ctx.opt("element", "vector"))
     labels = list(getattr(ctx.part, "labels", None) or ctx.opt("labels", []) or [])
-    sub = [Ctx(ctx.part, None) for _ in s]
+    raws = ctx.raw if isinstance(ctx.raw, (list, tuple)) else [ctx.raw]
+    sub = [Ctx(ctx.part, raws[i] if len(raws) == len(s) else None) for i in range(len(s))]
     if t:
         # an element of the wrong shape is a format error, not an unmatched solution
         for i, si in enumerate(s):
