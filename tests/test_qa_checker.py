@@ -48,3 +48,35 @@ def test_angles_rounded_too_coarsely_or_clearly_wrong_still_fail(cli, tmp_path):
     assert parts[("example-2.26", "c")]["status"] == "incorrect"
     _, parts = _check(cli, tmp_path, {"example-2.15": {"b": "243"}})
     assert parts[("example-2.15", "b")]["status"] == "incorrect"
+
+
+def _write(d, name, text):
+    (d / name).parent.mkdir(parents=True, exist_ok=True)
+    (d / name).write_text(text, encoding="utf-8")
+
+
+def test_grade_reports_never_overwrite_each_other(cli, tmp_path):
+    """s00-2.toml, s00.toml and sub/s00.toml: the second s00 report was named s00-2.md, the name
+    of s00-2.toml's report, so one student's feedback was lost."""
+    d = tmp_path / "subs"
+    for name, sid in [("s00-2.toml", "a"), ("s00.toml", "b"), ("sub/s00.toml", "c"), ("S00.json", "d")]:
+        ans = '{"student": {"id": "%s"}, "answers": {"ex-2.4": {"a": "[4, 6, 9]"}}}' % sid
+        _write(d, name, ans if name.endswith(".json") else dump_answer_file(
+            {"ex-2.4": {"a": "[4, 6, 9]"}}, {"id": sid}))
+    rep = tmp_path / "rep"
+    r = cli(f"grade {d} --out {tmp_path / 'g.csv'} --reports {rep} --jobs 1")
+    assert r.code == 1
+    reports = sorted(p.name for p in rep.iterdir())
+    assert len(reports) == 4 and len({n.lower() for n in reports}) == 4
+    ids = sorted(p.read_text(encoding="utf-8").splitlines()[0].split(": ")[1] for p in rep.iterdir())
+    assert ids == ["a", "b", "c", "d"]
+
+
+def test_gradebook_csv_cells_cannot_be_spreadsheet_formulas(cli, tmp_path):
+    d = tmp_path / "subs"
+    _write(d, "evil.toml", dump_answer_file({"ex-2.4": {"a": "[4, 6, 9]"}},
+                                            {"id": '=HYPERLINK("http://x")', "name": "+cmd|' /C calc'!A0"}))
+    r = cli(f"grade {d} --jobs 1")
+    assert r.code == 1
+    row = r.out.splitlines()[1]
+    assert row.startswith("\"'=HYPERLINK(") and ",'+cmd|" in row

@@ -158,6 +158,15 @@ def _score(x: float) -> str:
     return "0" if s in ("", "-0") else s
 
 
+def _cell(s: Any) -> str:
+    """A text cell a spreadsheet will not run: a leading = + - @ (a formula, e.g. a student id
+    ``=HYPERLINK(...)``) gets a ' in front (OWASP CSV injection); ``-`` alone stays."""
+    s = str(s)
+    if s[:1] in ("=", "+", "@", "\t", "\r") or (s[:1] == "-" and len(s) > 1):
+        return "'" + s
+    return s
+
+
 def csv_text(results: list[dict[str, Any]], columns: list[str]) -> str:
     """One row per submission: student, name, file, status, a score per exercise.part, totals."""
     buf = io.StringIO()
@@ -167,9 +176,9 @@ def csv_text(results: list[dict[str, Any]], columns: list[str]) -> str:
         scores = {f"{p['exercise']}.{p['part']}": p["score"] for p in r["parts"]}
         maxs = sum(p["points"] for p in r["parts"]) if r["parts"] else 0.0
         pct = 100.0 * r["score"] / maxs if maxs else 0.0
-        w.writerow([r["student"], r["name"], r["file"], r["status"],
+        w.writerow([_cell(r["student"]), _cell(r["name"]), _cell(r["file"]), r["status"],
                     *[_score(scores.get(c, 0.0)) for c in columns],
-                    _score(r["score"]), _score(r["max"]), _score(pct), r.get("error", "")])
+                    _score(r["score"]), _score(r["max"]), _score(pct), _cell(r.get("error", ""))])
     return buf.getvalue()
 
 
@@ -230,14 +239,18 @@ def _safe_name(s: str) -> str:
 
 
 def report_names(results: list[dict[str, Any]]) -> list[str]:
-    """File names of the reports: the answer file's stem, made unique in order."""
-    seen: dict[str, int] = {}
+    """File names of the reports: the answer file's stem, made unique in order (``ana.md``,
+    ``ana-2.md`` ..., never the name of another file's report, e.g. that of ``ana-2.toml``)."""
+    taken: set[str] = set()
     names = []
     for r in results:
         base = _safe_name(Path(r["file"]).stem if r["file"] != "-" else r["student"])
-        n = seen.get(base, 0)
-        seen[base] = n + 1
-        names.append(f"{base}.md" if n == 0 else f"{base}-{n + 1}.md")
+        name, n = f"{base}.md", 1
+        while name.lower() in taken:
+            n += 1
+            name = f"{base}-{n}.md"
+        taken.add(name.lower())
+        names.append(name)
     return names
 
 
