@@ -80,3 +80,27 @@ def test_gradebook_csv_cells_cannot_be_spreadsheet_formulas(cli, tmp_path):
     assert r.code == 1
     row = r.out.splitlines()[1]
     assert row.startswith("\"'=HYPERLINK(") and ",'+cmd|" in row
+
+
+def test_one_unusable_value_makes_its_part_invalid_not_the_whole_file(cli, tmp_path):
+    """A TOML date or a JSON NaN in one answer made the whole submission invalid (score 0 for
+    every answer the student got right); now only that part is invalid, with the reason."""
+    f = tmp_path / "dates.toml"
+    f.write_text('[answers."ex-2.4"]\na = 1979-05-27\nb = ["[35, 50, 0]", "[215, 130, 180]"]\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    parts = {p["part"]: p for p in r.json["value"]}
+    assert r.code == 1 and parts["a"]["status"] == "invalid" and "date" in parts["a"]["message"]
+    assert parts["b"]["status"] == "correct"
+    g = tmp_path / "nan.json"
+    g.write_text('{"answers": {"ex-2.4": {"a": [NaN, 6, 9], "b": ["[35, 50, 0]", "[215, 130, 180]"]}}}')
+    r = cli(f"grade {g} --jobs 1")
+    row = list(csv_rows(r.out))[0]
+    assert row["status"] == "partial" and row["ex-2.4.a"] == "0" and row["ex-2.4.b"] == "1"
+    r = cli(f"check {g}")
+    assert r.code == 1 and "NaN" in r.out
+
+
+def csv_rows(text):
+    import csv
+    import io
+    return csv.DictReader(io.StringIO(text))

@@ -59,10 +59,23 @@ class Submission:
         return str(self.student.get("name", ""))
 
 
+@dataclass(frozen=True)
+class BadValue:
+    """An answer value that is not an answer (a TOML date, NaN): that part is ``invalid`` with
+    ``reason``; the other answers of the file are still graded."""
+
+    reason: str
+
+    def __str__(self) -> str:
+        return self.reason
+
+
 def raw_text(raw: Any) -> str:
     """The answer as the student wrote it (arrays and tables as compact JSON)."""
     if isinstance(raw, str):
         return raw
+    if isinstance(raw, BadValue):
+        return ""
     try:
         return json.dumps(raw, ensure_ascii=False)
     except (TypeError, ValueError):
@@ -123,8 +136,9 @@ def _max_depth(text: str) -> int:
     return best
 
 
-def _reject_constant(name: str):
-    raise InputError(i18n.t("ans.not_finite", what=name))
+def _constant(name: str) -> float:
+    """JSON's NaN / Infinity: read, then refused per answer by :func:`_check_value`."""
+    return float(name)
 
 
 def parse_text(data: bytes, fmt: str) -> dict:
@@ -142,7 +156,7 @@ def parse_text(data: bytes, fmt: str) -> dict:
             raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
     try:
         if fmt == "json":
-            obj = json.loads(text, parse_constant=_reject_constant)
+            obj = json.loads(text, parse_constant=_constant)
         else:
             obj = tomllib.loads(text)
     except (tomllib.TOMLDecodeError, json.JSONDecodeError) as e:
@@ -207,8 +221,14 @@ def build_submission(obj: dict, path: str, bank=None) -> Submission:
             raise InputError(i18n.t("ans.exercise_table", eid=eid))
         if len(parts) > MAX_PARTS:
             raise LimitError(i18n.t("ans.too_many"))
+        parts = dict(parts)
         for pid, v in parts.items():
-            _check_value(v, f"{eid}.{pid}", 0, count)
+            try:
+                _check_value(v, f"{eid}.{pid}", 0, count)
+            except LimitError:
+                raise
+            except InputError as e:       # one unusable value: that part is invalid, not the file
+                parts[pid] = BadValue(str(e))
         target = eid
         if bank is not None and eid not in bank:
             target = _resolve(bank, eid)

@@ -14,7 +14,7 @@ import numpy as np
 
 from robocalc import i18n
 from robocalc.checker import kinds
-from robocalc.checker.answers import Submission, deadline, raw_text
+from robocalc.checker.answers import BadValue, Submission, deadline, raw_text
 from robocalc.checker.verdict import Verdict, invalid, missing
 from robocalc.errors import InputError, LimitError, RobocalcError
 
@@ -128,6 +128,8 @@ def grade_exercise(ex, answers: dict[str, Any], bank, *, time_limit: float = 2.0
         if raw is None or (isinstance(raw, (str, list, dict)) and not (raw.strip() if isinstance(raw, str) else raw)):
             v = missing()
             raw = None
+        elif isinstance(raw, BadValue):
+            v = invalid(raw.reason, hint=i18n.t("chk.fix_format"), code="invalid")
         elif key_error is not None or part.id not in key:
             v = Verdict("undecided", 0.0, i18n.t("grd.no_key", msg=key_error or part.id), code="key")
         else:
