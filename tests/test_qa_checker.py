@@ -104,3 +104,28 @@ def csv_rows(text):
     import csv
     import io
     return csv.DictReader(io.StringIO(text))
+
+
+def test_all_branches_in_one_string_are_read_as_a_solution_set(cli, tmp_path):
+    """b = "[35, 50, 0], [215, 130, 180]" (every branch in one string) was invalid ("expected a
+    vector, got a 2×3 matrix"); a single matrix answer is still one solution."""
+    _, parts = _check(cli, tmp_path, {
+        "ex-2.4": {"b": "[[35, 50, 0], [215, 130, 180]]"},
+        "ex-2.5": {"b": "[35, 50, 0], [215, -50, 180]"},
+        "example-2.17": {"b": "[30 45 60; 210 -45 240]"},
+        "example-2.16": {"b": "[60.8deg, 63.4deg], [-60.8, 243]"},
+        "example-2.3": {"a": "[0.866 0 0.5 7; 0.5 0 -0.866 4; 0 1 0 9; 0 0 0 1]"},
+        "example-2.27": {"a": "[30, 20, 50], [30, 62.4, -50"},
+    })
+    for k in [("ex-2.4", "b"), ("ex-2.5", "b"), ("example-2.17", "b"), ("example-2.16", "b")]:
+        assert parts[k]["status"] == "correct", parts[k]
+    assert parts[("example-2.3", "a")]["status"] == "partial"          # one of the two frames
+    assert parts[("example-2.27", "a")]["status"] == "invalid"
+    assert "solution 2" in parts[("example-2.27", "a")]["message"]
+
+
+def test_yes_no_in_latin_transliteration(cli, tmp_path):
+    """Macedonian students type да / не in Latin letters too ("Ne" was invalid)."""
+    _, parts = _check(cli, tmp_path, {"ex-1.9": {"a": "Ne"}, "ex-1.2": {"a": "da", "b": "ne."}})
+    assert all(p["status"] == "correct" for p in parts.values() if p["status"] != "missing")
+    assert parts[("ex-1.9", "a")]["status"] == "correct"

@@ -254,8 +254,8 @@ def parse(kind: str, raw: Any, ctx: Ctx) -> Any:
     raise AnswerError(i18n.t("chk.unknown_kind", kind=kind))
 
 
-_YES = {"yes", "y", "true", "да", "d", "1", "точно"}
-_NO = {"no", "n", "false", "не", "0", "неточно"}
+_YES = {"yes", "y", "true", "да", "d", "da", "1", "точно", "tocno", "točno"}
+_NO = {"no", "n", "false", "не", "ne", "0", "неточно", "netocno", "netočno"}
 
 
 def _parse_yesno(raw: Any) -> bool:
@@ -307,9 +307,53 @@ def _parse_axis_angle(raw: Any, ctx: Ctx):
     return k, theta
 
 
+_VECTOR_LIKE = ("vector", "angles", "joints", "quaternion", "polynomial")
+
+
+def split_solutions(text: str) -> list[str]:
+    """``"[35, 50, 0], [215, 130, 180]"`` or ``"[[35, 50, 0], [215, 130, 180]]"`` or
+    ``"[35 50 0; 215 130 180]"`` -> one text per solution (units and expressions kept as written);
+    ``[text]`` when the text is not several bracketed groups or rows."""
+    body = text.strip()
+    if body.startswith("[") and body.endswith("]") and _depth_zero_split(body[1:-1], ",;") and \
+            all(x.strip().startswith("[") for x in _depth_zero_split(body[1:-1], ",;")):
+        body = body[1:-1]                                  # [[...], [...]]
+    groups = _depth_zero_split(body, ",;")
+    if len(groups) > 1 and all(g.strip().startswith("[") for g in groups):
+        return [g.strip() for g in groups]
+    if body.startswith("[") and body.endswith("]") and ";" in body:
+        rows = _depth_zero_split(body[1:-1], ";")          # MATLAB rows
+        if len(rows) > 1:
+            return [f"[{r.strip()}]" for r in rows]
+    return [text]
+
+
+def _depth_zero_split(text: str, seps: str) -> list[str]:
+    out, depth, cur = [], 0, []
+    for ch in text:
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+        if depth == 0 and ch in seps:
+            out.append("".join(cur))
+            cur = []
+        else:
+            cur.append(ch)
+    out.append("".join(cur))
+    return [x for x in out if x.strip()]
+
+
 def _parse_set(raw: Any, ctx: Ctx) -> list:
     if isinstance(raw, str):
-        raw = [raw]
+        el = str(ctx.opt("element", "vector"))
+        try:
+            return [parse(el, raw, Ctx(ctx.part, raw))]
+        except InputError as e:
+            pieces = split_solutions(raw) if el in _VECTOR_LIKE and len(raw) <= MAX_TEXT else [raw]
+            if len(pieces) < 2:
+                raise AnswerError(i18n.t("chk.element", i=1, msg=str(e))) from None
+            raw = pieces                                   # all branches in one string
     if not isinstance(raw, (list, tuple)):
         raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
     if len(raw) > MAX_ELEMENTS:
@@ -726,7 +770,8 @@ def max_matching(adj: list[list[bool]]) -> list[int]:
 def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     el = str(ctx.opt("element", "vector"))
     labels = list(getattr(ctx.part, "labels", None) or ctx.opt("labels", []) or [])
-    raws = ctx.raw if isinstance(ctx.raw, (list, tuple)) else [ctx.raw]
+    raws = ctx.raw if isinstance(ctx.raw, (list, tuple)) else \
+        split_solutions(ctx.raw) if isinstance(ctx.raw, str) and len(s) > 1 else [ctx.raw]
     sub = [Ctx(ctx.part, raws[i] if len(raws) == len(s) else None) for i in range(len(s))]
     if t:
         # an element of the wrong shape is a format error, not an unmatched solution
