@@ -254,7 +254,7 @@ def test_alternatives_name_the_typical_mistakes(bank):
     assert np.allclose(alts["post-multiplied (moving frame)"], F @ H(p=(5, 7, 4)))
     alts = compute_alternatives(bank["example-2.15"], "b")
     assert math.isclose(math.degrees(alts["α + 180° (needs r < 0)"]), 63.43494882 - 180, abs_tol=1e-6)
-    assert compute_alternatives(bank["example-2.26"], "a") == {"atan(y/x) (quadrant lost)": "atan(y/x)"}
+    assert compute_alternatives(bank["example-2.26"], "a")["atan(y/x) (quadrant lost)"] == "atan(y/x)"
 
 
 # ---------------------------------------------------------------- independent cross-checks of the keys

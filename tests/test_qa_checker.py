@@ -129,3 +129,18 @@ def test_yes_no_in_latin_transliteration(cli, tmp_path):
     _, parts = _check(cli, tmp_path, {"ex-1.9": {"a": "Ne"}, "ex-1.2": {"a": "da", "b": "ne."}})
     assert all(p["status"] == "correct" for p in parts.values() if p["status"] != "missing")
     assert parts[("ex-1.9", "a")]["status"] == "correct"
+
+
+def test_symbolic_mistakes_named_degrees_in_a_dh_table_and_swapped_atan2(cli, tmp_path):
+    """α = 90 in a D-H table that asks for radians, and atan2(x, y), got only a generic hint."""
+    _, parts = _check(cli, tmp_path, {
+        "ex-2.7": {"b": [["th1", "l1", "0", "90"], ["th2", "0", "l2", "0"], ["th3", "0", "l3", "0"]]},
+        "example-2.26": {"a": "atan2(x, y)"}, "ex-2.6": {"a": "atan2(nx, ny)"}})
+    b = parts[("ex-2.7", "b")]
+    assert b["status"] == "incorrect" and b["code"] == "unit.degrees" and "(1,4)" in b["message"]
+    assert "degrees" in b["hint"] and "pi/2" in b["hint"]
+    for k in [("example-2.26", "a"), ("ex-2.6", "a")]:
+        assert parts[k]["status"] == "incorrect" and "swapped" in parts[k]["hint"], parts[k]
+    _, parts = _check(cli, tmp_path, {"ex-2.7": {"b": [["th1", "l1", "0", "90deg"], ["th2", "0", "l2", "0"],
+                                                       ["th3", "0", "l3", "0"]]}})
+    assert parts[("ex-2.7", "b")]["status"] == "correct"

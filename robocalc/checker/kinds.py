@@ -1034,6 +1034,8 @@ def _sym_verdict(r: dict, need: int, ctx: Ctx) -> Verdict:
                                                      "near_miss": False, "counterexample": pt})
         if pi_off:
             v.hint, v.code = i18n.t("chk.sym_atan"), "angle.atan"
+        elif abs(tv) > 1e-9 and abs(sv - math.degrees(tv)) <= 1e-6 * (1 + abs(sv)):
+            v.hint, v.code = i18n.t("chk.sym_degrees"), "unit.degrees"     # 90 for pi/2 (a D-H α)
         return v
     if r["ok"] < need:
         return Verdict("undecided", 0.0, i18n.t("chk.sym_points", n=r["ok"], need=need), code="sym.points")
@@ -1200,6 +1202,8 @@ i18n.register({
                         "mk": "не е еквивалентно: во {at}: вашиот = {got}, очекувано {want}"},
     "chk.sym_atan": {"en": "off by π where the angle is in another quadrant: use atan2",
                      "mk": "разлика π во друг квадрант: користете atan2"},
+    "chk.sym_degrees": {"en": "this looks like degrees: a bare number is radians here (write pi/2 or 90deg)",
+                        "mk": "ова личи на степени: број без единица овде е во радијани (напишете pi/2 или 90deg)"},
     "chk.sym_points": {"en": "undecided: only {n} of {need} sample points are valid",
                        "mk": "неодлучено: само {n} од {need} точки се валидни"},
     "chk.sym_equiv": {"en": "equivalent (numerically, {n} points)", "mk": "еквивалентно (нумерички, {n} точки)"},
