@@ -29,8 +29,6 @@ i18n.register({
                      "mk": "дадете цел: 4x4 положба (или - за stdin, @датотека), или --xy / --xyz"},
     "ik.two_targets": {"en": "give either a 4x4 target or --xy/--xyz, not both",
                        "mk": "дадете или 4x4 цел или --xy/--xyz, не двете"},
-    "ik.param": {"en": "--param takes name=value, e.g. --param l2=0.5",
-                 "mk": "--param бара име=вредност, на пр. --param l2=0.5"},
 })
 
 # branch-label words in Macedonian (the book's terms, ch2c digest §7)
@@ -57,17 +55,11 @@ def _parsing():
     return parsing
 
 
-def _robot(name: str, params: list[str]):
-    from robocalc.core.robot import load_robot
+def _robot(name: str | None, dh: str | None, convention: str | None, params: list[str]):
+    """The robot as `fk` reads it: shipped or a .toml file, or an inline --dh table; --param as in fk."""
+    from robocalc.cli.robot import _robot as fk_robot
 
-    robot = load_robot(name)
-    values = {}
-    for p in params:
-        if "=" not in p:
-            raise InputError(t("ik.param"))
-        k, v = p.split("=", 1)
-        values[k.strip()] = float(_parsing().parse_scalar(v.strip()))
-    return robot.with_params(**values) if values else robot
+    return fk_robot(name, dh, convention, params)
 
 
 def _target(text: str | None, xy: str | None, xyz: str | None):
@@ -82,6 +74,16 @@ def _target(text: str | None, xy: str | None, xyz: str | None):
     if xyz is not None:
         return P.parse_vector(P.read_input(xyz), n=3)
     s = P.read_input(text)
+    if s.lstrip().startswith("{") and '"T"' in s:
+        # a line of `fk --batch --format jsonl`: {"q": [...], "T": 4x4}
+        import json
+
+        try:
+            obj = json.loads(s)
+        except ValueError:
+            obj = None
+        if isinstance(obj, dict) and "T" in obj and "kind" not in obj:
+            s = json.dumps(obj["T"])
     M = np.asarray(P.parse_matrix(s), dtype=float)
     if M.ndim == 2 and M.shape[0] == 1 and M.shape[1] in (2, 3):
         return M[0]
@@ -121,13 +123,17 @@ def _step(item) -> Result:
 
 
 def cmd_ik(
-    robot: str = typer.Argument(..., help="Shipped robot (puma560, stanford, simple-6r, spatial-3r, "
-                                          "planar-2r, ...; see `robocalc robots`) or a .toml file."),
+    robot: Optional[str] = typer.Argument(None, help="Shipped robot (puma560, stanford, simple-6r, spatial-3r, "
+                                                     "planar-2r, ...; see `robocalc robots`) or a .toml file."),
     target: Optional[str] = typer.Argument(None, help="4x4 target pose (any matrix syntax, robocalc "
                                                       "--json output of fk), '-' = stdin, @file."),
     method: str = typer.Option("auto", "--method", help="auto (closed form if the robot has one), "
                                                         "analytic or numeric."),
-    param: List[str] = typer.Option([], "--param", help="Give a length a value: --param d2=0.3 (repeatable)."),
+    param: List[str] = typer.Option([], "--param", help="Give a length a value: --param d2=0.3 (repeatable, "
+                                                        "or l1=1,l2=0.5)."),
+    dh: Optional[str] = typer.Option(None, "--dh", help="Inline D-H table 'θ d a α; ...' as in fk (q or θ1* marks "
+                                     "the joint variable); solved numerically."),
+    convention: Optional[str] = typer.Option(None, "--convention", help="For --dh: standard (default) or modified (Craig)."),
     seeds: int = typer.Option(16, "--seeds", min=1, max=500, help="Numeric: number of seeded starts."),
     seed: int = typer.Option(0, "--seed", help="Numeric: random seed of the starts (deterministic)."),
     xy: Optional[str] = typer.Option(None, "--xy", help="Planar point target x,y (planar arms)."),
@@ -141,7 +147,11 @@ def cmd_ik(
     from robocalc.core.ik import solve_ik_report
 
     opts = options.current
-    rb = _robot(robot, param)
+    if dh is not None:
+        if target is not None:
+            raise InputError("with --dh give only the target")
+        robot, target = None, robot
+    rb = _robot(robot, dh, convention, param)
     tgt = _target(target, xy, xyz)
     ph = float(_parsing().parse_angle(phi, rad=opts.rad)) if phi is not None else None
     rep = solve_ik_report(rb, tgt, method=method, phi=ph, seeds=seeds, rng_seed=seed,

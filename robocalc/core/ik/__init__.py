@@ -39,6 +39,9 @@ ALIASES = {"puma": "puma560", "6r_paul": "paul_6r", "paul": "paul_6r", "rp": "pl
 BATCH = {"puma560": puma.batch, "paul_6r": paul6r.batch, "stanford": stanford.batch}
 
 METHODS = ("auto", "analytic", "numeric")
+# a pose typed with rounded entries is reproduced this closely by an arm that cannot match it
+# exactly (max |ΔT| entry; the same bound as the rounded rotations every command accepts)
+ROUNDED_FK_TOL = 5e-3
 
 
 @dataclass
@@ -135,7 +138,25 @@ def _scale(robot) -> float:
     return float(max(1.0, np.sum(np.abs(tab[:, 1])) + np.sum(np.abs(tab[:, 2]))))
 
 
-def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str) -> tuple[list[Solution], list[str]]:
+def _rounded(target) -> bool:
+    """Is the target a pose typed with rounded entries (the book's 0.866)? See make_target."""
+    from robocalc.core.transforms import ROUNDED_ROTATION_TOL, rotation_error
+
+    arr = np.asarray(target, dtype=float)
+    if arr.shape not in ((4, 4), (3, 4)) or not np.all(np.isfinite(arr)):
+        return False
+    err, det = rotation_error(arr[:3, :3])
+    return bool(1e-6 < err <= ROUNDED_ROTATION_TOL and det > 0)
+
+
+def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
+            loose: float | None = None) -> tuple[list[Solution], list[str]]:
+    """Verify, fit into limits and deduplicate the candidates.
+
+    ``loose``: the target's entries are rounded, so an arm with fewer joints than the pose has
+    freedoms (2R, RRR, spherical, ...) cannot reproduce it exactly; a branch is then kept when a
+    least-squares polish brings its FK within ``loose`` of it (and said so).
+    """
     notes: list[str] = []
     if not cands:
         raise NoSolutionError("no inverse-kinematics solution")
@@ -150,14 +171,23 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str) -> 
         rp = residual(robot.fk(Qp), T, mode)
         better = rp < res[near]
         Q[near[better]], res[near[better]] = Qp[better], rp[better]
+    acc = tol
+    if loose:
+        far = np.nonzero((res > tol) & (res <= loose))[0]
+        if far.size:
+            Qp, _ = numeric.lm(robot, T, Q[far], mode, max_iter=60)
+            rp = residual(robot.fk(Qp), T, mode)
+            better = rp < res[far]
+            Q[far[better]], res[far[better]] = Qp[better], rp[better]
+        acc = loose
     kept: list[tuple[Cand, np.ndarray, float]] = []
     n_fk = n_lim = 0
     pos_only = residual(robot.fk(Q), T, "xyz") if mode == "pose" else res
     n_orient = 0
     orient_q: list[np.ndarray] = []
     for c, q, r, rp in zip(cands, Q, res, pos_only):
-        if not np.isfinite(r) or r > tol:
-            if mode == "pose" and rp <= tol:
+        if not np.isfinite(r) or r > acc:
+            if mode == "pose" and rp <= acc:
                 if not any(np.allclose(q, o, atol=1e-9) for o in orient_q):
                     orient_q.append(q)
                     n_orient += 1
@@ -179,7 +209,13 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str) -> 
             raise NoSolutionError("no branch reproduces the target pose: the position may be reachable, "
                                   f"but not with this orientation (best FK residual {num(np.min(res))})")
         raise NoSolutionError(f"no branch reaches the target (best FK residual {num(np.min(res))})")
-    idx = numeric.distinct(robot, [q for _, q, _ in kept], tol=1e-9)
+    n_round = sum(1 for _, _, r in kept if r > tol)
+    # least-squares polishes of one branch agree to ~1e-8, not to the exact branches' 1e-9
+    idx = numeric.distinct(robot, [q for _, q, _ in kept], tol=1e-6 if n_round else 1e-9)
+    if n_round:
+        worst = max(kept[i][2] for i in idx)
+        notes.append("the target's entries are rounded and this arm cannot reproduce them exactly: "
+                     f"each branch is the closest fit (FK residual up to {worst:.1g})")
     sols = []
     for i in idx:
         c, q, r = kept[i]
@@ -203,6 +239,7 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
     if method not in METHODS:
         raise InputError(f"unknown IK method {method!r}: choose {', '.join(METHODS)}")
     T, mode, notes = make_target(target, phi=phi, force=force)
+    loose = ROUNDED_FK_TOL if _rounded(target) else None
     name = solver_name(robot)
     if mode != "pose" and robot.n >= 6:
         raise InputError(f"{robot.name} has {robot.n} joints: give a 4x4 pose, not a point")
@@ -216,16 +253,23 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
                 raise
             notes.append(f"closed form not applicable ({e}); solved numerically")
         else:
-            sols, more = _finish(robot, cands, T, mode, "analytic")
+            sols, more = _finish(robot, cands, T, mode, "analytic", loose)
             return IKReport(sols, "analytic", name, notes + more, trace or [], mode)
     elif method == "analytic":
         raise InputError(f"{robot.name} has no analytic IK solver; use --method numeric "
                          f"(solvers exist for: {', '.join(sorted(SOLVERS))})")
-    found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed)
-    cands = [Cand(_dh_of(robot, q), f"numeric {i + 1}", meta={"residual_position": float(r[0]),
-                                                              "residual_orientation": float(r[1])})
-             for i, (q, r) in enumerate(found)]
-    sols, more = _finish(robot, cands, T, mode, "numeric")
+    found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed, accept=loose)
+    cands = []
+    for i, (q, r) in enumerate(found):
+        free = numeric.free_joints(robot, q, mode)
+        fam = None
+        if free:
+            names = ", ".join(robot.joint_names[k] for k in free)
+            fam = (f"{names} turn{'s' if len(free) == 1 else ''} about an axis through the target point: "
+                   f"arbitrary (shown with {names} = 0)")
+        cands.append(Cand(_dh_of(robot, q), f"numeric {i + 1}", fam, tuple(free),
+                          meta={"residual_position": float(r[0]), "residual_orientation": float(r[1])}))
+    sols, more = _finish(robot, cands, T, mode, "numeric", loose)
     notes.append(f"numeric: {len(sols)} distinct solution(s) from {seeds} seeded starts; "
                  "other branches may exist")
     if robot.n > {"pose": 6, "xyz": 3, "xy": 2, "xyphi": 3}[mode]:

@@ -72,8 +72,14 @@ def chain_rot(thetas, alphas) -> np.ndarray:
 
 
 def clip_domain(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(x clipped to [-1, 1], mask of values really inside) for acos arguments."""
+    """(x clipped to [-1, 1], mask of values really inside) for acos arguments.
+
+    Within DOMAIN_TOL of ±1 (arm stretched or folded) x is snapped to ±1: acos would turn the
+    rounding into ±1e-8 rad, two "elbows" that are one configuration.
+    """
+    x = np.asarray(x, dtype=float)
     ok = np.abs(x) <= 1.0 + DOMAIN_TOL
+    x = np.where(np.abs(np.abs(x) - 1.0) <= DOMAIN_TOL, np.sign(x), x)
     return np.clip(x, -1.0, 1.0), ok
 
 
@@ -86,6 +92,16 @@ def elbow_up(u, v, eu, ev) -> np.ndarray:
     cross = u * ev - v * eu
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(np.abs(u) > 1e-12, cross / np.where(u == 0, 1.0, u) > 0, ev > 0)
+
+
+def elbow_word(up: bool, theta: float) -> str:
+    """"up"/"down", or "stretched"/"folded" when the elbow angle is exactly 0/180° (the two
+    elbows coincide there, and above/below the shoulder–wrist line means nothing)."""
+    if theta == 0:
+        return "stretched"
+    if abs(abs(theta) - math.pi) < 1e-15:
+        return "folded"
+    return "up" if up else "down"
 
 
 def two_link(u, v, l1, l2):

@@ -216,17 +216,53 @@ def distinct(robot, qs: list[np.ndarray], tol: float = 1e-6) -> list[int]:
     return kept
 
 
+def free_joints(robot, q: np.ndarray, mode: str) -> list[int]:
+    """Revolute joints whose axis passes through the tip, for a point target (xy, xyz).
+
+    Turning such a joint leaves the point where it is, so its value is arbitrary: the starts
+    would otherwise return one "distinct" solution per value they happened to end at.
+    """
+    if mode not in ("xy", "xyz"):
+        return []
+    _, J = _frames(robot, np.asarray(q, dtype=float)[None])
+    tol = 1e-9 * _scale(robot)
+    return [i for i, j in enumerate(robot.joints)
+            if j.revolute and float(np.linalg.norm(J[0, :3, i])) < tol]
+
+
+def _rest_free(robot, T: np.ndarray, q: np.ndarray, mode: str, tol: float) -> np.ndarray:
+    """q with its free joints (see :func:`free_joints`) set to 0 (or into their limits), if the
+    point is still reached."""
+    free = free_joints(robot, q, mode)
+    if not free:
+        return q
+    lo, hi = _limits(robot)
+    q2 = np.array(q, dtype=float)
+    for i in free:
+        q2[i] = min(max(0.0, lo[i]), hi[i])
+    Tq, _ = _frames(robot, q2[None])
+    if np.linalg.norm(_error(Tq, T, mode)[0]) <= tol:
+        return q2
+    return q
+
+
 def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 16, rng_seed: int = 0,
-                  q0=None, max_iter: int = 100):
+                  q0=None, max_iter: int = 100, accept: float | None = None):
     """Distinct joint vectors reaching T (residual ≤ 1e-10 in position and orientation).
 
-    Returns a list of (q, residual pair); raises NoSolutionError when no start converges.
+    ``accept``: a looser residual for a target with rounded entries that the arm cannot match
+    exactly (the least-squares fit is kept). Returns a list of (q, residual pair); raises
+    NoSolutionError when no start converges.
     """
     T = np.asarray(T, dtype=float)
     starts = seeds(robot, n_seeds, rng_seed, q0)
     q, res = lm(robot, T, starts, mode, max_iter)
     tol = RES_TOL * max(1.0, _scale(robot) / 10)
-    good = [(q[i], res[i]) for i in range(len(q)) if res[i, 0] <= tol and res[i, 1] <= RES_TOL]
+    otol = RES_TOL
+    if accept:
+        tol, otol = max(tol, accept), max(otol, accept)
+    good = [(_rest_free(robot, T, q[i], mode, tol), res[i]) for i in range(len(q))
+            if res[i, 0] <= tol and res[i, 1] <= otol]
     fitted = [(fit_limits(robot, qi), r) for qi, r in good]
     fitted = [(qi, r) for qi, r in fitted if qi is not None]
     if not fitted:

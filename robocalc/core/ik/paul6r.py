@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import Cand, clip_domain, elbow_up, expect, num
+from robocalc.core.ik._common import Cand, clip_domain, elbow_up, elbow_word, expect, num
 from robocalc.errors import NoSolutionError
 
 SING = 1e-10
@@ -112,8 +112,8 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     for kk in range(8):
         if not ok[0, kk]:
             continue
-        lab = labels[kk].format("up" if up[0, kk] else "down")
         v = Q[0, kk].copy()
+        lab = labels[kk].format(elbow_word(bool(up[0, kk]), float(v[2])))
         lab += ", θ5 > 0" if np.sin(v[4]) > 1e-12 else (", θ5 < 0" if np.sin(v[4]) < -1e-12 else "")
         fam, free = None, ()
         if fam_notes:

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import Cand, elbow_up, expect, reach_message, two_link
+from robocalc.core.ik._common import Cand, elbow_up, elbow_word, expect, reach_message, two_link
 from robocalc.errors import InputError, NoSolutionError
 
 
@@ -29,7 +29,8 @@ def _elbows(x: float, y: float, l1: float, l2: float, trace, what="target"):
     for k in range(2):
         a, b = float(t1[0, k]), float(t2[0, k])
         up = bool(elbow_up(x, y, l1 * math.cos(a), l1 * math.sin(a)))
-        out.append((a, b, f"elbow {'up' if up else 'down'} (θ2 {'<' if b < 0 else '>' if b > 0 else '='} 0)"))
+        rel = "= 180°" if elbow_word(up, b) == "folded" else ("<" if b < 0 else ">" if b > 0 else "=") + " 0"
+        out.append((a, b, f"elbow {elbow_word(up, b)} (θ2 {rel})"))
     return out
 
 

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import (DOMAIN_TOL, Cand, elbow_up, expect, num, reach_message,
+from robocalc.core.ik._common import (DOMAIN_TOL, Cand, elbow_up, elbow_word, expect, num, reach_message,
                                       two_link, wrist_centre, wrist_family)
 from robocalc.core.ik.wrist import check_wrist, decoupled_wrist
 from robocalc.errors import InputError, NoSolutionError
@@ -86,7 +86,8 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     for k in range(8):
         if not okm[0, k]:
             continue
-        lab = labels[k].format("up" if upm[0, k] else "down")
+        beta = Q[0, k, 2] + math.atan2(-math.sin(tab[2, 3]) * tab[3, 1], tab[2, 2])   # elbow angle
+        lab = labels[k].format(elbow_word(bool(upm[0, k]), 0.0 if abs(beta) < 1e-15 else beta))
         fam, free = None, ()
         if code[0, k]:
             combo = Q[0, k, 5] if code[0, k] > 0 else -Q[0, k, 5]

@@ -15,7 +15,7 @@ from robocalc.core.ik._common import Cand, expect, num, rx3, rz3
 from robocalc.errors import InputError, NoSolutionError
 
 
-def _rot_slide(c: np.ndarray, w: np.ndarray, x: float, y: float, z: float | None):
+def _rot_slide(c: np.ndarray, w: np.ndarray, x: float, y: float, z: float | None, theta0: float = 0.0):
     """All (θ, d) with Rot(z,θ)(c + d·w) = (x, y[, z])."""
     rho2 = x * x + y * y
     wxy, cxy = w[:2], c[:2]
@@ -36,7 +36,8 @@ def _rot_slide(c: np.ndarray, w: np.ndarray, x: float, y: float, z: float | None
         q = c + d * w
         if abs(q[0] ** 2 + q[1] ** 2 - rho2) > 1e-9 * max(1.0, rho2):
             continue
-        th = math.atan2(y, x) - math.atan2(q[1], q[0]) if rho2 > 0 else 0.0
+        # on the axis θ is free: the D-H θ that shows the joint value 0 (θ = offset)
+        th = math.atan2(y, x) - math.atan2(q[1], q[0]) if rho2 > 0 else theta0
         out.append((th, d))
     return out
 
@@ -62,7 +63,7 @@ def solve_rp(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
     if trace is not None:
         trace.append(("d = √(x² + y²) (2.206)", "scalar", math.hypot(x, y)))
         trace.append(("θ = atan2(y, x) (2.205)", "angle", math.atan2(y, x)))
-    sols = _rot_slide(c, w, x, y, None)
+    sols = _rot_slide(c, w, x, y, None, tab[0, 0])
     if not sols:
         raise NoSolutionError(f"target is out of reach: no slide extension puts the tip at "
                               f"distance {num(math.hypot(x, y))} from the axis")
@@ -97,7 +98,7 @@ def solve_cylindrical(robot, T: np.ndarray, mode: str = "pose", trace: list | No
     d2 = (z - c[2]) / w2[2]
     if trace is not None:
         trace.append(("d2 (height) from z", "scalar", d2))
-    sols = _rot_slide(c + d2 * w2, w3, x, y, None)
+    sols = _rot_slide(c + d2 * w2, w3, x, y, None, tab[0, 0])
     if not sols:
         raise NoSolutionError("target is out of reach of the radial slide")
     out = []

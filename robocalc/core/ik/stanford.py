@@ -95,12 +95,20 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
                 # the position leaves θ1 free but the orientation Rot(z,θ1)·Rot(y,θ2) fixes it
                 t1[0, k] = np.arctan2(T[1, 0], T[0, 0]) + (0.0 if k in (0, 2) else np.pi)
             elif axis:
+                # ±√ coincide on the axis: one family per sign of the slide, shown with θ1 = 0
                 fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0)", (0,)
-                t1[0, k] = 0.0 if k in (0, 2) else np.pi
+                t1[0, k] = tab[0, 0]
             if Lz < 1e-12:
                 fam, free = "target at the shoulder: θ1 and θ2 are arbitrary, d3 = 0", (0, 1)
+                t1[0, k], t2[0, k] = tab[0, 0], tab[1, 0]
             out.append(Cand(np.array([t1[0, k], t2[0, k], d3[0, k]]), POS_LABELS[k], fam, free))
         return out
+    if axis:
+        # the wrist centre on the base axis (d2 = 0): θ1 turns it about itself and the wrist
+        # makes up for the turn; ±√ coincide. Shown with θ1 = 0.
+        t1[:] = tab[0, 0]
+    if Lz < 1e-12:
+        t2[:] = tab[1, 0]     # at the shoulder θ2 is free as well: shown with θ2 = 0
     t3 = np.full_like(t1, tab[2, 0])
     a, b, c, code, R36 = decoupled_wrist(Tb, [t1, t2, t3], tab, s)
     if trace is not None:
@@ -117,7 +125,13 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         for w in (0, 1):
             v = np.array([t1[0, k], t2[0, k], d3[0, k], a[0, k, w], b[0, k, w], c[0, k, w]])
             fam, free = None, ()
-            if Lz < 1e-12:
+            if axis and Lz < 1e-12:
+                fam, free = ("the wrist centre is at the shoulder (d3 = −d4): θ1 and θ2 are arbitrary, "
+                             "the wrist makes up for them (shown with θ1 = θ2 = 0)"), (0, 1)
+            elif axis:
+                fam, free = ("the wrist centre is on the base axis: θ1 is arbitrary, the wrist makes up "
+                             "for it (shown with θ1 = 0)"), (0,)
+            elif Lz < 1e-12:
                 fam, free = ("the wrist centre is at the shoulder (d3 = −d4): θ2 is arbitrary "
                              "(shown with θ2 = 0)"), (1,)
             cd = int(code[0, k])

@@ -1,0 +1,232 @@
+"""QA of robots / dh / fk / ik as a student and a script author use them (§2.8–2.9).
+
+Every expected value is computed here from the book's formulas (own D-H product, law of
+cosines), never copied from robocalc's output.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+D = math.radians
+
+
+def _A(th, d, a, al):
+    """(2.189), written out independently of robocalc.core.dh."""
+    ct, st, ca, sa = math.cos(th), math.sin(th), math.cos(al), math.sin(al)
+    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
+                     [0, sa, ca, d], [0, 0, 0, 1.0]])
+
+
+def _fk(rows):
+    T = np.eye(4)
+    for r in rows:
+        T = T @ _A(*r)
+    return T
+
+
+def spatial3r(q, l1=1.0, l2=0.8, l3=0.6):
+    return _fk([(q[0], l1, 0, D(90)), (q[1], 0, l2, 0), (q[2], 0, l3, 0)])
+
+
+def simple6r(q, a2=1.0, a3=0.8, a4=0.3):
+    al = [90, 0, 0, -90, 90, 0]
+    a = [0, a2, a3, a4, 0, 0]
+    return _fk([(q[i], 0, a[i], D(al[i])) for i in range(6)])
+
+
+def rrr(q, L2=1.0):
+    return _fk([(q[0], 0, 0, D(-90)), (q[1], 0, L2, D(-90)), (q[2], 0, 0, 0)])
+
+
+def rows(out):
+    """Joint values of every branch of an `ik --json` answer (degrees / lengths)."""
+    res = []
+    for e in out["value"]:
+        if e["kind"] == "angles":
+            res.append([float(v) for v in e["value"]])
+        else:
+            res.append([float(v["value"]) for v in e["value"].values()])
+    return res
+
+
+def same_angles(a, b, tol=1e-6):
+    return all(abs(math.remainder(x - y, 360.0)) <= tol for x, y in zip(a, b))
+
+
+def mat(T):
+    return json.dumps(np.asarray(T).tolist())
+
+
+def printed(T, decimals=4):
+    """A matrix as the book (and `robocalc fk`) prints it: rounded entries."""
+    return "[" + "; ".join(" ".join(f"{v:.{decimals}f}" for v in r) for r in np.asarray(T)) + "]"
+
+
+# ---------------------------------------------------------------- workspace boundary
+
+def test_stretched_spatial_3r_is_one_branch_per_side_not_two_elbows(cli):
+    # l2 + l3 = 1.4 along x at the shoulder height: the arm is stretched, θ3 = 0 exactly
+    r = cli("ik spatial-3r --xyz 1.4,0,1 --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    assert len(got) == 2, got
+    assert same_angles(got[0], [0, 0, 0]) and same_angles(got[1], [180, 180, 0])
+    assert all("stretched" in e["title"] for e in r.json["value"])
+
+
+def test_stretched_6r_of_example_2_29_has_no_twin_elbows(cli):
+    q = [D(30), D(40), 0.0, D(20), D(60), D(10)]
+    r = cli(f"ik simple-6r '{mat(simple6r(q))}' --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    # θ3 = 0: both elbows coincide; front (θ1 = 30°) and back (θ1 = −150°) remain
+    assert len(got) == 2, got
+    assert all(v[2] == 0.0 for v in got)
+    assert any(same_angles(v, [30, 40, 0, 20, 60, 10]) for v in got)
+
+
+def test_folded_planar_2r_is_labelled_folded(cli):
+    r = cli("ik planar-2r --xy 0.1,0 --param l1=1,l2=0.9 --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    assert len(got) == 1 and same_angles(got[0], [0, 180], 1e-9)
+    assert "folded" in r.json["value"][0]["title"]
+
+
+# ---------------------------------------------------------------- target on the base axis
+
+def test_spatial_3r_on_the_axis_has_two_families_not_four(cli):
+    r = cli("ik spatial-3r --xyz 0,0,1.5 --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    # z − l1 = 0.5 straight up: cos θ3 = (0.25 − 0.64 − 0.36)/(2·0.8·0.6)
+    t3 = math.degrees(math.acos((0.25 - 0.64 - 0.36) / 0.96))
+    t2 = 90 - math.degrees(math.atan2(0.6 * math.sin(D(t3)), 0.8 + 0.6 * math.cos(D(t3))))
+    assert len(got) == 2, got
+    assert same_angles(got[0], [0, t2, t3], 1e-6) and same_angles(got[1], [0, 180 - t2, -t3], 1e-6)
+    for e in r.json["value"]:
+        assert e["meta"]["free"] == ["θ1"]
+        assert "θ1 = 0" in e["meta"]["family"]
+
+
+def test_spherical_arm_on_the_axis_and_at_the_shoulder(cli):
+    r = cli("ik spherical --xyz 0,0,0.5 --json")
+    assert r.code == 0, r.err
+    assert rows(r.json) == [[0.0, 0.0, 0.5], [0.0, 180.0, -0.5]]
+    r = cli("ik spherical --xyz 0,0,0 --json")
+    assert r.code == 0, r.err
+    assert rows(r.json) == [[0.0, 0.0, 0.0]]
+    assert r.json["value"][0]["meta"]["free"] == ["θ1", "θ2"]
+
+
+def test_family_on_the_axis_shows_the_joint_value_it_names(cli):
+    # planar-rp has θ offset 90°: "shown with θ = 0" must show θ1 = 0, not −90°
+    r = cli("ik planar-rp --xy 0,0 --json")
+    assert r.code == 0, r.err
+    assert rows(r.json) == [[0.0, 0.0]]
+
+
+def test_stanford_with_d2_0_wrist_centre_on_the_axis(cli):
+    from robocalc.core.robot import load_robot
+
+    rb = load_robot("stanford").with_params(d2=0.0)
+    q = np.array([D(30), 0.0, 0.5, D(40), D(50), D(20)])
+    r = cli(f"ik stanford '{mat(rb.fk(q))}' --param d2=0 --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    # θ1 is free (the wrist makes up for it): one representative per wrist flip
+    assert len(got) == 2, got
+    assert all(v[0] == 0.0 and v[1] == 0.0 for v in got)
+    for e, v in zip(r.json["value"], got):
+        assert "θ1" in e["meta"]["free"]
+        qv = np.array([D(v[0]), D(v[1]), v[2], D(v[3]), D(v[4]), D(v[5])])
+        assert np.allclose(rb.fk(qv), rb.fk(q), atol=1e-9)
+
+
+# ---------------------------------------------------------------- numeric IK
+
+def test_numeric_rrr_point_target_free_joint_not_sixteen_solutions(cli):
+    # p = L2·(C1C2, S1C2, −S2) does not depend on θ3 (its axis passes through the tip)
+    r = cli("ik rrr --xyz '0.5,0.5,-sqrt(2)/2' --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    assert len(got) == 2, got
+    want = [[45, 45, 0], [-135, 135, 0]]
+    assert all(any(same_angles(g, w, 1e-6) for g in got) for w in want)
+    for e in r.json["value"]:
+        assert e["meta"]["free"] == ["θ3"]
+        q = np.radians(e["value"])
+        assert np.allclose(rrr(q)[:3, 3], [0.5, 0.5, -math.sqrt(2) / 2], atol=1e-9)
+
+
+# ---------------------------------------------------------------- rounded (printed) targets
+
+EX_2_6 = "[-0.2924 -0.9563 0 0.6978; 0.9563 -0.2924 0 0.8172; 0 0 1 0; 0 0 0 1]"
+
+
+def test_exercise_2_6_the_books_matrix_as_printed(cli):
+    r = cli(f"ik planar-2r '{EX_2_6}' --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    # l1 = l2 = 1: θ1 = −8.0°, θ2 = 115.0° fit all four printed numbers (θ1 + θ2 = atan2(n_y, n_x))
+    assert len(got) == 1, got
+    assert abs(got[0][0] + 8.0) < 0.01 and abs(got[0][1] - 115.0) < 0.01
+    assert r.json["value"][0]["meta"]["residual"] < 1e-4
+    assert any("rounded" in n for n in r.json["notes"])
+
+
+def test_exercise_2_6_with_the_stated_30_cm_is_still_no_solution(cli):
+    r = cli(f"ik planar-2r '{EX_2_6}' --param l1=30,l2=30")
+    assert r.code == 4
+
+
+@pytest.mark.parametrize("name,fk,q", [
+    ("rrr", rrr, [30, 45, 60]),                 # numeric (no closed form)
+    ("spatial-3r", spatial3r, [30, 45, 60]),    # closed form, 3 joints for a 6-D pose
+])
+def test_printed_pose_of_an_arm_with_few_joints(cli, name, fk, q):
+    T = fk(np.radians(q))
+    r = cli(f"ik {name} '{printed(T)}' --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    assert any(same_angles(g, q, 0.01) for g in got), got
+    assert all(e["meta"]["residual"] < 1e-3 for e in r.json["value"])
+
+
+def test_rounded_target_does_not_rescue_a_wrong_pose(cli):
+    # the printed 2.6 point with heading 90° (not 107°), rounded: reachable point, impossible pose
+    bad = "[0.0001 -1.0 0 0.6978; 1.0 0.0 0 0.8172; 0 0 1 0; 0 0 0 1]"
+    r = cli(f"ik planar-2r '{bad}'")
+    assert r.code == 4
+
+
+# ---------------------------------------------------------------- fk and ik take the same options
+
+def test_ik_param_takes_the_comma_form_like_fk(cli):
+    a = cli("ik planar-2r --xy 1.2,0.5 --param l1=1,l2=0.9 --json")
+    b = cli("ik planar-2r --xy 1.2,0.5 --param l1=1 --param l2=0.9 --json")
+    assert a.code == 0 and b.code == 0, a.err + b.err
+    assert rows(a.json) == rows(b.json) and len(rows(a.json)) == 2
+
+
+def test_ik_inline_dh_table_like_fk(cli):
+    # the RRR arm of Table 2.2 typed as in fk --dh; the pose of (30°, 45°, 60°)
+    T = rrr(np.radians([30, 45, 60]))
+    r = cli(f"ik --dh 'θ1* 0 0 -90; θ2* 0 L2 -90; θ3* 0 0 0' '{mat(T)}' --param L2=1 --json")
+    assert r.code == 0, r.err
+    assert any(same_angles(g, [30, 45, 60], 1e-6) for g in rows(r.json))
+    r = cli("ik --dh 'q 0 l1 0; q 0 1 0' --xy 1.2,0.5")
+    assert r.code == 2 and "l1" in r.err
+
+
+def test_ik_reads_a_line_of_fk_batch_jsonl(cli):
+    line = cli("fk stanford --batch - --format jsonl", stdin="30,60,0.8,40,50,20\n").out
+    r = cli("ik stanford - --json", stdin=line)
+    assert r.code == 0, r.err
+    assert any(same_angles(g[:2] + g[3:], [30, 60, 40, 50, 20]) and abs(g[2] - 0.8) < 1e-9
+               for g in rows(r.json))
