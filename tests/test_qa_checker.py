@@ -144,3 +144,20 @@ def test_symbolic_mistakes_named_degrees_in_a_dh_table_and_swapped_atan2(cli, tm
     _, parts = _check(cli, tmp_path, {"ex-2.7": {"b": [["th1", "l1", "0", "90deg"], ["th2", "0", "l2", "0"],
                                                        ["th3", "0", "l3", "0"]]}})
     assert parts[("ex-2.7", "b")]["status"] == "correct"
+
+
+def test_missing_branches_and_answer_kinds_named_in_macedonian(cli, tmp_path):
+    """--lang mk named the missing IK branches in English ("back, elbow up") and showed the
+    answer kind as its id ("вид на одговор: vector")."""
+    _, parts = _check(cli, tmp_path, {"example-2.27": {"a": ["[30, 20, 50]", "[30, 62.38, -50]", "[-150, 160, -50]"]},
+                                      "example-2.28": {"a": ["[30, 60, 0.8, 40, 50, 20]"]}}, "--lang mk")
+    assert parts[("example-2.27", "a")]["hint"] == "недостасува: назад, лактот горе"
+    assert "рамото лево (−√), S5 > 0" in parts[("example-2.28", "a")]["hint"]
+    _, parts = _check(cli, tmp_path, {"example-2.27": {"a": ["[30, 20, 50]"]}})
+    assert "back, elbow up" in parts[("example-2.27", "a")]["hint"]
+    r = cli("exercise show 2.4 --lang mk")
+    assert "вид на одговор: вектор" in r.out and "множество решенија" in r.out and "vector" not in r.out
+    r = cli("exercise show 2.4 --lang mk --json")
+    assert r.json["value"]["parts"]["value"]["a"]["value"]["kind"] == "vector"
+    r = cli("exercise template example-2.29 --lang mk")
+    assert "рамото напред, θ234 (2.230), лактот долу, θ5 > 0" in r.out

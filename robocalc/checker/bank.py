@@ -64,6 +64,14 @@ class Part:
     def text(self, lang: str = "en") -> str:
         return self.prompt.get(lang) or self.prompt.get("en", "")
 
+    def branch_names(self, lang: str = "en") -> list[str]:
+        """The branch labels in ``lang``: ``labels_<lang>`` (same length) if given, else ``labels``
+        (which follow the core's own labels)."""
+        other = self.options.get(f"labels_{lang}")
+        if lang != "en" and isinstance(other, list) and len(other) == len(self.labels):
+            return [str(x) for x in other]
+        return list(self.labels)
+
     @property
     def element(self) -> str | None:
         return self.options.get("element")
@@ -456,6 +464,10 @@ def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
                 problems.append(f"{where}: solution_set needs element = one of {sorted(ELEMENT_KINDS)}")
             if not p.labels:
                 problems.append(f"{where}: solution_set needs labels (one per branch)")
+            for lang in LANGS:
+                other = p.options.get(f"labels_{lang}")
+                if other is not None and (not isinstance(other, list) or len(other) != len(p.labels)):
+                    problems.append(f"{where}: labels_{lang} needs one label per branch, as labels")
         if p.kind == "choice":
             ch = p.options.get("choices")
             if not isinstance(ch, dict) or not ch:

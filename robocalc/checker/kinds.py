@@ -769,7 +769,9 @@ def max_matching(adj: list[list[bool]]) -> list[int]:
 
 def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     el = str(ctx.opt("element", "vector"))
-    labels = list(getattr(ctx.part, "labels", None) or ctx.opt("labels", []) or [])
+    names_in = getattr(ctx.part, "branch_names", None)
+    labels = list(names_in(i18n.get_lang()) if callable(names_in) else
+                  (getattr(ctx.part, "labels", None) or ctx.opt("labels", []) or []))
     raws = ctx.raw if isinstance(ctx.raw, (list, tuple)) else \
         split_solutions(ctx.raw) if isinstance(ctx.raw, str) and len(s) > 1 else [ctx.raw]
     sub = [Ctx(ctx.part, raws[i] if len(raws) == len(s) else None) for i in range(len(s))]

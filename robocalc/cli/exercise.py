@@ -105,6 +105,23 @@ def _type_name(kind: str) -> str:
     return t(f"exr.type.{kind}")
 
 
+_KIND_NAMES = {
+    "scalar": ("number", "број"), "integer": ("integer", "цел број"), "angle": ("angle", "агол"),
+    "vector": ("vector", "вектор"), "matrix": ("matrix", "матрица"), "rotation": ("rotation matrix", "матрица на ротација"),
+    "transform": ("homogeneous transform", "хомогена трансформација"), "angles": ("angles", "агли"),
+    "quaternion": ("quaternion", "кватернион"), "axis_angle": ("axis and angle", "оска и агол"),
+    "solution_set": ("set of solutions", "множество решенија"), "polynomial": ("polynomial", "полином"),
+    "choice": ("choice", "избор"), "yesno": ("yes / no", "да / не"), "symbolic": ("expression", "израз"),
+    "symbolic_matrix": ("matrix of expressions", "матрица од изрази"),
+}
+i18n.register({f"exr.kindname.{k}": {"en": en, "mk": mk} for k, (en, mk) in _KIND_NAMES.items()})
+
+
+def _kind_name(kind: str) -> str:
+    """The answer kind for people (JSON keeps the stable id)."""
+    return t(f"exr.kindname.{kind}") if kind in _KIND_NAMES else kind
+
+
 def _label(key: str, stable: str) -> str:
     """A field name: the stable English name in JSON, the translated label for people."""
     return stable if options.current.json else t(key)
@@ -207,9 +224,10 @@ def cmd_show(
                                                      title=t("exr.given"))
     parts = {}
     for p in ex.parts:
-        body: dict = {_label("exr.kind", "kind"): p.kind, _label("exr.format", "write"): how_to_write(p)}
+        body: dict = {_label("exr.kind", "kind"): p.kind if options.current.json else _kind_name(p.kind),
+                      _label("exr.format", "write"): how_to_write(p)}
         if p.labels:
-            body[_label("exr.branches", "solutions")] = "; ".join(p.labels)
+            body[_label("exr.branches", "solutions")] = "; ".join(p.branch_names(_lang()))
         if p.ecf:
             body["ecf"] = t("exr.ecf", p=p.ecf)
         if keys is not None:
@@ -260,7 +278,7 @@ def template_text(exercises, lang: str | None = None) -> str:
         for p in ex.parts:
             lines.append(f"# ({p.id}) {_one_line(_txt(p.prompt, lang))} — {how_to_write(p)}")
             if p.kind == "solution_set" and p.labels:
-                lines.append("#     " + "; ".join(p.labels))
+                lines.append("#     " + "; ".join(p.branch_names(lang or _lang())))
             blank = "[]" if p.kind in ("solution_set", "symbolic_matrix") else '""'
             lines.append(f"{_key_name(p.id)} = {blank}")
         lines.append("")
