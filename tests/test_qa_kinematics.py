@@ -230,3 +230,18 @@ def test_ik_reads_a_line_of_fk_batch_jsonl(cli):
     assert r.code == 0, r.err
     assert any(same_angles(g[:2] + g[3:], [30, 60, 40, 50, 20]) and abs(g[2] - 0.8) < 1e-9
                for g in rows(r.json))
+
+
+# ---------------------------------------------------------------- symbolic A_i in the book's notation
+
+def test_dh_in_general_symbols_is_2_189_as_printed(cli):
+    # (2.189): [[Cθ, −SθCα, SθSα, aCθ], [Sθ, CθCα, −CθSα, aSθ], [0, Sα, Cα, d]]; never "acos(θ)"
+    r = cli("dh θ d a α --json")
+    assert r.code == 0, r.err
+    assert r.json["value"][:3] == [["Cθ", "-SθCα", "SθSα", "aCθ"], ["Sθ", "CθCα", "-CθSα", "aSθ"],
+                                   ["0", "Sα", "Cα", "d"]]
+    r = cli("dh θ2 0 a2 alpha --json")
+    assert r.code == 0, r.err
+    row = r.json["value"][0]
+    assert row[1] == "-S2·cos(alpha)" and row[3] == "a2C2"
+    assert not any("acos" in e or "asin" in e for rw in r.json["value"] for e in rw)

@@ -12,10 +12,14 @@ sympy is imported inside the functions: the numeric commands never load it.
 from __future__ import annotations
 
 import math
+import re
 from fractions import Fraction
 from typing import Any
 
 from robocalc.core.robot import Robot, _SYMBOL
+
+# a name short enough to print its cos/sin as the book does: Cθ, Sα, Cα2 (not "Calpha")
+_SHORT_NAME = re.compile(r"^[^\W\d_a-zA-Z]\d*$|^[A-Za-z]\d*$")
 
 
 # ------------------------------------------------------------ building blocks
@@ -279,10 +283,18 @@ def _printer_class():
             return tuple(sorted(idx))
 
         def _trig(self, letter: str, fname: str, expr) -> str:
-            idx = self._trig_indices(expr.args[0])
+            arg = expr.args[0]
+            idx = self._trig_indices(arg)
             if idx is None:
-                return f"{fname}({self._print(expr.args[0])})"
+                if isinstance(arg, Symbol) and _SHORT_NAME.match(arg.name):
+                    return letter + arg.name          # Cθ, Sα, Cα2 as in (2.189)
+                return f"{fname}({self._print(arg)})"
             return letter + "".join(str(i) for i in idx)
+
+        def _other_trig_key(self, arg) -> tuple:
+            """Trig of a non-joint argument: θ before α (SθCα, as the book writes (2.189))."""
+            name = str(arg)
+            return (99, 0 if name.startswith(("θ", "theta", "q")) else 1, name)
 
         def _print_cos(self, expr):
             return self._trig("C", "cos", expr)
@@ -320,7 +332,7 @@ def _printer_class():
         def _factor_key(self, f):
             base = f.base if isinstance(f, Pow) else f
             if isinstance(base, (cos, sin)):
-                idx = self._trig_indices(base.args[0]) or (99,)
+                idx = self._trig_indices(base.args[0]) or self._other_trig_key(base.args[0])
                 return (2, idx, 0 if isinstance(base, cos) else 1)
             if isinstance(base, Symbol):
                 return (3 if base in self.variables else 1, (), str(base))
@@ -377,7 +389,8 @@ def _printer_class():
             out = parts[0]
             for k, p in enumerate(parts[1:]):
                 # a fractional or irrational coefficient reads better with a dot: 0.5·C1, √2/2·S3
-                dot = (k == 0 and numeric != 1 and not numeric.is_Integer) or (out[-1].isdigit() and p[0].isdigit())
+                dot = ((k == 0 and numeric != 1 and not numeric.is_Integer) or (out[-1].isdigit() and p[0].isdigit())
+                       or p.startswith(("cos(", "sin(")))
                 out += ("·" if dot else "") + p
             return sign + out
 
@@ -387,7 +400,7 @@ def _printer_class():
             for f in Mul.make_args(t):
                 base = f.base if isinstance(f, Pow) else f
                 if isinstance(base, (cos, sin)):
-                    idx = self._trig_indices(base.args[0]) or (99,)
+                    idx = self._trig_indices(base.args[0]) or self._other_trig_key(base.args[0])
                     toks.append((idx, 0 if isinstance(base, cos) else 1))
             toks.sort()
             return (len(toks) > 0, toks)
