@@ -161,3 +161,18 @@ def test_missing_branches_and_answer_kinds_named_in_macedonian(cli, tmp_path):
     assert r.json["value"]["parts"]["value"]["a"]["value"]["kind"] == "vector"
     r = cli("exercise template example-2.29 --lang mk")
     assert "рамото напред, θ234 (2.230), лактот долу, θ5 > 0" in r.out
+
+
+def test_check_of_a_file_with_nothing_to_grade_says_so(cli, tmp_path):
+    """An empty file said "0 of 0 parts not correct"; an answer to an exercise graded by hand
+    (1.7) was silently dropped."""
+    f = tmp_path / "empty.toml"
+    f.write_text("", encoding="utf-8")
+    r = cli(f"check {f}")
+    assert r.code == 1 and "no answers to exercises of the bank" in r.err and "0 of 0" not in r.err
+    g = tmp_path / "sketch.toml"
+    g.write_text('[answers."1.7"]\na = "a circle"\n[answers."2.4"]\na = "[4, 6, 9]"\n', encoding="utf-8")
+    r = cli(f"check {g}")
+    assert r.code == 1 and "ex-1.7 is not graded automatically" in r.err and "1 of 2 parts" in r.err
+    r = cli(f"check {g} --exercise 1.7 --lang mk")
+    assert r.code == 1 and "не се оценува автоматски" in r.err and "нема одговори" in r.err

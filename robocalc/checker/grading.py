@@ -267,7 +267,7 @@ def grade_submission(sub: Submission, bank, *, exercise: str | None = None,
     for eid in ids:
         ex = bank[eid]
         if not ex.auto_gradable:
-            if eid in sub.answers and (exercise or answered_only):
+            if exercise is not None or (eid in sub.answers and answered_only):
                 res.warnings.append(i18n.t("grd.not_gradable", eid=eid, reason=ex.reason))
             continue
         res.parts.extend(grade_exercise(ex, sub.answers.get(eid, {}), bank, time_limit=time_limit))

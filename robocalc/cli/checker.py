@@ -50,7 +50,9 @@ def _not_all_correct(summary: str) -> None:
     raise typer.Exit(errors.EXIT_NOT_ALL_CORRECT)
 
 
-def _finish(ok: bool, n_bad: int, n: int, what: str) -> None:
+def _finish(ok: bool, n_bad: int, n: int, what: str, file: str = "") -> None:
+    if not ok and n == 0:
+        _not_all_correct(t("ck.nothing", file=file))      # not "0 of 0 parts not correct"
     if not ok:
         _not_all_correct(t("ck.not_all", bad=n_bad, n=n, what=t(what)))
 
@@ -86,9 +88,9 @@ def cmd_check(
 
     bank = _bank()
     sub = read_answer_file(file, bank)          # InputError -> exit 2
-    for w in sub.warnings:
-        warn(w)
     res = grade_submission(sub, bank, exercise=exercise, answered_only=not all_parts)
+    for w in res.warnings:                      # the file's, and "not graded automatically"
+        warn(w)
     rows = [p.to_dict() for p in res.parts]
     meta = {"student": res.student_id, "name": res.student_name, "file": file, "status": res.status,
             "score": round(res.score, 6), "max": round(res.max_score, 6), "warnings": res.warnings,
@@ -97,7 +99,7 @@ def cmd_check(
     n_bad = sum(1 for p in res.parts if not p.verdict.ok)
     if options.current.json:
         emit(Result("table", rows, title=t("ck.title", file=file), meta=meta))
-        _finish(ok, n_bad, len(res.parts), "ck.parts")
+        _finish(ok, n_bad, len(res.parts), "ck.parts", file)
         return
     from rich import box
     from rich.table import Table
@@ -107,8 +109,7 @@ def cmd_check(
 
     con = console()
     if not res.parts:
-        con.print(t("ck.nothing", file=file))
-        _finish(ok, n_bad, len(res.parts), "ck.parts")
+        _finish(ok, n_bad, len(res.parts), "ck.parts", file)
     tbl = Table(title=t("ck.title", file=file) + (f" — {res.student_id}" if res.student_id != "-" else ""),
                 box=box.SIMPLE_HEAD, show_lines=False)
     for c, kw in ((t("ck.exercise"), {}), (t("ck.part"), {}), (t("ck.verdict"), {}),
