@@ -176,3 +176,11 @@ def test_check_of_a_file_with_nothing_to_grade_says_so(cli, tmp_path):
     assert r.code == 1 and "ex-1.7 is not graded automatically" in r.err and "1 of 2 parts" in r.err
     r = cli(f"check {g} --exercise 1.7 --lang mk")
     assert r.code == 1 and "не се оценува автоматски" in r.err and "нема одговори" in r.err
+
+
+def test_exercise_1_9_typical_mistakes_are_named(cli, tmp_path):
+    _, parts = _check(cli, tmp_path, {"1.9": {"a": "no", "b": "[0, 83]", "c": "-6"}})
+    assert parts[("ex-1.9", "b")]["status"] == "incorrect" and "|44 − 39|" in parts[("ex-1.9", "b")]["hint"]
+    assert parts[("ex-1.9", "c")]["status"] == "incorrect" and "top of the back" in parts[("ex-1.9", "c")]["hint"]
+    _, parts = _check(cli, tmp_path, {"1.9": {"a": "no", "b": "[5, 83]", "c": "-4.0"}})
+    assert all(p["status"] == "correct" for p in parts.values())
