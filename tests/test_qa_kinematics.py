@@ -245,3 +245,22 @@ def test_dh_in_general_symbols_is_2_189_as_printed(cli):
     row = r.json["value"][0]
     assert row[1] == "-S2·cos(alpha)" and row[3] == "a2C2"
     assert not any("acos" in e or "asin" in e for rw in r.json["value"] for e in rw)
+
+
+def test_ik_seed_must_be_a_valid_seed(cli):
+    r = cli("ik rrr '[0.5 -0.866 0 0.6; 0.866 0.5 0 0.8; 0 0 1 0; 0 0 0 1]' --seed -5")
+    assert r.code == 2 and "--seed" in r.err
+
+
+def test_numeric_finds_every_branch_of_a_6r_pose_by_default(cli):
+    # a pose of the 6R arm of example 2.29 with 8 branches: the closed form is the reference,
+    # checked in turn by this file's own FK
+    q = [1.87, 0.811, -1.842, 1.725, 2.225, 2.02]
+    T = simple6r(q)
+    ana = cli(f"ik simple-6r '{mat(T)}' --json").json
+    num = cli(f"ik simple-6r '{mat(T)}' --method numeric --json").json
+    assert len(ana["value"]) == 8
+    for v in rows(ana):
+        assert np.allclose(simple6r(np.radians(v)), T, atol=1e-9)
+        assert any(same_angles(v, w, 1e-5) for w in rows(num))
+    assert len(num["value"]) == 8

@@ -134,8 +134,9 @@ def cmd_ik(
     dh: Optional[str] = typer.Option(None, "--dh", help="Inline D-H table 'θ d a α; ...' as in fk (q or θ1* marks "
                                      "the joint variable); solved numerically."),
     convention: Optional[str] = typer.Option(None, "--convention", help="For --dh: standard (default) or modified (Craig)."),
-    seeds: int = typer.Option(16, "--seeds", min=1, max=500, help="Numeric: number of seeded starts."),
-    seed: int = typer.Option(0, "--seed", help="Numeric: random seed of the starts (deterministic)."),
+    seeds: int = typer.Option(64, "--seeds", min=1, max=500, help="Numeric: number of seeded starts."),
+    seed: int = typer.Option(0, "--seed", min=0, max=2**63 - 1,
+                             help="Numeric: random seed of the starts (deterministic, ≥ 0)."),
     xy: Optional[str] = typer.Option(None, "--xy", help="Planar point target x,y (planar arms)."),
     xyz: Optional[str] = typer.Option(None, "--xyz", help="Point target x,y,z (positional arms)."),
     phi: Optional[str] = typer.Option(None, "--phi", help="With --xy: the heading φ = θ1 + θ2 (+ θ3)."),

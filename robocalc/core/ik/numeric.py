@@ -246,7 +246,7 @@ def _rest_free(robot, T: np.ndarray, q: np.ndarray, mode: str, tol: float) -> np
     return q
 
 
-def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 16, rng_seed: int = 0,
+def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 64, rng_seed: int = 0,
                   q0=None, max_iter: int = 100, accept: float | None = None):
     """Distinct joint vectors reaching T (residual ≤ 1e-10 in position and orientation).
 
