@@ -184,3 +184,20 @@ def test_exercise_1_9_typical_mistakes_are_named(cli, tmp_path):
     assert parts[("ex-1.9", "c")]["status"] == "incorrect" and "top of the back" in parts[("ex-1.9", "c")]["hint"]
     _, parts = _check(cli, tmp_path, {"1.9": {"a": "no", "b": "[5, 83]", "c": "-4.0"}})
     assert all(p["status"] == "correct" for p in parts.values())
+
+
+def test_part_names_and_choices_as_students_write_them(cli, tmp_path):
+    """The Macedonian statement numbers parts (а), (б): a Cyrillic "а" or "(б)" was an unknown
+    part (answer ignored, no suggestion); a choice written as its text ("6", "бесконечно многу")
+    was invalid."""
+    f = tmp_path / "a.toml"
+    f.write_text('[answers."1.3"]\n"а" = "не"\n"(б)" = "да"\n[answers."1.1"]\nf = "бесконечно многу"\n'
+                 '[answers."1.4"]\nA = "yes"\nb = "infinitely many (redundant arm)"\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    parts = {(p["exercise"], p["part"]): p for p in r.json["value"]}
+    assert r.code == 0 and "warning" not in r.err, r.err
+    assert {k: p["status"] for k, p in parts.items()} == {
+        ("ex-1.1", "f"): "correct", ("ex-1.3", "a"): "correct", ("ex-1.3", "b"): "correct",
+        ("ex-1.4", "a"): "correct", ("ex-1.4", "b"): "correct"}
+    _, parts = _check(cli, tmp_path, {"1.1": {"f": "6"}})
+    assert parts[("ex-1.1", "f")]["status"] == "incorrect"

@@ -237,13 +237,25 @@ def build_submission(obj: dict, path: str, bank=None) -> Submission:
                 continue
         if bank is not None:
             valid = bank[target].part_ids
-            for pid in parts:
+            for pid in list(parts):
                 if pid not in valid:
+                    alias = part_alias(str(pid))
+                    if alias in valid and alias not in parts:
+                        parts[alias] = parts.pop(pid)       # "а" (Cyrillic), "(b)", "C" -> a, b, c
+                        continue
                     sub.warnings.append(_unknown(i18n.t("ans.unknown_part", eid=target, pid=pid),
                                                  str(pid), valid))
         merged = sub.answers.setdefault(target, {})
         merged.update({str(k): v for k, v in parts.items()})
     return sub
+
+
+_CYRILLIC_PARTS = str.maketrans("абвгде", "abcdef")      # (а), (б), (в) ... as the book numbers parts
+
+
+def part_alias(pid: str) -> str:
+    """A part name as students write it: ``(b)``, ``b)``, ``B``, Cyrillic ``б`` -> ``b``."""
+    return pid.strip().strip("().").strip().lower().translate(_CYRILLIC_PARTS)
 
 
 def _resolve(bank, eid: str) -> str | None:

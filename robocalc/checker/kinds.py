@@ -726,7 +726,15 @@ def cmp_polynomial(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
 
 
 def cmp_choice(s: str, t: str, ctx: Ctx) -> Verdict:
-    choices = [str(c).strip().casefold() for c in (ctx.opt("choices", []) or [])]   # list or {id: text}
+    opts = ctx.opt("choices", []) or []
+    choices = [str(c).strip().casefold() for c in opts]   # list or {id: text}
+    if isinstance(opts, dict) and s not in choices:
+        # a choice may be written as its text in either language ("6", "бесконечно многу")
+        for cid, text in opts.items():
+            texts = text.values() if isinstance(text, dict) else [text]
+            if any(str(x).strip().strip("()").strip().casefold() == s for x in texts):
+                s = str(cid).strip().casefold()
+                break
     if choices and s not in choices:
         return invalid(i18n.t("chk.not_a_choice", got=s, choices=", ".join(choices)), code="choice")
     ok = s == str(t).strip().casefold()
