@@ -264,3 +264,24 @@ def test_numeric_finds_every_branch_of_a_6r_pose_by_default(cli):
         assert np.allclose(simple6r(np.radians(v)), T, atol=1e-9)
         assert any(same_angles(v, w, 1e-5) for w in rows(num))
     assert len(num["value"]) == 8
+
+
+# ---------------------------------------------------------------- --lang mk
+
+def test_ik_notes_families_and_errors_in_macedonian(cli):
+    from robocalc.core.robot import load_robot
+
+    T = mat(load_robot("stanford").fk(np.array([D(30), D(60), 0.8, D(40), 0.0, D(20)])))
+    r = cli(f"ik stanford '{T}' --lang mk")
+    assert r.code == 0, r.err
+    assert "сингуларитет на дланката θ5 = 0°: определен е само збирот θ4 + θ6 = 60°" in r.out
+    assert "гранки надвор од границите на зглобовите" in r.out
+    assert "wrist singularity" not in r.out and "outside the joint limits" not in r.out
+    js = cli(f"ik stanford '{T}' --lang mk --json").json
+    # scripts keep the stable English family in meta; people read the translated note
+    fam = [e for e in js["value"] if e["meta"].get("family")][0]
+    assert fam["meta"]["family"].startswith("wrist singularity")
+    assert fam["notes"][0].startswith("сингуларитет на дланката")
+    r = cli("ik planar-2r --xy 5,0 --lang mk")
+    assert r.code == 4
+    assert "надвор од дофатот" in r.err and "beyond the reach" not in r.err

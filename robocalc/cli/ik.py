@@ -11,7 +11,7 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle
-from robocalc.errors import InputError
+from robocalc.errors import InputError, NoSolutionError
 
 t = i18n.t
 
@@ -35,10 +35,107 @@ i18n.register({
 _MK = [("shoulder right", "рамо десно"), ("shoulder left", "рамо лево"),
        ("shoulder front", "рамо напред"), ("shoulder back", "рамо назад"),
        ("right arm", "десна рака"), ("left arm", "лева рака"), ("elbow up", "лакт горе"),
-       ("elbow down", "лакт долу"), ("wrist flipped", "превртена дланка"),
+       ("elbow down", "лакт долу"), ("elbow stretched", "лакт испружен"), ("elbow θ3", "лакт θ3"),
+       ("elbow folded", "лакт свиткан"), ("heading φ", "насока φ"), ("wrist flipped", "превртена дланка"),
        ("wrist singular", "сингуларна дланка"), ("slide reversed", "обратно издолжување"),
        ("the book's branch", "решението во книгата"), ("front", "напред"), ("back", "назад"),
        ("numeric", "нумеричко")]
+
+
+# the IK core's notes, families and errors in Macedonian (whole sentences; a family may join
+# several with "; "); an unmatched sentence stays in English
+_MK_SENTENCES = [
+    (r"(\d+) branch\(es\) outside the joint limits left out",
+     "{0} гранки надвор од границите на зглобовите се изоставени"),
+    (r"(\d+) more branch\(es\) reach the position with another orientation \(give only the point, "
+     r"e\.g\. --xyz, to see them\)",
+     "уште {0} гранки ја достигнуваат позицијата со друга ориентација (дадете само точка, на пр. "
+     "--xyz, за да ги видите)"),
+    (r"(\d+) candidate\(s\) failed the FK check \(residual > (\S+)\) and were left out",
+     "{0} кандидати не ја поминаа FK проверката (грешка > {1}) и се изоставени"),
+    (r"the target's rotation has rounded entries \((.*)\): solved for the nearest rotation",
+     "ротацијата на целта има заокружени елементи ({0}): решено е за најблиската ротација"),
+    (r"the target's entries are rounded and this arm cannot reproduce them exactly: each branch is "
+     r"the closest fit \(FK residual up to (\S+)\)",
+     "елементите на целта се заокружени и оваа рака не може точно да ги постигне: секоја гранка е "
+     "најблиското приближување (FK грешка до {0})"),
+    (r"numeric: (\d+) distinct solution\(s\) from (\d+) seeded starts; other branches may exist",
+     "нумерички: {0} различни решенија од {1} почетни конфигурации; може да постојат и други гранки"),
+    (r"the arm is redundant for this target: the solutions form a continuum; these are the ones the "
+     r"starts converged to",
+     "раката е редундантна за оваа цел: решенијата образуваат континуум; прикажани се оние кон кои "
+     "конвергираа почетните конфигурации"),
+    (r"closed form not applicable \((.*)\); solved numerically",
+     "аналитичкото решение не е применливо ({0}); решено е нумерички"),
+    (r"wrist singularity (θ\d) = 0°: only (θ\d) \+ (θ\d) = (\S+) is determined \(shown with (θ\d) = 0\)",
+     "сингуларитет на дланката {0} = 0°: определен е само збирот {1} + {2} = {3} (прикажано со {4} = 0)"),
+    (r"wrist singularity (θ\d) = 180°: only (θ\d) − (θ\d) = (\S+) is determined \(shown with (θ\d) = 0\)",
+     "сингуларитет на дланката {0} = 180°: определена е само разликата {1} − {2} = {3} "
+     "(прикажано со {4} = 0)"),
+    (r"target on the base axis: (θ\d) is arbitrary \(shown with (θ\d) = 0°?\)",
+     "целта е на оската на основата: {0} е произволен (прикажано со {1} = 0)"),
+    (r"target on the joint axis: θ is arbitrary \(shown with θ = 0\)",
+     "целта е на оската на зглобот: θ е произволен (прикажано со θ = 0)"),
+    (r"target at the shoulder: θ1 and θ2 are arbitrary, d3 = 0",
+     "целта е во рамото: θ1 и θ2 се произволни, d3 = 0"),
+    (r"target at the shoulder: θ1 is arbitrary \(shown with θ1 = 0\)",
+     "целта е во рамото: θ1 е произволен (прикажано со θ1 = 0)"),
+    (r"the wrist centre is on the base axis: θ1 is arbitrary, the wrist makes up for it \(shown with θ1 = 0\)",
+     "центарот на дланката е на оската на основата: θ1 е произволен, дланката го надоместува "
+     "(прикажано со θ1 = 0)"),
+    (r"the wrist centre is at the shoulder \(d3 = −d4\): θ2 is arbitrary \(shown with θ2 = 0\)",
+     "центарот на дланката е во рамото (d3 = −d4): θ2 е произволен (прикажано со θ2 = 0)"),
+    (r"the wrist centre is at the shoulder \(d3 = −d4\): θ1 and θ2 are arbitrary, the wrist makes up "
+     r"for them \(shown with θ1 = θ2 = 0\)",
+     "центарот на дланката е во рамото (d3 = −d4): θ1 и θ2 се произволни, дланката ги надоместува "
+     "(прикажано со θ1 = θ2 = 0)"),
+    (r"(.+) turns? about an axis through the target point: arbitrary \(shown with (.+) = 0\)",
+     "{0} ротира околу оска низ целната точка: произволна вредност (прикажано со {1} = 0)"),
+    (r"p on the base axis: θ1 is not fixed by (.*) \(shown with θ1 = 0° and 180°\)",
+     "p е на оската на основата: θ1 не е определен од {0} (прикажано со θ1 = 0° и 180°)"),
+    (r"θ5 = 0° or 180°: θ234 = θ2 \+ θ3 \+ θ4 is free and only θ234 ± θ6 is determined \(shown with "
+     r"the last link along the reach\)",
+     "θ5 = 0° или 180°: θ234 = θ2 + θ3 + θ4 е слободен и определено е само θ234 ± θ6 (прикажано со "
+     "последниот крак во правецот на дофатот)"),
+    (r"(target|the wrist centre|the wrist point) is out of reach: it is (\S+) from the shoulder, (\S+) "
+     r"beyond the reach (\S+)",
+     "{0} е надвор од дофатот: оддалеченоста од рамото е {1}, за {2} поголема од дофатот {3}"),
+    (r"(target|the wrist centre|the wrist point) is out of reach: it is (\S+) from the shoulder, inside "
+     r"the inner limit (\S+)",
+     "{0} е надвор од дофатот: оддалеченоста од рамото е {1}, помала од внатрешната граница {2}"),
+    (r"all (\d+) branch\(es\) reaching the target lie outside the joint limits",
+     "сите {0} гранки што ја достигнуваат целта се надвор од границите на зглобовите"),
+    (r"no branch reproduces the target pose: the position is reachable, but not with this orientation",
+     "ниедна гранка не ја постигнува целната положба: позицијата е достижна, но не со оваа ориентација"),
+    (r"no branch reproduces the target pose: the position may be reachable, but not with this "
+     r"orientation \(best FK residual (\S+)\)",
+     "ниедна гранка не ја постигнува целната положба: позицијата можеби е достижна, но не со оваа "
+     "ориентација (најмала FK грешка {0})"),
+    (r"no branch reaches the target \(best FK residual (\S+)\)",
+     "ниедна гранка не ја достигнува целта (најмала FK грешка {0})"),
+    (r"no inverse-kinematics solution found from (\d+) starts \(best residual: position (\S+), "
+     r"orientation (\S+) rad\); the target is probably out of reach",
+     "не е најдено решение на инверзната кинематика од {0} почетни конфигурации (најмала грешка: "
+     "позиција {1}, ориентација {2} rad); целта веројатно е надвор од дофатот"),
+]
+
+
+_WHAT_MK = {"target": "целта", "the wrist centre": "центарот на дланката", "the wrist point": "точката на дланката"}
+
+
+def _note(text: str) -> str:
+    """A note, family or error of the IK core in the current language (whole sentences)."""
+    import re
+
+    if i18n.get_lang() != "mk" or not text:
+        return text
+    for pattern, template in _MK_SENTENCES:
+        m = re.fullmatch(pattern, text)
+        if m:
+            return template.format(*(_WHAT_MK.get(g, g) for g in m.groups()))
+    if "; " in text:
+        return "; ".join(_note(p) for p in text.split("; "))
+    return text
 
 
 def _label(text: str) -> str:
@@ -99,7 +196,7 @@ def _value_text(robot, q) -> list[str]:
 
 
 def _entry(robot, sol) -> Result:
-    notes = [sol.family] if sol.family else []
+    notes = [_note(sol.family)] if sol.family else []
     meta = {"residual": sol.meta.get("residual"), "method": sol.meta.get("method")}
     if sol.family:
         meta["family"] = sol.family
@@ -155,17 +252,22 @@ def cmd_ik(
     rb = _robot(robot, dh, convention, param)
     tgt = _target(target, xy, xyz)
     ph = float(_parsing().parse_angle(phi, rad=opts.rad)) if phi is not None else None
-    rep = solve_ik_report(rb, tgt, method=method, phi=ph, seeds=seeds, rng_seed=seed,
-                          force=opts.force, steps=opts.steps)
+    try:
+        rep = solve_ik_report(rb, tgt, method=method, phi=ph, seeds=seeds, rng_seed=seed,
+                              force=opts.force, steps=opts.steps)
+    except NoSolutionError as e:
+        if i18n.get_lang() != "mk":
+            raise
+        raise NoSolutionError(_note(str(e))) from None
     title = t("ik.title", robot=rb.title or rb.name, method=t(f"ik.{rep.method}"))
     steps = [_step(it) for it in rep.trace]
     meta = {"robot": rb.name, "method": rep.method, "solver": rep.solver, "mode": rep.mode,
             "joints": rb.joint_names, "types": rb.types}
     if opts.json:
         emit(Result("solutions", [_entry(rb, s) for s in rep.solutions], title=title,
-                    notes=list(rep.notes), meta=meta, steps=steps))
+                    notes=[_note(n) for n in rep.notes], meta=meta, steps=steps))
         return
-    notes = list(rep.notes)
+    notes = [_note(n) for n in rep.notes]
     if rb.n <= 3:
         cols = ["#", t("ik.branch"), *rb.joint_names, t("ik.residual")]
         rows = []
@@ -175,7 +277,7 @@ def cmd_ik(
             row[t("ik.residual")] = f"{s.meta.get('residual', math.nan):.0e}"
             rows.append(row)
             if s.family:
-                notes.append(f"[{i}] {s.family}")
+                notes.append(f"[{i}] {_note(s.family)}")
         emit(Result("table", rows, title=title, notes=notes, meta={**meta, "columns": cols},
                     steps=steps))
         return
@@ -185,7 +287,7 @@ def cmd_ik(
         vals = ", ".join(f"{n} = {v}" for n, v in zip(rb.joint_names, _value_text(rb, s.values)))
         res = f"{t('ik.residual')} {s.meta.get('residual', math.nan):.0e}"
         lines.append(Result("text", f"{vals}  ({res})", title=_label(s.label),
-                            notes=[s.family] if s.family else []))
+                            notes=[_note(s.family)] if s.family else []))
     emit(Result("solutions", lines, title=title, notes=notes, meta=meta, steps=steps))
 
 
