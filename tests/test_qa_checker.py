@@ -201,3 +201,14 @@ def test_part_names_and_choices_as_students_write_them(cli, tmp_path):
         ("ex-1.4", "a"): "correct", ("ex-1.4", "b"): "correct"}
     _, parts = _check(cli, tmp_path, {"1.1": {"f": "6"}})
     assert parts[("ex-1.1", "f")]["status"] == "incorrect"
+
+
+def test_an_output_that_cannot_be_written_is_exit_2_not_an_internal_error(cli, tmp_path):
+    f = tmp_path / "a.toml"
+    f.write_text('[answers."2.4"]\na = "[4, 6, 9]"\n', encoding="utf-8")
+    (tmp_path / "dir").mkdir()
+    for line in (f"grade {f} --out {tmp_path / 'dir'}", f"grade {f} --out {tmp_path / 'g.csv'} --reports {f}",
+                 f"key --out {tmp_path / 'dir'}"):
+        r = cli(line)
+        assert r.code == 2 and "cannot write" in r.err and "internal error" not in r.err, (line, r.err)
+    assert not [p for p in tmp_path.rglob(".*.tmp")]

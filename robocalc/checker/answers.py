@@ -359,6 +359,7 @@ i18n.register({
     "ans.unknown_part": {"en": "{eid} has no part {pid!r}: answer ignored.",
                          "mk": "{eid} нема дел {pid!r}: одговорот е игнориран."},
     "ans.did_you_mean": {"en": "Did you mean {name!r}?", "mk": "Дали мислевте на {name!r}?"},
+    "ans.unwritable": {"en": "{path}: cannot write ({msg})", "mk": "{path}: не може да се запише ({msg})"},
     "ans.time": {"en": "time limit of {s} s exceeded", "mk": "надминато временско ограничување од {s} s"},
 })
 
@@ -432,13 +433,22 @@ def write_atomic(path: str | Path, data: str | bytes) -> None:
     import tempfile
 
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     raw = data.encode("utf-8") if isinstance(data, str) else data
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        if path.is_dir():
+            raise IsADirectoryError(21, "is a directory")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as e:           # an output that cannot be written is a usage error (exit 2)
+        raise InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e))) from None
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(raw)
         os.replace(tmp, path)
+    except OSError as e:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e))) from None
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
