@@ -285,3 +285,25 @@ def test_ik_notes_families_and_errors_in_macedonian(cli):
     r = cli("ik planar-2r --xy 5,0 --lang mk")
     assert r.code == 4
     assert "надвор од дофатот" in r.err and "beyond the reach" not in r.err
+
+
+def test_redundant_arm_shows_a_few_points_of_its_continuum(cli):
+    r = cli("ik --dh 'q 0 1 0; q 0 1 0; q 0 1 0' --xy 1.5,0.5 --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    assert 1 <= len(got) <= 8
+    for v in got:   # each a true solution, by this file's FK
+        T = _fk([(D(a), 0, 1, 0) for a in v])
+        assert np.allclose(T[:2, 3], [1.5, 0.5], atol=1e-9)
+    assert any("continuum" in n for n in r.json["notes"])
+
+
+def test_exercise_2_6_as_point_and_heading(cli):
+    # x, y from the book's matrix, φ = θ1 + θ2 = 107° as a student reads it off n
+    r = cli("ik planar-2r --xy 0.6978,0.8172 --phi 107 --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    assert len(got) == 1 and abs(got[0][0] + 8.0) < 0.01 and abs(got[0][1] - 115.0) < 0.01
+    # a heading that the point cannot have is still no solution, and says why
+    r = cli("ik planar-2r --xy 1.2,0.5 --phi 57.3")
+    assert r.code == 4 and "heading" in r.err

@@ -51,6 +51,12 @@ _MK_SENTENCES = [
      r"e\.g\. --xyz, to see them\)",
      "уште {0} гранки ја достигнуваат позицијата со друга ориентација (дадете само точка, на пр. "
      "--xyz, за да ги видите)"),
+    (r"(\d+) more branch\(es\) reach the point with another heading \(leave out --phi to see them\)",
+     "уште {0} гранки ја достигнуваат точката со друга насока (изоставете --phi за да ги видите)"),
+    (r"no branch reaches the point with this heading φ: the point is reachable, but not with this φ "
+     r"\(leave out --phi to see its branches\)",
+     "ниедна гранка не ја достигнува точката со оваа насока φ: точката е достижна, но не со оваа φ "
+     "(изоставете --phi за да ги видите нејзините гранки)"),
     (r"(\d+) candidate\(s\) failed the FK check \(residual > (\S+)\) and were left out",
      "{0} кандидати не ја поминаа FK проверката (грешка > {1}) и се изоставени"),
     (r"the target's rotation has rounded entries \((.*)\): solved for the nearest rotation",
@@ -59,12 +65,16 @@ _MK_SENTENCES = [
      r"the closest fit \(FK residual up to (\S+)\)",
      "елементите на целта се заокружени и оваа рака не може точно да ги постигне: секоја гранка е "
      "најблиското приближување (FK грешка до {0})"),
+    (r"(\d+) joints cannot fit a point and a heading φ exactly unless they agree: each branch is the "
+     r"closest fit \(FK residual up to (\S+), position and φ in radians\)",
+     "{0} зглоба не можат точно да постигнат точка и насока φ освен ако тие се усогласени: секоја гранка "
+     "е најблиското приближување (FK грешка до {1}, позиција и φ во радијани)"),
     (r"numeric: (\d+) distinct solution\(s\) from (\d+) seeded starts; other branches may exist",
      "нумерички: {0} различни решенија од {1} почетни конфигурации; може да постојат и други гранки"),
-    (r"the arm is redundant for this target: the solutions form a continuum; these are the ones the "
-     r"starts converged to",
-     "раката е редундантна за оваа цел: решенијата образуваат континуум; прикажани се оние кон кои "
-     "конвергираа почетните конфигурации"),
+    (r"the arm is redundant for this target: the solutions form a continuum; (\d+) of the points the "
+     r"(\d+) seeded starts converged to are shown",
+     "раката е редундантна за оваа цел: решенијата образуваат континуум; прикажани се {0} од точките "
+     "кон кои конвергираа {1} почетни конфигурации"),
     (r"closed form not applicable \((.*)\); solved numerically",
      "аналитичкото решение не е применливо ({0}); решено е нумерички"),
     (r"wrist singularity (θ\d) = 0°: only (θ\d) \+ (θ\d) = (\S+) is determined \(shown with (θ\d) = 0\)",

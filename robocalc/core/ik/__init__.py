@@ -44,6 +44,8 @@ METHODS = ("auto", "analytic", "numeric")
 # a pose typed with rounded entries is reproduced this closely by an arm that cannot match it
 # exactly (max |ΔT| entry; the same bound as the rounded rotations every command accepts)
 ROUNDED_FK_TOL = 5e-3
+# a redundant arm (more joints than the target has freedoms) shows this many points of its continuum
+REDUNDANT_SHOWN = 8
 
 
 @dataclass
@@ -151,8 +153,14 @@ def _rounded(target) -> bool:
     return bool(1e-6 < err <= ROUNDED_ROTATION_TOL and det > 0)
 
 
+_ROUNDED_NOTE = ("the target's entries are rounded and this arm cannot reproduce them exactly: "
+                 "each branch is the closest fit (FK residual up to {r})")
+_HEADING_NOTE = ("{n} joints cannot fit a point and a heading φ exactly unless they agree: each branch "
+                 "is the closest fit (FK residual up to {r}, position and φ in radians)")
+
+
 def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
-            loose: float | None = None) -> tuple[list[Solution], list[str]]:
+            loose: float | None = None, loose_note: str = _ROUNDED_NOTE) -> tuple[list[Solution], list[str]]:
     """Verify, fit into limits and deduplicate the candidates.
 
     ``loose``: the target's entries are rounded, so an arm with fewer joints than the pose has
@@ -184,12 +192,12 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
         acc = loose
     kept: list[tuple[Cand, np.ndarray, float]] = []
     n_fk = n_lim = 0
-    pos_only = residual(robot.fk(Q), T, "xyz") if mode == "pose" else res
+    pos_only = residual(robot.fk(Q), T, {"pose": "xyz", "xyphi": "xy"}[mode]) if mode in ("pose", "xyphi") else res
     n_orient = 0
     orient_q: list[np.ndarray] = []
     for c, q, r, rp in zip(cands, Q, res, pos_only):
         if not np.isfinite(r) or r > acc:
-            if mode == "pose" and rp <= acc:
+            if mode in ("pose", "xyphi") and rp <= acc:
                 if not any(np.allclose(q, o, atol=1e-9) for o in orient_q):
                     orient_q.append(q)
                     n_orient += 1
@@ -207,6 +215,9 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
         if mode == "pose" and n_orient:
             raise NoSolutionError("no branch reproduces the target pose: the position is reachable, "
                                   "but not with this orientation")
+        if mode == "xyphi" and n_orient:
+            raise NoSolutionError("no branch reaches the point with this heading φ: the point is "
+                                  "reachable, but not with this φ (leave out --phi to see its branches)")
         if mode == "pose":
             raise NoSolutionError("no branch reproduces the target pose: the position may be reachable, "
                                   f"but not with this orientation (best FK residual {num(np.min(res))})")
@@ -216,8 +227,7 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
     idx = numeric.distinct(robot, [q for _, q, _ in kept], tol=1e-6 if n_round else 1e-9)
     if n_round:
         worst = max(kept[i][2] for i in idx)
-        notes.append("the target's entries are rounded and this arm cannot reproduce them exactly: "
-                     f"each branch is the closest fit (FK residual up to {worst:.1g})")
+        notes.append(loose_note.format(r=f"{worst:.1g}", n=robot.n))
     sols = []
     for i in idx:
         c, q, r = kept[i]
@@ -225,7 +235,10 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
         sols.append(Solution(q, c.label, c.family, tuple(c.free), meta))
     if n_lim:
         notes.append(f"{n_lim} branch(es) outside the joint limits left out")
-    if n_orient:
+    if n_orient and mode == "xyphi":
+        notes.append(f"{n_orient} more branch(es) reach the point with another heading "
+                     "(leave out --phi to see them)")
+    elif n_orient:
         notes.append(f"{n_orient} more branch(es) reach the position with another orientation "
                      "(give only the point, e.g. --xyz, to see them)")
     if n_fk and method == "analytic":
@@ -242,6 +255,10 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
         raise InputError(f"unknown IK method {method!r}: choose {', '.join(METHODS)}")
     T, mode, notes = make_target(target, phi=phi, force=force)
     loose = ROUNDED_FK_TOL if _rounded(target) else None
+    loose_note = _ROUNDED_NOTE
+    if mode == "xyphi" and robot.n < 3:
+        # x, y, φ typed to a few decimals (exercise 2.6: 0.6978, 0.8172, 107°) never agree exactly
+        loose, loose_note = ROUNDED_FK_TOL, _HEADING_NOTE
     name = solver_name(robot)
     if mode != "pose" and robot.n >= 6:
         raise InputError(f"{robot.name} has {robot.n} joints: give a 4x4 pose, not a point")
@@ -255,7 +272,7 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
                 raise
             notes.append(f"closed form not applicable ({e}); solved numerically")
         else:
-            sols, more = _finish(robot, cands, T, mode, "analytic", loose)
+            sols, more = _finish(robot, cands, T, mode, "analytic", loose, loose_note)
             return IKReport(sols, "analytic", name, notes + more, trace or [], mode)
     elif method == "analytic":
         raise InputError(f"{robot.name} has no analytic IK solver; use --method numeric "
@@ -271,12 +288,15 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
                    f"arbitrary (shown with {names} = 0)")
         cands.append(Cand(_dh_of(robot, q), f"numeric {i + 1}", fam, tuple(free),
                           meta={"residual_position": float(r[0]), "residual_orientation": float(r[1])}))
-    sols, more = _finish(robot, cands, T, mode, "numeric", loose)
+    sols, more = _finish(robot, cands, T, mode, "numeric", loose, loose_note)
+    if robot.n > {"pose": 6, "xyz": 3, "xy": 2, "xyphi": 3}[mode]:
+        # every start lands somewhere else on the continuum: a few samples, not one per start
+        shown = sols[:REDUNDANT_SHOWN]
+        notes.append(f"the arm is redundant for this target: the solutions form a continuum; "
+                     f"{len(shown)} of the points the {seeds} seeded starts converged to are shown")
+        return IKReport(shown, "numeric", None, notes + more, trace or [], mode)
     notes.append(f"numeric: {len(sols)} distinct solution(s) from {seeds} seeded starts; "
                  "other branches may exist")
-    if robot.n > {"pose": 6, "xyz": 3, "xy": 2, "xyphi": 3}[mode]:
-        notes.append("the arm is redundant for this target: the solutions form a continuum; "
-                     "these are the ones the starts converged to")
     return IKReport(sols, "numeric", None, notes + more, trace or [], mode)
 
 
