@@ -212,3 +212,21 @@ def test_an_output_that_cannot_be_written_is_exit_2_not_an_internal_error(cli, t
         r = cli(line)
         assert r.code == 2 and "cannot write" in r.err and "internal error" not in r.err, (line, r.err)
     assert not [p for p in tmp_path.rglob(".*.tmp")]
+
+
+def test_a_triple_given_twice_is_not_both_euler_or_rpy_branches(cli, tmp_path):
+    """Both RPY (or ZYZ) branches describe one rotation, and a triple is compared through its
+    rotation: [35, 50, 0] written twice (or as [35, 50, 360]) matched both branches and scored
+    full marks; one triple of the second branch was told the second branch was missing."""
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35, 50, 0]", "[35, 50, 360]"]},
+                                      "2.5": {"b": ["[35, 50, 0]", "[35, 50, 0]"]},
+                                      "example-2.17": {"b": ["[210, -45, 240]"]}})
+    for k in [("ex-2.4", "b"), ("ex-2.5", "b")]:
+        assert parts[k]["status"] == "partial" and parts[k]["score"] == 0.5, parts[k]
+        assert "solution 2 repeats a branch already given" in parts[k]["hint"]
+    assert parts[("ex-2.4", "b")]["hint"].startswith("missing: |ϑ| > 90°")
+    assert parts[("example-2.17", "b")]["hint"] == "missing: θ ∈ (0°, 180°)"
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[215, 130, 180]"]},
+                                      "2.5": {"b": ["[215, -50, 180]", "[35, 50, 0]"]}})
+    assert parts[("ex-2.4", "b")]["hint"] == "missing: ϑ ∈ (−90°, 90°)"
+    assert parts[("ex-2.5", "b")]["status"] == "correct"

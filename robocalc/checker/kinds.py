@@ -790,7 +790,19 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
             probe = fn(si, t[0], sub[i]) if fn else None
             if probe is not None and probe.status == "invalid":
                 return invalid(i18n.t("chk.element", i=i + 1, msg=probe.message), code=probe.code)
+    dup = [False] * len(s)
     adj = [[matches(el, si, tj, sub[i]) for tj in t] for i, si in enumerate(s)]
+    if el == "angles" and convention(Ctx(ctx.part, None)) is not None:
+        # every branch describes the same rotation, so a triple compared through its rotation
+        # matches them all: the same triple given twice (mod 360°) is one answer, not two
+        # branches, and a triple that is one branch angle by angle is matched to that branch
+        # (the other one is the missing one); the rotation alone decides only for a triple that
+        # is no branch angle by angle (another member of a gimbal-lock family)
+        for i in range(len(s)):
+            dup[i] = any(not dup[k] and np.shape(s[k]) == np.shape(s[i]) and cmp_joints(s[i], s[k], sub[i]).ok
+                         for k in range(i))
+            same = [adj[i][j] and cmp_joints(s[i], tj, sub[i]).ok for j, tj in enumerate(t)]
+            adj[i] = [False] * len(t) if dup[i] else (same if any(same) else adj[i])
     match = max_matching(adj)
     matched = {i for i in match if i >= 0}
     n_ok = len(matched)
@@ -822,8 +834,11 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     hints = []
     if names:
         hints.append(i18n.t("chk.set_missing", names=", ".join(names)))
-    if extra:
-        hints.append(i18n.t("chk.set_extra", n=extra))
+    repeated = [i + 1 for i in range(len(s)) if i not in matched and (dup[i] or any(adj[i]))]
+    if extra > len(repeated):
+        hints.append(i18n.t("chk.set_extra", n=extra - len(repeated)))
+    if repeated:    # equal (mod 360°) to a branch already matched: the same solution twice
+        hints.append(i18n.t("chk.set_repeated", items=", ".join(map(str, repeated))))
     details = {"metric": "matched / max(n_key, n_given)", "error": 1 - score, "threshold": 0.0,
                "near_miss": False, "matched": n_ok, "expected": len(t), "given": len(s),
                "missing": names, "extra": extra}
@@ -833,7 +848,7 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
         # name the mistake of one unmatched answer if a rule recognises it
         open_keys = [t[j] for j, i in enumerate(match) if i < 0] or list(t)
         for i in range(len(s)):
-            if i not in matched:
+            if i not in matched and not dup[i] and not any(adj[i]):
                 for tj in open_keys:
                     f = feedback.diagnose(el, s[i], tj, Ctx(ctx.part, None))
                     if f is not None:
@@ -1202,6 +1217,7 @@ i18n.register({
                      "mk": "{ok} од {n} решенија се совпаѓаат (дадени {got})"},
     "chk.set_missing": {"en": "missing: {names}", "mk": "недостасува: {names}"},
     "chk.set_extra": {"en": "{n} given solution(s) match no branch", "mk": "{n} дадени решенија не одговараат на ниедна гранка"},
+    "chk.set_repeated": {"en": "solution {items} repeats a branch already given", "mk": "решението {items} повторува веќе дадена гранка"},
     "chk.set_item": {"en": "solution {i}", "mk": "решение {i}"},
     "chk.sym_matrix_form": {"en": "a matrix of expressions: [c1 -s1; s1 c1] or an array of rows of strings",
                             "mk": "матрица од изрази: [c1 -s1; s1 c1] или низа редици од текстови"},
