@@ -233,7 +233,15 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
         out.append((f"{title}: {body}" if title and not single else body, ""))
     elif r.kind == "axis_angle":
         k, theta = r.value
-        body = "k = [" + ", ".join(fmt(v) for v in np.asarray(k, float)) + f"], θ = {fmt_angle(theta)}"
+        if options.current.exact and r.exact is not None:
+            import re
+
+            kx, tx = [_exact_entry(e) for e in r.exact[0]], _exact_entry(r.exact[1])
+            plain = re.fullmatch(r"-?\d+(/\d+)?", tx)
+            tt = (tx + ("" if options.current.rad else "°")) if plain else f"{fmt_angle(theta)} ({tx})"
+            body = "k = [" + ", ".join(kx) + f"], θ = {tt}"
+        else:
+            body = "k = [" + ", ".join(fmt(v) for v in np.asarray(k, float)) + f"], θ = {fmt_angle(theta)}"
         out.append((f"{title}: {body}" if title else body, ""))
     elif r.kind == "scalar":
         body = _exact_entry(r.exact) if (options.current.exact and r.exact is not None) else fmt(r.value)

@@ -281,10 +281,42 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
     raise InputError(f"unknown step {name!r} in {text!r}: use rot(...) or trans(...)")
 
 
+def parse_product(text: str, default: str = "fixed") -> ParsedStep:
+    """``A·B·C`` (or ``A*B*C``): the matrix product in the order written, as the book prints it
+    (``Trans(5,0,0)·R(y,180°)·R(a,−90°)·Trans(0,0,5)``, Ex. 2.10), one step of the sequence."""
+    s = text.strip()
+    rel = None
+    head, sep, tail = s.partition(":")
+    if sep and head.strip().lower() in _PREFIX and "(" not in head and "[" not in head:
+        rel, s = _PREFIX[head.strip().lower()], tail
+    factors = split_top(s, "·*")
+    if any(len(split_top(f, " \t\n;")) != 1 for f in factors):
+        raise InputError(f"{text.strip()!r} mixes a product (·, *) with a list of steps: write either the "
+                         "product in matrix order, rot(y,90)·trans(1,0,0), or the steps in time order, "
+                         "'trans(1,0,0) rot(y,90)'")
+    parsed = [parse_step(f, default) for f in factors]
+    M = np.eye(4)
+    for p in parsed:
+        M = M @ p.matrix
+    ex = None
+    if options.current.exact:
+        import sympy as sp
+
+        ex = sp.eye(4)
+        for p in parsed:
+            ex = ex * p.exact
+    return ParsedStep(rel or default, M, "·".join(p.label for p in parsed), ex)
+
+
 def parse_steps(args: list[str], default: str = "fixed") -> list[ParsedStep]:
+    """Steps in time order (separated by spaces, newlines or ';'); a product ``A·B`` is one step."""
     steps: list[ParsedStep] = []
     for a in args:
-        for piece in split_top(read(a), " \t\n;·*"):
+        text = read(a)
+        if len(split_top(text, "·*")) > 1:
+            steps.append(parse_product(text, default))
+            continue
+        for piece in split_top(text, " \t\n;"):
             steps.append(parse_step(piece, default))
     if not steps:
         raise InputError("no steps given: e.g. robocalc chain 'rot(z,90)' 'trans(4,-3,7)'")
@@ -311,7 +343,7 @@ def looks_like_steps(text: str) -> bool:
 def read_transform(text: str, notes: list[str], default: str = "fixed") -> np.ndarray:
     """A 4x4 from matrix text, JSON, ``I``, or motion steps (composed in time order)."""
     s = read(text).strip()
-    if s.lower() in ("i", "eye", "identity"):
+    if is_identity(s):
         return np.eye(4)
     if looks_like_steps(s):
         return tf.compose([(p.relative_to, p.matrix) for p in parse_steps([s], default)])[0]
@@ -319,8 +351,14 @@ def read_transform(text: str, notes: list[str], default: str = "fixed") -> np.nd
     return require_transform(M, notes)
 
 
+def is_identity(text: str) -> bool:
+    return text.strip().lower() in ("i", "eye", "identity")
+
+
 def read_matrix(text: str) -> np.ndarray:
     s = read(text).strip()
+    if is_identity(s):
+        return np.eye(4)
     if looks_like_steps(s):
         return tf.compose([(p.relative_to, p.matrix) for p in parse_steps([s])])[0]
     return np.asarray(parsing().parse_matrix(s), float)
@@ -370,6 +408,19 @@ def _exact_of(M):
 
     arr = np.asarray(M, float)
     return sp.Matrix(arr.shape[0], arr.shape[1] if arr.ndim > 1 else 1, [one(x) for x in arr.ravel()])
+
+
+def exact_input(text: str, M):
+    """The exact matrix the user wrote (√3/2 stays √3/2); steps, ``I`` and the floats of a JSON
+    without an ``exact`` field are recognised from the numbers instead (no 8660254037844387/10¹⁶)."""
+    import sympy as sp
+
+    if looks_like_steps(text) or is_identity(text):
+        return _exact_of(M)
+    E = sp.Matrix(parsing().parse_matrix_exact(text))
+    if any(isinstance(e, sp.Rational) and e.q > 10 ** 6 for e in E):
+        return _exact_of(np.array(E.evalf(), dtype=float))
+    return E
 
 
 def _exact_product(steps: list[ParsedStep], start=None):
@@ -598,8 +649,8 @@ def cmd_inverse(
     if raw.shape == (3, 3):
         R = require_rotation(raw, notes)
         r = Result("rotation", R.T.copy(), title=t("tf.inverse") + " = Rᵀ", notes=notes)
-        if options.current.exact and not looks_like_steps(s):
-            r.exact = parsing().parse_matrix_exact(s).T
+        if options.current.exact:
+            r.exact = exact_input(s, raw).T
         emit(r)
         return
     M = require_transform(raw, notes) if not looks_like_steps(s) else raw
@@ -619,7 +670,7 @@ def cmd_inverse(
     if options.current.exact:
         import sympy as sp
 
-        E = (_exact_of(M) if looks_like_steps(s) else sp.Matrix(parsing().parse_matrix_exact(s)))
+        E = exact_input(s, M)
         Re, pe = E[:3, :3], E[:3, 3]
         Ie = sp.eye(4)
         Ie[:3, :3] = Re.T
@@ -674,15 +725,14 @@ def cmd_axis_angle(
         out.notes.append(t("tf.aa_180"))
     elif len(sols) == 2:
         out.notes.append(t("tf.aa_same"))
-    if options.current.exact and not looks_like_steps(s):
-        _exact_axis_angle(s, out)
+    if options.current.exact:
+        _exact_axis_angle(exact_input(s, read_matrix(s)), out)
     emit(out)
 
 
-def _exact_axis_angle(s: str, out: Result) -> None:
+def _exact_axis_angle(E, out: Result) -> None:
     import sympy as sp
 
-    E = sp.Matrix(parsing().parse_matrix_exact(s))
     if E.shape == (4, 4):
         E = E[:3, :3]
     c = sp.nsimplify((E.trace() - 1) / 2)
@@ -691,6 +741,16 @@ def _exact_axis_angle(s: str, out: Result) -> None:
     th = sp.acos(c)
     deg = (lambda e: e) if options.current.rad else (lambda e: sp.simplify(e * 180 / sp.pi))
     if sn == 0:
+        if c == -1 and len(out.value) == 2:
+            # θ = 180°: (R + Rᵀ)/2 + I = 2·k·kᵀ, the column of the largest diagonal entry gives k
+            B = ((E + E.T) / 2 + sp.eye(3)) / 2
+            i = max(range(3), key=lambda j: float(B[j, j]))
+            k = [sp.simplify(B[j, i] / sp.sqrt(B[i, i])) for j in range(3)]
+            num = np.asarray(out.value[0].value[0], dtype=float)
+            if float(np.dot([float(x) for x in k], num)) < 0:
+                k = [-x for x in k]
+            for sub, sign in zip(out.value, (1, -1)):
+                sub.exact = ([sign * x for x in k], deg(sp.pi))
         return
     k = [sp.simplify(x / (2 * sn)) for x in v]
     for sub, sign in zip(out.value, (1, -1)):

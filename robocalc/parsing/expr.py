@@ -107,7 +107,7 @@ def _starts_operand(t: Token) -> bool:
         return True
     if t.kind == "name":
         return t.text.lower() not in UNITS
-    return t.kind == "op" and t.text in ("(", "[")
+    return t.kind == "op" and t.text in ("(", "[", "√")
 
 
 def _ends_operand(t: Token) -> bool:

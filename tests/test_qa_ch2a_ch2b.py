@@ -1,0 +1,87 @@
+"""QA regressions for the commands of §2.1–2.7 (point ... quat), as a student or a script types them.
+
+Expected values are recomputed here with explicit numpy products (tests/reference.py), never the
+book's printed numbers where it errs.
+"""
+
+import math
+
+import numpy as np
+from reference import rotx, roty, rotz, trans
+
+D = math.pi / 180
+
+
+def ok(r):
+    assert r.code == 0, r.err
+    return r.json
+
+
+# ---------------------------------------------------------------- input spellings
+
+def test_sqrt_sign_in_a_space_separated_matrix(cli):
+    # '[1 0 0; 0 √3/2 -1/2 ...]' is how the book prints R(x,30°) (Ex. 2.11); it was a parse error
+    T = "[1 0 0 0; 0 √3/2 -1/2 0; 0 1/2 √3/2 0; 0 0 0 1]"
+    v = ok(cli(f"inverse '{T}' --json"))["value"]
+    assert np.allclose(v, rotx(-30 * D))
+    r = ok(cli(f"inverse '{T}' --exact --json"))
+    assert r["exact"][1][1:3] == ["sqrt(3)/2", "1/2"]
+    v = ok(cli("euler '[1 0 0; 0 √3/2 −√3/2; 0 1/2 √3/2]' --force --json"))
+    assert v["value"]
+
+
+def test_identity_is_read_wherever_a_matrix_is(cli):
+    assert np.allclose(ok(cli("inverse I --json"))["value"], np.eye(4))
+    assert ok(cli("inverse I --exact --json"))["exact"][0] == ["1", "0", "0", "0"]
+    assert ok(cli("frame check I --json"))["meta"]["valid"]
+    sols = ok(cli("axis-angle I --exact --json"))["value"]
+    assert len(sols) == 1 and sols[0]["meta"]["family"]
+
+
+def test_a_product_with_dots_is_the_matrix_product_in_written_order(cli):
+    # the book's product for Ex. 2.10, copied as printed: Trans(5,0,0)·R(y,180°)·R(a,−90°)·Trans(0,0,5)
+    T = trans(5, 0, 0) @ roty(math.pi) @ rotz(-math.pi / 2) @ trans(0, 0, 5)
+    r = ok(cli("chain 'Trans(5,0,0)·R(y,180°)·R(a,−90°)·Trans(0,0,5)' --json"))
+    assert np.allclose(r["value"], T)
+    p = ok(cli("chain 'Trans(5,0,0)·R(y,180°)·R(a,−90°)·Trans(0,0,5)' --apply -3,5,-5 --json"))["value"]
+    assert np.allclose(p, (T @ [-3, 5, -5, 1])[:3])                    # (0, 3, 0)
+    # Ex. 2.7 written as the book's product; '*' works too; and as a --let / inverse value
+    T7 = roty(math.pi / 2) @ rotx(math.pi) @ trans(-4, -2, 0)
+    p = ok(cli("chain 'rot(y,90)*rot(x,180)*trans(-4,-2,0)' --apply 4,2,6 --json"))["value"]
+    assert np.allclose(p, (T7 @ [4, 2, 6, 1])[:3])                     # (−6, 0, 0)
+    v = ok(cli("inverse 'rot(x,30)·trans(1,2,3)' --json"))["value"]
+    assert np.allclose(v, np.linalg.inv(rotx(30 * D) @ trans(1, 2, 3)))
+    # steps in time order are unchanged
+    v = ok(cli("chain 'rot(z,90) trans(4,-3,7)' --json"))["value"]
+    assert np.allclose(v, trans(4, -3, 7) @ rotz(math.pi / 2))
+
+
+def test_a_product_mixed_with_time_order_steps_is_refused(cli):
+    r = cli("chain 'rot(y,90)·rot(x,180) trans(1,2,3)'")
+    assert r.code == 2 and "product" in r.err
+
+
+# ---------------------------------------------------------------- --exact
+
+def test_exact_inverse_of_piped_json_recognises_surds(cli):
+    js = cli("rot x 30 --json").out
+    r = ok(cli("inverse - --exact --json", stdin=js))
+    assert r["exact"][1][1:3] == ["sqrt(3)/2", "1/2"]
+    js3 = cli("rot x 30 --3x3 --json").out
+    r = ok(cli("inverse - --exact --json", stdin=js3))
+    assert r["exact"][2][1:] == ["-1/2", "sqrt(3)/2"]
+
+
+def test_axis_angle_exact_is_shown_in_text_and_at_180(cli):
+    # Ex. 2.6: k = (1/3, −2/3, −2/3), cos θ = 7/25
+    r = cli("axis-angle '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]' --exact")
+    assert r.code == 0 and "k = [1/3, -2/3, -2/3]" in r.out and "acos(7/25)" in r.out
+    # θ = 180° about (0, 1, 1)/√2
+    k = np.array([0, 1, 1]) / math.sqrt(2)
+    R = 2 * np.outer(k, k) - np.eye(3)
+    assert np.allclose(R, [[-1, 0, 0], [0, 0, 1], [0, 1, 0]])
+    r = ok(cli("axis-angle '[-1 0 0; 0 0 1; 0 1 0]' --exact --json"))
+    ex = [s["exact"] for s in r["value"]]
+    assert ex[0] == [["0", "sqrt(2)/2", "sqrt(2)/2"], "180"]
+    assert ex[1] == [["0", "-sqrt(2)/2", "-sqrt(2)/2"], "180"]
+    assert "√2/2" in cli("axis-angle '[-1 0 0; 0 0 1; 0 1 0]' --exact").out
