@@ -230,3 +230,24 @@ def test_a_triple_given_twice_is_not_both_euler_or_rpy_branches(cli, tmp_path):
                                       "2.5": {"b": ["[215, -50, 180]", "[35, 50, 0]"]}})
     assert parts[("ex-2.4", "b")]["hint"] == "missing: ϑ ∈ (−90°, 90°)"
     assert parts[("ex-2.5", "b")]["status"] == "correct"
+
+
+def test_verified_ik_solutions_do_not_count_a_listed_branch_again():
+    """With verify = "fk", a tuple that repeats a listed branch with θ + 360° reaches the target
+    too, and was counted as a further, unlisted solution (full marks with one branch)."""
+    import math
+
+    import numpy as np
+
+    from robocalc.checker import kinds
+    from robocalc.checker.bank import Part
+
+    part = Part(id="a", kind="solution_set", prompt={}, key_spec={"value": 0}, labels=["up", "down"],
+                options={"element": "angles"})
+    key = [np.radians([30.0, 20.0]), np.radians([30.0, -20.0])]
+    reach = lambda q: any(np.allclose(np.cos(q - k), 1) for k in key)      # "FK reaches the target"
+    raw = ["[30, 20]", "[390, 20]"]
+    ctx = kinds.Ctx(part, raw, verify=reach)
+    v = kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
+    assert v.status == "partial" and v.details["matched"] == 1 and "repeats" in v.hint
+    assert math.isclose(v.score, 0.5)

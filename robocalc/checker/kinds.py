@@ -810,7 +810,10 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     if ctx.verify is not None:
         free = sum(1 for j in match if j < 0)
         for i in range(len(s)):
-            if i not in matched and verified < free:
+            # a tuple equal (mod 360°) to a listed or an already verified branch is a repeat
+            if i not in matched and verified < free and not any(adj[i]) and not any(
+                    k in matched and np.shape(s[k]) == np.shape(s[i]) and cmp_joints(s[i], s[k], sub[i]).ok
+                    for k in range(i)):
                 try:
                     if ctx.verify(s[i]):
                         verified += 1
@@ -838,7 +841,8 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     if extra > len(repeated):
         hints.append(i18n.t("chk.set_extra", n=extra - len(repeated)))
     if repeated:    # equal (mod 360°) to a branch already matched: the same solution twice
-        hints.append(i18n.t("chk.set_repeated", items=", ".join(map(str, repeated))))
+        hints.append(i18n.t("chk.set_repeated" if len(repeated) == 1 else "chk.set_repeated_n",
+                            items=", ".join(map(str, repeated))))
     details = {"metric": "matched / max(n_key, n_given)", "error": 1 - score, "threshold": 0.0,
                "near_miss": False, "matched": n_ok, "expected": len(t), "given": len(s),
                "missing": names, "extra": extra}
@@ -1218,6 +1222,8 @@ i18n.register({
     "chk.set_missing": {"en": "missing: {names}", "mk": "недостасува: {names}"},
     "chk.set_extra": {"en": "{n} given solution(s) match no branch", "mk": "{n} дадени решенија не одговараат на ниедна гранка"},
     "chk.set_repeated": {"en": "solution {items} repeats a branch already given", "mk": "решението {items} повторува веќе дадена гранка"},
+    "chk.set_repeated_n": {"en": "solutions {items} repeat branches already given",
+                           "mk": "решенијата {items} повторуваат веќе дадени гранки"},
     "chk.set_item": {"en": "solution {i}", "mk": "решение {i}"},
     "chk.sym_matrix_form": {"en": "a matrix of expressions: [c1 -s1; s1 c1] or an array of rows of strings",
                             "mk": "матрица од изрази: [c1 -s1; s1 c1] или низа редици од текстови"},
