@@ -251,3 +251,13 @@ def test_verified_ik_solutions_do_not_count_a_listed_branch_again():
     v = kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
     assert v.status == "partial" and v.details["matched"] == 1 and "repeats" in v.hint
     assert math.isclose(v.score, 0.5)
+
+
+def test_counts_of_solutions_agree_in_number(cli, tmp_path):
+    """"1 дадени решенија не одговараат" / "листа од 2 решение(ија)": the counts now agree."""
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35, 50, 0]", "[1, 2, 3]"]}}, "--lang mk")
+    assert "1 дадено решение не одговара на ниедна гранка" in parts[("ex-2.4", "b")]["hint"]
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35, 50, 0]", "[1, 2, 3]", "[3, 2, 1]"]}})
+    assert "2 given solutions match no branch" in parts[("ex-2.4", "b")]["hint"]
+    r = cli("exercise template 2.4 example-2.26 --lang mk")
+    assert "листа од 2 решенија, секое" in r.out and "листа од едно решение," in r.out and "(ија)" not in r.out

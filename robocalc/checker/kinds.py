@@ -839,7 +839,8 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
         hints.append(i18n.t("chk.set_missing", names=", ".join(names)))
     repeated = [i + 1 for i in range(len(s)) if i not in matched and (dup[i] or any(adj[i]))]
     if extra > len(repeated):
-        hints.append(i18n.t("chk.set_extra", n=extra - len(repeated)))
+        n_extra = extra - len(repeated)
+        hints.append(i18n.t("chk.set_extra" if n_extra > 1 else "chk.set_extra_1", n=n_extra))
     if repeated:    # equal (mod 360°) to a branch already matched: the same solution twice
         hints.append(i18n.t("chk.set_repeated" if len(repeated) == 1 else "chk.set_repeated_n",
                             items=", ".join(map(str, repeated))))
@@ -1220,7 +1221,8 @@ i18n.register({
     "chk.set_line": {"en": "{ok} of {n} solutions matched ({got} given)",
                      "mk": "{ok} од {n} решенија се совпаѓаат (дадени {got})"},
     "chk.set_missing": {"en": "missing: {names}", "mk": "недостасува: {names}"},
-    "chk.set_extra": {"en": "{n} given solution(s) match no branch", "mk": "{n} дадени решенија не одговараат на ниедна гранка"},
+    "chk.set_extra": {"en": "{n} given solutions match no branch", "mk": "{n} дадени решенија не одговараат на ниедна гранка"},
+    "chk.set_extra_1": {"en": "{n} given solution matches no branch", "mk": "{n} дадено решение не одговара на ниедна гранка"},
     "chk.set_repeated": {"en": "solution {items} repeats a branch already given", "mk": "решението {items} повторува веќе дадена гранка"},
     "chk.set_repeated_n": {"en": "solutions {items} repeat branches already given",
                            "mk": "решенијата {items} повторуваат веќе дадени гранки"},

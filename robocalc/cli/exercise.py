@@ -59,7 +59,8 @@ i18n.register({
     "exr.fmt.quaternion": {"en": "a quaternion, scalar first, e.g. [0.7071, 0, 0, 0.7071]",
                            "mk": "кватернион, скаларот прв, на пр. [0.7071, 0, 0, 0.7071]"},
     "exr.fmt.axis_angle": {"en": "axis and angle, e.g. \"[0, 0, 1], 90\"", "mk": "оска и агол, на пр. \"[0, 0, 1], 90\""},
-    "exr.fmt.solution_set": {"en": "a list of {n} solution(s), each {el}", "mk": "листа од {n} решение(ија), секое {el}"},
+    "exr.fmt.solution_set": {"en": "a list of {n} solutions, each {el}", "mk": "листа од {n} решенија, секое {el}"},
+    "exr.fmt.solution_set_1": {"en": "a list of one solution, {el}", "mk": "листа од едно решение, {el}"},
     "exr.fmt.polynomial": {"en": "coefficients, highest power first, e.g. [1, 0, -3]",
                            "mk": "коефициенти, од највисокиот степен, на пр. [1, 0, -3]"},
     "exr.fmt.choice": {"en": "one of: {choices}", "mk": "едно од: {choices}"},
@@ -135,7 +136,8 @@ def how_to_write(part) -> str:
         el = o.get("element", "vector")
         el_part = type(part)(id=part.id, kind=el, prompt=part.prompt, key_spec=part.key_spec,
                              options={k: v for k, v in o.items() if k != "element"})
-        return t("exr.fmt.solution_set", n=len(part.labels) or "?", el=how_to_write(el_part))
+        return t("exr.fmt.solution_set_1" if len(part.labels) == 1 else "exr.fmt.solution_set",
+                 n=len(part.labels) or "?", el=how_to_write(el_part))
     if kind == "vector" and o.get("joint_types"):
         return t("exr.fmt.joints", jt=", ".join(o["joint_types"]))
     if kind in ("rotation", "transform", "matrix"):
