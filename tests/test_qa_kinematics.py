@@ -307,3 +307,16 @@ def test_exercise_2_6_as_point_and_heading(cli):
     # a heading that the point cannot have is still no solution, and says why
     r = cli("ik planar-2r --xy 1.2,0.5 --phi 57.3")
     assert r.code == 4 and "heading" in r.err
+
+
+# ---------------------------------------------------------------- fk --exact
+
+@pytest.mark.parametrize("qtext", ["0.5rad,45,60", "'180^0,45°,pi/3'", "30deg,0.25*pi,60"])
+def test_fk_exact_reads_each_joint_value_with_its_unit(cli, qtext):
+    import sympy
+
+    r = cli(f"fk rrr {qtext} --exact --json")
+    assert r.code == 0, r.err
+    num = np.array(r.json["value"])
+    ex = np.array([[float(sympy.sympify(e.replace("√", "sqrt"))) for e in row] for row in r.json["exact"]])
+    assert np.allclose(ex, num, atol=1e-12), (ex, num)

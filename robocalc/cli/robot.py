@@ -286,15 +286,24 @@ def _exact_fk(robot, qtext: str):
 
     from robocalc.core import symbolic
 
+    rad = options.current.rad
     try:
-        m = _parsing().parse_matrix_exact(_parsing().read_input(qtext))
+        s = _parsing().read_input(qtext)
+        if s.lstrip().startswith("{"):
+            vals = list(_parsing().parse_matrix_exact(s))
+            q = [v * sympy.pi / 180 if (j.revolute and not rad and not v.has(sympy.pi)) else v
+                 for v, j in zip(vals, robot.joints)]
+        else:
+            # each entry read as the numeric path reads it: 0.5rad, 30°, 180^0, pi/6 keep their units
+            from robocalc.parsing.expr import parse_rows
+            from robocalc.parsing.values import _angle, _as_vector, _exact, _grid
+
+            nodes = _as_vector(_grid(parse_rows(s, angle=True)))
+            q = [_angle(x, rad, True) if j.revolute else _exact(x) for x, j in zip(nodes, robot.joints)]
     except Exception:  # noqa: BLE001 - --exact is best effort; the numeric answer stands
         return None
-    vals = list(m)
-    if len(vals) != robot.n:
+    if len(q) != robot.n:
         return None
-    q = [v * sympy.pi / 180 if (j.revolute and not options.current.rad and not v.has(sympy.pi)) else v
-         for v, j in zip(vals, robot.joints)]
     return symbolic.exact_fk(robot, q)
 
 
