@@ -36,6 +36,10 @@ i18n.register({
               "mk": "левоориентиран (det = −1): ги задоволува (2.20) но не е координатен систем"},
     "fr.hidden": {"en": "{n} left-handed completion(s) (det −1) left out; --left-handed lists them",
                   "mk": "{n} левоориентирани дополнувања (det −1) се изоставени; --left-handed ги прикажува"},
+    "fr.complete_rounded": {"en": "the given entries are rounded: the frame conditions (2.20) hold only to "
+                                  "the rounding ({e:g}), an unknown within it of 0 is 0",
+                            "mk": "дадените елементи се заокружени: условите (2.20) важат само до "
+                                  "заокружувањето ({e:g}), непознат елемент толку близу до 0 е 0"},
     "fr.solve": {"en": "{x} = {formula}", "mk": "{x} = {formula}"},
     "fr.residual": {"en": "check: the equation holds to {e:.2g}", "mk": "проверка: равенката важи до {e:.2g}"},
 })
@@ -122,16 +126,22 @@ def cmd_complete(
     """
     from robocalc.core.frames import complete_frame
 
+    from robocalc.errors import NoSolutionError
+
     M = parse_partial_matrix(T)
     unknown = np.isnan(M)
-    sols = complete_frame(M, include_left_handed=True)
+    notes: list[str] = []
+    try:
+        sols = complete_frame(M, include_left_handed=True)
+    except NoSolutionError:
+        # the book's rounded entries (0.866, 0.707) satisfy (2.20) only to the rounding
+        sols = complete_frame(M, tol=ROUNDED_TOL, include_left_handed=True, rounded=True)
+        notes.append(t("fr.complete_rounded", e=ROUNDED_TOL))
     shown = [c for c in sols if c.right_handed or left_handed]
     hidden = len(sols) - len(shown)
-    out = Result("solutions", [], title=t("fr.complete"),
+    out = Result("solutions", [], title=t("fr.complete"), notes=notes,
                  meta={"unknowns": [[int(i), int(j)] for i, j in zip(*np.nonzero(unknown))]})
     if not shown:
-        from robocalc.errors import NoSolutionError
-
         raise NoSolutionError("only left-handed completions exist (det −1); --left-handed shows them")
     for c in shown:
         sub = Result("transform" if c.matrix.shape == (4, 4) else "rotation", c.matrix,

@@ -92,8 +92,11 @@ def _fill(R, cells, values):
     return R
 
 
-def _branches(R, tol):
-    """One deduction step on R (NaN = unknown): a list of candidate matrices, or None if stuck."""
+def _branches(R, tol, rtol):
+    """One deduction step on R (NaN = unknown): a list of candidate matrices, or None if stuck.
+
+    A radicand below ``-tol`` has no root; one up to ``rtol`` is a double root (0).
+    """
     lines = _lines(R)
     cols, rows = lines[:3], lines[3:]
     # 1. two complete columns (rows) fix the third up to sign: ±(u × v) (right-/left-handed)
@@ -125,8 +128,10 @@ def _branches(R, tol):
             rest = 1.0 - sum(R[ij] ** 2 for ij in ln if ij != u[0])
             if rest < -tol:
                 return []
-            x = np.sqrt(max(rest, 0.0))
-            return [_fill(R, u, [x])] if x <= tol else [_fill(R, u, [x]), _fill(R, u, [-x])]
+            if rest <= rtol:          # a double root: 0 (within the rounding of the entries)
+                return [_fill(R, u, [0.0])]
+            x = np.sqrt(rest)
+            return [_fill(R, u, [x]), _fill(R, u, [-x])]
     # 4. two unknowns on a line orthogonal to a complete parallel line: line ∩ circle
     for group in (cols, rows):
         full = [ln for ln in group if not _unknown(R, ln)]
@@ -147,17 +152,22 @@ def _branches(R, tol):
             h2 = rr - b * b / nn
             if h2 < -tol:
                 return []
-            h = np.sqrt(max(h2, 0.0) / nn)
+            if max(h2, 0.0) / nn <= rtol:   # the line touches the circle: one point
+                return [_fill(R, u, (x0, y0))]
+            h = np.sqrt(h2 / nn)
             pts = [(x0 - a2 * h, y0 + a1 * h), (x0 + a2 * h, y0 - a1 * h)]
-            return [_fill(R, u, pt) for pt in (pts[:1] if h <= tol else pts)]
+            return [_fill(R, u, pt) for pt in pts]
     return None
 
 
-def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False) -> list[Completion]:
+def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False,
+                   rounded: bool = False) -> list[Completion]:
     """All orthonormal completions of a frame whose unknown entries are NaN, Example 2.3.
 
     Solves (2.20) for the unknowns of the rotation part; right-handed (det +1) ones first,
-    left-handed ones (det −1, not frames) only with ``include_left_handed``.
+    left-handed ones (det −1, not frames) only with ``include_left_handed``. ``rounded``: the
+    known entries are rounded (0.866 for √3/2), so an unknown whose square is within ``tol`` of 0
+    is 0, and the conditions hold to ``10·tol``.
     """
     T = np.asarray(T, dtype=float)
     if T.shape not in ((4, 4), (3, 3)):
@@ -173,6 +183,12 @@ def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False) -> l
         elif np.max(np.abs(last - [0, 0, 0, 1])) > tol:
             raise InvalidValueError(f"the last row of a frame is [0 0 0 1], got {last.tolist()}")
     R0 = full[:3, :3].copy()
+    big = np.abs(np.nan_to_num(R0)) > 1 + tol
+    if big.any():
+        i, j = (int(x) for x in np.argwhere(big)[0])
+        raise NoSolutionError(f"entry ({i + 1},{j + 1}) = {R0[i, j]:g}: every entry of a rotation part lies "
+                              "in [−1, 1] (its columns are unit vectors)")
+    rtol = tol if rounded else tol * tol
     stack, done, guard = [R0], [], 0
     while stack:
         guard += 1
@@ -182,7 +198,7 @@ def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False) -> l
         if not np.isnan(R).any():
             done.append(R)
             continue
-        nxt = _branches(R, tol)
+        nxt = _branches(R, tol, rtol)
         if nxt is None:
             n = int(np.isnan(R).sum())
             raise SingularError(f"too few known entries: {n} unknown(s) remain with a continuum of "
@@ -194,7 +210,7 @@ def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False) -> l
         err = np.linalg.norm(R.T @ R - np.eye(3))
         if err > max(tol, 1e-9) * 10 or np.max(np.abs(R[known] - R0[known]), initial=0) > tol * 10:
             continue
-        if any(np.allclose(R, c.matrix[:3, :3], atol=1e-9) for c in out):
+        if any(np.allclose(R, c.matrix[:3, :3], atol=10 * tol if rounded else 1e-9) for c in out):
             continue
         M = full.copy()
         M[:3, :3] = R + 0.0   # no -0.0 in the output
