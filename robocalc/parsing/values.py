@@ -81,6 +81,10 @@ def _json_obj(text: str) -> dict | None:
     if not isinstance(obj, dict) or "value" not in obj:
         raise InputError('a JSON object needs a "value" (as printed by robocalc --json)')
     kind = obj.get("kind")
+    if kind == "solutions" and isinstance(obj["value"], list) and len(obj["value"]) == 1 \
+            and isinstance(obj["value"][0], dict) and "value" in obj["value"][0]:
+        obj = obj["value"][0]            # a single solution (e.g. at gimbal lock) is the value
+        kind = obj.get("kind")
     if kind == "solutions":
         n = len(obj["value"]) if isinstance(obj["value"], list) else "several"
         raise InputError(f'this JSON holds {n} solutions: pick one and pass its "value"')
