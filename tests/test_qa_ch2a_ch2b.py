@@ -7,7 +7,7 @@ book's printed numbers where it errs.
 import math
 
 import numpy as np
-from reference import rotx, roty, rotz, trans
+from reference import Rz, rotx, roty, rotz, trans
 
 D = math.pi / 180
 
@@ -82,6 +82,85 @@ def test_axis_angle_exact_is_shown_in_text_and_at_180(cli):
     assert np.allclose(R, [[-1, 0, 0], [0, 0, 1], [0, 1, 0]])
     r = ok(cli("axis-angle '[-1 0 0; 0 0 1; 0 1 0]' --exact --json"))
     ex = [s["exact"] for s in r["value"]]
-    assert ex[0] == [["0", "sqrt(2)/2", "sqrt(2)/2"], "180"]
-    assert ex[1] == [["0", "-sqrt(2)/2", "-sqrt(2)/2"], "180"]
+    assert ex[0] == [["0", "sqrt(2)/2", "sqrt(2)/2"], "pi"]
+    assert ex[1] == [["0", "-sqrt(2)/2", "-sqrt(2)/2"], "pi"]
     assert "√2/2" in cli("axis-angle '[-1 0 0; 0 0 1; 0 1 0]' --exact").out
+
+
+def test_exact_angles_are_radian_expressions_shown_after_the_degrees(cli):
+    # Ex. 2.16: γ = atan(2), β = atan(√80/5); read back, an expression with atan/pi is radians
+    r = ok(cli("coords spherical --inverse 4,8,5 --exact --json"))
+    g = r["value"][0]["value"]["gamma"]
+    assert g["exact"] == "atan(2)" and math.isclose(g["value"], math.degrees(math.atan(2)))
+    assert r["value"][1]["value"]["gamma"]["exact"] == "atan(2) + pi"
+    out = cli("coords spherical --inverse 4,8,5 --exact").out
+    assert "γ = 63.4349° (atan(2))" in out
+    out = cli("euler '[sqrt(3)/2 -1/2 0; 1/2 sqrt(3)/2 0; 0 0 1]' --exact").out
+    assert "ψ = 30° (π/6)" in out and "pi/6" not in out
+    sols = ok(cli("axis-angle '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]' --exact --json"))["value"]
+    assert sols[0]["exact"][1] == "acos(7/25)"
+    assert math.isclose(math.cos(math.radians(sols[0]["value"]["angle"])), 7 / 25)
+
+
+# ---------------------------------------------------------------- output and --lang mk
+
+def test_cylindrical_negative_r_branch_is_listed_not_rejected(cli):
+    r = ok(cli("coords cylindrical --inverse 4,8,5 --negative-r --json"))
+    assert len(r["value"]) == 2 and not any("rejected" in n for n in r["notes"])
+    neg = r["value"][1]["value"]
+    a = math.radians(neg["alpha"]["value"])
+    assert np.allclose([neg["r"]["value"] * math.cos(a), neg["r"]["value"] * math.sin(a)], [4, 8])
+    assert any("rejected" in n for n in ok(cli("coords cylindrical --inverse 4,8,5 --json"))["notes"])
+
+
+def test_macedonian_identity_note_and_step_table_headers(cli):
+    out = cli("quat to-axis-angle 1,0,0,0 --lang mk").out
+    assert "every axis" not in out and "секоја оска" in out
+    out = cli("convert quat axis-angle 1,0,0,0 --lang mk").out
+    assert "every axis" not in out and "секоја оска" in out
+    out = cli("rpy '[0 -1 0; 1 0 0; 0 0 1]' --steps --lang mk").out
+    assert "агол" in out and "формула" in out and "вредност" in out and "formula" not in out
+    r = ok(cli("rpy '[0 -1 0; 1 0 0; 0 0 1]' --steps --lang mk --json"))
+    assert r["steps"][0]["meta"]["columns"] == ["angle", "formula", "y", "x", "value"]   # JSON keys stay
+
+
+# ---------------------------------------------------------------- pipes
+
+def test_a_single_solution_pipes_into_the_next_command(cli):
+    # gimbal lock: one ZYZ answer, (0, 0, 90°) for R(z,90°)
+    js = cli("euler '[0 -1 0; 1 0 0; 0 0 1]' --json").out
+    assert np.allclose(ok(cli("convert euler matrix - --json", stdin=js))["value"], Rz(math.pi / 2))
+    js = cli("coords cylindrical --inverse 4,8,5 --json").out   # a record: still not one value
+    assert cli("coords cylindrical -", stdin=js).code == 2
+    js = cli("euler '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]' --json").out
+    r = cli("convert euler matrix -", stdin=js)
+    assert r.code == 2 and "2 solutions" in r.err
+
+
+# ---------------------------------------------------------------- frame complete (Ex. 2.3)
+
+def test_frame_complete_with_the_books_rounded_entries(cli):
+    # 0.866 for √3/2: (2.20) holds only to the rounding, the completion is still found
+    r = ok(cli("frame complete '[0.866 0 ? 7; 0.5 ? ? 4; ? 1 0 9; 0 0 0 1]' --json"))
+    assert len(r["value"]) == 1 and any("rounded" in n for n in r["notes"])
+    M = np.array(r["value"][0]["value"])
+    n = np.array([0.866, 0.5, 0.0])
+    o = np.array([0.0, 0.0, 1.0])
+    assert np.allclose(M[:3, 0], n) and np.allclose(M[:3, 1], o)
+    assert np.allclose(M[:3, 2], np.cross(n, o), atol=1e-3)          # a = n × o, right-handed
+    r = ok(cli("frame complete '[0.707 ? 0; 0.707 ? 0; 0 ? 1]' --json"))
+    assert np.allclose(r["value"][0]["value"], [[0.707, -0.707, 0], [0.707, 0.707, 0], [0, 0, 1]], atol=1e-3)
+    # the book's exact data still gives the 2 right-handed frames without a note
+    r = ok(cli("frame complete '[? 0 ? 7; 1/2 ? ? 4; ? 1 0 9; 0 0 0 1]' --json"))
+    assert len(r["value"]) == 2 and not r["notes"][:-1]
+
+
+def test_frame_complete_entry_outside_unit_range_is_no_solution(cli):
+    r = cli("frame complete '[2 ? ?; ? ? ?; ? ? ?]'")
+    assert r.code == 4 and "[−1, 1]" in r.err
+
+
+def test_w_with_a_homogeneous_point_is_refused(cli):
+    assert cli("apply 'trans(1,2,3)' 2,2,2,2 --w 5").code == 2
+    assert cli("chain 'trans(1,2,3)' --apply 2,2,2,2 --w 5").code == 2
+    assert np.allclose(ok(cli("apply 'trans(1,2,3)' 2,2,2,2 --json"))["value"], [2, 3, 4])

@@ -140,7 +140,7 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
             T = C.forward(system, s.values, **kw)
             b.meta["position_matrix"] = T
             out.value.append(b)
-            if "rejected" in s.meta:
+            if "rejected" in s.meta and not extra:   # with --negative-r it is listed, not rejected
                 rj = s.meta["rejected"]
                 out.notes.append(t("co.rejected", a=fmt_deg(rj[1]), q=fmt(p[1] / p[0]) if p[0] else "∞",
                                    r=fmt(rj[0])))
@@ -204,7 +204,7 @@ def _exact_inverse(system, text, out, sols):
             px, py, pz = [parsing().parse_scalar(x, exact=True) for x in values_from([s], 3, "a point")]
     except Exception:   # exact forms are best effort; the numbers stand
         return
-    deg = (lambda e: e) if options.current.rad else (lambda e: sp.simplify(e * 180 / sp.pi))
+    deg = sp.simplify   # exact angles are radian expressions, as the parser reads them back
     rho = sp.sqrt(px ** 2 + py ** 2)
     if system == "cylindrical":
         ex = [{"r": sp.simplify(rho), "alpha": deg(sp.atan2(py, px)), "l": pz}]

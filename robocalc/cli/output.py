@@ -228,7 +228,12 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
     elif r.kind in ANGLE_KINDS:
         vals = np.atleast_1d(np.asarray(r.value, dtype=float))
         labels = r.labels or [f"θ{i + 1}" for i in range(len(vals))]
-        body = ", ".join(f"{lab} = {fmt_angle(v)}" for lab, v in zip(labels, vals))
+        texts = [fmt_angle(v) for v in vals]
+        if options.current.exact and r.exact is not None:
+            # the exact angle (a radian expression: π/6, atan(2)) after the number, unless it is 0
+            ex = list(r.exact) if isinstance(r.exact, (list, tuple)) else [r.exact]
+            texts = [f"{tx} ({_exact_entry(e)})" if str(e) != "0" else tx for tx, e in zip(texts, ex)]
+        body = ", ".join(f"{lab} = {tx}" for lab, tx in zip(labels, texts))
         single = len(vals) == 1 and r.labels and r.labels[0] == title
         out.append((f"{title}: {body}" if title and not single else body, ""))
     elif r.kind == "axis_angle":
@@ -271,8 +276,9 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
         rows = r.value
         tbl = Table(title=title or None)
         cols = list(r.meta.get("columns") or (rows[0].keys() if rows else []))
+        headers = r.meta.get("headers") or {}   # display names (translated); the keys stay stable
         for c in cols:
-            tbl.add_column(str(c))
+            tbl.add_column(str(headers.get(c, c)))
         for row in rows:
             tbl.add_row(*[v if isinstance(v, str) else fmt(v) for v in (row.get(c, "") for c in cols)])
         out.append(tbl)

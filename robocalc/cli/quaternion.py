@@ -49,6 +49,10 @@ i18n.register({
     "q.from_euler": {"en": "quaternion of the angles (via the matrix), w ≥ 0",
                      "mk": "кватернион на аглите (преку матрицата), w ≥ 0"},
     "q.vector": {"en": "vector", "mk": "вектор"},
+    # the core's family sentence (robocalc.core.quaternion.to_axis_angle), shown through tl()
+    "label:θ = 0 (identity): every axis k gives it; k = z shown":
+        {"en": "θ = 0 (identity): every axis k gives it; k = z shown",
+         "mk": "θ = 0 (единична ротација): секоја оска k ја дава; прикажана е k = z"},
 })
 
 quat_app = typer.Typer(name="quat", help="Unit quaternions, scalar first [w, x, y, z] (§2.7.2.3): "
@@ -219,15 +223,16 @@ def q_to_axis_angle(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'.")) 
 
     Example:  robocalc quat to-axis-angle 0.7071,0,0,0.7071
     """
+    from robocalc.cli.transform import tl
     from robocalc.core import quaternion as Q
 
     notes: list[str] = []
     qn = _unit(_read_q(q), notes)
     subs = []
     for s in Q.to_axis_angle(qn):
-        sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=s.label)
+        sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=tl(s.label))
         if s.family:
-            sub.notes.append(s.family)
+            sub.notes.append(tl(s.family))
             sub.meta = {"family": s.family, "free": list(s.free)}
         subs.append(sub)
     emit(Result("solutions", subs, title=i18n.t("q.to_axis_angle"), notes=notes))

@@ -70,6 +70,9 @@ i18n.register({
     "rot.steps.gimbal": {"en": "gimbal lock: R·R{axis}({locked})ᵀ = R{first}({combo})",
                          "mk": "сингуларитет: R·R{axis}({locked})ᵀ = R{first}({combo})"},
     "rot.exact": {"en": "exact", "mk": "точно"},
+    "rot.col.angle": {"en": "angle", "mk": "агол"},
+    "rot.col.formula": {"en": "formula", "mk": "формула"},
+    "rot.col.value": {"en": "value", "mk": "вредност"},
     "rot.exact_none": {"en": "no exact form: the matrix is not exactly a rotation",
                        "mk": "нема точна форма: матрицата не е точно ротациска"},
     "rot.matrix": {"en": "rotation matrix R", "mk": "ротациска матрица R"},
@@ -224,9 +227,7 @@ def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, note
             _steps_for_branch(out, R, seq, axes, s, names)
         sub = Result("angles", s.values, title=title, labels=labels, notes=sub_notes, meta=meta)
         if exact is not None and _agrees(exact[n], s.values):
-            sub.exact = exact[n]
-            sub.notes.append(f"{i18n.t('rot.exact')}: " + ", ".join(
-                f"{nm} = {e}" for nm, e in zip(names, exact[n])))
+            sub.exact = exact[n]   # shown after each angle: φ = 30° (π/6)
         out.value.append(sub)
     return out
 
@@ -249,7 +250,9 @@ def _steps_for_branch(out: Result, R, seq: str, axes: str, s, names) -> None:
                      "value": _display(a)})
     notes = [i18n.t("rot.steps.differs", d=fmt_angle(worst))] if worst > 1e-9 else []
     out.step(f"{i18n.t('rot.steps.branch', label=s.label)} — {how}", "table", rows, notes=notes,
-             meta={"columns": ["angle", "formula", "y", "x", "value"], "unit": "rad" if options.current.rad else "deg"})
+             meta={"columns": ["angle", "formula", "y", "x", "value"], "unit": "rad" if options.current.rad else "deg",
+                   "headers": {"angle": i18n.t("rot.col.angle"), "formula": i18n.t("rot.col.formula"),
+                               "value": i18n.t("rot.col.value") + (" (rad)" if options.current.rad else " (°)")}})
 
 
 def _agrees(exact_values, values) -> bool:
@@ -450,9 +453,11 @@ def cmd_convert(
         sols = axis_angle_from_matrix(R, tol=1e-9, force=True)
         subs = []
         for s in sols:
-            sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=s.label)
+            from robocalc.cli.transform import tl
+
+            sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=tl(s.label))
             if s.family:
-                sub.notes.append(s.family)
+                sub.notes.append(tl(s.family))
                 sub.meta = {"family": s.family, "free": list(s.free)}
             subs.append(sub)
         res = Result("solutions", subs, title=i18n.t("rot.axis_angle"), notes=notes)

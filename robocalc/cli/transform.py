@@ -595,6 +595,7 @@ def cmd_chain(
         emit(r)
         return
     pv = vector(apply_to)
+    _check_w(pv, w)
     wv = 1.0 if w is None else float(scalar(w))
     steps_out.append(Result("transform", T, title=product))
     h = tf.apply(T, pv, w=wv)
@@ -613,6 +614,12 @@ def cmd_chain(
     emit(r)
 
 
+def _check_w(pv: np.ndarray, w: str | None) -> None:
+    if w is not None and pv.size == 4:
+        raise InputError("--w goes with a 3-coordinate point; a point of 4 entries is already homogeneous "
+                         "(its last entry is w)")
+
+
 def cmd_apply(
     T: str = typer.Argument(..., help="The transform: a 4x4 (or 3x3) matrix, JSON, or steps 'rot(y,90)'."),
     p: List[str] = typer.Argument(..., metavar="POINT", help="The point: 3,1,5 (or 4 homogeneous entries)."),
@@ -625,6 +632,7 @@ def cmd_apply(
     notes: list[str] = []
     M = read_transform(T, notes)
     pv = vector(p[0]) if len(p) == 1 else np.array([float(scalar(x)) for x in p])
+    _check_w(pv, w)
     wv = 1.0 if w is None else float(scalar(w))
     h = tf.apply(M, pv, w=wv)
     r = Result("point", tf.dehomogenise(h), title="T·P", notes=notes, meta={"homogeneous": h})
@@ -739,7 +747,9 @@ def _exact_axis_angle(E, out: Result) -> None:
     v = sp.Matrix([E[2, 1] - E[1, 2], E[0, 2] - E[2, 0], E[1, 0] - E[0, 1]])
     sn = sp.sqrt(sp.nsimplify(1 - c ** 2))
     th = sp.acos(c)
-    deg = (lambda e: e) if options.current.rad else (lambda e: sp.simplify(e * 180 / sp.pi))
+    # exact angles stay radian expressions (acos(7/25), pi) in either unit: read back, an
+    # expression with pi or acos is radians (the parser's rule), so 180*acos(7/25)/pi would not be
+    deg = sp.simplify
     if sn == 0:
         if c == -1 and len(out.value) == 2:
             # θ = 180°: (R + Rᵀ)/2 + I = 2·k·kᵀ, the column of the largest diagonal entry gives k
