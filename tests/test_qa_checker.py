@@ -261,3 +261,17 @@ def test_counts_of_solutions_agree_in_number(cli, tmp_path):
     assert "2 given solutions match no branch" in parts[("ex-2.4", "b")]["hint"]
     r = cli("exercise template 2.4 example-2.26 --lang mk")
     assert "листа од 2 решенија, секое" in r.out and "листа од едно решение," in r.out and "(ија)" not in r.out
+
+
+def test_axis_angle_forms_and_the_format_message(cli, tmp_path):
+    """The format message showed doubled braces ("{{ axis = ... }}"); k/θ names and a pair
+    [axis, angle] are read too."""
+    _, parts = _check(cli, tmp_path, {"example-2.6": {"a": {"x": "1"}}})
+    msg = parts[("example-2.6", "a")]["message"]
+    assert parts[("example-2.6", "a")]["status"] == "invalid" and "{ axis" in msg and "{{" not in msg
+    for a in (["[1/3, -2/3, -2/3]", "73.74"], {"k": "[1/3, -2/3, -2/3]", "theta": "73.74"},
+              {"l": [0.333, -0.667, -0.667], "angle": 73.7}):
+        _, parts = _check(cli, tmp_path, {"example-2.6": {"a": a}})
+        assert parts[("example-2.6", "a")]["status"] == "correct", (a, parts)
+    _, parts = _check(cli, tmp_path, {"example-2.6": {"a": {"k": "[1/3, -2/3, -2/3]", "theta": "1.287"}}})
+    assert parts[("example-2.6", "a")]["code"] == "unit.radians"

@@ -289,11 +289,14 @@ def _parse_joints(raw: Any, ctx: Ctx) -> np.ndarray:
 def _parse_axis_angle(raw: Any, ctx: Ctx):
     p = _parsing()
     rad = _unit(ctx) == "rad"
+    if isinstance(raw, (list, tuple)) and len(raw) == 2 and not isinstance(raw[1], (list, tuple)):
+        raw = {"axis": raw[0], "angle": raw[1]}            # ["[1/3, -2/3, -2/3]", "73.74"]
     if isinstance(raw, dict):
-        if "axis" not in raw or "angle" not in raw:
+        ax = next((raw[n] for n in ("axis", "k", "l") if n in raw), None)
+        ang_raw = next((raw[n] for n in ("angle", "theta", "θ") if n in raw), None)
+        if ax is None or ang_raw is None:
             raise AnswerError(i18n.t("chk.axis_angle_form"))
-        k = p.parse_vector(_text(raw["axis"]))
-        ang_raw = raw["angle"]
+        k = p.parse_vector(_arg(ax))
     elif isinstance(raw, str):
         k, theta = p.parse_axis_angle(_text(raw), rad=rad)
         k = np.asarray(_finite(k), dtype=float).ravel()
@@ -696,7 +699,9 @@ def cmp_axis_angle(s, t, ctx: Ctx) -> Verdict:
     if n > 1e-9 and abs(n - 1) > 1e-2:
         v.hint = i18n.t("chk.not_unit_k", n=num(n))
     if isinstance(ctx.raw, dict):
-        ang_raw = ctx.raw.get("angle")
+        ang_raw = next((ctx.raw[n] for n in ("angle", "theta", "θ") if n in ctx.raw), None)
+    elif isinstance(ctx.raw, (list, tuple)) and len(ctx.raw) == 2:
+        ang_raw = ctx.raw[1]
     else:
         ang_raw = ctx.raw[ctx.raw.rfind("]") + 1:] if isinstance(ctx.raw, str) else None
     if not v.ok and ang_raw is not None and not has_unit(ang_raw):
@@ -1179,8 +1184,8 @@ i18n.register({
     "chk.too_many": {"en": "too many entries ({n}, at most {max})", "mk": "премногу елементи ({n}, најмногу {max})"},
     "chk.not_integer": {"en": "{v} is not an integer", "mk": "{v} не е цел број"},
     "chk.yesno": {"en": "answer yes or no (да / не)", "mk": "одговорете да или не (yes / no)"},
-    "chk.axis_angle_form": {"en": "write the axis and the angle: {{ axis = \"[0,0,1]\", angle = \"90deg\" }} or \"[0,0,1], 90deg\"",
-                            "mk": "напишете оска и агол: {{ axis = \"[0,0,1]\", angle = \"90deg\" }} или \"[0,0,1], 90deg\""},
+    "chk.axis_angle_form": {"en": "write the axis and the angle: { axis = \"[0,0,1]\", angle = \"90deg\" } or \"[0,0,1], 90deg\"",
+                            "mk": "напишете оска и агол: { axis = \"[0,0,1]\", angle = \"90deg\" } или \"[0,0,1], 90deg\""},
     "chk.element": {"en": "solution {i}: {msg}", "mk": "решение {i}: {msg}"},
     "chk.unknown_kind": {"en": "unknown answer kind {kind!r}", "mk": "непознат вид одговор {kind!r}"},
     "chk.rounded": {"en": "(correctly rounded to {d} decimals)", "mk": "(точно заокружено на {d} децимали)"},
