@@ -275,3 +275,14 @@ def test_axis_angle_forms_and_the_format_message(cli, tmp_path):
         assert parts[("example-2.6", "a")]["status"] == "correct", (a, parts)
     _, parts = _check(cli, tmp_path, {"example-2.6": {"a": {"k": "[1/3, -2/3, -2/3]", "theta": "1.287"}}})
     assert parts[("example-2.6", "a")]["code"] == "unit.radians"
+
+
+def test_rounding_allowance_is_per_angle_not_a_looser_rotation_tolerance(cli, tmp_path):
+    """Three integer angles may each be off by 0.5°, but one angle 1° off is wrong (a tolerance
+    on the rotation of the sum of the roundings accepted 216 for 215.0)."""
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35.0, 50.0, 0]", "[216, 130, 180]"]},
+                                      "2.5": {"b": ["[35.0, 50.0, 0]", "[215, -50.0, 181]"]}})
+    assert parts[("ex-2.4", "b")]["status"] == "partial"
+    assert parts[("ex-2.5", "b")]["status"] == "partial"
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35.0, 50.0, 0]", "[215, 130, 180]"]}})
+    assert parts[("ex-2.4", "b")]["status"] == "correct"

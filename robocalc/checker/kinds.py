@@ -618,12 +618,21 @@ def cmp_angles(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
         return cmp_joints(s, t, ctx)
     seq, axes = conv
     ang, thr = geodesic(angles_matrix(t, seq, axes), angles_matrix(s, seq, axes)), rot_tol(ctx)
-    halves = rounding_halves(ctx.raw, s.size, int(ctx.opt("min_sig", MIN_SIG))) if _unit(ctx) == "deg" else None
-    if halves is not None and ang > thr:
-        # angles correctly rounded (≥ 3 significant figures): each moves R by at most its rounding
-        thr = max(thr, math.radians(float(halves.sum())))
     v = numeric(ang <= thr * (1 + 1e-12), "∠(R(angles), R_key)", ang, thr, fmt=deg,
                 extra={"convention": f"{seq} {axes}"})
+    halves = rounding_halves(ctx.raw, s.size, int(ctx.opt("min_sig", MIN_SIG))) if _unit(ctx) == "deg" else None
+    if not v.ok and halves is not None:
+        # each angle correctly rounded (≥ 3 significant figures) from one of the two triples of
+        # the key's rotation: (φ, θ, ψ) or (φ + 180°, −θ | 180° − θ, ψ + 180°)
+        t2 = t + np.array([math.pi, 0.0, math.pi])
+        t2[1] = -t[1] if seq[0] == seq[2] else math.pi - t[1]
+        tol = np.maximum(angle_tol(ctx), np.radians(halves))
+        err = min(float(np.max(np.abs(_wrap(s - r)) / tol)) for r in (t, t2))
+        if err <= 1 + 1e-12:
+            v = numeric(True, "∠(R(angles), R_key)", ang, float(np.radians(halves).sum()) or thr, fmt=deg,
+                        extra={"convention": f"{seq} {axes}", "rule": "rounded"})
+            v.message += " " + i18n.t("chk.rounded_angles")
+            return v
     if not v.ok and not has_unit(ctx.raw):
         other = np.degrees(s) if _unit(ctx) == "deg" else np.radians(s)
         if geodesic(angles_matrix(t, seq, axes), angles_matrix(other, seq, axes)) <= thr:
@@ -1189,6 +1198,7 @@ i18n.register({
     "chk.element": {"en": "solution {i}: {msg}", "mk": "решение {i}: {msg}"},
     "chk.unknown_kind": {"en": "unknown answer kind {kind!r}", "mk": "непознат вид одговор {kind!r}"},
     "chk.rounded": {"en": "(correctly rounded to {d} decimals)", "mk": "(точно заокружено на {d} децимали)"},
+    "chk.rounded_angles": {"en": "(each angle correctly rounded)", "mk": "(секој агол точно заокружен)"},
     "chk.more_digits": {"en": "rounded too coarsely: give more decimals", "mk": "премногу грубо заокружено: дајте повеќе децимали"},
     "chk.more_sig": {"en": "give at least {n} significant figures", "mk": "дајте најмалку {n} значајни цифри"},
     "chk.looks_rad": {"en": "this looks like radians: a bare number is read as degrees here (write e.g. 0.5236rad)",
