@@ -320,3 +320,25 @@ def test_fk_exact_reads_each_joint_value_with_its_unit(cli, qtext):
     num = np.array(r.json["value"])
     ex = np.array([[float(sympy.sympify(e.replace("√", "sqrt"))) for e in row] for row in r.json["exact"]])
     assert np.allclose(ex, num, atol=1e-12), (ex, num)
+
+
+def test_dh_name_with_sign_or_offset(cli):
+    # Rot(z, θ1 + 90°)·Rot(x, 90°): cos(θ1 + 90°) = −S1, sin(θ1 + 90°) = C1
+    r = cli("dh 'θ1+90' 0 0 90 --json")
+    assert r.code == 0, r.err
+    assert r.json["value"][:3] == [["-S1", "0", "C1", "0"], ["C1", "0", "S1", "0"], ["0", "1", "0", "0"]]
+    r = cli("dh θ2 -d4 a2 0 --json")
+    assert r.code == 0, r.err
+    assert r.json["value"][2][3] == "-d4"
+    assert cli("dh 'θ1+x' 0 0 0").code == 2
+
+
+def test_symbolic_fk_says_it_includes_the_tool(cli, tmp_path):
+    f = tmp_path / "arm.toml"
+    f.write_text('name = "arm"\ntool = [["roty", 90]]\njoints = [{ type = "R", d = 0, a = "l1", alpha = 0 }]\n',
+                 encoding="utf-8")
+    r = cli(f"fk {f} --symbolic --json")
+    assert r.code == 0, r.err
+    assert any("tool" in n for n in r.json["notes"])
+    # A1·Rot(y,90°): its first column is Rot(z,θ1)·(0, 0, −1) = (0, 0, −1)
+    assert [row[0] for row in r.json["value"]["0T1"]["value"][:3]] == ["0", "0", "-1"]

@@ -323,6 +323,9 @@ def _fk_symbolic(robot, given_names: set[str]) -> None:
     record[key] = _symbolic_result(key, symbolic.book_matrix(T, robot, exact=exact, precision=prec),
                                    symbolic.sympy_matrix_text(T))
     res = Result("record", record, title=t("fk.symbolic", robot=robot.name), meta=_meta(robot))
+    for what, m in (("base", robot.base), ("tool", robot.tool)):
+        if m is not None:     # as in the numeric fk: 0Tn here is base·A1·…·An·tool
+            res.notes.append(t("fk.with_base_tool", what=t(f"fk.{what}")))
     res.meta.pop("params", None)
     if given:
         res.meta["params"] = given
@@ -502,10 +505,21 @@ def _dh_entry(text: str, angle: bool):
     """A name (θ2, l2) stays a name; anything else goes through the safe parser."""
     from robocalc.core.robot import _is_number_word
 
+    import re
+
     s = text.strip()
     if s.isidentifier() and not _is_number_word(s):
         return s
     p = _parsing()
+    # a signed name and/or a name with an offset: -d4, θ1+90, q2 - 30deg
+    m = re.fullmatch(r"([+-]?)\s*([^\W\d]\w*)\s*(?:([+-])\s*(\S.*))?", s)
+    if m and not _is_number_word(m.group(2)) and (m.group(1) or m.group(3)):
+        off = 0.0
+        if m.group(3):
+            v = m.group(4)
+            off = float(p.parse_angle(v, rad=options.current.rad)) if angle else float(p.parse_scalar(v))
+            off = -off if m.group(3) == "-" else off
+        return (m.group(2), -1 if m.group(1) == "-" else 1, off)
     return float(p.parse_angle(s, rad=options.current.rad)) if angle else float(p.parse_scalar(s))
 
 
@@ -523,7 +537,7 @@ def cmd_dh(
     vals = [_dh_entry(theta, True), _dh_entry(d, False), _dh_entry(a, False), _dh_entry(alpha, True)]
     title = t("dh.title" if conv == "standard" else "dh.title_mod")
     meta = {"convention": conv, "theta": theta, "d": d, "a": a, "alpha": alpha}
-    if any(isinstance(v, str) for v in vals):
+    if any(isinstance(v, (str, tuple)) for v in vals):
         from robocalc.core import symbolic
 
         M, rows = symbolic.link_symbolic(*vals, conv, exact=options.current.exact,

@@ -480,7 +480,8 @@ def exact_fk(robot: Robot, q: list, *, params: dict | None = None):
 
 def link_symbolic(theta, d, a, alpha, convention: str = "standard", *, exact: bool = False,
                   precision: int = 4):
-    """One A_i (2.189) from entries that are numbers (radians, lengths) or names ("θ2", "l2").
+    """One A_i (2.189) from entries that are numbers (radians, lengths), names ("θ2", "l2") or
+    (name, sign, offset) triples (-d4, θ1 + 90°).
 
     Returns (sympy matrix, rows of book-notation strings); a name θk/thetak/qk prints as Ck, Sk.
     """
@@ -494,6 +495,10 @@ def link_symbolic(theta, d, a, alpha, convention: str = "standard", *, exact: bo
     index = {}
 
     def ent(v, angle: bool):
+        if isinstance(v, tuple):      # (name, sign, offset): -d4, θ1 + 90°
+            name, sign, off = v
+            o = (_exact_angle(off) if angle else _exact_number(off)) if off else 0
+            return sign * ent(name, angle) + o
         if isinstance(v, str):
             m = re.match(r"^(?:θ|theta|q|th)(\d+)$", v, re.IGNORECASE)
             s = sympy.Symbol(f"θ{m.group(1)}" if m else v, real=True)
