@@ -286,3 +286,9 @@ def test_rounding_allowance_is_per_angle_not_a_looser_rotation_tolerance(cli, tm
     assert parts[("ex-2.5", "b")]["status"] == "partial"
     _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35.0, 50.0, 0]", "[215, 130, 180]"]}})
     assert parts[("ex-2.4", "b")]["status"] == "correct"
+
+
+def test_example_2_1_direction_not_normalised_is_named(cli, tmp_path):
+    _, parts = _check(cli, tmp_path, {"example-2.1": {"b": "[4, 6, 7, 0]"}})
+    b = parts[("example-2.1", "b")]
+    assert b["status"] == "incorrect" and "not yet a unit vector" in b["hint"]
