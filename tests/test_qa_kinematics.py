@@ -342,3 +342,14 @@ def test_symbolic_fk_says_it_includes_the_tool(cli, tmp_path):
     assert any("tool" in n for n in r.json["notes"])
     # A1·Rot(y,90°): its first column is Rot(z,θ1)·(0, 0, −1) = (0, 0, −1)
     assert [row[0] for row in r.json["value"]["0T1"]["value"][:3]] == ["0", "0", "-1"]
+
+
+def test_example_2_29_steps_show_every_formula_of_pauls_method(cli):
+    q = np.radians([30, 40, -50, 20, 60, 10])
+    r = cli(f"ik simple-6r '{mat(simple6r(q))}' --steps --json")
+    assert r.code == 0, r.err
+    titles = " ".join(s["title"] for s in r.json["steps"])
+    for eq in ("(2.228)", "(2.230)", "(2.231)", "(2.232)", "(2.233)", "(2.235)"):
+        assert eq in titles
+    th5 = [s for s in r.json["steps"] if "(2.233)" in s["title"]][0]
+    assert abs(th5["value"][0] - 60.0) < 1e-9     # front, θ234 of (2.230): the original θ5
