@@ -164,3 +164,45 @@ def test_w_with_a_homogeneous_point_is_refused(cli):
     assert cli("apply 'trans(1,2,3)' 2,2,2,2 --w 5").code == 2
     assert cli("chain 'trans(1,2,3)' --apply 2,2,2,2 --w 5").code == 2
     assert np.allclose(ok(cli("apply 'trans(1,2,3)' 2,2,2,2 --json"))["value"], [2, 3, 4])
+
+
+# ---------------------------------------------------------------- coords anthropomorphic
+
+def _arm(t, a2, a3, d1=0.0):
+    """Position of the 3R arm from its D-H rows (θ1, d1, 0, 90°), (θ2, 0, a2, 0), (θ3, 0, a3, 0)."""
+    A1 = rotz(t[0]) @ trans(0, 0, d1) @ rotx(math.pi / 2)
+    return (A1 @ rotz(t[1]) @ trans(a2, 0, 0) @ rotz(t[2]) @ trans(a3, 0, 0))[:3, 3]
+
+
+def _branches(r):
+    return [[s["value"][k]["value"] * D for k in ("theta1", "theta2", "theta3")] for s in r["value"]]
+
+
+def test_anthropomorphic_straight_or_folded_elbow_is_one_branch_per_shoulder(cli):
+    # folded elbow (θ3 = 180°) listed θ3 = 180° and −180° as two "elbows": 4 branches for 2
+    for p, n_elbow in (("1,0,0", "folded"), ("3,0,0", "stretched")):
+        r = ok(cli(f"coords anthropomorphic --inverse {p} --a2 2 --a3 1 --json"))
+        bs = _branches(r)
+        assert len(bs) == 2 and all(n_elbow in s["title"] for s in r["value"])
+        for t in bs:
+            assert np.allclose(_arm(t, 2, 1), [float(x) for x in p.split(",")], atol=1e-9)
+    out = cli("coords anthropomorphic --inverse 1,0,0 --a2 2 --a3 1 --lang mk").out
+    assert "лактот свиткан" in out and "elbow" not in out
+    # a general point still has 4 branches
+    t0 = [0.3, 0.4, -0.7]
+    p = _arm(t0, 2, 1.5, 0.5)
+    r = ok(cli(["coords", "anthropomorphic", "--inverse", ",".join(repr(float(x)) for x in p), "--a2", "2", "--a3", "1.5",
+                "--d1", "0.5", "--json"]))
+    assert len(_branches(r)) == 4
+    assert all(np.allclose(_arm(t, 2, 1.5, 0.5), p, atol=1e-9) for t in _branches(r))
+
+
+def test_anthropomorphic_wrist_at_the_shoulder_is_a_family(cli):
+    # a2 = a3 and p at the shoulder: θ3 = 180°, θ1 and θ2 free (θ2 came out ±90° from rounding noise)
+    r = ok(cli("coords anthropomorphic --inverse 0,0,0 --a2 1 --a3 1 --json"))
+    assert len(r["value"]) == 1
+    b = r["value"][0]
+    assert b["meta"]["free"] == ["theta1", "theta2"] and b["value"]["theta3"]["value"] == 180
+    for t1, t2 in ((0.3, -1.0), (2.0, 0.5)):
+        assert np.allclose(_arm([t1, t2, math.pi], 1, 1), 0, atol=1e-12)
+    assert cli("coords anthropomorphic --inverse 0,0,0 --a2 2 --a3 1").code == 4

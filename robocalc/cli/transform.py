@@ -72,8 +72,13 @@ _LABELS_MK = {
     "point on the z-axis: γ is arbitrary": "точка на z-оската: γ е произволен",
     "point on the z-axis: θ1 is arbitrary": "точка на z-оската: θ1 е произволен",
     "r = 0 (the origin): β and γ are arbitrary": "r = 0 (координатниот почеток): β и γ се произволни",
-    "front, elbow up": "напред, лакот горе", "front, elbow down": "напред, лакот долу",
-    "back, elbow up": "назад, лакот горе", "back, elbow down": "назад, лакот долу",
+    "front, elbow up": "напред, лактот горе", "front, elbow down": "напред, лактот долу",
+    "back, elbow up": "назад, лактот горе", "back, elbow down": "назад, лактот долу",
+    "front, elbow stretched": "напред, лактот испружен", "front, elbow folded": "напред, лактот свиткан",
+    "back, elbow stretched": "назад, лактот испружен", "back, elbow folded": "назад, лактот свиткан",
+    "at the shoulder, elbow folded": "во рамото, лактот свиткан",
+    "wrist point at the shoulder: θ1 and θ2 are arbitrary, θ3 = 180°":
+        "точката е во рамото: θ1 и θ2 се произволни, θ3 = 180°",
     "p_x, p_y, p_z": "p_x, p_y, p_z",
 }
 i18n.register({f"label:{k}": {"en": k, "mk": v} for k, v in _LABELS_MK.items()})

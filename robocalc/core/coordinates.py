@@ -147,6 +147,12 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
                               f"[{abs(a2 - a3):.6g}, {a2 + a3:.6g}]")
     c3 = float(np.clip(c3, -1.0, 1.0))
     s3 = float(np.sqrt(1.0 - c3 * c3))
+    if np.hypot(rho, z) <= _EPS:
+        # the wrist at the shoulder (a2 = a3, elbow folded): θ1 and θ2 are both arbitrary
+        return [Solution(np.array([0.0, 0.0, np.pi]), label="at the shoulder, elbow folded",
+                         family="wrist point at the shoulder: θ1 and θ2 are arbitrary, θ3 = 180°",
+                         free=(0, 1))]
+    straight = 1.0 - abs(c3) <= tol   # elbow stretched (θ3 = 0) or folded (180°): one elbow, not two
     on_axis = rho <= _EPS
     t1 = 0.0 if on_axis else float(np.arctan2(py, px))
     sols: list[Solution] = []
@@ -154,10 +160,12 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
     if not on_axis:   # on the axis, 'back' is 'front' with θ1 + 180°, inside the family
         shoulders.append((_wrap_pi(t1 + np.pi), -rho, "back"))
     for th1, rr, sh in shoulders:
-        for sgn in (1.0, -1.0):
+        for sgn in ((1.0,) if straight else (1.0, -1.0)):
             # θ3 < 0 lifts the elbow above the shoulder–wrist line in front; mirrored behind
             el = "elbow up" if (sgn < 0) == (sh == "front") else "elbow down"
-            th3 = float(np.arctan2(sgn * s3, c3))
+            if straight:
+                el = "elbow stretched" if c3 > 0 else "elbow folded"
+            th3 = float(np.arctan2(0.0, c3)) if straight else float(np.arctan2(sgn * s3, c3))
             th2 = float(np.arctan2(z, rr) - np.arctan2(a3 * np.sin(th3), a2 + a3 * np.cos(th3)))
             vals = np.array([th1, _wrap_pi(th2), th3])
             if any(np.allclose(vals, s.values, atol=1e-9) for s in sols):
