@@ -292,3 +292,13 @@ def test_example_2_1_direction_not_normalised_is_named(cli, tmp_path):
     _, parts = _check(cli, tmp_path, {"example-2.1": {"b": "[4, 6, 7, 0]"}})
     b = parts[("example-2.1", "b")]
     assert b["status"] == "incorrect" and "not yet a unit vector" in b["hint"]
+
+
+def test_greek_letters_name_the_variables_spelled_out(cli, tmp_path):
+    """Example 2.18's variables are phi, theta, psi: cos(φ)·cos(ψ) − … was invalid ("'φ' is not a
+    variable of this exercise") although θ1 is read as theta1."""
+    a = [["cos(φ)*cos(ψ) - sin(φ)*sin(ψ)*cos(θ)", "-cos(φ)*sin(ψ) - sin(φ)*cos(ψ)*cos(θ)", "sin(φ)*sin(θ)"],
+         ["sin(φ)*cos(ψ) + cos(φ)*sin(ψ)*cos(θ)", "-sin(φ)*sin(ψ) + cos(φ)*cos(ψ)*cos(θ)", "-cos(φ)*sin(θ)"],
+         ["sin(ψ)*sin(θ)", "cos(ψ)*sin(θ)", "cos(θ)"]]
+    _, parts = _check(cli, tmp_path, {"example-2.18": {"a": a}})
+    assert parts[("example-2.18", "a")]["status"] == "correct", parts[("example-2.18", "a")]

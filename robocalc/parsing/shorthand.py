@@ -25,4 +25,9 @@ def canonical(name: str) -> str | tuple[str, list[str]]:
     if m:
         stem = m.group(1).lower()
         return f"{'alpha' if stem in ('alpha', 'α') else stem}{int(m.group(2))}"
-    return name
+    return _GREEK.get(name, name)
+
+
+#: a Greek letter written as itself names the variable spelled out (φ = phi, as θ1 = theta1)
+_GREEK = {"θ": "theta", "Θ": "theta", "φ": "phi", "ϕ": "phi", "Φ": "phi", "ψ": "psi", "Ψ": "psi",
+          "α": "alpha", "β": "beta", "γ": "gamma"}
