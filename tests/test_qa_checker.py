@@ -302,3 +302,22 @@ def test_greek_letters_name_the_variables_spelled_out(cli, tmp_path):
          ["sin(ψ)*sin(θ)", "cos(ψ)*sin(θ)", "cos(θ)"]]
     _, parts = _check(cli, tmp_path, {"example-2.18": {"a": a}})
     assert parts[("example-2.18", "a")]["status"] == "correct", parts[("example-2.18", "a")]
+
+
+def test_named_mistakes_cut_by_a_time_bound_are_not_cached(monkeypatch):
+    """The bank's typical mistakes are computed lazily inside an answer's time bound; a timeout
+    was cached as "no named mistakes" for every later student of that process."""
+    from robocalc.checker import bank as bank_mod
+    from robocalc.checker import grading
+    from robocalc.errors import LimitError
+
+    bank = bank_mod.load_bank()
+    ex = bank["example-2.7"]
+    part = ex.parts[0]
+    grading._NAMED.clear()
+    real = bank_mod.compute_alternatives
+    monkeypatch.setattr(bank_mod, "compute_alternatives", lambda e, p: (_ for _ in ()).throw(LimitError("time")))
+    assert grading._alternatives(bank_mod, ex, part) == {}
+    monkeypatch.setattr(bank_mod, "compute_alternatives", real)
+    assert grading._alternatives(bank_mod, ex, part)          # computed now, not the cached {}
+    grading._NAMED.clear()

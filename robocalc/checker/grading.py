@@ -97,6 +97,10 @@ def _named(bank_mod, fn_name: str, option: str, ex, part) -> dict[str, Any]:
     if k not in _NAMED:
         try:
             _NAMED[k] = fn(ex, part)
+        except LimitError:
+            # cut by one answer's time bound: not cached, or the named mistakes would depend on
+            # which student came first in this process (a gradebook differing with --jobs)
+            return {}
         except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
             _NAMED[k] = {}
     return _NAMED[k]
