@@ -353,3 +353,33 @@ def test_example_2_29_steps_show_every_formula_of_pauls_method(cli):
         assert eq in titles
     th5 = [s for s in r.json["steps"] if "(2.233)" in s["title"]][0]
     assert abs(th5["value"][0] - 60.0) < 1e-9     # front, θ234 of (2.230): the original θ5
+
+
+# ---------------------------------------------------------------- ik --batch
+
+def test_fk_batch_pipes_into_ik_batch(cli):
+    configs = [[30, 60, 0.8, 40, 50, 20], [10, 20, 0.3, 30, 40, 50]]
+    csv_in = "".join(",".join(map(str, c)) + "\n" for c in configs)
+    for fmt in ("csv", "jsonl"):
+        poses = cli(f"fk stanford --batch - --format {fmt}", stdin=csv_in).out
+        r = cli("ik stanford --batch -", stdin=poses)
+        assert r.code == 0, r.err
+        lines = [json.loads(x) for x in r.out.splitlines()]
+        assert len(lines) == 2
+        for c, line in zip(configs, lines):
+            qs = [s["q"] for s in line["solutions"]]
+            assert len(qs) == 4      # d3 ≥ 0: the book's four (2 shoulders × wrist flip)
+            assert any(same_angles(q[:2] + q[3:], c[:2] + c[3:]) and abs(q[2] - c[2]) < 1e-9 for q in qs)
+
+
+def test_ik_batch_reports_an_unreachable_pose_and_exits_4(cli):
+    good = np.eye(4)
+    good[:3, 3] = [0.5, 0.4, 0.3]      # r = 0.64 > d2 = 0.2
+    bad = np.eye(4)
+    bad[:3, 3] = [0.1, 0.0, 0.3]       # r = 0.1 < d2 = 0.2 (2.215)
+    r = cli("ik stanford --batch -", stdin=json.dumps([good.tolist(), bad.tolist()]))
+    assert r.code == 4
+    a, b = (json.loads(x) for x in r.out.splitlines())
+    assert a["solutions"] and not b["solutions"] and b["code"] == 4 and "out of reach" in b["error"]
+    assert cli("ik stanford --batch -", stdin="garbage").code == 2
+    assert cli("ik stanford '[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]' --batch -", stdin="").code == 2

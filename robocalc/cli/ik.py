@@ -201,6 +201,103 @@ def _target(text: str | None, xy: str | None, xyz: str | None):
     return M
 
 
+MAX_BATCH_POSES = 100_000
+
+
+def _batch_poses(text: str) -> list:
+    """Poses from `fk --batch` output (CSV with nx … pz columns, JSON lines {"T": ...}), JSON
+    lines of 4x4 lists, or one JSON array of them."""
+    import csv
+    import io
+    import json
+
+    s = text.strip()
+    if not s:
+        raise InputError("batch input is empty")
+    if s[0] in "[{":
+        try:
+            data = json.loads(s)
+            items = data if isinstance(data, list) and data and isinstance(data[0], (list, dict)) \
+                and not (isinstance(data[0], list) and data[0] and not isinstance(data[0][0], list)) else [data]
+        except json.JSONDecodeError:
+            items = []
+            for k, line in enumerate(s.splitlines(), 1):
+                if line.strip():
+                    try:
+                        items.append(json.loads(line))
+                    except json.JSONDecodeError as e:
+                        raise InputError(f"batch line {k}: not JSON ({e.msg})") from None
+        out = []
+        for k, it in enumerate(items, 1):
+            T = it.get("T", it.get("value")) if isinstance(it, dict) else it
+            try:
+                M = np.asarray(T, dtype=float)
+            except (TypeError, ValueError):
+                raise InputError(f"batch pose {k}: a 4x4 list of numbers, or {{\"T\": 4x4}}") from None
+            if M.shape not in ((4, 4), (3, 4)):
+                raise InputError(f"batch pose {k}: a 4x4 transform, got shape {M.shape}")
+            out.append(M)
+        return out
+    rows = [r for r in csv.reader(io.StringIO(s)) if r and any(c.strip() for c in r)]
+    head = [c.strip().lower() for c in rows[0]]
+    cols = [f"{c}{ax}" for c in "noap" for ax in "xyz"]
+    if not all(c in head for c in cols):
+        raise InputError("CSV batch: a header with the columns nx, ny, nz, ox, …, pz (as fk --batch writes)")
+    idx = [head.index(c) for c in cols]
+    out = []
+    for k, r in enumerate(rows[1:], 2):
+        try:
+            v = [float(r[i]) for i in idx]
+        except (IndexError, ValueError):
+            raise InputError(f"CSV batch line {k}: 12 numbers nx … pz expected") from None
+        M = np.eye(4)
+        M[:3, :] = np.array(v).reshape(4, 3).T
+        out.append(M)
+    return out
+
+
+def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
+    """`ik ROBOT --batch FILE`: every pose's branches as JSON lines; exit 4 if some pose has none."""
+    import json
+    import sys
+
+    from robocalc.cli.robot import _read_batch
+    from robocalc.core.ik import solve_ik_report
+    from robocalc.errors import LimitError, RobocalcError
+
+    poses = _batch_poses(_read_batch(source))
+    if not poses:
+        raise InputError("batch input has no poses")
+    if len(poses) > MAX_BATCH_POSES:
+        raise LimitError(f"at most {MAX_BATCH_POSES} poses in one batch")
+    opts = options.current
+    digits = opts.precision if opts.precision_given else None
+    scale = [1.0 if (opts.rad or not j.revolute) else 180 / math.pi for j in rb.joints]
+    failed = 0
+    for M in poses:
+        line: dict = {"T": M.tolist()}
+        try:
+            rep = solve_ik_report(rb, M, method=method, seeds=seeds, rng_seed=seed, force=opts.force)
+        except RobocalcError as e:
+            failed += 1
+            line.update({"solutions": [], "error": _note(str(e)), "code": e.exit_code})
+        else:
+            sols = []
+            for sol in rep.solutions:
+                q = [float(v) * k for v, k in zip(sol.values, scale)]
+                e = {"branch": _label(sol.label), "q": [round(v, digits) if digits is not None else v for v in q],
+                     "residual": sol.meta.get("residual")}
+                if sol.family:
+                    e.update({"family": sol.family, "free": [rb.joint_names[i] for i in sol.free]})
+                sols.append(e)
+            line.update({"solutions": sols, "notes": [_note(n) for n in rep.notes]})
+        sys.stdout.write(json.dumps(line, ensure_ascii=False) + "\n")
+    if failed:
+        sys.stderr.write(f"robocalc: {failed} of {len(poses)} poses have no solution\n")
+        return 4
+    return 0
+
+
 def _value_text(robot, q) -> list[str]:
     return [fmt_angle(v) if j.revolute else fmt(v) for v, j in zip(q, robot.joints)]
 
@@ -247,6 +344,8 @@ def cmd_ik(
     xy: Optional[str] = typer.Option(None, "--xy", help="Planar point target x,y (planar arms)."),
     xyz: Optional[str] = typer.Option(None, "--xyz", help="Point target x,y,z (positional arms)."),
     phi: Optional[str] = typer.Option(None, "--phi", help="With --xy: the heading φ = θ1 + θ2 (+ θ3)."),
+    batch: Optional[str] = typer.Option(None, "--batch", help="Many poses (fk --batch output: CSV or JSON "
+                                        "lines, or JSON lines of 4x4 lists), a file or - (stdin); JSON lines out."),
 ) -> None:
     """Inverse kinematics (§2.9): every branch, each checked by forward kinematics.
 
@@ -260,6 +359,13 @@ def cmd_ik(
             raise InputError("with --dh give only the target")
         robot, target = None, robot
     rb = _robot(robot, dh, convention, param)
+    if batch is not None:
+        if target is not None or xy is not None or xyz is not None or phi is not None:
+            raise InputError("with --batch the poses come from the file: give no target on the line")
+        code = _batch(rb, batch, method, seeds, seed)
+        if code:
+            raise typer.Exit(code)
+        return
     tgt = _target(target, xy, xyz)
     ph = float(_parsing().parse_angle(phi, rad=opts.rad)) if phi is not None else None
     try:
