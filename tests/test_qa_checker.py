@@ -321,3 +321,13 @@ def test_named_mistakes_cut_by_a_time_bound_are_not_cached(monkeypatch):
     monkeypatch.setattr(bank_mod, "compute_alternatives", real)
     assert grading._alternatives(bank_mod, ex, part)          # computed now, not the cached {}
     grading._NAMED.clear()
+
+
+def test_control_characters_in_the_student_table_never_reach_the_terminal(cli, tmp_path):
+    f = tmp_path / "esc.toml"
+    f.write_text('[student]\nid = "\\u001b[2J\\u001b[31mRED"\nname = "A\\u0007na"\n[answers."2.4"]\na = "[4, 6, 9]"\n',
+                 encoding="utf-8")
+    r = cli(f"check {f}")
+    assert r.code == 1 and "\x1b" not in r.out and "[31mRED" in r.out
+    r = cli(f"grade {f} --jobs 1")
+    assert "\x1b" not in r.out and "\x07" not in r.out and "Ana" in r.out

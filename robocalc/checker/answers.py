@@ -208,7 +208,7 @@ def build_submission(obj: dict, path: str, bank=None) -> Submission:
     st = obj.get("student", {})
     if not isinstance(st, dict):
         raise InputError(i18n.t("ans.student"))
-    sub.student = {str(k): str(v)[:200] for k, v in st.items() if isinstance(v, (str, int))}
+    sub.student = {str(k): _printable(str(v))[:200] for k, v in st.items() if isinstance(v, (str, int))}
     answers = obj.get("answers", {})
     if not isinstance(answers, dict):
         raise InputError(i18n.t("ans.shape"))
@@ -256,6 +256,12 @@ _CYRILLIC_PARTS = str.maketrans("абвгде", "abcdef")      # (а), (б), (в
 def part_alias(pid: str) -> str:
     """A part name as students write it: ``(b)``, ``b)``, ``B``, Cyrillic ``б`` -> ``b``."""
     return pid.strip().strip("().").strip().lower().translate(_CYRILLIC_PARTS)
+
+
+def _printable(text: str) -> str:
+    """Control characters dropped (an id "\x1b[2J" must not clear the instructor's terminal)."""
+    import unicodedata
+    return "".join(ch for ch in text if unicodedata.category(ch) != "Cc")
 
 
 def _resolve(bank, eid: str) -> str | None:
