@@ -383,3 +383,10 @@ def test_ik_batch_reports_an_unreachable_pose_and_exits_4(cli):
     assert a["solutions"] and not b["solutions"] and b["code"] == 4 and "out of reach" in b["error"]
     assert cli("ik stanford --batch -", stdin="garbage").code == 2
     assert cli("ik stanford '[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]' --batch -", stdin="").code == 2
+
+
+def test_ik_batch_exit_code_is_that_of_the_first_failing_pose(cli):
+    not_rigid = np.diag([2.0, 1, 1, 1])
+    r = cli("ik stanford --batch -", stdin=json.dumps([not_rigid.tolist()]))
+    assert r.code == 3
+    assert json.loads(r.out)["code"] == 3

@@ -257,7 +257,8 @@ def _batch_poses(text: str) -> list:
 
 
 def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
-    """`ik ROBOT --batch FILE`: every pose's branches as JSON lines; exit 4 if some pose has none."""
+    """`ik ROBOT --batch FILE`: every pose's branches as JSON lines; a pose that fails is an error
+    line, and the exit code is that of the first such pose (4: no solution)."""
     import json
     import sys
 
@@ -273,13 +274,14 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
     opts = options.current
     digits = opts.precision if opts.precision_given else None
     scale = [1.0 if (opts.rad or not j.revolute) else 180 / math.pi for j in rb.joints]
-    failed = 0
+    failed, first = 0, 0
     for M in poses:
         line: dict = {"T": M.tolist()}
         try:
             rep = solve_ik_report(rb, M, method=method, seeds=seeds, rng_seed=seed, force=opts.force)
         except RobocalcError as e:
             failed += 1
+            first = first or e.exit_code
             line.update({"solutions": [], "error": _note(str(e)), "code": e.exit_code})
         else:
             sols = []
@@ -293,8 +295,9 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
             line.update({"solutions": sols, "notes": [_note(n) for n in rep.notes]})
         sys.stdout.write(json.dumps(line, ensure_ascii=False) + "\n")
     if failed:
-        sys.stderr.write(f"robocalc: {failed} of {len(poses)} poses have no solution\n")
-        return 4
+        # the exit code of the first pose that failed: 4 (no solution), 3 (not rigid), 2 (bad entries)
+        sys.stderr.write(f"robocalc: {failed} of {len(poses)} poses have no solution or are invalid\n")
+        return first
     return 0
 
 
