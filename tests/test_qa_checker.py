@@ -331,3 +331,8 @@ def test_control_characters_in_the_student_table_never_reach_the_terminal(cli, t
     assert r.code == 1 and "\x1b" not in r.out and "[31mRED" in r.out
     r = cli(f"grade {f} --jobs 1")
     assert "\x1b" not in r.out and "\x07" not in r.out and "Ana" in r.out
+
+
+def test_two_slightly_different_copies_of_one_triple_are_still_one_branch(cli, tmp_path):
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35.15, 50, 0]", "[35, 50.15, 0]"]}})
+    assert parts[("ex-2.4", "b")]["status"] == "partial"

@@ -813,7 +813,9 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
         # (the other one is the missing one); the rotation alone decides only for a triple that
         # is no branch angle by angle (another member of a gimbal-lock family)
         for i in range(len(s)):
-            dup[i] = any(not dup[k] and np.shape(s[k]) == np.shape(s[i]) and cmp_joints(s[i], s[k], sub[i]).ok
+            # the two triples of one rotation are ~180° apart: within 1° of each other is a repeat
+            dup[i] = any(not dup[k] and np.shape(s[k]) == np.shape(s[i]) and
+                         float(np.max(np.abs(_wrap(np.asarray(s[i]) - np.asarray(s[k]))))) <= math.radians(1.0)
                          for k in range(i))
             same = [adj[i][j] and cmp_joints(s[i], tj, sub[i]).ok for j, tj in enumerate(t)]
             adj[i] = [False] * len(t) if dup[i] else (same if any(same) else adj[i])
