@@ -390,3 +390,12 @@ def test_ik_batch_exit_code_is_that_of_the_first_failing_pose(cli):
     r = cli("ik stanford --batch -", stdin=json.dumps([not_rigid.tolist()]))
     assert r.code == 3
     assert json.loads(r.out)["code"] == 3
+
+
+def test_scara_elbows_are_left_and_right_seen_from_above(cli):
+    # θ2 > 0 turns the forearm counter-clockwise: the elbow lies right of the line to the target
+    r = cli("ik scara --xyz 0.3,0.2,0.3 --json")
+    assert r.code == 0, r.err
+    for e in r.json["value"]:
+        th2 = e["value"]["θ2"]["value"]
+        assert ("elbow right" in e["title"]) == (th2 > 0) and ("elbow left" in e["title"]) == (th2 < 0)

@@ -36,6 +36,7 @@ _MK = [("shoulder right", "рамо десно"), ("shoulder left", "рамо л
        ("shoulder front", "рамо напред"), ("shoulder back", "рамо назад"),
        ("right arm", "десна рака"), ("left arm", "лева рака"), ("elbow up", "лакт горе"),
        ("elbow down", "лакт долу"), ("elbow stretched", "лакт испружен"), ("elbow θ3", "лакт θ3"),
+       ("elbow left", "лакт лево"), ("elbow right", "лакт десно"),
        ("elbow folded", "лакт свиткан"), ("heading φ", "насока φ"), ("wrist flipped", "превртена дланка"),
        ("wrist singular", "сингуларна дланка"), ("slide reversed", "обратно издолжување"),
        ("the book's branch", "решението во книгата"), ("front", "напред"), ("back", "назад"),

@@ -100,6 +100,9 @@ def solve_scara(robot, T: np.ndarray, mode: str = "pose", trace: list | None = N
     out = []
     ph = math.atan2(T[1, 0], T[0, 0])
     for a, b, lab in _elbows(x, y, tab[0, 2], tab[1, 2], trace):
+        # the SCARA's elbow swings in the horizontal plane: left/right of the line to the
+        # target (seen from above), not up/down
+        lab = lab.replace("elbow up", "elbow left").replace("elbow down", "elbow right")
         if mode == "xyz":
             out.append(Cand(np.array([a, b, d3, 0.0]), lab,
                             "θ4 turns the tool about its own axis: free for a point (shown as 0°)",
