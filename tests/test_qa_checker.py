@@ -333,6 +333,21 @@ def test_control_characters_in_the_student_table_never_reach_the_terminal(cli, t
     assert "\x1b" not in r.out and "\x07" not in r.out and "Ana" in r.out
 
 
-def test_two_slightly_different_copies_of_one_triple_are_still_one_branch(cli, tmp_path):
-    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35.15, 50, 0]", "[35, 50.15, 0]"]}})
-    assert parts[("ex-2.4", "b")]["status"] == "partial"
+def test_two_slightly_different_copies_of_one_triple_are_still_one_branch():
+    """Near θ = 0 a ZYZ triple may trade φ for ψ and stay within the rotation tolerance while
+    each angle moves more than the angle tolerance: two such copies are one branch, not both."""
+    import numpy as np
+
+    from robocalc.checker import kinds
+    from robocalc.checker.bank import Part
+
+    part = Part(id="b", kind="solution_set", prompt={}, key_spec={"value": 0}, labels=["θ > 0", "θ < 0"],
+                tolerance={"rot": 0.25, "deg": 0.1}, options={"element": "angles", "convention": "zyz"})
+    key = [np.radians([30.0, 10.0, 60.0]), np.radians([210.0, -10.0, 240.0])]
+    raw = ["[30.5, 10, 59.5]", "[29.5, 10, 60.5]"]
+    ctx = kinds.Ctx(part, raw)
+    v = kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
+    assert v.status == "partial" and v.details["matched"] == 1 and "repeats" in v.hint
+    raw = ["[30.5, 10, 59.5]", "[209.5, -10, 240.5]"]
+    ctx = kinds.Ctx(part, raw)
+    assert kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx).ok
