@@ -206,3 +206,23 @@ def test_anthropomorphic_wrist_at_the_shoulder_is_a_family(cli):
     for t1, t2 in ((0.3, -1.0), (2.0, 0.5)):
         assert np.allclose(_arm([t1, t2, math.pi], 1, 1), 0, atol=1e-12)
     assert cli("coords anthropomorphic --inverse 0,0,0 --a2 2 --a3 1").code == 4
+
+
+# ---------------------------------------------------------------- huge inputs
+
+def test_overflow_is_an_error_not_nan(cli):
+    # w·p = 1e308·3 overflows: was printed as x = nan, exit 0
+    for line in ("point 1,2,3 --w 1e308", "chain 'trans(1e308,0,0)' 'trans(1e308,0,0)'",
+                 "quat mul 1e200,0,0,0 1e200,0,0,0"):
+        r = cli(line)
+        assert r.code == 6 and "overflow" in r.err and "nan" not in r.out, line
+
+
+def test_huge_but_representable_values_are_computed(cli):
+    r = ok(cli("coords spherical --inverse 1e308,1e308,1e308 --json"))       # r = √3·1e308 < 1.8e308
+    assert math.isclose(r["value"][0]["value"]["r"]["value"], math.sqrt(3) * 1e308)
+    v = ok(cli("point 1e308,1e308,1e308 --unit --json"))["value"]
+    assert np.allclose(v, [1 / math.sqrt(3)] * 3 + [0])             # was (0, 0, 0)
+    assert math.isclose(ok(cli("quat norm 1e200,1e200,0,0 --json"))["value"], math.sqrt(2) * 1e200)
+    assert np.allclose(ok(cli("quat normalize 1e200,1e200,0,0 --json"))["value"], [2 ** -0.5, 2 ** -0.5, 0, 0])
+    assert np.allclose(ok(cli("quat rotate 1e300,1e300,0,0 0,1,0 --json"))["value"], [0, 0, 1])   # Rx(90°)

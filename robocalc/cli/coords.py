@@ -9,8 +9,8 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt
-from robocalc.cli.transform import (CTX, angle, fmt_deg, fmtv, parsing, read, read_matrix, require_rotation,
+from robocalc.cli.output import Result, fmt
+from robocalc.cli.transform import (CTX, angle, emit, fmt_deg, fmtv, parsing, read, read_matrix, require_rotation,
                                     require_transform, scalar, tl, values_from)
 from robocalc.core import coordinates as C
 from robocalc.errors import InputError

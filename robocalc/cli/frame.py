@@ -10,8 +10,9 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt
-from robocalc.cli.transform import CTX, ROUNDED_TOL, _exact_of, parsing, read, read_matrix, read_transform, split_top
+from robocalc.cli.output import Result, fmt
+from robocalc.cli.transform import (CTX, ROUNDED_TOL, _exact_of, emit, parsing, read, read_matrix,
+                                    read_transform, split_top)
 from robocalc.errors import InputError, InvalidValueError
 
 t = i18n.t

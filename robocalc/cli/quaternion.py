@@ -75,7 +75,16 @@ def _unit(q: np.ndarray, notes: list[str]) -> np.ndarray:
     return qn
 
 
+def _finite(x) -> None:
+    if not np.all(np.isfinite(x)):
+        from robocalc.errors import LimitError
+
+        raise LimitError("the numbers overflow (a value is too large for double precision, ~1.8e308): "
+                         "use smaller inputs")
+
+
 def _qres(q, title: str, **kw) -> Result:
+    _finite(q)
     return Result("quaternion", np.asarray(q, dtype=float), title=title, labels=QLABELS, **kw)
 
 
@@ -97,9 +106,11 @@ def q_mul(quats: List[str] = typer.Argument(..., help="Two or more quaternions '
     res = _qres(qs[0], i18n.t("q.product"))
     acc = qs[0]
     for n, q in enumerate(qs[1:], 2):
-        acc = Q.multiply(acc, q)
+        with np.errstate(over="ignore", invalid="ignore"):   # an overflow is reported below
+            acc = Q.multiply(acc, q)
         res.step(i18n.t("q.partial", n=n), "quaternion", acc, labels=QLABELS)
     res.value = acc
+    _finite(acc)
     emit(res)
 
 
@@ -124,7 +135,9 @@ def q_norm(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'.")) -> None:
     """Norm ‖q‖ (2.147).  Example:  robocalc quat norm 1,1,1,1"""
     from robocalc.core import quaternion as Q
 
-    emit(Result("scalar", Q.norm(_read_q(q)), title=i18n.t("q.norm")))
+    n = Q.norm(_read_q(q))
+    _finite(n)
+    emit(Result("scalar", n, title=i18n.t("q.norm")))
 
 
 @_cmd("normalize")

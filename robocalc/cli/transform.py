@@ -15,9 +15,9 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit
+from robocalc.cli.output import Result, emit as _emit
 from robocalc.core import transforms as tf
-from robocalc.errors import InputError, NotARotationError
+from robocalc.errors import InputError, LimitError, NotARotationError
 
 t = i18n.t
 
@@ -82,6 +82,31 @@ _LABELS_MK = {
     "p_x, p_y, p_z": "p_x, p_y, p_z",
 }
 i18n.register({f"label:{k}": {"en": k, "mk": v} for k, v in _LABELS_MK.items()})
+
+
+def _numbers(x):
+    """Every float in a result's value (arrays, lists, records, solutions, axis-angle pairs)."""
+    if isinstance(x, Result):
+        yield from _numbers(x.value)
+        for st in x.steps:
+            yield from _numbers(st.value)
+    elif isinstance(x, dict):
+        for v in x.values():
+            yield from _numbers(v)
+    elif isinstance(x, (list, tuple)):
+        for v in x:
+            yield from _numbers(v)
+    elif isinstance(x, (np.ndarray, float, int, np.floating)) and not isinstance(x, bool):
+        yield from np.asarray(x, dtype=float).ravel()
+
+
+def emit(r: Result) -> None:
+    """output.emit, except that a result which overflowed (∞ or nan from an input such as 1e308)
+    is an error (exit 6), not numbers printed as nan."""
+    if not all(np.isfinite(v) for v in _numbers(r)):
+        raise LimitError("the numbers overflow (a value is too large for double precision, ~1.8e308): "
+                         "use smaller inputs")
+    _emit(r)
 
 
 def tl(text: str) -> str:
@@ -455,17 +480,19 @@ def cmd_point(
     """
     vals = np.array([float(scalar(x)) for x in values_from(p, 3, "a point")])
     notes: list[str] = []
-    n = float(np.linalg.norm(vals))
+    m = float(np.max(np.abs(vals)))
+    n = m * float(np.linalg.norm(vals / m)) if 0 < m < np.inf else m   # no overflow for 1e300
     if unit or direction:
         if unit:
-            if n < 1e-15:
+            if m == 0:
                 raise InputError("the zero vector has no direction")
-            vals = vals / n
+            vals = (vals / m) / (n / m)
             notes.append(t("tf.norm", n=_num_label(n)))
         value, title = np.r_[vals, 0.0], t("tf.unit" if unit else "tf.direction")
     else:
         wv = 1.0 if w is None else float(scalar(w))
-        h = tf.apply(np.eye(4), vals, w=wv)
+        with np.errstate(over="ignore", invalid="ignore"):   # an overflow is reported by emit
+            h = np.r_[vals * (wv if wv != 0 else 1.0), wv]
         value, title = h, (t("tf.point", w=_num_label(wv)) if wv != 0 else t("tf.direction"))
     r = Result("vector", value, title=title, labels=["x", "y", "z", "w"], notes=notes)
     if options.current.exact:

@@ -100,7 +100,7 @@ def spherical_inverse(p) -> list[Solution]:
     """(r, β, γ) from p, Example 2.16: two branches (r, β, γ) and (r, −β, γ + 180°), r ≥ 0."""
     px, py, pz = _point(p)
     rho = float(np.hypot(px, py))
-    r = float(np.sqrt(rho * rho + pz * pz))
+    r = float(np.hypot(rho, pz))
     if r <= _EPS:
         return [Solution(np.array([0.0, 0.0, 0.0]), label="r = 0",
                          family="r = 0 (the origin): β and γ are arbitrary", free=(1, 2))]

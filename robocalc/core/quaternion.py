@@ -50,15 +50,22 @@ def conjugate(q) -> np.ndarray:
     return _q(q) * np.array([1.0, -1.0, -1.0, -1.0])
 
 
+def _norm(q) -> np.ndarray:
+    """‖q‖ along the last axis, scaled by the largest entry so that 1e200 does not overflow."""
+    m = np.max(np.abs(q), axis=-1)
+    s = np.where((m > 0) & np.isfinite(m), m, 1.0)
+    return s * np.linalg.norm(q / s[..., None], axis=-1)
+
+
 def norm(q):
     """‖q‖ = √(w² + x² + y² + z²) (2.147)."""
-    n = np.linalg.norm(_q(q), axis=-1)
+    n = _norm(_q(q))
     return float(n) if np.ndim(n) == 0 else n
 
 
 def _nonzero(q) -> np.ndarray:
     q = _q(q)
-    n = np.linalg.norm(q, axis=-1)
+    n = _norm(q)
     if np.any(n < _ZERO_TOL):
         from robocalc.errors import InvalidValueError
 
@@ -75,7 +82,8 @@ def inverse(q) -> np.ndarray:
 def normalise(q) -> np.ndarray:
     """The versor q/‖q‖ (2.150)."""
     n = _nonzero(q)
-    return _q(q) / n[..., None]
+    m = np.max(np.abs(_q(q)), axis=-1)[..., None]
+    return (_q(q) / m) / (n[..., None] / m)
 
 
 normalize = normalise

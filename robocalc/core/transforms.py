@@ -119,12 +119,10 @@ def compose(steps: Iterable[Step | tuple], start=None) -> tuple[np.ndarray, list
     for st in steps:
         rel, M = (st.relative_to, st.matrix) if isinstance(st, Step) else (st[0], st[1])
         M = np.asarray(M, dtype=float)
-        if rel == "fixed":
-            T = M @ T
-        elif rel == "moving":
-            T = T @ M
-        else:
+        if rel not in ("fixed", "moving"):
             raise InputError(f"a step is relative to 'fixed' or 'moving', not {rel!r}")
+        with np.errstate(over="ignore", invalid="ignore"):   # a 1e308 overflow shows as ∞, for the caller
+            T = M @ T if rel == "fixed" else T @ M
         partial.append(T.copy())
     return T, partial
 
