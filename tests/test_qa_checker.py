@@ -351,3 +351,9 @@ def test_two_slightly_different_copies_of_one_triple_are_still_one_branch():
     raw = ["[30.5, 10, 59.5]", "[209.5, -10, 240.5]"]
     ctx = kinds.Ctx(part, raw)
     assert kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx).ok
+
+
+def test_cyrillic_part_letters_follow_the_macedonian_alphabet():
+    from robocalc.checker.answers import part_alias
+    assert [part_alias(x) for x in ("а", "б", "в", "г", "д", "ѓ", "(Б)", "е", "с")] == \
+        ["a", "b", "c", "d", "e", "f", "b", "e", "c"]

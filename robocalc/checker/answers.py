@@ -250,7 +250,8 @@ def build_submission(obj: dict, path: str, bank=None) -> Submission:
     return sub
 
 
-_CYRILLIC_PARTS = str.maketrans("абвгде", "abcdef")      # (а), (б), (в) ... as the book numbers parts
+#: (а), (б), (в), (г), (д), (ѓ) number parts in Macedonian (a–f); с and е look like c and e
+_CYRILLIC_PARTS = str.maketrans("абвгдѓсе", "abcdefce")
 
 
 def part_alias(pid: str) -> str:
