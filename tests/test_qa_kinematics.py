@@ -399,3 +399,27 @@ def test_scara_elbows_are_left_and_right_seen_from_above(cli):
     for e in r.json["value"]:
         th2 = e["value"]["θ2"]["value"]
         assert ("elbow right" in e["title"]) == (th2 > 0) and ("elbow left" in e["title"]) == (th2 < 0)
+
+
+# ---------------------------------------------------------------- a named twist angle
+
+@pytest.mark.parametrize("value", ["90", "pi/2", "90deg"])
+def test_named_alpha_takes_degrees_like_every_angle_of_a_table(cli, value):
+    # α = 90° was used as 90 rad (cos 90 = −0.448)
+    want = _fk([(0.0, 0, 1, D(90)), (0.0, 0, 1, 0)])
+    r = cli(f"fk --dh 'q 0 1 al; q 0 1 0' 0,0 --param 'al={value}' --json")
+    assert r.code == 0, r.err
+    assert np.allclose(r.json["value"], want, atol=1e-12)
+
+
+def test_named_alpha_in_a_robot_file_numeric_and_symbolic(cli, tmp_path):
+    f = tmp_path / "arm.toml"
+    f.write_text('name = "arm"\njoints = [{ type = "R", d = 0, a = 1, alpha = "al" }, '
+                 '{ type = "R", d = 0, a = 1, alpha = 0 }]\n[params]\nal = 90\n', encoding="utf-8")
+    r = cli(f"fk {f} 30,40 --json")
+    assert r.code == 0, r.err
+    assert np.allclose(r.json["value"], _fk([(D(30), 0, 1, D(90)), (D(40), 0, 1, 0)]), atol=1e-12)
+    r = cli(f"fk {f} --symbolic --param al=90 --json")
+    assert r.code == 0, r.err
+    # Rot(x, 90°) in A1: its third row is (0, 1, 0, 0)
+    assert r.json["value"]["A1"]["value"][2] == ["0", "1", "0", "0"]

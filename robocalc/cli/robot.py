@@ -79,8 +79,12 @@ def _deg(x: float) -> str:
     return fmt(math.degrees(x)) + "°"
 
 
-def _parse_params(items: list[str] | None) -> dict[str, float]:
-    """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}."""
+def _parse_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict[str, float]:
+    """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}.
+
+    A name in ``angles`` (an α written as a name) is read as an angle: ``90``, ``pi/2``, ``90deg``
+    (``--rad`` for bare radians) and kept in degrees, as robot files write angles.
+    """
     out: dict[str, float] = {}
     for item in items or []:
         for part in item.split(","):
@@ -92,7 +96,10 @@ def _parse_params(items: list[str] | None) -> dict[str, float]:
             name, text = (s.strip() for s in part.split("=", 1))
             if not name.isidentifier():
                 raise InputError(f"--param: {name!r} is not a length name")
-            out[name] = float(_parsing().parse_scalar(text))
+            if name in angles:
+                out[name] = math.degrees(float(_parsing().parse_angle(text, rad=options.current.rad)))
+            else:
+                out[name] = float(_parsing().parse_scalar(text))
     return out
 
 
@@ -108,7 +115,7 @@ def _robot(name: str | None, dh: str | None, convention: str | None, params: lis
         r = load_robot(name)
         if convention is not None:
             raise InputError("--convention applies to an inline --dh table; a robot file sets its own")
-    values = _parse_params(params)
+    values = _parse_params(params, r.angle_symbols())
     return r.with_params(**values) if values else r
 
 

@@ -160,7 +160,17 @@ class Robot:
 
     # ------------------------------------------------------------ numbers
 
-    def _value(self, v: Value, what: str) -> float:
+    def angle_symbols(self) -> set[str]:
+        """Names standing for angles (an α, or a prismatic joint's θ): their values are degrees."""
+        out: set[str] = set()
+        for j in self.joints:
+            for v in ((j.alpha,) if j.revolute else (j.theta, j.alpha)):
+                if isinstance(v, str) and _SYMBOL.match(v):
+                    out.add(_SYMBOL.match(v).group(2))
+        return out
+
+    def _value(self, v: Value, what: str, angle: bool = False) -> float:
+        """A table entry as a number; a named angle's value (degrees, as in the files) in radians."""
         if not isinstance(v, str):
             return float(v)
         m = _SYMBOL.match(v)
@@ -170,6 +180,8 @@ class Robot:
         if name not in self.params:
             raise InputError(f"{self.name}: {name} has no value; give it with --param {name}=...")
         x = float(self.params[name])
+        if angle:
+            x = math.radians(x)
         return -x if sign == "-" else x
 
     def numeric_table(self) -> np.ndarray:
@@ -177,9 +189,10 @@ class Robot:
         if self._numeric is None:
             rows = []
             for i, j in enumerate(self.joints, 1):
-                th = j.offset if j.revolute else self._value(j.theta, f"joint {i} θ")
+                th = j.offset if j.revolute else self._value(j.theta, f"joint {i} θ", angle=True)
                 d = self._value(j.d, f"joint {i} d") if j.revolute else j.offset
-                rows.append((th, d, self._value(j.a, f"joint {i} a"), self._value(j.alpha, f"joint {i} α")))
+                rows.append((th, d, self._value(j.a, f"joint {i} a"),
+                             self._value(j.alpha, f"joint {i} α", angle=True)))
             self._numeric = np.array(rows, dtype=float)
         return self._numeric
 
