@@ -4,8 +4,8 @@ axis-angle.
 
 A matrix may be 3x3 or a 4x4 homogeneous transform (its rotation part is used). It must be a rotation
 to within ‖RᵀR − I‖_F ≤ 5e-3, which accepts the book's matrices printed to 3–4 decimals (a 3-decimal
-rounding of a rotation stays below 2.5e-3) and is then projected onto the nearest rotation (SVD) with a
-note; a larger error is exit 3 unless ``--force``. No sympy here unless ``--exact`` is given.
+rounding of a rotation stays below 2.5e-3) and is then used as printed, as the book does, with a note;
+a larger error is exit 3 unless ``--force`` (then the nearest rotation, by SVD, is used). No sympy here unless ``--exact`` is given.
 """
 
 from __future__ import annotations

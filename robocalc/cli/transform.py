@@ -1,7 +1,8 @@
 """Commands for §2.2–2.6: point, trans, rot, chain, apply, inverse, axis-angle.
 
 Wherever a transform is read (``--start``, ``apply T``, ``inverse T``, ``frame solve --let``)
-it may be a matrix, robocalc JSON, ``I``, or motion steps like ``'rot(z,90) trans(4,-3,7)'``.
+it may be a matrix, robocalc JSON, ``I``, motion steps in time order like ``'rot(z,90) trans(4,-3,7)'``,
+or a product in matrix order like ``'trans(4,-3,7)·rot(z,90)'`` (the same transform).
 """
 
 from __future__ import annotations
@@ -586,6 +587,7 @@ def cmd_chain(
     Quote each step (the shell treats parentheses specially).
 
     A step: rot(axis,angle[,point]), trans(dx,dy,dz) or a 4x4 matrix; prefix fixed: or moving:.
+    A product A·B·C (or A*B*C) is the matrix product in the order written, as the book prints it.
 
     robocalc chain 'trans(-4,-2,0)' 'rot(x,180)' 'rot(y,90)' --apply 4,2,6
     robocalc chain 'rot(y,pi)' 'rot(a,-pi/2)' 'trans(5,0,0)' 'moving:trans(0,0,5)' --apply -3,5,-5
