@@ -423,3 +423,13 @@ def test_named_alpha_in_a_robot_file_numeric_and_symbolic(cli, tmp_path):
     assert r.code == 0, r.err
     # Rot(x, 90°) in A1: its third row is (0, 1, 0, 0)
     assert r.json["value"]["A1"]["value"][2] == ["0", "1", "0", "0"]
+
+
+def test_misspelt_ik_solver_in_a_robot_file_is_said(cli, tmp_path):
+    f = tmp_path / "arm.toml"
+    f.write_text('name = "arm"\nik = "planar_2rr"\njoints = [{ type = "R", d = 0, a = 1, alpha = 0 }, '
+                 '{ type = "R", d = 0, a = 1, alpha = 0 }]\n', encoding="utf-8")
+    r = cli(f"ik {f} --xy 1.2,0.5 --json")
+    assert r.code == 0, r.err
+    assert r.json["meta"]["method"] == "numeric"
+    assert any("planar_2rr" in n and "does not exist" in n for n in r.json["notes"])

@@ -58,6 +58,8 @@ _MK_SENTENCES = [
      r"\(leave out --phi to see its branches\)",
      "ниедна гранка не ја достигнува точката со оваа насока φ: точката е достижна, но не со оваа φ "
      "(изоставете --phi за да ги видите нејзините гранки)"),
+    (r"the robot names the IK solver '([^']*)', which does not exist \(solvers: (.*)\); solved numerically",
+     "роботот го наведува решавачот '{0}', кој не постои (решавачи: {1}); решено е нумерички"),
     (r"(\d+) candidate\(s\) failed the FK check \(residual > (\S+)\) and were left out",
      "{0} кандидати не ја поминаа FK проверката (грешка > {1}) и се изоставени"),
     (r"the target's rotation has rounded entries \((.*)\): solved for the nearest rotation",

@@ -11,7 +11,7 @@ Robot TOML (angles in degrees, lengths in any one unit)::
     example = "2.25, 2.28"
     convention = "standard"          # or "modified" (Craig)
     ik = "stanford"                  # analytic solver name, optional
-    [params]                         # default values of the symbolic lengths
+    [params]                         # default values of the symbolic lengths (a named α: degrees)
     d2 = 0.2
     joints = [                       # one row per joint: θ, d, a, α; R varies θ, P varies d
       { type = "R", d = 0, a = 0, alpha = -90 },

@@ -260,6 +260,10 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
         # x, y, φ typed to a few decimals (exercise 2.6: 0.6978, 0.8172, 107°) never agree exactly
         loose, loose_note = ROUNDED_FK_TOL, _HEADING_NOTE
     name = solver_name(robot)
+    if robot.ik_solver and name is None and method != "numeric":
+        # a misspelt `ik = "stanfrod"` in a robot file would otherwise go numeric silently
+        notes.append(f"the robot names the IK solver {robot.ik_solver!r}, which does not exist "
+                     f"(solvers: {', '.join(sorted(SOLVERS))}); solved numerically")
     if mode != "pose" and robot.n >= 6:
         raise InputError(f"{robot.name} has {robot.n} joints: give a 4x4 pose, not a point")
     trace: list = [] if steps else None
