@@ -226,3 +226,9 @@ def test_huge_but_representable_values_are_computed(cli):
     assert math.isclose(ok(cli("quat norm 1e200,1e200,0,0 --json"))["value"], math.sqrt(2) * 1e200)
     assert np.allclose(ok(cli("quat normalize 1e200,1e200,0,0 --json"))["value"], [2 ** -0.5, 2 ** -0.5, 0, 0])
     assert np.allclose(ok(cli("quat rotate 1e300,1e300,0,0 0,1,0 --json"))["value"], [0, 0, 1])   # Rx(90°)
+
+
+def test_anthropomorphic_with_huge_links_is_a_limit_not_an_internal_error(cli):
+    # was exit 70 (OverflowError in the --steps formula after a nan cos θ3)
+    r = cli("coords anthropomorphic --inverse -0.172,0.145,1.285 --a2 180 --a3 1e308 --d1 90 --steps")
+    assert r.code == 6 and "overflow" in r.err

@@ -140,7 +140,12 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
         raise InputError("link lengths a2, a3 must be positive")
     z = pz - d1
     rho = float(np.hypot(px, py))
-    c3 = (rho * rho + z * z - a2 * a2 - a3 * a3) / (2 * a2 * a3)
+    with np.errstate(over="ignore", invalid="ignore"):
+        c3 = (rho * rho + z * z - a2 * a2 - a3 * a3) / (2 * a2 * a3)
+    if not np.isfinite(c3):
+        from robocalc.errors import LimitError
+
+        raise LimitError("the numbers overflow (lengths too large for double precision): use smaller inputs")
     if c3 > 1 + tol or c3 < -1 - tol:
         dist = float(np.hypot(rho, z))
         raise NoSolutionError(f"point out of reach: distance {dist:.6g} from the shoulder, reach is "
