@@ -366,6 +366,7 @@ def test_fk_batch_pipes_into_ik_batch(cli):
         assert r.code == 0, r.err
         lines = [json.loads(x) for x in r.out.splitlines()]
         assert len(lines) == 2
+        assert lines[0]["joints"] == ["θ1", "θ2", "d3", "θ4", "θ5", "θ6"] and lines[0]["unit"] == "deg"
         for c, line in zip(configs, lines):
             qs = [s["q"] for s in line["solutions"]]
             assert len(qs) == 4      # d3 ≥ 0: the book's four (2 shoulders × wrist flip)

@@ -279,7 +279,7 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
     scale = [1.0 if (opts.rad or not j.revolute) else 180 / math.pi for j in rb.joints]
     failed, first = 0, 0
     for M in poses:
-        line: dict = {"T": M.tolist()}
+        line: dict = {"T": M.tolist(), "joints": rb.joint_names, "unit": "rad" if opts.rad else "deg"}
         try:
             rep = solve_ik_report(rb, M, method=method, seeds=seeds, rng_seed=seed, force=opts.force)
         except RobocalcError as e:
