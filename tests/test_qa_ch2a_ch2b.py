@@ -7,7 +7,7 @@ book's printed numbers where it errs.
 import math
 
 import numpy as np
-from reference import Rz, rotx, roty, rotz, trans
+from reference import Ry, Rz, rotx, roty, rotz, trans
 
 D = math.pi / 180
 
@@ -232,3 +232,18 @@ def test_anthropomorphic_with_huge_links_is_a_limit_not_an_internal_error(cli):
     # was exit 70 (OverflowError in the --steps formula after a nan cos θ3)
     r = cli("coords anthropomorphic --inverse -0.172,0.145,1.285 --a2 180 --a3 1e308 --d1 90 --steps")
     assert r.code == 6 and "overflow" in r.err
+
+
+def test_orientation_commands_take_motion_steps_like_every_transform_argument(cli):
+    # 'rot(z,30) rot(y,45)' in time order about fixed axes is Ry(45°)·Rz(30°): ZYZ (0, 45°, 30°)
+    R = Ry(45 * D) @ Rz(30 * D)
+    sols = ok(cli("euler 'rot(z,30) rot(y,45)' --json"))
+    assert not sols["notes"]                                   # no "p = [0, 0, 0]" note for steps
+    for s in sols["value"]:
+        f, t, p = np.radians(s["value"])
+        assert np.allclose(Rz(f) @ Ry(t) @ Rz(p), R)
+    sols = ok(cli("euler 'rot(z,30)·rot(y,45)·rot(z,60)' --json"))["value"]
+    assert np.allclose(sols[0]["value"], [30, 45, 60])
+    q = ok(cli("quat from-matrix 'rot(z,90)' --json"))["value"]
+    assert np.allclose(q, [2 ** -0.5, 0, 0, 2 ** -0.5])
+    assert "p = [1, 2, 3]" in " ".join(ok(cli("rpy 'trans(1,2,3)' --json"))["notes"])

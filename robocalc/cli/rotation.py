@@ -11,6 +11,7 @@ a larger error is exit 3 unless ``--force`` (then the nearest rotation, by SVD, 
 from __future__ import annotations
 
 import math
+import re
 from typing import Optional
 
 import numpy as np
@@ -94,15 +95,25 @@ def _parsing():
     return p
 
 
+_STEPS = re.compile(r"\s*((fixed|moving|f|m)\s*:\s*)?(rot|trans|tr|r|t)\s*\(", re.IGNORECASE)
+
+
 def read_rotation(text: str, notes: list[str]) -> tuple[np.ndarray, str]:
     """Parse a 3x3 rotation or 4x4 transform; returns (R, raw_text). Checks and repairs as documented."""
     from robocalc.core import transforms
 
     p = _parsing()
     raw = p.read_input(text)
-    M = np.asarray(p.parse_matrix(raw), dtype=float)
+    if _STEPS.match(raw):
+        # motion steps such as 'rot(z,30) rot(y,45)', as every transform argument takes them
+        from robocalc.cli.transform import read_matrix
+
+        M, raw = read_matrix(raw), None
+    else:
+        M = np.asarray(p.parse_matrix(raw), dtype=float)
     if M.shape == (4, 4):
-        notes.append(i18n.t("rot.from_transform", p=", ".join(fmt(x) for x in M[:3, 3])))
+        if raw is not None or np.any(M[:3, 3] != 0):
+            notes.append(i18n.t("rot.from_transform", p=", ".join(fmt(x) for x in M[:3, 3])))
         M = M[:3, :3]
     elif M.shape != (3, 3):
         raise InputError(f"a 3x3 rotation matrix (or a 4x4 transform) is needed, got "
