@@ -434,3 +434,24 @@ def test_misspelt_ik_solver_in_a_robot_file_is_said(cli, tmp_path):
     assert r.code == 0, r.err
     assert r.json["meta"]["method"] == "numeric"
     assert any("planar_2rr" in n and "does not exist" in n for n in r.json["notes"])
+
+
+@pytest.mark.parametrize("name,fk,q", [
+    ("spatial-3r", spatial3r, [45, 45, 0]),    # stretched: 4 decimals move θ3 by ~1°, the fit is exact
+    ("spatial-3r", spatial3r, [30, 40, 0]),
+])
+def test_printed_pose_at_the_edge_of_the_workspace(cli, name, fk, q):
+    r = cli(f"ik {name} '{printed(fk(np.radians(q)))}' --json")
+    assert r.code == 0, r.err
+    assert any(same_angles(g, q, 0.01) for g in rows(r.json)), rows(r.json)
+
+
+def test_printed_stretched_2r_pose_just_outside_the_reach_is_its_closest_fit(cli):
+    T = _fk([(D(30), 0, 1, 0), (0.0, 0, 1, 0)])          # 0.866·2 = 1.7321 → |p| = 2.00004 > 2
+    r = cli(f"ik planar-2r '{printed(T)}' --json")
+    assert r.code == 0, r.err
+    got = rows(r.json)
+    assert len(got) == 1 and same_angles(got[0], [30, 0], 0.01)
+    # really out of reach stays out of reach, with the closed form's reason
+    r = cli("ik planar-2r '[1 0 0 2.5; 0 0.9999 0 0; 0 0 1 0; 0 0 0 1]'")
+    assert r.code == 4 and "beyond the reach 2" in r.err

@@ -60,6 +60,10 @@ _MK_SENTENCES = [
      "(изоставете --phi за да ги видите нејзините гранки)"),
     (r"the robot names the IK solver '([^']*)', which does not exist \(solvers: (.*)\); solved numerically",
      "роботот го наведува решавачот '{0}', кој не постои (решавачи: {1}); решено е нумерички"),
+    (r"the closed form finds no exact solution for the rounded target \((.*)\); the closest fit was "
+     r"found numerically",
+     "аналитичкото решение нема точно решение за заокружената цел ({0}); најблиското приближување е "
+     "најдено нумерички"),
     (r"(\d+) candidate\(s\) failed the FK check \(residual > (\S+)\) and were left out",
      "{0} кандидати не ја поминаа FK проверката (грешка > {1}) и се изоставени"),
     (r"the target's rotation has rounded entries \((.*)\): solved for the nearest rotation",

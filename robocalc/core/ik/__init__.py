@@ -181,9 +181,14 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
         rp = residual(robot.fk(Qp), T, mode)
         better = rp < res[near]
         Q[near[better]], res[near[better]] = Qp[better], rp[better]
+    # which branches reach the position (or point) at all: judged before any polish towards
+    # the full target moves them off it
+    pos_only = residual(robot.fk(Q), T, {"pose": "xyz", "xyphi": "xy"}[mode]) if mode in ("pose", "xyphi") else res
     acc = tol
     if loose:
-        far = np.nonzero((res > tol) & (res <= loose))[0]
+        # near the edge of the workspace a rounded entry moves the closed form far (θ ∝ √ε):
+        # polish every branch that misses, keep those that then fit within the rounding
+        far = np.nonzero(~(res <= tol))[0]
         if far.size:
             Qp, _ = numeric.lm(robot, T, Q[far], mode, max_iter=60)
             rp = residual(robot.fk(Qp), T, mode)
@@ -192,7 +197,6 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
         acc = loose
     kept: list[tuple[Cand, np.ndarray, float]] = []
     n_fk = n_lim = 0
-    pos_only = residual(robot.fk(Q), T, {"pose": "xyz", "xyphi": "xy"}[mode]) if mode in ("pose", "xyphi") else res
     n_orient = 0
     orient_q: list[np.ndarray] = []
     for c, q, r, rp in zip(cands, Q, res, pos_only):
@@ -267,6 +271,7 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
     if mode != "pose" and robot.n >= 6:
         raise InputError(f"{robot.name} has {robot.n} joints: give a 4x4 pose, not a point")
     trace: list = [] if steps else None
+    closed_err: NoSolutionError | None = None
     if method in ("auto", "analytic") and name is not None:
         try:
             Tl = _to_local(robot, T, mode)
@@ -275,13 +280,27 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
             if method == "analytic":
                 raise
             notes.append(f"closed form not applicable ({e}); solved numerically")
+        except NoSolutionError as e:
+            # a rounded pose at the edge of the workspace (arm stretched) can fall just outside
+            # it: the closest fit is then found numerically; a target really out of reach keeps
+            # the closed form's reason
+            if not loose or method == "analytic":
+                raise
+            closed_err = e
+            notes.append(f"the closed form finds no exact solution for the rounded target ({e}); "
+                         "the closest fit was found numerically")
         else:
             sols, more = _finish(robot, cands, T, mode, "analytic", loose, loose_note)
             return IKReport(sols, "analytic", name, notes + more, trace or [], mode)
     elif method == "analytic":
         raise InputError(f"{robot.name} has no analytic IK solver; use --method numeric "
                          f"(solvers exist for: {', '.join(sorted(SOLVERS))})")
-    found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed, accept=loose)
+    try:
+        found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed, accept=loose)
+    except NoSolutionError:
+        if closed_err is not None:
+            raise closed_err from None
+        raise
     cands = []
     for i, (q, r) in enumerate(found):
         free = numeric.free_joints(robot, q, mode)
