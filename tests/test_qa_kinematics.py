@@ -455,3 +455,11 @@ def test_printed_stretched_2r_pose_just_outside_the_reach_is_its_closest_fit(cli
     # really out of reach stays out of reach, with the closed form's reason
     r = cli("ik planar-2r '[1 0 0 2.5; 0 0.9999 0 0; 0 0 1 0; 0 0 0 1]'")
     assert r.code == 4 and "beyond the reach 2" in r.err
+
+
+def test_printed_pose_next_to_the_6r_wrist_singularity_is_not_64_solutions(cli):
+    q = np.radians([122.77, -93.86, 19.78, 0.0, 0.0, 119.83])       # θ5 = 0, then rounded to 4 decimals
+    r = cli(f"ik simple-6r '{printed(simple6r(q))}' --json")
+    assert r.code == 0, r.err
+    assert 1 <= len(r.json["value"]) <= 8
+    assert all(e["meta"]["residual"] < 1e-3 for e in r.json["value"])

@@ -64,6 +64,10 @@ _MK_SENTENCES = [
      r"found numerically",
      "аналитичкото решение нема точно решение за заокружената цел ({0}); најблиското приближување е "
      "најдено нумерички"),
+    (r"near a singular configuration the closest fits of the rounded target form a continuum; (\d+) of "
+     r"the (\d+) the starts converged to are shown",
+     "близу до сингуларна конфигурација најблиските приближувања на заокружената цел образуваат "
+     "континуум; прикажани се {0} од {1} до кои конвергираа почетните конфигурации"),
     (r"(\d+) candidate\(s\) failed the FK check \(residual > (\S+)\) and were left out",
      "{0} кандидати не ја поминаа FK проверката (грешка > {1}) и се изоставени"),
     (r"the target's rotation has rounded entries \((.*)\): solved for the nearest rotation",

@@ -318,6 +318,12 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
         notes.append(f"the arm is redundant for this target: the solutions form a continuum; "
                      f"{len(shown)} of the points the {seeds} seeded starts converged to are shown")
         return IKReport(shown, "numeric", None, notes + more, trace or [], mode)
+    if loose and len(sols) > REDUNDANT_SHOWN:
+        # a rounded pose next to a singular one (θ5 ≈ 0): the closest fits spread along the
+        # family the exact pose would have had
+        notes.append(f"near a singular configuration the closest fits of the rounded target form a "
+                     f"continuum; {REDUNDANT_SHOWN} of the {len(sols)} the starts converged to are shown")
+        return IKReport(sols[:REDUNDANT_SHOWN], "numeric", None, notes + more, trace or [], mode)
     notes.append(f"numeric: {len(sols)} distinct solution(s) from {seeds} seeded starts; "
                  "other branches may exist")
     return IKReport(sols, "numeric", None, notes + more, trace or [], mode)
