@@ -247,3 +247,18 @@ def test_orientation_commands_take_motion_steps_like_every_transform_argument(cl
     q = ok(cli("quat from-matrix 'rot(z,90)' --json"))["value"]
     assert np.allclose(q, [2 ** -0.5, 0, 0, 2 ** -0.5])
     assert "p = [1, 2, 3]" in " ".join(ok(cli("rpy 'trans(1,2,3)' --json"))["notes"])
+
+
+def test_pose_decompose_steps_show_the_position_then_the_angles(cli):
+    # Ex. 2.20: α = atan2(2.65, 4.24), then θ1, θ2, θ3 of R_orient = Rz(α)ᵀ·R
+    T = "[0.233 0.255 0.939 4.24; 0.113 0.951 -0.287 2.65; -0.966 0.173 0.192 6; 0 0 0 1]"
+    r = ok(cli(f"pose cylindrical --decompose '{T}' --seq zxy --steps --json"))
+    steps = r["steps"]
+    assert math.isclose(steps[0]["value"], math.degrees(math.atan2(2.65, 4.24)))
+    tables = [s for s in steps if s["kind"] == "table"]
+    assert len(tables) == 2
+    R = np.array([[0.233, 0.255, 0.939], [0.113, 0.951, -0.287], [-0.966, 0.173, 0.192]])
+    Ro = Rz(math.atan2(2.65, 4.24)).T @ R
+    th2 = math.degrees(math.atan2(Ro[2, 1], math.hypot(Ro[2, 0], Ro[2, 2])))
+    assert math.isclose(tables[0]["value"][1]["value"], th2, abs_tol=1e-9)          # 9.96°, not 10°
+    assert "формула" in cli(f"pose cylindrical --decompose '{T}' --seq zxy --steps --lang mk").out

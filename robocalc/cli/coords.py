@@ -48,6 +48,9 @@ i18n.register({
                    "mk": "книгата ја изведува 3R раката подоцна (D-H, §2.8); должини --a2 --a3 --d1"},
     "po.pose": {"en": "pose T = T_pos·R_orient", "mk": "положба T = T_pos·R_orient"},
     "po.decomp": {"en": "pose decomposition in {sys}", "mk": "разложување на положбата во {sys}"},
+    "po.col.angle": {"en": "angle", "mk": "агол"},
+    "po.col.formula": {"en": "formula", "mk": "формула"},
+    "po.col.value": {"en": "value", "mk": "вредност"},
     "po.orient": {"en": "orientation R_orient = R_posᵀ·R", "mk": "ориентација R_orient = R_posᵀ·R"},
 })
 
@@ -306,7 +309,9 @@ def cmd_pose(
         M = read_matrix(decompose)
         T = require_transform(M, notes)
         out = Result("solutions", [], title=t("po.decomp", sys=t(f"co.{system}")), notes=notes)
-        for s in C.inverse(system, T[:3, 3], **kw):
+        positions = C.inverse(system, T[:3, 3], **kw)
+        _inverse_steps(system, T[:3, 3], positions, out, kw)   # step 1: the p column (Ex. 2.15–2.16)
+        for s in positions:
             Rp = C.orientation_part(system, s.values, **kw)
             Ro = Rp.T @ T[:3, :3]
             if seq_key is None:
@@ -322,6 +327,17 @@ def cmd_pose(
                 rec.value["angles"] = Result("angles", o.values, title=f"{seq} ({axes})", labels=names,
                                              notes=[o.family] if o.family else [])
                 out.value.append(rec)
+                if o.meta.get("atan2"):   # step 2: the angles of R_orient = R_posᵀ·R
+                    scale = 1.0 if options.current.rad else 180.0 / np.pi
+                    rows = [{"angle": nm, "formula": f"atan2({yt}, {xt})", "y": float(y), "x": float(x),
+                             "value": float(np.arctan2(y, x)) * scale}
+                            for nm, (y, x, yt, xt) in zip(names, o.meta["atan2"])]
+                    out.step(f"{rec.title}: R_orient = R_posᵀ·R → {seq}", "table", rows,
+                             meta={"columns": ["angle", "formula", "y", "x", "value"],
+                                   "unit": "rad" if options.current.rad else "deg",
+                                   "headers": {"angle": t("po.col.angle"), "formula": t("po.col.formula"),
+                                               "value": t("po.col.value") + (" (rad)" if options.current.rad
+                                                                               else " (°)")}})
         emit(out)
         return
     if not params:
