@@ -106,7 +106,10 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         trace.append(("C3 (2.228) for each (θ1, θ234); |C3| > 1 is unreachable", "vector",
                       np.array(c3)))
         names = ["front", "front + 180°", "back", "back + 180°"]
-        wrap = lambda v: (np.asarray(v) + np.pi) % (2 * np.pi) - np.pi   # noqa: E731
+
+        def wrap(v):
+            return (np.asarray(v) + np.pi) % (2 * np.pi) - np.pi
+
         trace.append(("θ5 = atan2(S5, C5), S5 = C234(C1·a_x + S1·a_y) + S234·a_z, C5 = S1·a_x − C1·a_y (2.233)",
                       "angles", wrap(Q[0, [0, 2, 4, 6], 4]), names))
         trace.append(("θ6 = atan2(−S234(C1·n_x + S1·n_y) + C234·n_z, −S234(C1·o_x + S1·o_y) + C234·o_z) (2.235)",
