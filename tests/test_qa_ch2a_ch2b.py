@@ -262,3 +262,11 @@ def test_pose_decompose_steps_show_the_position_then_the_angles(cli):
     th2 = math.degrees(math.atan2(Ro[2, 1], math.hypot(Ro[2, 0], Ro[2, 2])))
     assert math.isclose(tables[0]["value"][1]["value"], th2, abs_tol=1e-9)          # 9.96°, not 10°
     assert "формула" in cli(f"pose cylindrical --decompose '{T}' --seq zxy --steps --lang mk").out
+
+
+def test_pose_decompose_gimbal_note_in_macedonian(cli):
+    T = "[1 0 0 0; 0 1 0 0; 0 0 1 5; 0 0 0 1]"
+    out = cli(f"pose spherical --decompose '{T}' --seq zyz --lang mk").out
+    assert "only the" not in out and "сингуларитет на координатите" in out and "подвижни оски" in out
+    r = ok(cli(f"pose spherical --decompose '{T}' --seq zyz --json"))
+    assert "only the sum" in r["value"][0]["value"]["angles"]["notes"][0]

@@ -48,6 +48,14 @@ i18n.register({
                    "mk": "книгата ја изведува 3R раката подоцна (D-H, §2.8); должини --a2 --a3 --d1"},
     "po.pose": {"en": "pose T = T_pos·R_orient", "mk": "положба T = T_pos·R_orient"},
     "po.decomp": {"en": "pose decomposition in {sys}", "mk": "разложување на положбата во {sys}"},
+    "po.family": {"en": "{combo} = {value}: only the {kind} is determined ({mid} = {locked}, gimbal lock); "
+                        "{free} set to 0",
+                  "mk": "{combo} = {value}: определен е само {kind} ({mid} = {locked}, сингуларитет на "
+                        "координатите); избрано е {free} = 0"},
+    "po.axes.moving": {"en": "moving", "mk": "подвижни оски"},
+    "po.axes.fixed": {"en": "fixed", "mk": "неподвижни оски"},
+    "po.sum": {"en": "sum", "mk": "збирот"},
+    "po.difference": {"en": "difference", "mk": "разликата"},
     "po.col.angle": {"en": "angle", "mk": "агол"},
     "po.col.formula": {"en": "formula", "mk": "формула"},
     "po.col.value": {"en": "value", "mk": "вредност"},
@@ -324,8 +332,14 @@ def cmd_pose(
             for o in matrix_to_angles(Ro, seq_key, axes, names=names):   # T was checked above
                 rec = branch_result(system, s, title=f"{tl(s.label)}; {o.label}" if s.label else o.label)
                 rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
-                rec.value["angles"] = Result("angles", o.values, title=f"{seq} ({axes})", labels=names,
-                                             notes=[o.family] if o.family else [])
+                fam = []
+                if o.family:   # the core's sentence, in the current language (as `euler` words it)
+                    c = o.meta["combination"]
+                    fam = [t("po.family", combo=c["text"], value=fmt_deg(c["value"]),
+                             kind=t("po.sum" if c["kind"] == "sum" else "po.difference"),
+                             mid=names[1], locked=fmt_deg(c["middle"]), free=names[0])]
+                rec.value["angles"] = Result("angles", o.values, title=f"{seq} ({t('po.axes.' + axes)})", labels=names,
+                                             notes=fam)
                 out.value.append(rec)
                 if o.meta.get("atan2"):   # step 2: the angles of R_orient = R_posᵀ·R
                     scale = 1.0 if options.current.rad else 180.0 / np.pi
