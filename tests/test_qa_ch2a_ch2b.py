@@ -270,3 +270,10 @@ def test_pose_decompose_gimbal_note_in_macedonian(cli):
     assert "only the" not in out and "сингуларитет на координатите" in out and "подвижни оски" in out
     r = ok(cli(f"pose spherical --decompose '{T}' --seq zyz --json"))
     assert "only the sum" in r["value"][0]["value"]["angles"]["notes"][0]
+
+
+def test_macedonian_spelling_of_handedness_and_post_multiplication(cli):
+    out = cli("frame complete '[? 0 ? 7; 1/2 ? ? 4; ? 1 0 9; 0 0 0 1]' --lang mk").out
+    assert "десноориентиран" in out and "деснооо" not in out          # was "деснооориентиран"
+    out = cli("chain 'rot(a,30)' --steps --lang mk").out
+    assert "множење оддесно" in out                                   # the book's term (§2.5)

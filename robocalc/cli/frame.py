@@ -32,7 +32,7 @@ i18n.register({
     "fr.rounded": {"en": "holds only to {e:.2g} (rounded entries)", "mk": "важи само до {e:.2g} (заокружени елементи)"},
     "fr.bad_row": {"en": "the last row is not [0 0 0 1]", "mk": "последниот ред не е [0 0 0 1]"},
     "fr.complete": {"en": "completions of the frame", "mk": "дополнувања на матрицата"},
-    "fr.rh": {"en": "right-handed (det = +1)", "mk": "деснооориентиран (det = +1)"},
+    "fr.rh": {"en": "right-handed (det = +1)", "mk": "десноориентиран (det = +1)"},
     "fr.lh": {"en": "left-handed (det = −1): satisfies (2.20) but is not a frame",
               "mk": "левоориентиран (det = −1): ги задоволува (2.20) но не е координатен систем"},
     "fr.hidden": {"en": "{n} left-handed completion(s) (det −1) left out; --left-handed lists them",

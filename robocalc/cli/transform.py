@@ -39,7 +39,7 @@ i18n.register({
     "tf.start": {"en": "start frame", "mk": "почетен координатен систем"},
     "tf.step": {"en": "{i}. {m} ({rel}): T = {prod}", "mk": "{i}. {m} ({rel}): T = {prod}"},
     "tf.fixed": {"en": "fixed frame, pre-multiply", "mk": "референтен систем, множење од лево"},
-    "tf.moving": {"en": "moving frame, post-multiply", "mk": "подвижен систем, множење од десно"},
+    "tf.moving": {"en": "moving frame, post-multiply", "mk": "подвижен систем, множење оддесно"},
     "tf.applied": {"en": "P_xyz = {prod}·P_noa", "mk": "P_xyz = {prod}·P_noa"},
     "tf.direction_note": {"en": "w = 0: a direction; the translation does not act on it",
                           "mk": "w = 0: вектор на правец; транслацијата не дејствува"},
