@@ -277,3 +277,10 @@ def test_macedonian_spelling_of_handedness_and_post_multiplication(cli):
     assert "десноориентиран" in out and "деснооо" not in out          # was "деснооориентиран"
     out = cli("chain 'rot(a,30)' --steps --lang mk").out
     assert "множење оддесно" in out                                   # the book's term (§2.5)
+
+
+def test_frame_complete_reads_json_with_quoted_unknowns(cli):
+    # JSON needs "?" in quotes; was "unexpected character '\"'"
+    r = ok(cli('''frame complete '[["?",0,"?",7],["1/2","?","?",4],["?",1,0,9],[0,0,0,1]]' --json'''))
+    s3 = math.sqrt(3) / 2
+    assert np.allclose(r["value"][0]["value"], [[s3, 0, 0.5, 7], [0.5, 0, -s3, 4], [0, 1, 0, 9], [0, 0, 0, 1]])

@@ -108,6 +108,8 @@ def parse_partial_matrix(text: str) -> np.ndarray:
         entries = split_top(row, ", \t")
         vals = []
         for e in entries:
+            if len(e) >= 2 and e[0] == e[-1] and e[0] in "\"'":
+                e = e[1:-1].strip()          # JSON strings: ["?", "1/2", 0]
             vals.append(np.nan if e == "?" else float(parsing().parse_scalar(e)))
         out.append(vals)
     if not out or len({len(r) for r in out}) != 1:
