@@ -284,3 +284,13 @@ def test_frame_complete_reads_json_with_quoted_unknowns(cli):
     r = ok(cli('''frame complete '[["?",0,"?",7],["1/2","?","?",4],["?",1,0,9],[0,0,0,1]]' --json'''))
     s3 = math.sqrt(3) / 2
     assert np.allclose(r["value"][0]["value"], [[s3, 0, 0.5, 7], [0.5, 0, -s3, 4], [0, 1, 0, 9], [0, 0, 0, 1]])
+
+
+def test_convert_takes_angles_written_apart_like_trans(cli):
+    R = Rz(-30 * D) @ Ry(45 * D) @ Rz(-60 * D)
+    assert np.allclose(ok(cli("convert euler matrix -30 45 -60 --json"))["value"], R)
+    assert np.allclose(ok(cli("convert euler matrix −30 45 −60 --json"))["value"], R)
+    assert np.allclose(ok(cli("convert quat matrix 0 0 0 1 --json"))["value"], Rz(math.pi))
+    assert np.allclose(ok(cli("convert axis-angle matrix z 90 --json"))["value"], Rz(math.pi / 2))
+    assert cli("convert euler matrix 30 45").code == 2
+    assert cli("convert euler matrix 30,45,60 90").code == 2

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Optional
+from typing import List, Optional
 
 import numpy as np
 import typer
@@ -413,7 +413,9 @@ def cmd_convert(
     to_kind: str = typer.Argument(..., metavar="TO", help=f"One of: {', '.join(KINDS)}."),
     value: str = typer.Argument(..., help="The value: a matrix, three angles '30,45,60', a quaternion "
                                           "'w,x,y,z', or for axis-angle the axis (x|y|z or '1,1,0')."),
-    angle: Optional[str] = typer.Argument(None, help="axis-angle only: the angle θ (e.g. 90, pi/2)."),
+    more: Optional[List[str]] = typer.Argument(None, metavar="[ANGLE]",
+                                             help="axis-angle: the angle θ (e.g. 90, pi/2); three angles or "
+                                                  "four quaternion components may also be written apart: 30 45 60."),
     seq: Optional[str] = typer.Option(None, "--seq", help="For 'angles': the sequence (any of the 12)."),
     axes: str = typer.Option("moving", "--axes", help="For 'angles': moving or fixed."),
     to_seq: Optional[str] = typer.Option(None, "--to-seq", help="For TO = angles when FROM is angles too."),
@@ -427,6 +429,15 @@ def cmd_convert(
     from robocalc.core import euler, quaternion as Q
 
     fk, tk = _kind(from_kind), _kind(to_kind)
+    more = list(more or [])
+    angle = None
+    if fk == "axis-angle" and len(more) == 1:
+        angle = more.pop()
+    elif more and fk in ("euler", "zxz", "rpy", "angles", "quat") and len(more) == (3 if fk == "quat" else 2):
+        value = ",".join([value, *more])      # 'convert euler matrix 30 45 60', as trans 5 7 4
+        more = []
+    if more:
+        raise InputError(f"unexpected extra argument(s) {' '.join(more)!r}")
     axes_n = axes.strip().lower()
     notes: list[str] = []
     raw = None
@@ -450,8 +461,6 @@ def cmd_convert(
         R = euler.angles_to_matrix(ang, s, a)
         if options.current.exact:
             exact_R = _exact_euler_matrix(ang, s, a)
-    if fk != "axis-angle" and angle is not None:
-        raise InputError(f"unexpected extra argument {angle!r}")
 
     if tk == "matrix":
         res = Result("rotation", R, title=i18n.t("rot.matrix"), notes=notes, exact=exact_R)
