@@ -294,3 +294,15 @@ def test_convert_takes_angles_written_apart_like_trans(cli):
     assert np.allclose(ok(cli("convert axis-angle matrix z 90 --json"))["value"], Rz(math.pi / 2))
     assert cli("convert euler matrix 30 45").code == 2
     assert cli("convert euler matrix 30,45,60 90").code == 2
+
+
+def test_point_of_four_entries_is_dehomogenised(cli):
+    # (2.6): [12 18 21 3] is the point (4, 6, 7) of Ex. 2.1; the JSON of `point --w 3` reads back
+    assert np.allclose(ok(cli("point 12,18,21,3 --json"))["value"], [4, 6, 7])
+    js = cli("point 4,6,7 --w 3 --json").out
+    assert np.allclose(ok(cli("point - --json", stdin=js))["value"], [4, 6, 7])
+    assert ok(cli("point 1,2,3,7 --exact --json"))["exact"] == ["1/7", "2/7", "3/7"]
+    r = ok(cli("point 4,6,7,0 --json"))
+    assert r["kind"] == "vector" and r["value"] == [4, 6, 7]
+    assert cli("point 4,6,7,3 --w 2").code == 2
+    assert cli("point 1,2").code == 2 and "needs 3 values" in cli("point 1,2").err

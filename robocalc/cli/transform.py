@@ -26,6 +26,9 @@ i18n.register({
     "tf.point": {"en": "homogeneous vector (w = {w})", "mk": "хомоген вектор (нормирачки фактор w = {w})"},
     "tf.direction": {"en": "direction vector (w = 0)", "mk": "вектор на правец (w = 0)"},
     "tf.unit": {"en": "unit direction vector (w = 0)", "mk": "единичен вектор на правец (w = 0)"},
+    "tf.dehom": {"en": "point p = (x/w, y/w, z/w) (2.6), w = {w}", "mk": "точка p = (x/w, y/w, z/w) (2.6), w = {w}"},
+    "tf.no_point": {"en": "w = 0: a direction vector, not a point (x/w is undefined)",
+                    "mk": "w = 0: вектор на правец, не точка (x/w не е дефинирано)"},
     "tf.norm": {"en": "|p| = {n}", "mk": "|p| = {n}"},
     "tf.trans": {"en": "pure translation", "mk": "чиста транслација"},
     "tf.rot": {"en": "rotation matrix", "mk": "матрица на ротација"},
@@ -477,9 +480,20 @@ def cmd_point(
 ) -> None:
     """Homogeneous column of a point or direction (2.5)–(2.6), Example 2.1.
 
-    robocalc point 4,6,7 --w 3      robocalc point 4,6,7 --unit
+    robocalc point 4,6,7 --w 3      robocalc point 4,6,7 --unit      robocalc point 12,18,21,3
     """
-    vals = np.array([float(scalar(x)) for x in values_from(p, 3, "a point")])
+    if len(p) == 1:
+        p = [read(p[0])]         # stdin is read once, for both tries
+    try:
+        parts = values_from(p, 3, "a point")
+    except InputError as e3:
+        try:
+            parts = values_from(p, 4, "a homogeneous point")
+        except InputError:
+            raise e3 from None
+        _point_from_homogeneous(parts, w is not None or direction or unit)
+        return
+    vals = np.array([float(scalar(x)) for x in parts])
     notes: list[str] = []
     m = float(np.max(np.abs(vals)))
     n = m * float(np.linalg.norm(vals / m)) if 0 < m < np.inf else m   # no overflow for 1e300
@@ -508,6 +522,22 @@ def cmd_point(
         else:
             we = scalar(w, exact=True) if w is not None else sp.Integer(1)
             r.exact = ([e * we for e in ex] if we != 0 else ex) + [we]
+    emit(r)
+
+
+def _point_from_homogeneous(parts: list[str], other_options: bool) -> None:
+    """[x y z w] -> the point (x/w, y/w, z/w) (2.6); w = 0 is a direction (2.5)."""
+    if other_options:
+        raise InputError("a point of 4 entries is already homogeneous: drop --w, --direction and --unit")
+    h = np.array([float(scalar(x)) for x in parts])
+    if h[3] == 0:
+        r = Result("vector", h[:3], title=t("tf.direction"), labels=["x", "y", "z"],
+                   notes=[t("tf.no_point")])
+    else:
+        r = Result("point", h[:3] / h[3], title=t("tf.dehom", w=_num_label(h[3])), labels=["p_x", "p_y", "p_z"])
+    if options.current.exact:
+        ex = [scalar(x, exact=True) for x in parts]
+        r.exact = ex[:3] if ex[3] == 0 else [e / ex[3] for e in ex[:3]]
     emit(r)
 
 
