@@ -306,3 +306,8 @@ def test_point_of_four_entries_is_dehomogenised(cli):
     assert r["kind"] == "vector" and r["value"] == [4, 6, 7]
     assert cli("point 4,6,7,3 --w 2").code == 2
     assert cli("point 1,2").code == 2 and "needs 3 values" in cli("point 1,2").err
+
+
+def test_exact_inverse_coordinates_from_stdin(cli):
+    r = ok(cli("coords cylindrical --inverse - --exact --json", stdin="4,8,5"))
+    assert r["value"][0]["value"]["r"]["exact"] == "4*sqrt(5)"               # √80

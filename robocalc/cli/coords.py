@@ -141,6 +141,7 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
     if inverse is not None:
         if params:
             raise InputError("give either the coordinates (forward) or --inverse P, not both")
+        inverse = read(inverse)      # stdin is read once (the exact form reads the text again)
         p = _target(inverse, notes)
         extra = {"allow_negative_r": True} if (system == "cylindrical" and negative_r) else {}
         sols = C.inverse(system, p, **kw, **extra)
