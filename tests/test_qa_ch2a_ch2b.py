@@ -311,3 +311,8 @@ def test_point_of_four_entries_is_dehomogenised(cli):
 def test_exact_inverse_coordinates_from_stdin(cli):
     r = ok(cli("coords cylindrical --inverse - --exact --json", stdin="4,8,5"))
     assert r["value"][0]["value"]["r"]["exact"] == "4*sqrt(5)"               # √80
+
+
+def test_chain_apply_from_stdin_with_exact(cli):
+    r = ok(cli("chain 'rot(z,30)' --apply - --exact --json", stdin="2,0,0"))
+    assert r["exact"][:2] == ["sqrt(3)", "1"]                                  # 2·(cos 30°, sin 30°)

@@ -658,6 +658,7 @@ def cmd_chain(
         r.exact = exact_T
         emit(r)
         return
+    apply_to = read(apply_to)    # stdin once: the exact form below reads the text again
     pv = vector(apply_to)
     _check_w(pv, w)
     wv = 1.0 if w is None else float(scalar(w))
