@@ -418,7 +418,7 @@ def test_2_6_uses_the_branch_consistent_with_the_orientation(bank):
 def _evaluate(text, env, shorthand=True):
     from robocalc import parsing
 
-    return float(parsing.evaluate(parsing.parse_expr(text, shorthand=shorthand), env))
+    return float(parsing.evaluate(parsing.parse_expression(text, shorthand=shorthand), env))
 
 
 @pytest.mark.parametrize("eid,pid,build", [

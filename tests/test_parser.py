@@ -14,7 +14,7 @@ from hypothesis import given, strategies as st
 
 from robocalc.errors import InputError, LimitError, ParseError, RobocalcError
 from robocalc.parsing import (DomainError, evaluate, free_symbols, parse_angle, parse_angles,
-                              parse_axis_angle, parse_expr, parse_matrix, parse_matrix_exact,
+                              parse_axis_angle, parse_expression, parse_matrix, parse_matrix_exact,
                               parse_scalar, parse_vector, read_input, to_sympy)
 
 D = math.pi / 180
@@ -305,7 +305,7 @@ def test_import_does_not_load_sympy():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     code = ("import robocalc.parsing as p, sys; p.parse_matrix('[1 0; 0 1]'); p.parse_angle('30');"
-            "p.evaluate(p.parse_expr('c1', shorthand=True), {'theta1': 0.0});"
+            "p.evaluate(p.parse_expression('c1', shorthand=True), {'theta1': 0.0});"
             "assert 'sympy' not in sys.modules")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
@@ -316,9 +316,9 @@ def test_import_does_not_load_sympy():
 def test_shorthand_evaluate_and_sympy():
     import sympy
 
-    node = parse_expr("c1*c2 - s1*s2", shorthand=True)
+    node = parse_expression("c1*c2 - s1*s2", shorthand=True)
     assert free_symbols(node) == {"theta1", "theta2"}
-    ref = parse_expr("cos(theta1 + theta2)")
+    ref = parse_expression("cos(theta1 + theta2)")
     rng = np.random.default_rng(7)
     env = {"theta1": rng.uniform(-np.pi, np.pi, 50), "theta2": rng.uniform(-np.pi, np.pi, 50)}
     np.testing.assert_allclose(evaluate(node, env), evaluate(ref, env), atol=1e-12)
@@ -326,13 +326,13 @@ def test_shorthand_evaluate_and_sympy():
                                atol=1e-12)
     t1, t2 = sympy.symbols("theta1 theta2")
     assert sympy.simplify(to_sympy(node) - sympy.cos(t1 + t2)) == 0
-    assert to_sympy(parse_expr("C12", shorthand=True)) == sympy.cos(t1 + t2)
-    assert to_sympy(parse_expr("s234", shorthand=True)) == sympy.sin(sum(sympy.symbols("theta2:5")))
+    assert to_sympy(parse_expression("C12", shorthand=True)) == sympy.cos(t1 + t2)
+    assert to_sympy(parse_expression("s234", shorthand=True)) == sympy.sin(sum(sympy.symbols("theta2:5")))
 
 
 @pytest.mark.parametrize("spelling", ["th1", "theta1", "θ1", "θ₁", "q1", "Theta1", "theta_1"])
 def test_theta_aliases(spelling):
-    assert free_symbols(parse_expr(spelling, shorthand=True)) == {"theta1"}
+    assert free_symbols(parse_expression(spelling, shorthand=True)) == {"theta1"}
 
 
 @pytest.mark.parametrize("spelling,name", [
@@ -341,29 +341,29 @@ def test_theta_aliases(spelling):
     ("l1", "l1"), ("L1", "l1"), ("d3", "d3"), ("a2", "a2"), ("alpha2", "alpha2"), ("α2", "alpha2"),
 ])
 def test_other_aliases(spelling, name):
-    assert free_symbols(parse_expr(spelling, shorthand=True)) == {name}
+    assert free_symbols(parse_expression(spelling, shorthand=True)) == {name}
 
 
 def test_symbols_whitelist_and_callable():
-    node = parse_expr("l1*c1 + l2*c12", symbols={"theta1", "theta2", "l1", "l2"}, shorthand=True)
+    node = parse_expression("l1*c1 + l2*c12", symbols={"theta1", "theta2", "l1", "l2"}, shorthand=True)
     env = {"theta1": 0.3, "theta2": 0.4, "l1": 2.0, "l2": 1.5}
     assert evaluate(node, env) == pytest.approx(2 * math.cos(0.3) + 1.5 * math.cos(0.7))
     with pytest.raises(ParseError) as e:
-        parse_expr("th4 + 1", symbols={"theta1", "theta2", "theta3"}, shorthand=True)
+        parse_expression("th4 + 1", symbols={"theta1", "theta2", "theta3"}, shorthand=True)
     assert str(e.value) == ("'th4' is not a variable of this exercise at column 1 "
                             "(did you mean 'theta3'?)")
     with pytest.raises(ParseError, match="uses theta3"):
-        parse_expr("c13", symbols={"theta1", "theta2"}, shorthand=True)
-    node = parse_expr("x + y", symbols=lambda raw: {"x": "theta1", "y": "theta2"}.get(raw))
+        parse_expression("c13", symbols={"theta1", "theta2"}, shorthand=True)
+    node = parse_expression("x + y", symbols=lambda raw: {"x": "theta1", "y": "theta2"}.get(raw))
     assert free_symbols(node) == {"theta1", "theta2"}
     with pytest.raises(ParseError):
-        parse_expr("z", symbols=lambda raw: None)
+        parse_expression("z", symbols=lambda raw: None)
     # without shorthand, c1 is just a symbol
-    assert free_symbols(parse_expr("c1 + x")) == {"c1", "x"}
+    assert free_symbols(parse_expression("c1 + x")) == {"c1", "x"}
 
 
 def test_evaluate_domain_and_strict():
-    node = parse_expr("sqrt(x)")
+    node = parse_expression("sqrt(x)")
     with pytest.raises(DomainError) as e:
         evaluate(node, {"x": np.array([1.0, -1.0])})
     assert str(e.value) == "math domain error: sqrt of a negative number at column 1"
@@ -375,12 +375,12 @@ def test_evaluate_domain_and_strict():
 
 def test_to_sympy_exponent_bounds():
     with pytest.raises(LimitError):
-        to_sympy(parse_expr("x^(10^10)"))
+        to_sympy(parse_expression("x^(10^10)"))
     with pytest.raises(LimitError):
-        to_sympy(parse_expr("9**9**9**9"))
+        to_sympy(parse_expression("9**9**9**9"))
     import sympy
 
-    assert to_sympy(parse_expr("x^2/2")) == sympy.Symbol("x") ** 2 / 2
+    assert to_sympy(parse_expression("x^2/2")) == sympy.Symbol("x") ** 2 / 2
 
 
 # ---------------------------------------------------------------- error messages
@@ -489,19 +489,19 @@ def test_symbolic_expressions_evaluate_like_numbers(text):
         v = parse_scalar(text)
     except RobocalcError:
         return
-    node = parse_expr(text)
+    node = parse_expression(text)
     assert free_symbols(node) == set()
     assert evaluate(node) == v
 
 
 def test_random_points_shorthand_consistency():
     rnd = random.Random(3)
-    node = parse_expr("s1*c2 + c1*s2 - S12", shorthand=True)
+    node = parse_expression("s1*c2 + c1*s2 - S12", shorthand=True)
     for _ in range(20):
         env = {"theta1": rnd.uniform(-3, 3), "theta2": rnd.uniform(-3, 3)}
         assert abs(evaluate(node, env)) < 1e-12
 
 
 def test_variable_list_in_book_spelling_is_canonicalised():
-    node = parse_expr("q1 + L1*c1", symbols=["θ1", "L1"], shorthand=True)
+    node = parse_expression("q1 + L1*c1", symbols=["θ1", "L1"], shorthand=True)
     assert free_symbols(node) == {"theta1", "l1"}

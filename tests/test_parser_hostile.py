@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from robocalc.errors import InputError, LimitError, ParseError
-from robocalc.parsing import (LIMITS, parse_angle, parse_angles, parse_expr, parse_matrix,
+from robocalc.parsing import (LIMITS, parse_angle, parse_angles, parse_expression, parse_matrix,
                               parse_matrix_exact, parse_scalar, parse_vector, read_input,
                               to_sympy)
 
@@ -59,13 +59,13 @@ def test_code_is_refused(text, tmp_path):
         with pytest.raises((ParseError, LimitError, InputError)):
             fn(text)
     with pytest.raises(InputError):
-        parse_expr(text)
+        parse_expression(text)
 
 
 @pytest.mark.parametrize("text", ["a.b", "x.real", "sin.__globals__", "().__class__"])
 def test_attribute_access_names_the_column(text):
     with pytest.raises(ParseError) as e:
-        parse_expr(text)
+        parse_expression(text)
     assert "attribute access is not allowed" in str(e.value)
     assert e.value.column == text.index(".") + 1
 
@@ -73,7 +73,7 @@ def test_attribute_access_names_the_column(text):
 def test_no_side_effect(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     for text in ("__import__('os').system('touch pwned')", "open('pwned', 'w')"):
-        for fn in (parse_scalar, parse_expr):
+        for fn in (parse_scalar, parse_expression):
             with pytest.raises(InputError):
                 fn(text)
     assert not (tmp_path / "pwned").exists()
@@ -93,7 +93,7 @@ def test_huge_numbers_are_limit_errors(text):
                                   "1e5000", "2^1000*2^1000*" * 30 + "1"])
 def test_huge_symbolic_powers_are_limit_errors(text):
     with pytest.raises(LimitError):
-        to_sympy(parse_expr(text))
+        to_sympy(parse_expression(text))
 
 
 def test_long_number_literal():
@@ -101,7 +101,7 @@ def test_long_number_literal():
         parse_scalar("1" * 500)
 
 
-@pytest.mark.parametrize("fn", [parse_scalar, parse_angle, parse_vector, parse_matrix, parse_expr])
+@pytest.mark.parametrize("fn", [parse_scalar, parse_angle, parse_vector, parse_matrix, parse_expression])
 def test_deep_nesting(fn):
     with pytest.raises(LimitError, match="nesting deeper than 100"):
         fn("(" * 10_000 + "1" + ")" * 10_000)
@@ -128,14 +128,14 @@ def test_long_flat_expressions_do_not_recurse():
     # n-ary sums and products keep the tree shallow: no RecursionError anywhere
     text = "+".join(["1"] * 40_000)
     assert parse_scalar(text) == 40_000.0
-    assert to_sympy(parse_expr(text)) == 40_000
+    assert to_sympy(parse_expression(text)) == 40_000
     assert parse_scalar("*".join(["1"] * 40_000)) == 1.0
 
 
 def test_huge_arguments_refused_before_tokenizing():
     huge = "1" * 50_000_000
     for fn in (parse_scalar, parse_angle, parse_vector, parse_matrix, parse_angles,
-               parse_matrix_exact, parse_expr, read_input):
+               parse_matrix_exact, parse_expression, read_input):
         with pytest.raises(LimitError):
             fn(huge)
     with pytest.raises(LimitError):
@@ -173,7 +173,7 @@ def test_recursion_never_escapes_even_with_a_raised_depth_limit(monkeypatch):
         with pytest.raises(LimitError):
             parse_scalar(text)
         with pytest.raises(LimitError):
-            parse_expr(text)
+            parse_expression(text)
 
 
 @pytest.mark.parametrize("text", ["tan(10^300*pi/2 + pi/2)", "cot(10^20*pi)"])

@@ -938,13 +938,13 @@ def _sym_node(text: str, ctx: Ctx, cache: bool = False):
     names = _sym_resolver(ctx)
     shorthand = bool(ctx.opt("shorthand", True))
     if not cache:
-        return p.parse_expr(text, symbols=names, shorthand=shorthand)
+        return p.parse_expression(text, symbols=names, shorthand=shorthand)
     k = (text, tuple(names) if names else None, shorthand)
     node = _KEY_NODES.get(k)
     if node is None:
         if len(_KEY_NODES) > 20_000:
             _KEY_NODES.clear()
-        node = _KEY_NODES[k] = p.parse_expr(text, symbols=names, shorthand=shorthand)
+        node = _KEY_NODES[k] = p.parse_expression(text, symbols=names, shorthand=shorthand)
     return node
 
 

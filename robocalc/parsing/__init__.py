@@ -23,7 +23,7 @@ from robocalc.parsing.values import (parse_angle, parse_angles, parse_axis_angle
                                      parse_matrix_exact, parse_scalar, parse_vector, read_input)
 
 
-def parse_expr(text: str, *, symbols=None, shorthand: bool = False) -> Node:
+def parse_expression(text: str, *, symbols=None, shorthand: bool = False) -> Node:
     """AST of a symbolic expression.
 
     ``symbols``: None (any name), a collection of canonical names (others are refused with a
@@ -39,7 +39,7 @@ def parse_expr(text: str, *, symbols=None, shorthand: bool = False) -> Node:
 
 __all__ = [
     "parse_scalar", "parse_angle", "parse_angles", "parse_vector", "parse_matrix",
-    "parse_matrix_exact", "parse_axis_angle", "read_input", "parse_expr", "evaluate",
+    "parse_matrix_exact", "parse_axis_angle", "read_input", "parse_expression", "evaluate",
     "to_sympy", "free_symbols", "DomainError", "LIMITS", "Limits",
     "Node", "Num", "Const", "Sym", "Neg", "Add", "Mul", "Pow", "Call", "Unit", "ListVal",
     "FUNCTIONS", "FUNCTION_ALIASES", "CONSTANTS", "UNITS",
