@@ -108,6 +108,14 @@ _MESSAGE_PATTERNS_MK: list[tuple[str, str]] = [
 ]
 
 
+# phrases inside a message (hints, tolerances) that the patterns above leave in place
+_PHRASES_MK = [
+    ("(did you mean '", "(дали мислевте на '"),
+    ("--force goes on with the nearest rotation", "--force продолжува со најблиската ротација"),
+    ("(tolerance ", "(толеранција "),
+]
+
+
 def translate_message(message: str, lang: str | None = None) -> str:
     """``message`` (a one-line English error) in the current language, where a pattern knows it."""
     import re
@@ -120,5 +128,8 @@ def translate_message(message: str, lang: str | None = None) -> str:
             # inner pieces (the message before "at column N") may themselves be translatable
             parts = [translate_message(g or "", "mk") if i == 0 else (g or "")
                      for i, g in enumerate(m.groups())]
-            return template.format(*parts)
+            message = template.format(*parts)
+            break
+    for en, mk in _PHRASES_MK:
+        message = message.replace(en, mk)
     return message

@@ -153,6 +153,12 @@ def main(argv: list[str] | None = None) -> int:
     args = options.hoist_global_flags(args)
     _early_lang(args)
     debug = bool(os.environ.get("ROBOCALC_DEBUG"))
+    if not debug:
+        # overflow and the like are checked and reported as one-line errors; numpy's own
+        # RuntimeWarning lines on stderr would only precede them
+        import warnings
+
+        warnings.simplefilter("ignore", RuntimeWarning)
     try:
         rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
         # non-standalone click returns the code of a `raise typer.Exit(n)` instead of raising

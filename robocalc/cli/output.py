@@ -140,7 +140,9 @@ def fmt(x: Any, precision: int | None = None) -> str:
         return "nan"
     if math.isinf(v):
         return "∞" if v > 0 else "-∞"
-    if v != 0 and (abs(v) >= 10 ** 9 or abs(v) < 10 ** (-p)):
+    # scientific notation for the huge, and for the tiny that fixed digits would show as 0
+    # (with --precision 0 a fraction is meant to round: 0.4 -> 0)
+    if v != 0 and (abs(v) >= 10 ** 9 or (p > 0 and abs(v) < 10 ** (-p))):
         if abs(v) < 10 ** (-p) and abs(v) < 1e-12:
             return "0"
         return f"{v:.{p}g}" if abs(v) >= 10 ** 9 else f"{v:.{max(p - 1, 1)}e}"
