@@ -18,6 +18,15 @@ from typing import Any
 
 from robocalc.core.robot import Robot, _SYMBOL
 
+
+def _as_sympy(v: Any):
+    """A number or sympy object as sympy; never text (text goes through robocalc.parsing)."""
+    import sympy
+
+    if isinstance(v, str):
+        raise TypeError("text must be parsed by robocalc.parsing, not converted by sympy")
+    return v if isinstance(v, sympy.Basic) else sympy.sympify(v)
+
 # a name short enough to print its cos/sin as the book does: Cθ, Sα, Cα2 (not "Calpha")
 _SHORT_NAME = re.compile(r"^[^\W\d_a-zA-Z]\d*$|^[A-Za-z]\d*$")
 
@@ -439,7 +448,7 @@ def book_text(expr: Any, robot: Robot, *, exact: bool = False, precision: int = 
     """One expression in the book's notation: C1, S23, products side by side (C1S2d3)."""
     import sympy
 
-    e = sympy.sympify(expr) if not isinstance(expr, sympy.Basic) else expr
+    e = _as_sympy(expr)
     if not exact:
         e = e.evalf(15)
         # evalf leaves 1.0*x and x + 0.0; tidy those
@@ -469,10 +478,10 @@ def exact_fk(robot: Robot, q: list, *, params: dict | None = None):
     if len(q) != robot.n:
         raise ValueError(f"{robot.n} joint values needed")
     syms = joint_symbols(robot)
-    subs = dict(zip(syms, (sympy.sympify(v) for v in q)))
+    subs = dict(zip(syms, (_as_sympy(v) for v in q)))
     T = sympy.eye(4) if robot.base is None else _exact_transform(robot.base)
     for row in _rows(robot, params if params is not None else robot.params):
-        A = _A(*(sympy.sympify(x).xreplace(subs) for x in row), robot.convention)
+        A = _A(*(_as_sympy(x).xreplace(subs) for x in row), robot.convention)
         T = (T * A).applyfunc(sympy.expand)
     if robot.tool is not None:
         T = (T * _exact_transform(robot.tool)).applyfunc(sympy.expand)
