@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import sys
 import time
+import timeit
 from pathlib import Path
 
 import numpy as np
@@ -23,12 +24,8 @@ SYMBOLIC_GOAL_S = 2.0
 
 
 def _best(fn, runs: int = 7) -> float:
-    best = float("inf")
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+    """Best of ``runs`` single calls (timeit's own repeat)."""
+    return min(timeit.repeat(fn, number=1, repeat=runs))
 
 
 def _plain_numpy_fk(table: np.ndarray, Q: np.ndarray) -> np.ndarray:

@@ -6,7 +6,7 @@ Goal (issue "foundation, rotations"): ≤ 10 ms on the reference machine (scipy 
 from __future__ import annotations
 
 import sys
-import time
+import timeit
 from pathlib import Path
 
 import numpy as np
@@ -18,12 +18,8 @@ GOAL_MS = 10.0
 
 
 def _best(fn, runs: int = 7) -> float:
-    best = float("inf")
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best * 1e3
+    """Best of ``runs`` single calls (timeit's own repeat)."""
+    return min(timeit.repeat(fn, number=1, repeat=runs)) * 1e3
 
 
 def _plain_numpy_rpy(R):
