@@ -82,7 +82,7 @@ def bench(n: int = N) -> dict[str, float]:
     t_first = _best(sym, runs=1)
     t_sym = _best(sym, runs=5)
     rows = sym()
-    print(f"symbolic ⁰T6 of the Stanford arm, simplified, in the book's notation")
+    print("symbolic ⁰T6 of the Stanford arm, simplified, in the book's notation")
     print(f"  import sympy                          {t_import * 1e3:8.1f} ms")
     print(f"  build + simplify + print (first run)  {t_first * 1e3:8.1f} ms")
     print(f"  build + simplify + print (best of 5)  {t_sym * 1e3:8.1f} ms   "

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pytest
 
 from robocalc.checker import kinds
 from robocalc.checker.bank import Part

@@ -3,13 +3,12 @@ warnings for unknown keys, and the check/key commands through the CLI."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from robocalc.checker.answers import build_submission, dump_answer_file, read_answer_file
+from robocalc.checker.answers import build_submission, dump_answer_file
 from robocalc.checker.bank import load_bank
 from robocalc.checker.grading import grade_submission
 

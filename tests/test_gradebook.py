@@ -84,6 +84,7 @@ def test_rerun_is_byte_identical_and_parallel_equals_serial(cli, folder, tmp_pat
 
 def test_jsonl_and_report_contents(cli, folder, tmp_path):
     r = cli(f"grade {folder} --out {tmp_path}/gb.csv --jsonl {tmp_path}/gb.jsonl --reports {tmp_path}/rep")
+    assert r.code == 1   # the folder holds wrong answers
     lines = (tmp_path / "gb.jsonl").read_text(encoding="utf-8").splitlines()
     assert len(lines) == 5
     boris = json.loads(lines[1])

@@ -3,7 +3,6 @@ student answers and instructor batches (one test per bug, through the CLI where 
 
 from __future__ import annotations
 
-import json
 
 from robocalc.checker.answers import dump_answer_file
 

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import re
-from typing import List, Optional
+from typing import List
 
 import numpy as np
 import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, fmt
+from robocalc.cli.output import Result
 from robocalc.cli.transform import (CTX, ROUNDED_TOL, _exact_of, emit, parsing, read, read_matrix,
                                     read_transform, split_top)
 from robocalc.errors import InputError, InvalidValueError

@@ -7,7 +7,6 @@ or a product in matrix order like ``'trans(4,-3,7)·rot(z,90)'`` (the same trans
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import List, Optional
 

@@ -67,8 +67,6 @@ def joint_symbols(robot: Robot) -> list:
 
 
 def _entry(robot: Robot, v, params: dict, angle: bool):
-    import sympy
-
     if isinstance(v, str):
         m = _SYMBOL.match(v)
         sign, name = m.groups()
@@ -266,7 +264,7 @@ def symbolic_fk(robot: Robot, *, params: dict | None = None, upto: int | None = 
 # ------------------------------------------------------------ printing in the book's notation
 
 def _printer_class():
-    from sympy import Add, Float, Integer, Mul, Pow, Rational, Symbol, cos, pi, sin
+    from sympy import Add, Mul, Pow, Rational, Symbol, cos, sin
     from sympy.printing.str import StrPrinter
 
     class BookPrinter(StrPrinter):
