@@ -12,6 +12,7 @@ sympy is imported inside the functions: the numeric commands never load it.
 from __future__ import annotations
 
 import math
+import numbers
 import re
 from fractions import Fraction
 from typing import Any
@@ -23,9 +24,17 @@ def _as_sympy(v: Any):
     """A number or sympy object as sympy; never text (text goes through robocalc.parsing)."""
     import sympy
 
-    if isinstance(v, str):
-        raise TypeError("text must be parsed by robocalc.parsing, not converted by sympy")
-    return v if isinstance(v, sympy.Basic) else sympy.sympify(v)
+    if isinstance(v, sympy.Basic):
+        return v
+    if isinstance(v, Fraction):
+        return sympy.Rational(v.numerator, v.denominator)
+    if isinstance(v, numbers.Integral) and not isinstance(v, bool):
+        return sympy.Integer(int(v))
+    if isinstance(v, numbers.Real):
+        return sympy.Float(float(v))
+    raise TypeError(f"expected a number or a sympy object, got {type(v).__name__}"
+                    " (text is read by robocalc.parsing)")
+
 
 # a name short enough to print its cos/sin as the book does: Cθ, Sα, Cα2 (not "Calpha")
 _SHORT_NAME = re.compile(r"^[^\W\d_a-zA-Z]\d*$|^[A-Za-z]\d*$")
