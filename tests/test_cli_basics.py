@@ -50,3 +50,40 @@ def test_errors_in_macedonian_from_the_environment(cli, monkeypatch):
     monkeypatch.setenv("ROBOCALC_LANG", "mk")
     r = cli("rpy '[1 0; 0 1 0]'")
     assert "редот 2 има 3 елементи, а се очекуваат 2" in r.err
+
+
+def test_a_branch_of_a_solution_set_pipes_on(cli):
+    """`-#N` picks the N-th branch of a piped solutions JSON (and says how when it is missing)."""
+    import numpy as np
+
+    M = "[-0.1268 -0.78 0.6124; 0.9268 0.1268 0.3535; -0.3535 0.6124 0.7071]"
+    sols = cli(f"euler '{M}' --json")
+    assert sols.code == 0 and sols.json["kind"] == "solutions" and len(sols.json["value"]) == 2
+    for n in (1, 2):
+        r = cli("convert euler matrix -#%d --json" % n, stdin=sols.out)
+        assert r.code == 0
+        # both branches are the same rotation: each rebuilds the (rounded) matrix
+        assert np.allclose(r.json["value"], eval_matrix(M), atol=2e-3)
+    r = cli("convert euler matrix -", stdin=sols.out)
+    assert r.code == 2 and "-#N" in r.err
+    r = cli("convert euler matrix -#3", stdin=sols.out)
+    assert r.code == 2 and "2 solution(s)" in r.err
+    r = cli("inverse -#1", stdin=cli("trans 1 2 3 --json").out)
+    assert r.code == 2 and "not one" in r.err
+
+
+def test_ik_branch_pipes_back_into_fk(cli):
+    import numpy as np
+
+    T = cli("fk puma560 10,20,30,40,50,60 --json")
+    branches = cli("ik puma560 - --json", stdin=T.out)
+    assert branches.code == 0
+    for n in range(1, len(branches.json["value"]) + 1):
+        again = cli(f"fk puma560 -#{n} --json", stdin=branches.out)
+        assert again.code == 0 and np.allclose(again.json["value"], T.json["value"], atol=1e-9)
+
+
+def eval_matrix(text):
+    from robocalc.parsing import parse_matrix
+
+    return parse_matrix(text)

@@ -236,7 +236,7 @@ def test_json_exact_and_errors():
                                                       {"kind": "angles", "value": [4, 5, 6]}]})
     with pytest.raises(InputError) as e:
         parse_vector(sols)
-    assert str(e.value) == 'this JSON holds 2 solutions: pick one and pass its "value"'
+    assert str(e.value) == 'this JSON holds 2 solutions: pick one with -#N (stdin) or @file#N, e.g. -#1'
     with pytest.raises(InputError, match="solutions"):
         parse_matrix(sols)
     with pytest.raises(InputError, match='needs a "value"'):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import sys
 from typing import Any, Iterable
 
@@ -24,8 +25,15 @@ _VECTOR_KINDS = {"vector", "point", "quaternion", "angles", "scalar", "angle", N
 # ---------------------------------------------------------------- raw text
 
 def read_input(text: str) -> str:
-    """``-`` reads stdin, ``@path`` reads a file (both at most LIMITS.max_input); else ``text``."""
+    """``-`` reads stdin, ``@path`` reads a file (both at most LIMITS.max_input); else ``text``.
+
+    ``-#N`` and ``@path#N`` pick the N-th branch (from 1) of a robocalc ``solutions`` JSON, so
+    that ``robocalc euler M --json | robocalc convert euler quat -#2`` pipes one branch on.
+    """
     limit = LIMITS.max_input
+    pick = _PICK.fullmatch(text) if isinstance(text, str) else None
+    if pick and not (text.startswith("@") and os.path.exists(os.path.expanduser(text[1:]))):
+        return _pick_solution(read_input(pick.group(1)), int(pick.group(2)), text)
     if text == "-":
         if sys.stdin is None:
             raise InputError("cannot read standard input: there is none")
@@ -50,6 +58,26 @@ def read_input(text: str) -> str:
         except UnicodeDecodeError:
             raise InputError(f"cannot read '{path}': not UTF-8 text") from None
     return _text(text, limit)
+
+
+_PICK = re.compile(r"(-|@.+)#(\d{1,6})")
+
+
+def _pick_solution(data: str, n: int, spelled: str) -> str:
+    import json
+
+    try:
+        obj = json.loads(data)
+    except (json.JSONDecodeError, RecursionError):
+        obj = None
+    if not isinstance(obj, dict) or obj.get("kind") != "solutions" or not isinstance(obj.get("value"), list):
+        raise InputError(f"'{spelled}' picks a branch of robocalc's solutions JSON, "
+                         "but the input is not one")
+    branches = obj["value"]
+    if not 1 <= n <= len(branches):
+        raise InputError(f"'{spelled}': there {'is' if len(branches) == 1 else 'are'} "
+                         f"{len(branches)} solution(s), numbered from 1")
+    return json.dumps(branches[n - 1], ensure_ascii=False)
 
 
 def _text(text: Any, limit: int) -> str:
@@ -87,7 +115,7 @@ def _json_obj(text: str) -> dict | None:
         kind = obj.get("kind")
     if kind == "solutions":
         n = len(obj["value"]) if isinstance(obj["value"], list) else "several"
-        raise InputError(f'this JSON holds {n} solutions: pick one and pass its "value"')
+        raise InputError(f"this JSON holds {n} solutions: pick one with -#N (stdin) or @file#N, e.g. -#1")
     if kind in ("record", "table", "text"):
         raise InputError(f"JSON of kind '{kind}' is not a single value")
     unit = obj.get("unit")
