@@ -263,10 +263,21 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
             sub = Result(**{**sol.__dict__, "title": f"[{i}] {label}"})
             out.extend(_renderables(sub, depth + 1))
     elif r.kind == "record":
+        inline = [_inline(name, sub) for name, sub in r.value.items()]
+        if all(inline) and sum(map(len, inline)) <= 100 \
+                and not any(isinstance(v, str) for v in r.value.values()):
+            # a handful of numbers (a branch of coordinates, say) reads best on one line
+            body = ", ".join(inline)
+            out.append((f"{title}: {body}" if title else body, ""))
+            for note in r.notes:
+                out.append((f"  {i18n.t('note')}: {note}", "yellow"))
+            return out
         if title:
             out.append((title, "bold"))
-        for name, sub in r.value.items():
-            if isinstance(sub, Result):
+        for (name, sub), line in zip(r.value.items(), inline):
+            if line:
+                out.append((line, ""))
+            elif isinstance(sub, Result):
                 if not sub.title:
                     sub = Result(**{**sub.__dict__, "title": name})
                 out.extend(_renderables(sub, depth + 1))
@@ -289,6 +300,25 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
     for note in r.notes:
         out.append((f"  {i18n.t('note')}: {note}", "yellow"))
     return out
+
+
+def _inline(name: str, sub: Any) -> str | None:
+    """``name = value`` for a single number or angle, else None (it needs lines of its own)."""
+    import numpy as np
+
+    if not isinstance(sub, Result):
+        # text is a label's content ("name: text"); a bare number is a value
+        return f"{name}: {sub}" if isinstance(sub, str) else f"{name} = {fmt(sub)}"
+    if sub.steps or sub.notes or np.ndim(sub.value) > (1 if sub.kind in ANGLE_KINDS else 0):
+        return None
+    if sub.kind in ANGLE_KINDS and np.size(sub.value) == 1:
+        if options.current.exact and sub.exact is not None:
+            return None   # the angle renderer shows the exact form after the number
+        return f"{sub.labels[0] if sub.labels else (sub.title or name)} = {fmt_angle(float(np.ravel(sub.value)[0]))}"
+    if sub.kind == "scalar":
+        val = _exact_entry(sub.exact) if (options.current.exact and sub.exact is not None) else fmt(sub.value)
+        return f"{sub.title or name} = {val}"
+    return None
 
 
 def _rule(label: str) -> _Line:
