@@ -45,3 +45,27 @@ def trans(x, y, z):
     T = np.eye(4)
     T[:3, 3] = x, y, z
     return T
+
+
+def robot_rows(path):
+    """(type, θ, d, a, α) of each joint, read straight from a robot TOML file (radians, lengths;
+    the joint variable's column holds its constant offset) — not through robocalc's loader."""
+    import tomllib
+
+    with open(path, "rb") as fh:
+        data = tomllib.load(fh)
+    params = data.get("params", {})
+
+    def val(v):
+        if isinstance(v, str):
+            return -params[v[1:]] if v.startswith("-") else params[v]
+        return float(v)
+
+    rows = []
+    for row in data["joints"]:
+        off = row.get("offset", 0)
+        if row.get("type", "R") == "R":
+            rows.append(("R", math.radians(off), val(row.get("d", 0)), val(row.get("a", 0)), math.radians(row["alpha"])))
+        else:
+            rows.append(("P", math.radians(row.get("theta", 0)), off, val(row.get("a", 0)), math.radians(row["alpha"])))
+    return rows

@@ -11,7 +11,6 @@ and does forward kinematics as a product of exponentials of screw axes. Two chec
 from __future__ import annotations
 
 import math
-import tomllib
 
 import numpy as np
 import pytest
@@ -19,6 +18,7 @@ import pytest
 mr = pytest.importorskip("modern_robotics", reason="peer check needs the test extra: pip install modern_robotics")
 
 from robocalc.core.robot import DATA_DIR, list_robots, load_robot  # noqa: E402
+from reference import robot_rows  # noqa: E402
 
 
 def _exp(w, v, t):
@@ -42,22 +42,7 @@ def tx(a):
 
 
 def _rows(name):
-    data = tomllib.loads((DATA_DIR / f"{name}.toml").read_text())
-    params = data.get("params", {})
-
-    def val(v):
-        if isinstance(v, str):
-            return -params[v[1:]] if v.startswith("-") else params[v]
-        return float(v)
-
-    rows = []
-    for row in data["joints"]:
-        off = row.get("offset", 0)
-        if row.get("type", "R") == "R":
-            rows.append(("R", math.radians(off), val(row.get("d", 0)), val(row.get("a", 0)), math.radians(row["alpha"])))
-        else:
-            rows.append(("P", math.radians(row.get("theta", 0)), off, val(row.get("a", 0)), math.radians(row["alpha"])))
-    return rows
+    return robot_rows(DATA_DIR / f"{name}.toml")
 
 
 def peer_dh_fk(name, q):

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import re
-import tomllib
 
 import numpy as np
 import pytest
@@ -13,7 +12,7 @@ import sympy
 from robocalc.core import symbolic
 from robocalc.core.robot import DATA_DIR, Joint, Robot, list_robots, load_robot
 from robocalc.errors import InputError
-from reference import rotx, rotz, trans
+from reference import robot_rows, rotx, rotz, trans
 
 SHIPPED = ["cylindrical", "planar-2r", "planar-3r", "planar-rp", "puma560", "rrr", "scara",
            "simple-6r", "spatial-3r", "spherical", "stanford"]
@@ -21,22 +20,10 @@ SHIPPED = ["cylindrical", "planar-2r", "planar-3r", "planar-rp", "puma560", "rrr
 
 def explicit_fk(name: str, q) -> np.ndarray:
     """0T_n straight from the TOML file, each A_i as its four elementary motions (2.189)."""
-    data = tomllib.loads((DATA_DIR / f"{name}.toml").read_text())
-    params = data.get("params", {})
-
-    def val(v):
-        if isinstance(v, str):
-            return -params[v[1:]] if v.startswith("-") else params[v]
-        return float(v)
-
     T = np.eye(4)
-    for row, qi in zip(data["joints"], q):
-        off = row.get("offset", 0)
-        if row.get("type", "R") == "R":
-            theta, d = math.radians(off) + qi, val(row.get("d", 0))
-        else:
-            theta, d = math.radians(row.get("theta", 0)), off + qi
-        T = T @ rotz(theta) @ trans(0, 0, d) @ trans(val(row.get("a", 0)), 0, 0) @ rotx(math.radians(row["alpha"]))
+    for (kind, th, d, a, al), qi in zip(robot_rows(DATA_DIR / f"{name}.toml"), q):
+        th, d = (th + qi, d) if kind == "R" else (th, d + qi)
+        T = T @ rotz(th) @ trans(0, 0, d) @ trans(a, 0, 0) @ rotx(al)
     return T
 
 

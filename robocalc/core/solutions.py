@@ -27,21 +27,23 @@ class Solution:
         return self.family is not None
 
 
-def unique(solutions: list[Solution], tol: float = 1e-9, period: float | None = 2 * np.pi) -> list[Solution]:
-    """Drop branches that coincide (mod ``period`` where given), keeping the first."""
-    kept: list[Solution] = []
-    for s in solutions:
-        v = np.asarray(s.values, dtype=float)
-        dup = False
+def distinct(values, periodic=True, tol: float = 1e-9) -> list[int]:
+    """Indices of the first of each group of equal value vectors.
+
+    ``periodic``: True, False, or one flag per entry — the entries that are angles, compared
+    mod 2π (a revolute joint at θ and θ + 360° is one configuration).
+    """
+    kept: list[int] = []
+    for i, v in enumerate(values):
+        v = np.asarray(v, dtype=float)
+        wrap = np.broadcast_to(np.asarray(periodic, dtype=bool), v.shape)
         for k in kept:
-            d = v - np.asarray(k.values, dtype=float)
-            if period is not None:
-                d = (d + period / 2) % period - period / 2
+            d = v - np.asarray(values[k], dtype=float)
+            d = np.where(wrap, (d + np.pi) % (2 * np.pi) - np.pi, d)
             if np.all(np.abs(d) <= tol):
-                dup = True
                 break
-        if not dup:
-            kept.append(s)
+        else:
+            kept.append(i)
     return kept
 
 

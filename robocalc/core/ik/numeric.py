@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from robocalc.core import solutions
 from robocalc.errors import NoSolutionError
 
 RES_TOL = 1e-10      # position and orientation residual a start must reach
@@ -201,19 +202,7 @@ def fit_limits(robot, q: np.ndarray) -> np.ndarray | None:
 
 def distinct(robot, qs: list[np.ndarray], tol: float = 1e-6) -> list[int]:
     """Indices of the first of each group of equal configurations (R joints mod 360°)."""
-    rev = np.array([j.revolute for j in robot.joints])
-    kept: list[int] = []
-    for i, q in enumerate(qs):
-        dup = False
-        for k in kept:
-            d = q - qs[k]
-            d = np.where(rev, (d + np.pi) % (2 * np.pi) - np.pi, d)
-            if np.all(np.abs(d) <= tol):
-                dup = True
-                break
-        if not dup:
-            kept.append(i)
-    return kept
+    return solutions.distinct(qs, [j.revolute for j in robot.joints], tol)
 
 
 def free_joints(robot, q: np.ndarray, mode: str) -> list[int]:
