@@ -517,10 +517,12 @@ def _rotation_part(R, force: bool) -> np.ndarray:
 
     R = np.asarray(R, dtype=float)
     R = R[:3, :3] if R.shape == (4, 4) else R
-    # the book's matrices are rounded to 3-4 decimals: accept them within 2e-3
+    # the book's matrices are rounded to 3-4 decimals: used as printed within the one limit
+    # every command applies (core.transforms.ROUNDED_ROTATION_TOL)
+    tol = transforms.ROUNDED_ROTATION_TOL
     err, det = transforms.rotation_error(R)
-    if err > 2e-3 or det <= 0:
-        Rn, _ = transforms.check_rotation(R, tol=2e-3, force=force)
+    if err > tol or det <= 0:
+        Rn, _ = transforms.check_rotation(R, tol=tol, force=force)
         return Rn
     return R
 
@@ -528,7 +530,7 @@ def _rotation_part(R, force: bool) -> np.ndarray:
 @op("euler.from_matrix", solutions=True, R="matrix", seq="str", axes="str?", force="bool?", names="strings?")
 def _euler_from_matrix(R, seq, axes="moving", force=False, names=None):
     """All angle triples of R for a sequence (2.112 ZYZ, 2.120–2.122 ZXZ, 2.128 RPY, 2.138 ZXY),
-    applied to the printed entries (rounded matrices within 2e-3 of a rotation); ``names`` word
+    applied to the printed entries (rounded matrices within ROUNDED_ROTATION_TOL); ``names`` word
     the branch labels (e.g. φ, ϑ, η for RPY)."""
     from robocalc.core import euler
 
