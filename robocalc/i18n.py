@@ -112,6 +112,7 @@ _MESSAGE_PATTERNS_MK: list[tuple[str, str]] = [
 _PHRASES_MK = [
     ("(did you mean '", "(дали мислевте на '"),
     ("--force goes on with the nearest rotation", "--force продолжува со најблиската ротација"),
+    ("(rounding tolerance ", "(толеранција на заокружување "),
     ("(tolerance ", "(толеранција "),
 ]
 

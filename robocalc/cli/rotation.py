@@ -20,11 +20,8 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle
-from robocalc.core.transforms import ROUNDED_ROTATION_TOL
 from robocalc.errors import InputError
 
-#: ‖RᵀR − I‖_F accepted without --force (the book's 3–4 decimal matrices: ≤ 2.5e-3).
-ROTATION_TOL = ROUNDED_ROTATION_TOL   # one limit for every command
 #: below this |sin θ| (proper) or |cos θ| (Tait-Bryan) the answer gets a "close to gimbal lock" note
 NEAR_GIMBAL = 1e-3
 
@@ -56,10 +53,6 @@ i18n.register({
                         "mk": "блиску до сингуларитет ({measure} = {value}): аглите се чувствителни на заокружување"},
     "rot.from_transform": {"en": "4x4 transform: its rotation part is used (p = [{p}] is not part of the answer)",
                            "mk": "трансформациска матрица 4x4: се користи ротацискиот дел (p = [{p}] не влегува во одговорот)"},
-    "rot.rounded": {"en": "R is a rounded rotation (‖RᵀR−I‖ = {err}, det = {det}); its entries are used as "
-                          "printed, as in the book",
-                    "mk": "R е заокружена ротациска матрица (‖RᵀR−I‖ = {err}, det = {det}); елементите се "
-                          "користат како што се дадени, како во книгата"},
     "rot.steps.differs": {"en": "on this rounded matrix the book's sequential formulas differ from the result "
                                 "(general formula) by up to {d}",
                           "mk": "за оваа заокружена матрица формулите од книгата се разликуваат од резултатот "
@@ -100,8 +93,6 @@ _STEPS = re.compile(r"\s*((fixed|moving|f|m)\s*:\s*)?(rot|trans|tr|r|t)\s*\(", r
 
 def read_rotation(text: str, notes: list[str]) -> tuple[np.ndarray, str]:
     """Parse a 3x3 rotation or 4x4 transform; returns (R, raw_text). Checks and repairs as documented."""
-    from robocalc.core import transforms
-
     p = _parsing()
     raw = p.read_input(text)
     if _STEPS.match(raw):
@@ -118,15 +109,10 @@ def read_rotation(text: str, notes: list[str]) -> tuple[np.ndarray, str]:
     elif M.shape != (3, 3):
         raise InputError(f"a 3x3 rotation matrix (or a 4x4 transform) is needed, got "
                          f"{'x'.join(str(n) for n in M.shape)}")
-    R, warning = transforms.check_rotation(M, tol=ROTATION_TOL, force=options.current.force)
-    if warning:
-        notes.append(warning)
-        return R, raw
-    err, det = transforms.rotation_error(M)
-    if err > 1e-9:
-        # like the book: the formulas are applied to the entries as printed (rounded)
-        notes.append(i18n.t("rot.rounded", err=f"{err:.2g}", det=f"{det:.6g}"))
-    return R, raw
+    from robocalc.cli.transform import require_rotation
+
+    # like the book, rounded entries are used as printed (with a note); --force repairs
+    return require_rotation(M, notes), raw
 
 
 def read_quaternion(text: str, notes: list[str]) -> np.ndarray:
