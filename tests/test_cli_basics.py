@@ -29,8 +29,8 @@ def test_flags_are_hoisted_from_anywhere():
 
 
 def test_bad_language_is_usage_error(cli):
-    r = cli("--lang fr --help")
-    assert r.code in (0, 2)
+    r = cli("trans 1 2 3 --lang fr")
+    assert r.code == 2 and r.err == "robocalc: error: unknown language 'fr': choose one of en, mk\n"
 
 
 def test_errors_in_macedonian(cli):
