@@ -514,8 +514,6 @@ def book_not_correct(bank) -> set[tuple[str, str]]:
 
 
 def test_book_answers_reproduce_the_errata(bank):
-    if not (ROOT / "robocalc" / "checker" / "grading.py").exists():
-        pytest.skip("the grading engine (robocalc/checker/grading.py) is not there yet")
     graded = book_not_correct(bank)
     listed = errata_keys()
     # the book's errors this bank encodes, whatever the errata files say
