@@ -2,6 +2,8 @@
 (2.44)–(2.46) and (2.29) rather than taken from robocalc, so that the tests check the code."""
 
 import math
+import re
+import tomllib
 
 import numpy as np
 
@@ -69,3 +71,46 @@ def robot_rows(path):
         else:
             rows.append(("P", math.radians(row.get("theta", 0)), off, val(row.get("a", 0)), math.radians(row["alpha"])))
     return rows
+
+
+# ---------------------------------------------------------------- key files compared by value
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def _text_and_numbers(s: str) -> tuple[str, list[float]]:
+    """A string split into its text (numbers replaced by '#') and its numbers."""
+    return _NUMBER.sub("#", s), [float(m) for m in _NUMBER.findall(s)]
+
+
+def key_differences(a_text: str, b_text: str, *, rel: float = 1e-9, abs_: float = 1e-9) -> list[str]:
+    """Where two answer files (TOML) differ, numbers compared with a tolerance (the last bits of
+    numpy's trigonometry differ between CPUs), everything else exactly. Empty when they agree."""
+    a, b = tomllib.loads(a_text), tomllib.loads(b_text)
+    out: list[str] = []
+
+    def walk(x, y, path):
+        if isinstance(x, dict) and isinstance(y, dict):
+            for k in sorted(set(x) | set(y)):
+                if k not in x or k not in y:
+                    out.append(f"{path}.{k}: only in {'second' if k not in x else 'first'}")
+                else:
+                    walk(x[k], y[k], f"{path}.{k}")
+        elif isinstance(x, list) and isinstance(y, list):
+            if len(x) != len(y):
+                out.append(f"{path}: {len(x)} vs {len(y)} items")
+            for i, (u, v) in enumerate(zip(x, y)):
+                walk(u, v, f"{path}[{i}]")
+        elif isinstance(x, str) and isinstance(y, str):
+            (tx, nx), (ty, ny) = _text_and_numbers(x), _text_and_numbers(y)
+            if tx != ty or len(nx) != len(ny) or not all(
+                    math.isclose(u, v, rel_tol=rel, abs_tol=abs_) for u, v in zip(nx, ny)):
+                out.append(f"{path}: {x!r} vs {y!r}")
+        elif isinstance(x, (int, float)) and isinstance(y, (int, float)) and not isinstance(x, bool):
+            if not math.isclose(x, y, rel_tol=rel, abs_tol=abs_):
+                out.append(f"{path}: {x!r} vs {y!r}")
+        elif x != y:
+            out.append(f"{path}: {x!r} vs {y!r}")
+
+    walk(a, b, "")
+    return out

@@ -3,6 +3,8 @@ warnings for unknown keys, and the check/key commands through the CLI."""
 
 from __future__ import annotations
 
+import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -11,6 +13,8 @@ import pytest
 from robocalc.checker.answers import build_submission, dump_answer_file
 from robocalc.checker.bank import load_bank
 from robocalc.checker.grading import grade_submission
+
+from reference import key_differences
 
 BANK = Path(__file__).parent / "data" / "checker" / "bank"
 T_KEY = "[0 -1 0 5; -1 0 0 0; 0 0 -1 -5; 0 0 0 1]"
@@ -169,11 +173,38 @@ def test_the_real_bank_key_grades_100_percent(cli, tmp_path):
 
 
 def test_repo_key_file_is_current(cli):
+    # compared by value: the key's last digits may differ on another CPU (numpy's trigonometry)
     repo = Path(__file__).resolve().parents[1] / "answers" / "key.toml"
     r = cli("key")
     assert r.code == 0
     assert repo.exists(), "run: robocalc key --out answers/key.toml"
-    assert repo.read_text(encoding="utf-8") == r.out, "answers/key.toml is stale: robocalc key --out answers/key.toml"
+    diff = key_differences(repo.read_text(encoding="utf-8"), r.out)
+    assert not diff, "answers/key.toml is stale (robocalc key --out answers/key.toml): " + "; ".join(diff[:5])
+
+
+def test_key_freshness_check_sees_one_edited_value(cli):
+    repo = (Path(__file__).resolve().parents[1] / "answers" / "key.toml").read_text(encoding="utf-8")
+    fresh = cli("key").out
+    # last-bit noise is tolerated ...
+    noisy = re.sub(r"4\.29289321881\b", "4.29289321882", repo, count=1)
+    assert noisy != repo and not key_differences(noisy, fresh, rel=1e-9)
+    # ... a changed answer is not
+    stale = repo.replace("4.29289321881", "4.29389321881", 1)
+    assert stale != repo
+    diff = key_differences(stale, fresh)
+    assert len(diff) == 1 and "ex-2.1" in diff[0]
+    # nor a changed text, a dropped part, or a dropped branch
+    assert key_differences(repo.replace('f = "infinite"', 'f = "finite"', 1), fresh)
+    assert key_differences(repo.replace('b = "no"\n', "", 1), fresh)
+
+
+def test_key_is_written_to_twelve_significant_digits(cli):
+    import tomllib
+
+    nums = re.findall(r"[-+]?\d+\.\d+(?:e[-+]?\d+)?", cli("key").out)
+    assert nums and max(len(re.sub(r"[-+.]|e.*", "", n).lstrip("0")) for n in nums) <= 12
+    a = tomllib.loads(cli("key").out)["answers"]["ex-2.2"]["a"]   # |p| = √29 (exercise 2.2)
+    assert len(a) <= 13 and math.isclose(float(a), math.sqrt(29), rel_tol=1e-11)
 
 
 def test_ik_tuple_verified_by_forward_kinematics(bank):

@@ -1269,20 +1269,26 @@ i18n.register({
 
 # ---------------------------------------------------------------- key values as answers
 
+# The key is written to 12 significant digits: numpy's trigonometric kernels differ in the last
+# bits from one CPU to another, so 15 digits would not be reproducible; 12 is far below any
+# tolerance a part is graded with (1e-3 typical).
+KEY_DIGITS = 12
+
+
 def _g(x: float) -> str:
-    """15 significant digits (5, not 5.000000000000001: the last bits are rounding noise, far
-    below any tolerance); floating noise (|x| < 1e-13) is 0."""
+    """``KEY_DIGITS`` significant digits (5, not 5.000000000000001); noise (|x| < 1e-13) is 0."""
     x = float(x)
     if abs(x) < 1e-13:
         return "0"
-    s = f"{x:.15g}"
+    s = f"{x:.{KEY_DIGITS}g}"
     return "0" if s == "-0" else s
 
 
 def _gdeg(x_rad: float) -> str:
-    """Degrees to 15 significant digits: 30, not 30.000000000000004 (radians → degrees rounds)."""
-    s = f"{math.degrees(float(x_rad)):.15g}"
-    return "0" if s in ("-0", "0") or abs(math.degrees(float(x_rad))) < 1e-11 else s
+    """Degrees to ``KEY_DIGITS`` significant digits: 30, not 30.000000000000004."""
+    d = math.degrees(float(x_rad))
+    s = f"{d:.{KEY_DIGITS}g}"
+    return "0" if s in ("-0", "0") or abs(d) < 1e-11 else s
 
 
 def _vec_text(v) -> str:
@@ -1290,7 +1296,7 @@ def _vec_text(v) -> str:
 
 
 def key_to_raw(kind: str, value: Any, part: Any) -> Any:
-    """A key value written as an answer (calculator syntax, full precision) — ``robocalc key``."""
+    """A key value written as an answer (calculator syntax, ``KEY_DIGITS`` significant digits) — ``robocalc key``."""
     ctx = Ctx(part, None)
     rad = _unit(ctx) == "rad"
     ang = _g if rad else _gdeg
