@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: venv test demo bench clean
+.PHONY: venv test demo bench wheel-check clean
 
 venv: $(STAMP)
 
@@ -23,6 +23,10 @@ demo: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python bench/run.py
+
+# the wheel alone, installed outside the checkout, lists the bank and grades a sample (CI runs it)
+wheel-check: $(STAMP)
+	bash scripts/wheel_check.sh
 
 clean:
 	rm -rf $(VENV) build *.egg-info

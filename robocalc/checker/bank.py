@@ -1,4 +1,4 @@
-"""The exercise bank: exercise definitions (``exercises/*.toml``, data only) and their keys.
+"""The exercise bank: exercise definitions (``robocalc/data/exercises/*.toml``, data only) and their keys.
 
 Format: ``docs/exercise-format.md``. Keys are computed by calling named operations
 (:mod:`robocalc.checker.operations`), which call the core; nothing in an exercise file is
@@ -114,13 +114,12 @@ class Exercise:
 # ---------------------------------------------------------------- loading
 
 def default_root() -> Path:
-    """``$ROBOCALC_EXERCISES`` if set, else ``exercises/`` next to the package (a checkout)."""
+    """``$ROBOCALC_EXERCISES`` if set, else the bank shipped as package data (robocalc/data/exercises;
+    ``exercises/`` in a checkout points there)."""
     env = os.environ.get("ROBOCALC_EXERCISES")
     if env:
         return Path(env)
-    import robocalc
-
-    return Path(robocalc.__file__).resolve().parents[1] / "exercises"
+    return Path(__file__).resolve().parents[1] / "data" / "exercises"
 
 
 def _lang_dict(v: Any, what: str, path: str, required: bool = True) -> dict[str, str]:
