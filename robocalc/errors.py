@@ -28,9 +28,24 @@ EXIT_INTERNAL = 70
 
 
 class RobocalcError(Exception):
-    """Base class: ``str(err)`` is the one-line message shown to the user."""
+    """Base class: ``str(err)`` is the one-line message shown to the user.
+
+    Raised with a :class:`robocalc.core.notes.Note` (a code and fields), the message is rendered
+    in the user's language by the CLI; ``str(err)`` is its English text."""
 
     exit_code = EXIT_BAD_INPUT
+
+    @property
+    def note(self):
+        """The Note this error was raised with, or None (a plain English message)."""
+        from robocalc.core.notes import Note
+
+        first = self.args[0] if self.args else None
+        return first if isinstance(first, Note) else None
+
+    def __str__(self) -> str:
+        n = self.note
+        return str(n) if n is not None else super().__str__()
 
 
 class InputError(RobocalcError, ValueError):
