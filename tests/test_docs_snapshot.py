@@ -74,6 +74,8 @@ def _differences(a, b, path="") -> list[str]:
             return [f"{path}: {len(a)} vs {len(b)} items"]
         return [d for i, (u, v) in enumerate(zip(a, b)) for d in _differences(u, v, f"{path}[{i}]")]
     if isinstance(a, str) and isinstance(b, str):
+        # runs of white space are one: a table centred around a temporary path shifts with its length
+        a, b = " ".join(a.split()), " ".join(b.split())
         na, nb = _NUMBER.findall(a), _NUMBER.findall(b)
         if _NUMBER.sub("#", a) != _NUMBER.sub("#", b) or len(na) != len(nb) or not all(
                 _printed_close(u, v) for u, v in zip(na, nb)):
