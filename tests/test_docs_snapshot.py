@@ -98,8 +98,15 @@ def snapshot():
 
 
 @pytest.fixture(scope="module")
-def shared_tmp(tmp_path_factory):
-    return tmp_path_factory.mktemp("docs_json")
+def shared_tmp():
+    # a path of fixed length (pytest's numbered directories grow), so tables shown around it keep
+    # their layout
+    import shutil
+    import tempfile
+
+    d = Path(tempfile.mkdtemp(prefix="rcdocs"))
+    yield d
+    shutil.rmtree(d, ignore_errors=True)
 
 
 @pytest.mark.parametrize("doc,line", CASES, ids=[f"{d}:{c[9:40]}" for d, c in CASES])
