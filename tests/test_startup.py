@@ -11,6 +11,9 @@ from typer.main import get_command
 
 from robocalc.cli import COMMAND_INDEX, COMMAND_MODULES
 
+#: the CLI's shared modules (every command may load them)
+SHARED_MODULES = ("options", "output", "read", "commands")
+
 
 def _registered(module: str) -> set[str]:
     app = typer.Typer()
@@ -43,13 +46,15 @@ def test_numeric_commands_do_not_import_sympy_or_other_command_modules(argv):
         "from robocalc.cli import main, COMMAND_INDEX\n"
         f"rc = main({argv!r})\n"
         "mine = 'robocalc.cli.' + COMMAND_INDEX[sys.argv[1]]\n"
+        f"SHARED = {sorted('robocalc.cli.' + m for m in SHARED_MODULES)!r}\n"
         "others = [m for m in sys.modules if m.startswith('robocalc.cli.') and m != mine\n"
-        "          and m not in ('robocalc.cli.options', 'robocalc.cli.output')]\n"
+        "          and m not in SHARED]\n"
         "import json; print(json.dumps([rc, 'sympy' in sys.modules, sorted(others)]))\n"
     )
     out = subprocess.run([sys.executable, "-c", code, argv[0]], capture_output=True, text=True, check=True)
     rc, sympy_loaded, others = json.loads(out.stdout.strip().splitlines()[-1])
     assert rc == 0, out.stdout + out.stderr
     assert not sympy_loaded
-    # a command may reuse helpers of a sibling module (frame -> transform), never all of them
-    assert len(others) <= 1, others
+    # the shared readers and output are in their own modules: a numeric command loads no
+    # other command module
+    assert others == [], others

@@ -1,7 +1,8 @@
 """The command line: a thin typer layer that parses, calls ``robocalc.core`` and renders.
 
 Each command family lives in its own module of this package and exposes
-``register(app)``; :data:`COMMAND_MODULES` lists them in help order.
+``register(app)``; the one table of them is :mod:`robocalc.cli.commands`. The shared options
+(``--json``, ``--precision`` ...) are the table :data:`robocalc.cli.options.SHARED_OPTIONS`.
 Numeric commands must not import sympy at module level (start-up time matters).
 """
 
@@ -9,6 +10,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import inspect
 import os
 import sys
 from typing import Optional
@@ -17,18 +19,7 @@ import typer
 
 from robocalc import errors, i18n
 from robocalc.cli import options
-
-COMMAND_MODULES = [
-    "transform",    # trans, rot, chain, apply, inverse, axis-angle
-    "frame",        # frame check / complete / solve
-    "rotation",     # convert, euler, rpy, angles
-    "quaternion",   # quat ...
-    "coords",       # coords cartesian / cylindrical / spherical / anthropomorphic, pose
-    "robot",        # robots, fk, dh
-    "ik",           # ik
-    "exercise",     # exercise list / show / template
-    "checker",      # check, grade, key
-]
+from robocalc.cli.commands import COMMAND_INDEX, COMMAND_MODULES
 
 app = typer.Typer(
     name="robocalc",
@@ -41,45 +32,33 @@ app = typer.Typer(
 )
 
 
-@app.callback()
-def _root(
-    json_out: bool = typer.Option(False, "--json", help="Print JSON (stable shape) instead of tables."),
-    precision: Optional[int] = typer.Option(None, "--precision", min=0, max=17,
-                                            help="Digits after the decimal point (default 4)."),
-    exact: bool = typer.Option(False, "--exact", help="Exact values (√3/2, π/6) where they exist."),
-    steps: bool = typer.Option(False, "--steps", help="Show the intermediate results of the book's method."),
-    lang: Optional[str] = typer.Option(None, "--lang", help="en or mk (default: $ROBOCALC_LANG or en)."),
-    rad: bool = typer.Option(False, "--rad", help="Bare angles (input and output) are radians."),
-    force: bool = typer.Option(False, "--force", help="Accept a not-quite-orthonormal matrix (book's rounding)."),
-    version: bool = typer.Option(False, "--version", help="Print the version and exit."),
-) -> None:
+def _root(**values) -> None:
     """Options shared by all commands; they may be typed anywhere on the line."""
-    if version:
+    if values.pop("version", False):
         from robocalc import __version__
 
         typer.echo(f"robocalc {__version__}")
         raise typer.Exit(0)
-    o = options.current
-    o.json, o.exact, o.steps, o.rad, o.force = json_out, exact, steps, rad, force
-    if precision is not None:
-        o.precision, o.precision_given = precision, True
-    o.lang = lang
-    i18n.set_lang(lang)
+    options.apply(values)
+    i18n.set_lang(options.current.lang)
 
 
-# Top-level command name -> the module that registers it. Start-up matters: a command
-# loads only its own module (tests check this index against what the modules register).
-COMMAND_INDEX: dict[str, str] = {
-    **dict.fromkeys(["point", "trans", "rot", "chain", "apply", "inverse", "axis-angle"], "transform"),
-    "frame": "frame",
-    **dict.fromkeys(["euler", "rpy", "angles", "convert"], "rotation"),
-    "quat": "quaternion",
-    **dict.fromkeys(["coords", "pose"], "coords"),
-    **dict.fromkeys(["robots", "fk", "dh"], "robot"),
-    "ik": "ik",
-    "exercise": "exercise",
-    **dict.fromkeys(["check", "grade", "key"], "checker"),
-}
+def _root_signature() -> inspect.Signature:
+    """The root callback's parameters, made from the one table options.SHARED_OPTIONS."""
+    params = []
+    for o in options.SHARED_OPTIONS:
+        kw = {"min": o.limits[0], "max": o.limits[1]} if o.limits else {}
+        default = typer.Option(None if o.takes_value else False, o.flag, help=o.help, **kw)
+        params.append(inspect.Parameter(o.dest, inspect.Parameter.KEYWORD_ONLY, default=default,
+                                        annotation=Optional[o.value] if o.takes_value else bool))
+    params.append(inspect.Parameter("version", inspect.Parameter.KEYWORD_ONLY, annotation=bool,
+                                    default=typer.Option(False, "--version", help="Print the version and exit.")))
+    return inspect.Signature(params)
+
+
+_root.__signature__ = _root_signature()
+app.callback()(_root)
+
 
 _loaded: set[str] = set()
 
@@ -114,7 +93,18 @@ def _command(args: list[str]):
     name = _first_command(args)
     wanted = COMMAND_INDEX.get(name) if name else None
     _load_commands([wanted] if wanted else COMMAND_MODULES)
-    return typer.main.get_command(app)
+    root = typer.main.get_command(app)
+    _add_shared_help(root)
+    return root
+
+
+def _add_shared_help(group) -> None:
+    """Every sub-command's --help ends with the shared options (they stand anywhere on the line,
+    but click would list them only in the root's help)."""
+    epilog = options.help_epilog()
+    for cmd in getattr(group, "commands", {}).values():
+        cmd.epilog = epilog
+        _add_shared_help(cmd)
 
 
 def _early_lang(args: list[str]) -> None:

@@ -9,9 +9,9 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, fmt
-from robocalc.cli.transform import (CTX, angle, emit, fmt_deg, fmtv, parsing, read, read_matrix, require_rotation,
-                                    require_transform, scalar, tl, values_from)
+from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_vec, tl
+from robocalc.cli.read import (CTX, angle, parsing, read, read_matrix, require_rotation, require_transform, scalar,
+                               values_from)
 from robocalc.core import coordinates as C
 from robocalc.errors import InputError
 
@@ -145,7 +145,7 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
         p = _target(inverse, notes)
         extra = {"allow_negative_r": True} if (system == "cylindrical" and negative_r) else {}
         sols = C.inverse(system, p, **kw, **extra)
-        out = Result("solutions", [], title=t("co.inverse", sys=t(f"co.{system}"), p=fmtv(p)), notes=notes,
+        out = Result("solutions", [], title=t("co.inverse", sys=t(f"co.{system}"), p=fmt_vec(p)), notes=notes,
                      meta={"system": system, "point": p, "parameters": [n for n, _ in C.PARAMS[system]]})
         for s in sols:
             b = branch_result(system, s)
@@ -154,7 +154,7 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
             out.value.append(b)
             if "rejected" in s.meta and not extra:   # with --negative-r it is listed, not rejected
                 rj = s.meta["rejected"]
-                out.notes.append(t("co.rejected", a=fmt_deg(rj[1]), q=fmt(p[1] / p[0]) if p[0] else "∞",
+                out.notes.append(t("co.rejected", a=fmt_angle(rj[1]), q=fmt(p[1] / p[0]) if p[0] else "∞",
                                    r=fmt(rj[0])))
         if len(sols) > 1 and system == "spherical":
             out.notes.append(t("co.same_pos"))
@@ -175,7 +175,7 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
         T = C.spherical_unrotated(*vals)
     else:
         T = C.forward(system, vals, **kw)
-    notes.append(t("co.position", p=fmtv(T[:3, 3])))
+    notes.append(t("co.position", p=fmt_vec(T[:3, 3])))
     if system == "anthropomorphic":
         notes.append(t("co.dh_note"))
     r = Result("transform", T, title=t(key), notes=notes, meta={"system": system, "position": T[:3, 3]})
@@ -187,20 +187,20 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
 def _exact_forward(system, ex, unrotated):
     import sympy as sp
 
-    from robocalc.cli.transform import _exact_rot, _exact_trans
+    from robocalc.cli.read import exact_rot, exact_trans
 
     if system == "cartesian":
-        return _exact_trans(ex)
+        return exact_trans(ex)
     if system == "cylindrical":
         r, a, l = ex
-        T = _exact_trans([0, 0, l]) * _exact_rot("z", a) * _exact_trans([r, 0, 0])
+        T = exact_trans([0, 0, l]) * exact_rot("z", a) * exact_trans([r, 0, 0])
         if unrotated:
-            T = T * _exact_rot("a", -a)
+            T = T * exact_rot("a", -a)
     else:
         r, b, g = ex
-        T = _exact_rot("z", g) * _exact_rot("y", b) * _exact_trans([0, 0, r])
+        T = exact_rot("z", g) * exact_rot("y", b) * exact_trans([0, 0, r])
         if unrotated:
-            T = T * _exact_rot("o", -b) * _exact_rot("a", -g)
+            T = T * exact_rot("o", -b) * exact_rot("a", -g)
     return sp.simplify(T)
 
 
@@ -336,9 +336,9 @@ def cmd_pose(
                 fam = []
                 if o.family:   # the core's sentence, in the current language (as `euler` words it)
                     c = o.meta["combination"]
-                    fam = [t("po.family", combo=c["text"], value=fmt_deg(c["value"]),
+                    fam = [t("po.family", combo=c["text"], value=fmt_angle(c["value"]),
                              kind=t("po.sum" if c["kind"] == "sum" else "po.difference"),
-                             mid=names[1], locked=fmt_deg(c["middle"]), free=names[0])]
+                             mid=names[1], locked=fmt_angle(c["middle"]), free=names[0])]
                 rec.value["angles"] = Result("angles", o.values, title=f"{seq} ({t('po.axes.' + axes)})", labels=names,
                                              notes=fam)
                 out.value.append(rec)

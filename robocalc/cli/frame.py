@@ -10,9 +10,8 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result
-from robocalc.cli.transform import (CTX, ROUNDED_TOL, _exact_of, emit, parsing, read, read_matrix,
-                                    read_transform, split_top)
+from robocalc.cli.output import Result, emit
+from robocalc.cli.read import CTX, ROUNDED_TOL, exact_of, parsing, read, read_matrix, read_transform, split_top
 from robocalc.errors import InputError, InvalidValueError
 
 t = i18n.t
@@ -151,7 +150,7 @@ def cmd_complete(
                      title=t("fr.rh") if c.right_handed else t("fr.lh"),
                      meta={"det": c.det, "right_handed": c.right_handed})
         if options.current.exact:
-            sub.exact = _exact_of(c.matrix)
+            sub.exact = exact_of(c.matrix)
         out.value.append(sub)
     if hidden:
         out.notes.append(t("fr.hidden", n=hidden))
@@ -256,7 +255,7 @@ def cmd_solve(
     except Exception as e:   # an inconsistent chain still gets an answer, flagged
         r.notes.append(str(e))
     if options.current.exact:
-        r.exact = _exact_of(X)
+        r.exact = exact_of(X)
     emit(r)
 
 

@@ -10,7 +10,8 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt, fmt_angle
+from robocalc.cli.output import Result, emit, fmt_joint
+from robocalc.cli.read import read_batch_text, read_robot
 from robocalc.errors import InputError, NoSolutionError
 
 t = i18n.t
@@ -173,13 +174,6 @@ def _parsing():
     return parsing
 
 
-def _robot(name: str | None, dh: str | None, convention: str | None, params: list[str]):
-    """The robot as `fk` reads it: shipped or a .toml file, or an inline --dh table; --param as in fk."""
-    from robocalc.cli.robot import _robot as fk_robot
-
-    return fk_robot(name, dh, convention, params)
-
-
 def _target(text: str | None, xy: str | None, xyz: str | None):
     P = _parsing()
     given = [x for x in (text, xy, xyz) if x is not None]
@@ -273,11 +267,10 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
     import json
     import sys
 
-    from robocalc.cli.robot import _read_batch
     from robocalc.core.ik import solve_ik_report
     from robocalc.errors import LimitError, RobocalcError
 
-    poses = _batch_poses(_read_batch(source))
+    poses = _batch_poses(read_batch_text(source))
     if not poses:
         raise InputError("batch input has no poses")
     if len(poses) > MAX_BATCH_POSES:
@@ -310,10 +303,6 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
         sys.stderr.write(f"robocalc: {failed} of {len(poses)} poses have no solution or are invalid\n")
         return first
     return 0
-
-
-def _value_text(robot, q) -> list[str]:
-    return [fmt_angle(v) if j.revolute else fmt(v) for v, j in zip(q, robot.joints)]
 
 
 def _entry(robot, sol) -> Result:
@@ -372,7 +361,7 @@ def cmd_ik(
         if target is not None:
             raise InputError("with --dh give only the target")
         robot, target = None, robot
-    rb = _robot(robot, dh, convention, param)
+    rb = read_robot(robot, dh, convention, param)
     if batch is not None:
         if target is not None or xy is not None or xyz is not None or phi is not None:
             raise InputError("with --batch the poses come from the file: give no target on the line")
@@ -403,7 +392,7 @@ def cmd_ik(
         rows = []
         for i, s in enumerate(rep.solutions, 1):
             row = {"#": str(i), t("ik.branch"): _label(s.label)}
-            row.update(dict(zip(rb.joint_names, _value_text(rb, s.values))))
+            row.update({j.name: fmt_joint(v, j.revolute) for v, j in zip(s.values, rb.joints)})
             row[t("ik.residual")] = f"{s.meta.get('residual', math.nan):.0e}"
             rows.append(row)
             if s.family:
@@ -414,7 +403,7 @@ def cmd_ik(
     # six joints do not fit an 80-column table: one line a branch
     lines = []
     for s in rep.solutions:
-        vals = ", ".join(f"{n} = {v}" for n, v in zip(rb.joint_names, _value_text(rb, s.values)))
+        vals = ", ".join(f"{j.name} = {fmt_joint(v, j.revolute)}" for v, j in zip(s.values, rb.joints))
         res = f"{t('ik.residual')} {s.meta.get('residual', math.nan):.0e}"
         lines.append(Result("text", f"{vals}  ({res})", title=_label(s.label),
                             notes=[_note(s.family)] if s.family else []))

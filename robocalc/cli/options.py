@@ -23,16 +23,58 @@ class Options:
 
 current = Options()
 
+
+
+@dataclass(frozen=True)
+class SharedOption:
+    """An option every command takes, anywhere on the line (declared once, in SHARED_OPTIONS)."""
+    flag: str                    # --json
+    dest: str                    # the Options field it sets
+    help: str                    # help text (en)
+    value: type | None = None    # the type of its value (int, str); None for a switch
+    metavar: str = ""
+    limits: tuple[int, int] | None = None
+
+    @property
+    def takes_value(self) -> bool:
+        return self.value is not None
+
+
+#: the shared options, in help order: the root callback, the argv hoisting and every
+#: sub-command's --help are made from this table
+SHARED_OPTIONS: tuple[SharedOption, ...] = (
+    SharedOption("--json", "json", "Print JSON (stable shape) instead of tables."),
+    SharedOption("--precision", "precision", "Digits after the decimal point (default 4).", int, "N", (0, 17)),
+    SharedOption("--exact", "exact", "Exact values (√3/2, π/6) where they exist."),
+    SharedOption("--steps", "steps", "Show the intermediate results of the book's method."),
+    SharedOption("--lang", "lang", "en or mk (default: $ROBOCALC_LANG or en).", str, "LANG"),
+    SharedOption("--rad", "rad", "Bare angles (input and output) are radians."),
+    SharedOption("--force", "force", "Accept a not-quite-orthonormal matrix (book's rounding)."),
+)
+
 # flag -> takes a value?
-GLOBAL_FLAGS: dict[str, bool] = {
-    "--json": False,
-    "--precision": True,
-    "--exact": False,
-    "--steps": False,
-    "--lang": True,
-    "--rad": False,
-    "--force": False,
-}
+GLOBAL_FLAGS: dict[str, bool] = {o.flag: o.takes_value for o in SHARED_OPTIONS}
+
+
+def apply(values: dict) -> None:
+    """Set :data:`current` from the shared options' parsed values ({dest: value})."""
+    o = current
+    for opt in SHARED_OPTIONS:
+        v = values.get(opt.dest)
+        if opt.dest == "precision":
+            if v is not None:
+                o.precision, o.precision_given = v, True
+        else:
+            setattr(o, opt.dest, v if opt.takes_value else bool(v))
+
+
+def help_epilog() -> str:
+    """The shared options as a paragraph for every sub-command's --help (one option a line)."""
+    names = [f"{o.flag} {o.metavar}" if o.takes_value else o.flag for o in SHARED_OPTIONS]
+    width = max(map(len, names))
+    lines = ["Shared options (anywhere on the line):"]
+    lines += [f"{name.ljust(width)}  {o.help}" for name, o in zip(names, SHARED_OPTIONS)]
+    return "\n".join(lines)
 
 
 def hoist_global_flags(argv: list[str]) -> list[str]:

@@ -27,6 +27,7 @@ from typing import Any
 
 from robocalc import i18n
 from robocalc.cli import options
+from robocalc.errors import LimitError
 
 ANGLE_KINDS = {"angle", "angles"}
 
@@ -121,11 +122,47 @@ def _exact_text(value: Any) -> Any:
 
 # ---------------------------------------------------------------- people
 
+# the core's branch labels and family sentences, in Macedonian
+_LABELS_MK = {
+    "θ = 0": "θ = 0",
+    "θ = 0: the identity, every axis k gives it": "θ = 0: единична матрица, секоја оска k ја дава",
+    "r ≥ 0": "r ≥ 0",
+    "r = 0": "r = 0",
+    "r < 0 (α + 180°)": "r < 0 (α + 180°)",
+    "r = 0 (point on the z-axis): α is arbitrary": "r = 0 (точка на z-оската): α е произволен",
+    "on the z-axis": "на z-оската",
+    "point on the z-axis: γ is arbitrary": "точка на z-оската: γ е произволен",
+    "point on the z-axis: θ1 is arbitrary": "точка на z-оската: θ1 е произволен",
+    "r = 0 (the origin): β and γ are arbitrary": "r = 0 (координатниот почеток): β и γ се произволни",
+    "front, elbow up": "напред, лактот горе", "front, elbow down": "напред, лактот долу",
+    "back, elbow up": "назад, лактот горе", "back, elbow down": "назад, лактот долу",
+    "front, elbow stretched": "напред, лактот испружен", "front, elbow folded": "напред, лактот свиткан",
+    "back, elbow stretched": "назад, лактот испружен", "back, elbow folded": "назад, лактот свиткан",
+    "at the shoulder, elbow folded": "во рамото, лактот свиткан",
+    "wrist point at the shoulder: θ1 and θ2 are arbitrary, θ3 = 180°":
+        "точката е во рамото: θ1 и θ2 се произволни, θ3 = 180°",
+    "p_x, p_y, p_z": "p_x, p_y, p_z",
+}
+i18n.register({f"label:{k}": {"en": k, "mk": v} for k, v in _LABELS_MK.items()})
+
+
+def tl(text: str) -> str:
+    """A core label in the current language (unknown labels pass through)."""
+    if not text:
+        return text
+    out = i18n.t(f"label:{text}")
+    return text if out == f"label:{text}" else out
+
+
+# ---------------------------------------------------------------- numbers: the one formatter family
+
 def fmt(x: Any, precision: int | None = None) -> str:
     """A number as people read it: fixed precision, no ``-0``, trailing zeros kept short."""
     import numpy as np
 
     p = options.current.precision if precision is None else precision
+    if isinstance(x, str):
+        return x          # a name (l2, θ1) where a number may stand
     if isinstance(x, (complex, np.complexfloating)):
         return f"{fmt(x.real, p)}{'+' if x.imag >= 0 else '-'}{fmt(abs(x.imag), p)}j"
     if isinstance(x, (bool, np.bool_)):
@@ -152,10 +189,32 @@ def fmt(x: Any, precision: int | None = None) -> str:
     return "0" if s in ("-0", "") else s
 
 
-def fmt_angle(rad: float) -> str:
-    if options.current.rad:
-        return fmt(rad)
-    return fmt(math.degrees(rad)) + "°"
+def fmt_angle(theta: float, rad: bool | None = None) -> str:
+    """An angle (radians inside) as shown: ``30°``, or the radians with ``--rad``; ``rad=False``
+    always degrees (a D-H table, which robot files write in degrees). A name passes through."""
+    if isinstance(theta, str):
+        return theta
+    if options.current.rad if rad is None else rad:
+        return fmt(theta)
+    return fmt(math.degrees(theta)) + "°"
+
+
+def fmt_vec(v: Any) -> str:
+    """The entries of a vector, comma-separated: ``1, 0.5, -2`` (put inside [...] by the caller)."""
+    import numpy as np
+
+    return ", ".join(fmt(x) for x in np.asarray(v, dtype=float).ravel())
+
+
+def fmt_joint(v: float, revolute: bool) -> str:
+    """A joint value: an angle for a revolute joint, a length for a prismatic one."""
+    return fmt_angle(v) if revolute else fmt(v)
+
+
+def fmt_sig(x: float, digits: int = 2, style: str = "g") -> str:
+    """A diagnostic number (a residual, a tolerance, a norm) to ``digits`` significant digits:
+    ``style`` g (``0.0031``) or e (``1e-15``), whatever --precision says."""
+    return f"{float(x):.{digits}{style}}"
 
 
 def _exact_entry(v: Any) -> str:
@@ -350,8 +409,41 @@ def _colour() -> bool:
     return hasattr(sys.stdout, "isatty") and sys.stdout.isatty()
 
 
+def _numbers(x: Any):
+    """Every number in a result's value and steps (arrays, lists, records, solutions, axis-angle pairs)."""
+    import numpy as np
+
+    if isinstance(x, Result):
+        yield from _numbers(x.value)
+        for st in x.steps:
+            yield from _numbers(st)
+    elif isinstance(x, dict):
+        for v in x.values():
+            yield from _numbers(v)
+    elif isinstance(x, (list, tuple)):
+        for v in x:
+            yield from _numbers(v)
+    elif isinstance(x, (np.ndarray, float, int, np.floating, np.integer)) and not isinstance(x, (bool, np.bool_)):
+        a = np.asarray(x)
+        if a.dtype.kind in "fiuc":
+            yield from a.ravel()
+
+
+def check_finite(r: Result) -> None:
+    """A result that overflowed (∞ or nan from an input such as 1e308) is an error (exit 6),
+    not numbers printed as ∞ or nan."""
+    import numpy as np
+
+    if not all(np.isfinite(v) for v in _numbers(r)):
+        raise LimitError("the numbers overflow (a value is too large for double precision, ~1.8e308): "
+                         "use smaller inputs")
+
+
 def emit(r: Result) -> None:
-    """Print ``r`` to stdout: JSON with ``--json``, text (rich only for tables) otherwise."""
+    """Print ``r`` to stdout: JSON with ``--json``, text (rich only for tables) otherwise.
+
+    The one way a command prints its result; an overflowed result is refused (exit 6) first."""
+    check_finite(r)
     if options.current.json:
         sys.stdout.write(json.dumps(to_json_obj(r), ensure_ascii=False) + "\n")
         return

@@ -13,9 +13,9 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit
-from robocalc.cli.rotation import (VALUE_CONTEXT, _norm_seq, _parsing, angles_result, exact_angle, read_angles,
-                                   read_axis, read_rotation)
+from robocalc.cli.output import Result, emit, tl
+from robocalc.cli.read import CTX, parsing, read_angles, read_axis, read_rotation, read_seq
+from robocalc.cli.rotation import angles_result, exact_angle
 from robocalc.errors import InputError
 
 QLABELS = ["w", "x", "y", "z"]
@@ -61,7 +61,7 @@ quat_app = typer.Typer(name="quat", help="Unit quaternions, scalar first [w, x, 
 
 
 def _read_q(text: str) -> np.ndarray:
-    p = _parsing()
+    p = parsing()
     return np.asarray(p.parse_vector(p.read_input(text), n=4), dtype=float)
 
 
@@ -75,21 +75,12 @@ def _unit(q: np.ndarray, notes: list[str]) -> np.ndarray:
     return qn
 
 
-def _finite(x) -> None:
-    if not np.all(np.isfinite(x)):
-        from robocalc.errors import LimitError
-
-        raise LimitError("the numbers overflow (a value is too large for double precision, ~1.8e308): "
-                         "use smaller inputs")
-
-
 def _qres(q, title: str, **kw) -> Result:
-    _finite(q)
     return Result("quaternion", np.asarray(q, dtype=float), title=title, labels=QLABELS, **kw)
 
 
 def _cmd(name: str):
-    return quat_app.command(name, context_settings=VALUE_CONTEXT)
+    return quat_app.command(name, context_settings=CTX)
 
 
 @_cmd("mul")
@@ -106,11 +97,10 @@ def q_mul(quats: List[str] = typer.Argument(..., help="Two or more quaternions '
     res = _qres(qs[0], i18n.t("q.product"))
     acc = qs[0]
     for n, q in enumerate(qs[1:], 2):
-        with np.errstate(over="ignore", invalid="ignore"):   # an overflow is reported below
+        with np.errstate(over="ignore", invalid="ignore"):   # an overflow is reported by emit
             acc = Q.multiply(acc, q)
         res.step(i18n.t("q.partial", n=n), "quaternion", acc, labels=QLABELS)
     res.value = acc
-    _finite(acc)
     emit(res)
 
 
@@ -136,7 +126,6 @@ def q_norm(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'.")) -> None:
     from robocalc.core import quaternion as Q
 
     n = Q.norm(_read_q(q))
-    _finite(n)
     emit(Result("scalar", n, title=i18n.t("q.norm")))
 
 
@@ -159,7 +148,7 @@ def q_rotate(q: str = typer.Argument(..., help="Rotation quaternion 'w,x,y,z'.")
 
     notes: list[str] = []
     qn = _unit(_read_q(q), notes)
-    p = _parsing()
+    p = parsing()
     vec = np.asarray(p.parse_vector(p.read_input(v), n=3), dtype=float)
     pv = np.concatenate(([0.0], vec))
     qv = Q.multiply(qn, pv)
@@ -211,7 +200,7 @@ def q_from_axis_angle(k: str = typer.Argument(..., help="Axis: x, y, z or a vect
     from robocalc.core import quaternion as Q
 
     axis = read_axis(k)
-    th = float(_parsing().parse_angle(theta, rad=options.current.rad))
+    th = float(parsing().parse_angle(theta, rad=options.current.rad))
     q = Q.from_axis_angle(axis, th)
     res = _qres(q, i18n.t("q.axis_angle"))
     if options.current.exact:
@@ -236,7 +225,6 @@ def q_to_axis_angle(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'.")) 
 
     Example:  robocalc quat to-axis-angle 0.7071,0,0,0.7071
     """
-    from robocalc.cli.transform import tl
     from robocalc.core import quaternion as Q
 
     notes: list[str] = []
@@ -263,7 +251,7 @@ def q_from_euler(angles: str = typer.Argument(..., help="Three angles '30,45,60'
     from robocalc.core import quaternion as Q
 
     axes_n = axes.strip().lower()
-    s = _norm_seq(seq, axes_n)
+    s = read_seq(seq, axes_n)
     emit(_qres(Q.from_euler(read_angles(angles), s, axes_n), i18n.t("q.from_euler")))
 
 
@@ -278,7 +266,7 @@ def q_to_euler(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'."),
     from robocalc.core import quaternion as Q
 
     axes_n = axes.strip().lower()
-    s = _norm_seq(seq, axes_n)
+    s = read_seq(seq, axes_n)
     notes: list[str] = []
     qn = _unit(_read_q(q), notes)
     emit(angles_result(Q.to_matrix(qn), s, axes_n, rpy=(s == "zyx" and axes_n == "moving"), notes=notes))

@@ -11,7 +11,6 @@ import csv
 import io
 import json
 import math
-import os
 import sys
 from typing import List, Optional
 
@@ -20,7 +19,8 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt
+from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_joint
+from robocalc.cli.read import read_batch_text, read_params, read_robot
 from robocalc.errors import InputError, LimitError
 
 t = i18n.t
@@ -62,8 +62,6 @@ i18n.register({
 
 CTX = {"ignore_unknown_options": True}   # negative joint values (-30,20,10) are values, not options
 
-#: batch input larger than this is refused (the batch path reads files itself: 1 MB is too small)
-MAX_BATCH_BYTES = 50_000_000
 MAX_BATCH_ROWS = 1_000_000
 
 
@@ -73,50 +71,6 @@ def _parsing():
     from robocalc import parsing
 
     return parsing
-
-
-def _deg(x: float) -> str:
-    return fmt(math.degrees(x)) + "°"
-
-
-def _parse_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict[str, float]:
-    """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}.
-
-    A name in ``angles`` (an α written as a name) is read as an angle: ``90``, ``pi/2``, ``90deg``
-    (``--rad`` for bare radians) and kept in degrees, as robot files write angles.
-    """
-    out: dict[str, float] = {}
-    for item in items or []:
-        for part in item.split(","):
-            part = part.strip()
-            if not part:
-                continue
-            if "=" not in part:
-                raise InputError(f"--param needs name=value, got {part!r}")
-            name, text = (s.strip() for s in part.split("=", 1))
-            if not name.isidentifier():
-                raise InputError(f"--param: {name!r} is not a length name")
-            if name in angles:
-                out[name] = math.degrees(float(_parsing().parse_angle(text, rad=options.current.rad)))
-            else:
-                out[name] = float(_parsing().parse_scalar(text))
-    return out
-
-
-def _robot(name: str | None, dh: str | None, convention: str | None, params: list[str] | None):
-    from robocalc.core.robot import load_robot, robot_from_table
-
-    if dh is not None:
-        text = _parsing().read_input(dh)
-        r = robot_from_table(text, rad=options.current.rad, convention=convention or "standard")
-    else:
-        if not name:
-            raise InputError("give a robot (see 'robocalc robots'), a .toml file, or --dh 'θ d a α; ...'")
-        r = load_robot(name)
-        if convention is not None:
-            raise InputError("--convention applies to an inline --dh table; a robot file sets its own")
-    values = _parse_params(params, r.angle_symbols())
-    return r.with_params(**values) if values else r
 
 
 def _joint_values(text: str, robot) -> np.ndarray:
@@ -147,17 +101,13 @@ def _user_q(robot, q: np.ndarray) -> list[float]:
             for v, j in zip(q, robot.joints)]
 
 
-def _val_text(robot, i: int, v: float) -> str:
-    return (fmt(v) if options.current.rad else _deg(v)) if robot.joints[i].revolute else fmt(v)
-
-
 def _limit_notes(robot, q: np.ndarray) -> list[str]:
     notes = []
     for i in robot.out_of_limits(q):
         j = robot.joints[i]
         lo, hi = j.limits
-        notes.append(t("fk.limits", name=j.name, val=_val_text(robot, i, q[i]),
-                       lo=_val_text(robot, i, lo), hi=_val_text(robot, i, hi)))
+        notes.append(t("fk.limits", name=j.name, val=fmt_joint(q[i], j.revolute),
+                       lo=fmt_joint(lo, j.revolute), hi=fmt_joint(hi, j.revolute)))
     return notes
 
 
@@ -192,22 +142,16 @@ def _meta(robot) -> dict:
 
 # ---------------------------------------------------------------- robots
 
-def _cell(v, angle: bool) -> str:
-    if isinstance(v, str):
-        return v
-    return _deg(v) if angle else fmt(v)
-
-
 def _dh_rows(robot) -> tuple[list[dict], list[dict]]:
     """(rows for people, rows for JSON): θ, d, a, α with the variable marked like the book (θ1*)."""
     human, machine = [], []
     for i, j in enumerate(robot.joints, 1):
         if j.revolute:
-            th_h = j.name + "*" + (f" + {_deg(j.offset)}" if j.offset else "")
+            th_h = j.name + "*" + (f" + {fmt_angle(j.offset, rad=False)}" if j.offset else "")
             th_m = {"variable": j.name, "offset": math.degrees(j.offset)} if j.offset else {"variable": j.name}
-            d_h, d_m = _cell(j.d, False), j.d
+            d_h, d_m = fmt(j.d), j.d
         else:
-            th_h, th_m = _cell(j.theta, True), (j.theta if isinstance(j.theta, str) else math.degrees(j.theta))
+            th_h, th_m = fmt_angle(j.theta, rad=False), (j.theta if isinstance(j.theta, str) else math.degrees(j.theta))
             d_h = j.name + "*" + (f" + {fmt(j.offset)}" if j.offset else "")
             d_m = {"variable": j.name, "offset": j.offset} if j.offset else {"variable": j.name}
         alpha_m = j.alpha if isinstance(j.alpha, str) else math.degrees(j.alpha)
@@ -215,10 +159,10 @@ def _dh_rows(robot) -> tuple[list[dict], list[dict]]:
         if j.limits is not None:
             lo, hi = j.limits
             if j.revolute:
-                lim_h, lim_m = f"[{_deg(lo)}, {_deg(hi)}]", [math.degrees(lo), math.degrees(hi)]
+                lim_h, lim_m = f"[{fmt_angle(lo, rad=False)}, {fmt_angle(hi, rad=False)}]", [math.degrees(lo), math.degrees(hi)]
             else:
                 lim_h, lim_m = f"[{fmt(lo)}, {fmt(hi)}]", [lo, hi]
-        human.append({"#": str(i), "θ": th_h, "d": d_h, "a": _cell(j.a, False), "α": _cell(j.alpha, True),
+        human.append({"#": str(i), "θ": th_h, "d": d_h, "a": fmt(j.a), "α": fmt_angle(j.alpha, rad=False),
                       t("robots.col.type"): j.type, t("robots.col.limits"): lim_h})
         machine.append({"joint": i, "type": j.type, "theta": th_m, "d": d_m, "a": j.a, "alpha": alpha_m,
                         "limits": lim_m, "name": j.name})
@@ -278,7 +222,7 @@ def _fk_numeric(robot, qtext: str) -> None:
             res.notes.append(t("fk.with_base_tool", what=t(f"fk.{what}")))
     if options.current.steps:
         for i, A in enumerate(mats, 1):
-            res.step(t("fk.A", i=i, var=robot.joints[i - 1].name, val=_val_text(robot, i - 1, q[i - 1])),
+            res.step(t("fk.A", i=i, var=robot.joints[i - 1].name, val=fmt_joint(q[i - 1], robot.joints[i - 1].revolute)),
                      "transform", A)
         for i, P in enumerate(partial_products(mats)[:-1] if robot.n > 1 else [], 1):
             res.step(_partial_title(i), "transform", P)
@@ -346,27 +290,6 @@ def _fk_symbolic(robot, given_names: set[str]) -> None:
 
 # ---------------------------------------------------------------- batch
 
-def _read_batch(source: str) -> str:
-    if source == "-":
-        data = sys.stdin.read(MAX_BATCH_BYTES + 1)
-        if len(data) > MAX_BATCH_BYTES:
-            raise LimitError(f"batch input from stdin larger than {MAX_BATCH_BYTES} bytes")
-        return data
-    path = os.path.expanduser(source[1:] if source.startswith("@") else source)
-    try:
-        size = os.path.getsize(path)
-        if size > MAX_BATCH_BYTES:
-            raise LimitError(f"batch file '{path}' larger than {MAX_BATCH_BYTES} bytes")
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_BATCH_BYTES + 1)
-    except OSError as e:
-        raise InputError(f"cannot read '{path}': {e.strerror or e}") from None
-    try:
-        return raw.decode("utf-8-sig")
-    except UnicodeDecodeError:
-        raise InputError(f"cannot read '{path}': not UTF-8 text") from None
-
-
 def _number(x, revolute: bool, where: str) -> float:
     """One batch entry: a plain number fast, anything else through the safe parser."""
     rad = options.current.rad
@@ -429,7 +352,7 @@ def _batch_rows(text: str, n: int) -> tuple[list[list], str]:
 
 
 def _fk_batch(robot, source: str, out_format: str | None) -> None:
-    text = _read_batch(source)
+    text = read_batch_text(source)
     rows, fmt_in = _batch_rows(text, robot.n)
     if len(rows) > MAX_BATCH_ROWS:
         raise LimitError(f"at most {MAX_BATCH_ROWS} configurations in one batch")
@@ -488,11 +411,11 @@ def cmd_fk(
         name, qtext = None, robot
     elif dh is not None:
         raise InputError("with --dh give only the joint values")
-    r = _robot(name, dh, convention, param)
+    r = read_robot(name, dh, convention, param)
     if symbolic_:
         if qtext is not None or batch is not None:
             raise InputError("--symbolic shows 0T_n in symbols: give no joint values")
-        _fk_symbolic(r, set(_parse_params(param)))
+        _fk_symbolic(r, set(read_params(param)))
         return
     if batch is not None:
         if qtext is not None:

@@ -11,7 +11,6 @@ a larger error is exit 3 unless ``--force`` (then the nearest rotation, by SVD, 
 from __future__ import annotations
 
 import math
-import re
 from typing import List, Optional
 
 import numpy as np
@@ -19,7 +18,8 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt, fmt_angle
+from robocalc.cli.output import Result, emit, fmt_angle, tl
+from robocalc.cli.read import CTX, parsing, read_angles, read_axis, read_quaternion, read_rotation, read_seq
 from robocalc.errors import InputError
 
 #: below this |sin θ| (proper) or |cos θ| (Tait-Bryan) the answer gets a "close to gimbal lock" note
@@ -51,8 +51,6 @@ i18n.register({
                          "mk": "{mid} = {locked} (сингуларитет на координатите)"},
     "rot.near_gimbal": {"en": "close to gimbal lock ({measure} = {value}): the angles are sensitive to rounding",
                         "mk": "блиску до сингуларитет ({measure} = {value}): аглите се чувствителни на заокружување"},
-    "rot.from_transform": {"en": "4x4 transform: its rotation part is used (p = [{p}] is not part of the answer)",
-                           "mk": "трансформациска матрица 4x4: се користи ротацискиот дел (p = [{p}] не влегува во одговорот)"},
     "rot.steps.differs": {"en": "on this rounded matrix the book's sequential formulas differ from the result "
                                 "(general formula) by up to {d}",
                           "mk": "за оваа заокружена матрица формулите од книгата се разликуваат од резултатот "
@@ -73,72 +71,9 @@ i18n.register({
     "rot.quat": {"en": "unit quaternion q = w + xi + yj + zk (w ≥ 0 chosen; −q is the same rotation)",
                  "mk": "единичен кватернион q = w + xi + yj + zk (избран w ≥ 0; −q е истата ротација)"},
     "rot.axis_angle": {"en": "axis k and angle θ: R = Rot(k, θ)", "mk": "оска k и агол θ: R = Rot(k, θ)"},
-    "rot.quat_normalised": {"en": "q was not a unit quaternion (‖q‖ = {n}): q/‖q‖ is used",
-                            "mk": "q не е единичен кватернион (‖q‖ = {n}): се користи q/‖q‖"},
 })
 
 BOOK_EQ = {"zyz": "(2.112)", "zxz": "(2.120)–(2.122)", "zyx": "(2.128)", "zxy": "(2.138)"}
-
-
-# ---------------------------------------------------------------- reading values
-
-def _parsing():
-    import robocalc.parsing as p
-
-    return p
-
-
-_STEPS = re.compile(r"\s*((fixed|moving|f|m)\s*:\s*)?(rot|trans|tr|r|t)\s*\(", re.IGNORECASE)
-
-
-def read_rotation(text: str, notes: list[str]) -> tuple[np.ndarray, str]:
-    """Parse a 3x3 rotation or 4x4 transform; returns (R, raw_text). Checks and repairs as documented."""
-    p = _parsing()
-    raw = p.read_input(text)
-    if _STEPS.match(raw):
-        # motion steps such as 'rot(z,30) rot(y,45)', as every transform argument takes them
-        from robocalc.cli.transform import read_matrix
-
-        M, raw = read_matrix(raw), None
-    else:
-        M = np.asarray(p.parse_matrix(raw), dtype=float)
-    if M.shape == (4, 4):
-        if raw is not None or np.any(M[:3, 3] != 0):
-            notes.append(i18n.t("rot.from_transform", p=", ".join(fmt(x) for x in M[:3, 3])))
-        M = M[:3, :3]
-    elif M.shape != (3, 3):
-        raise InputError(f"a 3x3 rotation matrix (or a 4x4 transform) is needed, got "
-                         f"{'x'.join(str(n) for n in M.shape)}")
-    from robocalc.cli.transform import require_rotation
-
-    # like the book, rounded entries are used as printed (with a note); --force repairs
-    return require_rotation(M, notes), raw
-
-
-def read_quaternion(text: str, notes: list[str]) -> np.ndarray:
-    from robocalc.core import quaternion as Q
-
-    p = _parsing()
-    q = np.asarray(p.parse_vector(p.read_input(text), n=4), dtype=float)
-    n = Q.norm(q)
-    if abs(n - 1.0) > 1e-6:
-        qn = Q.normalise(q)   # raises for the zero quaternion
-        notes.append(i18n.t("rot.quat_normalised", n=f"{n:.6g}"))
-        return qn
-    return q / n
-
-
-def read_angles(text: str) -> np.ndarray:
-    p = _parsing()
-    return np.asarray(p.parse_angles(p.read_input(text), rad=options.current.rad, n=3), dtype=float)
-
-
-def read_axis(text: str) -> np.ndarray:
-    t = text.strip().lower()
-    if t in ("x", "y", "z", "n", "o", "a"):
-        return np.eye(3)["xyzxyz".index(t) % 3 if t in "xyz" else "noa".index(t)]
-    p = _parsing()
-    return np.asarray(p.parse_vector(p.read_input(text), n=3), dtype=float)
 
 
 # ---------------------------------------------------------------- naming
@@ -171,14 +106,6 @@ def _title(seq: str, axes: str, rpy: bool = False) -> str:
     product = "·".join(factors if axes == "moving" else factors[::-1])
     kind = i18n.t("rot.kind.proper" if seq[0] == seq[2] else "rot.kind.tb")
     return i18n.t("rot.title.seq", kind=kind, seq=seq.upper(), axes=i18n.t(f"rot.axes.{axes}"), product=product)
-
-
-def _norm_seq(seq: str | None, axes: str) -> str:
-    from robocalc.core.euler import _check_seq
-
-    if seq is None:
-        raise InputError("--seq is required here (one of zxz xyx yzy zyz xzx yxy xyz yzx zxy xzy zyx yxz)")
-    return _check_seq(seq, axes.strip().lower())
 
 
 # ---------------------------------------------------------------- matrix → angles
@@ -265,7 +192,7 @@ def _exact_angles(raw: str, seq: str, axes: str, count: int, notes: list[str]):
     """Exact angles for an exactly orthonormal input (sympy, only with --exact)."""
     from robocalc.core import euler
 
-    p = _parsing()
+    p = parsing()
     try:
         M = p.parse_matrix_exact(raw)
     except Exception:  # noqa: BLE001 - exact form is best effort
@@ -334,7 +261,7 @@ def cmd_euler(
 
     Example 2.17:  robocalc euler '[-0.1268 -0.78 0.6124; 0.9268 0.1268 0.3535; -0.3535 0.6124 0.7071]'
     """
-    seq_n = _norm_seq(seq, "moving")
+    seq_n = read_seq(seq, "moving")
     if seq_n[0] != seq_n[2]:
         raise InputError(f"{seq} is a Tait-Bryan sequence: use 'robocalc angles R --seq {seq_n}'")
     notes: list[str] = []
@@ -364,7 +291,7 @@ def cmd_angles(
     Example 2.20 (ZXY):  robocalc angles '[0.233 0.255 0.939; 0.113 0.951 -0.287; -0.966 0.173 0.192]' --seq zxy
     """
     axes_n = axes.strip().lower()
-    seq_n = _norm_seq(seq, axes_n)
+    seq_n = read_seq(seq, axes_n)
     notes: list[str] = []
     R, raw = read_rotation(matrix, notes)
     emit(angles_result(R, seq_n, axes_n, notes=notes, raw=raw))
@@ -391,7 +318,7 @@ def _kind_seq(kind: str, seq: str | None, axes: str) -> tuple[str, str]:
         return "zxz", "moving"
     if kind == "rpy":
         return "zyx", "moving"
-    return _norm_seq(seq, axes), axes
+    return read_seq(seq, axes), axes
 
 
 def cmd_convert(
@@ -433,7 +360,7 @@ def cmd_convert(
     elif fk == "quat":
         R = Q.to_matrix(read_quaternion(value, notes))
     elif fk == "axis-angle":
-        p = _parsing()
+        p = parsing()
         if angle is None:
             k, th = p.parse_axis_angle(p.read_input(value), rad=options.current.rad)
         else:
@@ -459,8 +386,6 @@ def cmd_convert(
         sols = axis_angle_from_matrix(R, tol=1e-9, force=True)
         subs = []
         for s in sols:
-            from robocalc.cli.transform import tl
-
             sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=tl(s.label))
             if s.family:
                 sub.notes.append(tl(s.family))
@@ -469,17 +394,13 @@ def cmd_convert(
         res = Result("solutions", subs, title=i18n.t("rot.axis_angle"), notes=notes)
     else:
         if fk in ("euler", "zxz", "rpy", "angles") and tk == "angles" and (to_seq or to_axes):
-            s, a = _norm_seq(to_seq or seq, (to_axes or axes_n).strip().lower()), (to_axes or axes_n).strip().lower()
+            s, a = read_seq(to_seq or seq, (to_axes or axes_n).strip().lower()), (to_axes or axes_n).strip().lower()
         else:
             s, a = _kind_seq(tk, to_seq or seq, (to_axes or axes_n).strip().lower())
         res = angles_result(R, s, a, rpy=(tk == "rpy"), notes=notes, raw=raw)
     emit(res)
 
 
-# values such as -30,45,60 start with '-': let them through as arguments, not unknown options
-VALUE_CONTEXT = {"ignore_unknown_options": True}
-
-
 def register(app: typer.Typer) -> None:
     for name, fn in (("euler", cmd_euler), ("rpy", cmd_rpy), ("angles", cmd_angles), ("convert", cmd_convert)):
-        app.command(name, help=fn.__doc__, context_settings=VALUE_CONTEXT)(fn)
+        app.command(name, help=fn.__doc__, context_settings=CTX)(fn)

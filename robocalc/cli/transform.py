@@ -7,7 +7,6 @@ or a product in matrix order like ``'trans(4,-3,7)·rot(z,90)'`` (the same trans
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import List, Optional
 
 import numpy as np
@@ -15,9 +14,12 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit as _emit
+from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_vec, tl
+from robocalc.cli.read import (CTX, angle, book_product, exact_input, exact_of, exact_product, exact_rot, exact_trans,
+                               looks_like_steps, parse_steps, read, read_matrix, read_transform, require_rotation,
+                               require_transform, scalar, split_top, values_from, vector)
 from robocalc.core import transforms as tf
-from robocalc.errors import InputError, LimitError, NotARotationError
+from robocalc.errors import InputError
 
 t = i18n.t
 
@@ -49,9 +51,6 @@ i18n.register({
     "tf.inv_row": {"en": "row {i}: −p·{c} = {expr}", "mk": "ред {i}: −p·{c} = {expr}"},
     "tf.check_ti": {"en": "T·T⁻¹ = I to {e:.2g} (the entries are rounded)",
                     "mk": "T·T⁻¹ = I до {e:.2g} (елементите се заокружени)"},
-    "tf.rounded": {"en": "orthonormal only to {e:.2g} (‖RᵀR−I‖, det = {d:.6g}): rounded entries, used as given",
-                   "mk": "ортонормирана само до {e:.2g} (‖RᵀR−I‖, det = {d:.6g}): заокружени елементи, користени како што се"},
-    "tf.forced": {"en": "--force: {msg}", "mk": "--force: {msg}"},
     "tf.aa": {"en": "axis and angle of rotation", "mk": "произволна оска и агол на ротација"},
     "tf.aa_trace": {"en": "(2.60) Trag R = {tr}, cos θ = (Trag R − 1)/2 = {c}, θ ∈ [0°, 180°]",
                     "mk": "(2.60) Trag R = {tr}, cos θ = (Trag R − 1)/2 = {c}, θ ∈ [0°, 180°]"},
@@ -62,407 +61,6 @@ i18n.register({
     "tf.aa_same": {"en": "(k, θ) and (−k, −θ) are the same rotation", "mk": "(k, θ) и (−k, −θ) се истата ротација"},
     "tf.aa_4x4": {"en": "the rotation part of the 4x4 matrix was used", "mk": "искористен е ротацискиот дел од матрицата 4x4"},
 })
-
-# the core's branch labels and family sentences, in Macedonian
-_LABELS_MK = {
-    "θ = 0": "θ = 0",
-    "θ = 0: the identity, every axis k gives it": "θ = 0: единична матрица, секоја оска k ја дава",
-    "r ≥ 0": "r ≥ 0",
-    "r = 0": "r = 0",
-    "r < 0 (α + 180°)": "r < 0 (α + 180°)",
-    "r = 0 (point on the z-axis): α is arbitrary": "r = 0 (точка на z-оската): α е произволен",
-    "on the z-axis": "на z-оската",
-    "point on the z-axis: γ is arbitrary": "точка на z-оската: γ е произволен",
-    "point on the z-axis: θ1 is arbitrary": "точка на z-оската: θ1 е произволен",
-    "r = 0 (the origin): β and γ are arbitrary": "r = 0 (координатниот почеток): β и γ се произволни",
-    "front, elbow up": "напред, лактот горе", "front, elbow down": "напред, лактот долу",
-    "back, elbow up": "назад, лактот горе", "back, elbow down": "назад, лактот долу",
-    "front, elbow stretched": "напред, лактот испружен", "front, elbow folded": "напред, лактот свиткан",
-    "back, elbow stretched": "назад, лактот испружен", "back, elbow folded": "назад, лактот свиткан",
-    "at the shoulder, elbow folded": "во рамото, лактот свиткан",
-    "wrist point at the shoulder: θ1 and θ2 are arbitrary, θ3 = 180°":
-        "точката е во рамото: θ1 и θ2 се произволни, θ3 = 180°",
-    "p_x, p_y, p_z": "p_x, p_y, p_z",
-}
-i18n.register({f"label:{k}": {"en": k, "mk": v} for k, v in _LABELS_MK.items()})
-
-
-def _numbers(x):
-    """Every float in a result's value (arrays, lists, records, solutions, axis-angle pairs)."""
-    if isinstance(x, Result):
-        yield from _numbers(x.value)
-        for st in x.steps:
-            yield from _numbers(st.value)
-    elif isinstance(x, dict):
-        for v in x.values():
-            yield from _numbers(v)
-    elif isinstance(x, (list, tuple)):
-        for v in x:
-            yield from _numbers(v)
-    elif isinstance(x, (np.ndarray, float, int, np.floating)) and not isinstance(x, bool):
-        yield from np.asarray(x, dtype=float).ravel()
-
-
-def emit(r: Result) -> None:
-    """output.emit, except that a result which overflowed (∞ or nan from an input such as 1e308)
-    is an error (exit 6), not numbers printed as nan."""
-    if not all(np.isfinite(v) for v in _numbers(r)):
-        raise LimitError("the numbers overflow (a value is too large for double precision, ~1.8e308): "
-                         "use smaller inputs")
-    _emit(r)
-
-
-def tl(text: str) -> str:
-    """A core label in the current language (unknown labels pass through)."""
-    if not text:
-        return text
-    out = t(f"label:{text}")
-    return text if out == f"label:{text}" else out
-
-
-#: rotations entered with rounded entries pass with a note up to this ‖RᵀR − I‖_F (one limit
-#: for every command, see core.transforms)
-ROUNDED_TOL = tf.ROUNDED_ROTATION_TOL
-#: below this the matrix is a rotation to working precision, no note
-EXACT_TOL = 1e-9
-
-CTX = {"ignore_unknown_options": True}   # negative numbers (-4, -3,5,-5) are values, not options
-
-
-# ---------------------------------------------------------------- input helpers
-
-def parsing():
-    from robocalc import parsing as p
-
-    return p
-
-
-def read(text: str) -> str:
-    return parsing().read_input(text)
-
-
-def split_top(text: str, seps: str = ",") -> list[str]:
-    """Split at ``seps`` outside brackets/parentheses (a tiny splitter, no evaluation)."""
-    out, depth, cur = [], 0, []
-    for ch in text:
-        if ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-            if depth < 0:
-                raise InputError(f"unbalanced ')' in {text!r}")
-        if depth == 0 and ch in seps:
-            out.append("".join(cur))
-            cur = []
-        else:
-            cur.append(ch)
-    if depth != 0:
-        raise InputError(f"unbalanced brackets in {text!r}")
-    out.append("".join(cur))
-    return [s.strip() for s in out if s.strip()]
-
-
-def values_from(args: list[str], n: int, what: str) -> list[str]:
-    """``n`` value texts from ``a b c`` or ``a,b,c`` or ``[a b c]`` (kept as text for the parser)."""
-    if len(args) == 1:
-        s = read(args[0]).strip()
-        if s.startswith("{"):
-            vec = parsing().parse_vector(s, n=n)
-            return [repr(float(x)) for x in vec]
-        if s.startswith("[") and s.endswith("]"):
-            s = s[1:-1]
-        parts = split_top(s, ", \t")
-    else:
-        parts = [a.strip() for a in args]
-    if len(parts) != n:
-        raise InputError(f"{what} needs {n} values, got {len(parts)}: {' '.join(args)}")
-    return parts
-
-
-def scalar(text: str, exact: bool = False):
-    return parsing().parse_scalar(text, exact=exact)
-
-
-def angle(text: str, exact: bool = False):
-    return parsing().parse_angle(text, rad=options.current.rad, exact=exact)
-
-
-def vector(text: str, n: int | None = None) -> np.ndarray:
-    return np.asarray(parsing().parse_vector(read(text), n=n), dtype=float)
-
-
-def fmt_deg(theta: float) -> str:
-    from robocalc.cli.output import fmt_angle
-
-    return fmt_angle(theta)
-
-
-def fmtv(v) -> str:
-    from robocalc.cli.output import fmt
-
-    return ", ".join(fmt(x) for x in np.asarray(v, float).ravel())
-
-
-# ---------------------------------------------------------------- rotation validity (exit 3)
-
-def require_rotation(R, notes: list[str]) -> np.ndarray:
-    """R if it is a rotation (rounded entries pass with a note); --force repairs; else exit 3."""
-    R = np.asarray(R, dtype=float)
-    err, det = tf.rotation_error(R)
-    if det > 0 and err <= EXACT_TOL:
-        return R
-    if det > 0 and err <= ROUNDED_TOL:
-        notes.append(t("tf.rounded", e=err, d=det))
-        return R
-    try:
-        Rn, warning = tf.check_rotation(R, tol=ROUNDED_TOL, force=options.current.force)
-    except NotARotationError as e:
-        raise NotARotationError(str(e).replace("tolerance", "rounding tolerance"),
-                                e.orthonormality_error, e.det) from None
-    if warning:
-        notes.append(t("tf.forced", msg=warning))
-    return Rn
-
-
-def require_transform(T, notes: list[str]) -> np.ndarray:
-    """A rigid 4x4 (3x3 rotations are embedded); last row must be [0 0 0 1]."""
-    T = np.asarray(T, dtype=float)
-    if T.shape == (3, 3):
-        return tf.homogeneous(require_rotation(T, notes))
-    if T.shape != (4, 4):
-        raise InputError(f"a homogeneous transform is 4x4 (or a 3x3 rotation), got {'x'.join(map(str, T.shape))}")
-    if np.max(np.abs(T[3] - [0, 0, 0, 1])) > 1e-9:
-        if not options.current.force:
-            from robocalc.errors import InvalidValueError
-
-            raise InvalidValueError(f"not a homogeneous transform: last row {T[3].tolist()} is not [0 0 0 1]")
-        notes.append(t("tf.forced", msg="last row replaced by [0 0 0 1]"))
-    return tf.homogeneous(require_rotation(T[:3, :3], notes), T[:3, 3])
-
-
-# ---------------------------------------------------------------- motion steps
-
-@dataclass
-class ParsedStep:
-    relative_to: str
-    matrix: np.ndarray
-    label: str          # book notation, e.g. "R(y,180°)", "Trans(5,0,0)"
-    exact: object = None
-
-
-_PREFIX = {"fixed": "fixed", "f": "fixed", "moving": "moving", "m": "moving"}
-_ROT_NAMES = {"rot", "r"}
-_TRANS_NAMES = {"trans", "t", "tr"}
-
-
-def _num_label(x: float) -> str:
-    from robocalc.cli.output import fmt
-
-    return fmt(x)
-
-
-def parse_step(text: str, default: str = "fixed") -> ParsedStep:
-    """``[fixed:|moving:]rot(axis, angle)`` / ``trans(dx,dy,dz)`` / a matrix; n,o,a imply moving."""
-    s = text.strip()
-    rel = None
-    head, sep, tail = s.partition(":")
-    if sep and head.strip().lower() in _PREFIX and "(" not in head and "[" not in head:
-        rel, s = _PREFIX[head.strip().lower()], tail.strip()
-    exact = options.current.exact
-    if s[:1] in "[{" or s.lower() in ("i", "eye"):
-        M = np.eye(4) if s.lower() in ("i", "eye") else np.asarray(parsing().parse_matrix(s), float)
-        M = require_transform(M, [])
-        return ParsedStep(rel or default, M, "T", _exact_of(M) if exact else None)
-    i = s.find("(")
-    if i <= 0 or not s.endswith(")"):
-        raise InputError(f"cannot read the step {text!r}: write rot(z,90), trans(4,-3,7) or moving:rot(a,-90)")
-    name, inner = s[:i].strip().lower(), s[i + 1:-1]
-    args = split_top(inner, ",")
-    if name in _TRANS_NAMES:
-        if len(args) == 1:
-            args = values_from(args, 3, "trans")
-        if len(args) != 3:
-            raise InputError(f"trans needs 3 values (dx, dy, dz), got {len(args)} in {text!r}")
-        d = [float(scalar(a)) for a in args]
-        ex = None
-        if exact:
-            ex = _exact_trans([scalar(a, exact=True) for a in args])
-        return ParsedStep(rel or default, tf.trans(*d), f"Trans({','.join(_num_label(x) for x in d)})", ex)
-    if name in _ROT_NAMES:
-        if len(args) not in (2, 3):
-            raise InputError(f"rot needs (axis, angle) or (axis, angle, point), got {len(args)} in {text!r}")
-        ax, th_text = args[0], args[1]
-        th = float(angle(th_text))
-        point = vector(args[2], 3) if len(args) == 3 else None
-        axl = ax.strip().lower()
-        if axl in tf.AXES:
-            implied = "moving" if axl in tf.MOVING_AXES else "fixed"
-            if rel is not None and rel != implied:
-                other = "xyz"["noa".index(axl)] if axl in "noa" else "noa"["xyz".index(axl)]
-                raise InputError(f"{axl} is an axis of the {implied} frame; write {rel}:rot({other},...)"
-                                 f" or rot({axl},...) without the prefix")
-            rel = implied
-            M = tf.rot(axl, th) if point is None else tf.rot_about_axis(np.eye(3)[tf.AXES[axl]], th, point)
-            label = f"R({axl},{fmt_deg(th)})"
-            ex = _exact_rot(axl, angle(th_text, exact=True), point) if exact else None
-        else:
-            k = vector(ax, 3)
-            M = tf.rot_about_axis(k, th, point)
-            label = f"R([{fmtv(tf.unit_axis(k)[0])}],{fmt_deg(th)})"
-            ex = _exact_rot(k, angle(th_text, exact=True), point) if exact else None
-        return ParsedStep(rel or default, M, label, ex)
-    raise InputError(f"unknown step {name!r} in {text!r}: use rot(...) or trans(...)")
-
-
-def parse_product(text: str, default: str = "fixed") -> ParsedStep:
-    """``A·B·C`` (or ``A*B*C``): the matrix product in the order written, as the book prints it
-    (``Trans(5,0,0)·R(y,180°)·R(a,−90°)·Trans(0,0,5)``, Ex. 2.10), one step of the sequence."""
-    s = text.strip()
-    rel = None
-    head, sep, tail = s.partition(":")
-    if sep and head.strip().lower() in _PREFIX and "(" not in head and "[" not in head:
-        rel, s = _PREFIX[head.strip().lower()], tail
-    factors = split_top(s, "·*")
-    if any(len(split_top(f, " \t\n;")) != 1 for f in factors):
-        raise InputError(f"{text.strip()!r} mixes a product (·, *) with a list of steps: write either the "
-                         "product in matrix order, rot(y,90)·trans(1,0,0), or the steps in time order, "
-                         "'trans(1,0,0) rot(y,90)'")
-    parsed = [parse_step(f, default) for f in factors]
-    M = np.eye(4)
-    for p in parsed:
-        M = M @ p.matrix
-    ex = None
-    if options.current.exact:
-        import sympy as sp
-
-        ex = sp.eye(4)
-        for p in parsed:
-            ex = ex * p.exact
-    return ParsedStep(rel or default, M, "·".join(p.label for p in parsed), ex)
-
-
-def parse_steps(args: list[str], default: str = "fixed") -> list[ParsedStep]:
-    """Steps in time order (separated by spaces, newlines or ';'); a product ``A·B`` is one step."""
-    steps: list[ParsedStep] = []
-    for a in args:
-        text = read(a)
-        if len(split_top(text, "·*")) > 1:
-            steps.append(parse_product(text, default))
-            continue
-        for piece in split_top(text, " \t\n;"):
-            steps.append(parse_step(piece, default))
-    if not steps:
-        raise InputError("no steps given: e.g. robocalc chain 'rot(z,90)' 'trans(4,-3,7)'")
-    return steps
-
-
-def book_product(steps: list[ParsedStep], start_label: str | None = None) -> str:
-    order = tf.book_order([(s.relative_to, s.matrix) for s in steps])
-    fixed = [steps[i].label for i in order if steps[i].relative_to == "fixed"]
-    moving = [steps[i].label for i in order if steps[i].relative_to == "moving"]
-    mid = [start_label] if start_label else []
-    return "·".join(fixed + mid + moving) or "I"
-
-
-def looks_like_steps(text: str) -> bool:
-    s = text.strip()
-    if not s or s[0] in "[{(-+0123456789.":
-        return False
-    low = s.lower()
-    return "(" in s and any(low.startswith(p) for p in ("rot", "r(", "trans", "t(", "tr(", "fixed:", "moving:",
-                                                        "f:", "m:"))
-
-
-def read_transform(text: str, notes: list[str], default: str = "fixed") -> np.ndarray:
-    """A 4x4 from matrix text, JSON, ``I``, or motion steps (composed in time order)."""
-    s = read(text).strip()
-    if is_identity(s):
-        return np.eye(4)
-    if looks_like_steps(s):
-        return tf.compose([(p.relative_to, p.matrix) for p in parse_steps([s], default)])[0]
-    M = np.asarray(parsing().parse_matrix(s), float)
-    return require_transform(M, notes)
-
-
-def is_identity(text: str) -> bool:
-    return text.strip().lower() in ("i", "eye", "identity")
-
-
-def read_matrix(text: str) -> np.ndarray:
-    s = read(text).strip()
-    if is_identity(s):
-        return np.eye(4)
-    if looks_like_steps(s):
-        return tf.compose([(p.relative_to, p.matrix) for p in parse_steps([s])])[0]
-    return np.asarray(parsing().parse_matrix(s), float)
-
-
-# ---------------------------------------------------------------- exact (sympy, only with --exact)
-
-def _exact_trans(d):
-    import sympy as sp
-
-    M = sp.eye(4)
-    M[0, 3], M[1, 3], M[2, 3] = d
-    return M
-
-
-def _exact_rot(axis, theta, point=None):
-    import sympy as sp
-
-    c, s = sp.cos(theta), sp.sin(theta)
-    if isinstance(axis, str):
-        i = tf.AXES[axis]
-        j, k = (i + 1) % 3, (i + 2) % 3
-        R = sp.eye(3)
-        R[j, j], R[j, k], R[k, j], R[k, k] = c, -s, s, c
-    else:
-        kv = sp.Matrix([sp.nsimplify(float(x), rational=True) for x in axis])
-        kv = kv / sp.sqrt(sum(x ** 2 for x in kv))
-        K = sp.Matrix([[0, -kv[2], kv[1]], [kv[2], 0, -kv[0]], [-kv[1], kv[0], 0]])
-        R = c * sp.eye(3) + s * K + (1 - c) * kv * kv.T
-    M = sp.eye(4)
-    M[:3, :3] = R
-    if point is not None:
-        p = [sp.nsimplify(float(x), rational=True) for x in point]
-        M = _exact_trans(p) * M * _exact_trans([-x for x in p])
-    return sp.simplify(M)
-
-
-def _exact_of(M):
-    """Exact form of a computed matrix: recognise √2, √3 multiples and simple fractions."""
-    import sympy as sp
-
-    def one(x):
-        if abs(x) < 1e-12:
-            return sp.Integer(0)
-        e = sp.nsimplify(float(x), [sp.sqrt(2), sp.sqrt(3), sp.sqrt(5), sp.sqrt(6)], tolerance=1e-10)
-        return e if abs(float(e) - x) < 1e-9 else sp.Float(x, 15)
-
-    arr = np.asarray(M, float)
-    return sp.Matrix(arr.shape[0], arr.shape[1] if arr.ndim > 1 else 1, [one(x) for x in arr.ravel()])
-
-
-def exact_input(text: str, M):
-    """The exact matrix the user wrote (√3/2 stays √3/2); steps, ``I`` and the floats of a JSON
-    without an ``exact`` field are recognised from the numbers instead (no 8660254037844387/10¹⁶)."""
-    import sympy as sp
-
-    if looks_like_steps(text) or is_identity(text):
-        return _exact_of(M)
-    E = sp.Matrix(parsing().parse_matrix_exact(text))
-    if any(isinstance(e, sp.Rational) and e.q > 10 ** 6 for e in E):
-        return _exact_of(np.array(E.evalf(), dtype=float))
-    return E
-
-
-def _exact_product(steps: list[ParsedStep], start=None):
-    import sympy as sp
-
-    T = sp.eye(4) if start is None else start
-    for s in steps:
-        T = s.exact * T if s.relative_to == "fixed" else T * s.exact
-    return sp.simplify(T)
 
 
 # ---------------------------------------------------------------- commands
@@ -501,13 +99,13 @@ def cmd_point(
             if m == 0:
                 raise InputError("the zero vector has no direction")
             vals = (vals / m) / (n / m)
-            notes.append(t("tf.norm", n=_num_label(n)))
+            notes.append(t("tf.norm", n=fmt(n)))
         value, title = np.r_[vals, 0.0], t("tf.unit" if unit else "tf.direction")
     else:
         wv = 1.0 if w is None else float(scalar(w))
         with np.errstate(over="ignore", invalid="ignore"):   # an overflow is reported by emit
             h = np.r_[vals * (wv if wv != 0 else 1.0), wv]
-        value, title = h, (t("tf.point", w=_num_label(wv)) if wv != 0 else t("tf.direction"))
+        value, title = h, (t("tf.point", w=fmt(wv)) if wv != 0 else t("tf.direction"))
     r = Result("vector", value, title=title, labels=["x", "y", "z", "w"], notes=notes)
     if options.current.exact:
         import sympy as sp
@@ -533,7 +131,7 @@ def _point_from_homogeneous(parts: list[str], other_options: bool) -> None:
         r = Result("vector", h[:3], title=t("tf.direction"), labels=["x", "y", "z"],
                    notes=[t("tf.no_point")])
     else:
-        r = Result("point", h[:3] / h[3], title=t("tf.dehom", w=_num_label(h[3])), labels=["p_x", "p_y", "p_z"])
+        r = Result("point", h[:3] / h[3], title=t("tf.dehom", w=fmt(h[3])), labels=["p_x", "p_y", "p_z"])
     if options.current.exact:
         ex = [scalar(x, exact=True) for x in parts]
         r.exact = ex[:3] if ex[3] == 0 else [e / ex[3] for e in ex[:3]]
@@ -549,9 +147,9 @@ def cmd_trans(
     """
     parts = values_from(d, 3, "trans")
     vals = [float(scalar(x)) for x in parts]
-    r = Result("transform", tf.trans(*vals), title=f"Trans({', '.join(_num_label(x) for x in vals)})")
+    r = Result("transform", tf.trans(*vals), title=f"Trans({', '.join(fmt(x) for x in vals)})")
     if options.current.exact:
-        r.exact = _exact_trans([scalar(x, exact=True) for x in parts])
+        r.exact = exact_trans([scalar(x, exact=True) for x in parts])
     emit(r)
 
 
@@ -574,19 +172,19 @@ def cmd_rot(
     r = Result("transform", None, notes=notes)
     if axl in tf.AXES:
         k = np.eye(3)[tf.AXES[axl]]
-        title = f"R({axl}, {fmt_deg(th)})"
+        title = f"R({axl}, {fmt_angle(th)})"
         exact_axis = axl
     else:
         k = vector(axis, 3)
         ku, n = tf.unit_axis(k)
         if abs(n - 1) > 1e-12:
-            notes.append(t("tf.normalised", k=fmtv(ku), n=_num_label(n)))
-        title = f"R(k, {fmt_deg(th)}), k = [{fmtv(ku)}]"
+            notes.append(t("tf.normalised", k=fmt_vec(ku), n=fmt(n)))
+        title = f"R(k, {fmt_angle(th)}), k = [{fmt_vec(ku)}]"
         exact_axis = k
         a, b = tf.axis_decomposition(k)
-        r.step(t("tf.decomp", a=fmt_deg(a), b=fmt_deg(b)), "rotation", tf.rot_axis3(k, th))
+        r.step(t("tf.decomp", a=fmt_angle(a), b=fmt_angle(b)), "rotation", tf.rot_axis3(k, th))
     if p0 is not None:
-        notes.append(t("tf.through", p=fmtv(p0)))
+        notes.append(t("tf.through", p=fmt_vec(p0)))
         M = tf.rot_about_axis(k, th, p0)
     else:
         M = tf.rot3(axl, th) if axl in tf.AXES else tf.rot_axis3(k, th)
@@ -594,7 +192,7 @@ def cmd_rot(
             M = tf.homogeneous(M)
     r.value, r.kind, r.title = M, _kind(M), title
     if options.current.exact:
-        ex = _exact_rot(exact_axis, angle(theta, exact=True), p0)
+        ex = exact_rot(exact_axis, angle(theta, exact=True), p0)
         r.exact = ex[:3, :3] if three else ex
     emit(r)
 
@@ -640,7 +238,7 @@ def cmd_chain(
                                                           prod=book_product(parsed[:i], start_label))))
     exact_T = None
     if opts.exact:
-        exact_T = _exact_product(parsed, _exact_of(T0) if T0 is not None else None)
+        exact_T = exact_product(parsed, exact_of(T0) if T0 is not None else None)
     if inverse:
         Ti = tf.inverse_transform(T)
         r = Result("transform", Ti, title=f"({product})⁻¹", notes=notes, steps=steps_out,
@@ -729,8 +327,6 @@ def cmd_inverse(
     Rm, pv = M[:3, :3], M[:3, 3]
     Ti = tf.homogeneous(Rm.T, -Rm.T @ pv)
     r = Result("transform", Ti, title=t("tf.inverse"), notes=notes)
-    from robocalc.cli.output import fmt
-
     for i, c in enumerate("noa"):
         col = Rm[:, i]
         # the book writes it out as −4(1) − 5(0) − 7(0) (Ex. 2.12)
@@ -764,8 +360,6 @@ def cmd_axis_angle(
     robocalc axis-angle --to-matrix 1,-2,-2 73.74
     """
     from robocalc.core.axis_angle import angle_from_trace, axis_angle_from_matrix, skew_vector
-    from robocalc.cli.output import fmt
-
     if to_matrix or theta is not None:
         if not (to_matrix and theta is not None):
             raise InputError("k and θ go with --to-matrix: robocalc axis-angle --to-matrix 1,1,0 30")
@@ -785,7 +379,7 @@ def cmd_axis_angle(
     tr = float(np.trace(M))
     out.step(t("tf.aa_trace", tr=fmt(tr), c=fmt((tr - 1) / 2)), "angle", angle_from_trace(M), labels=["θ"])
     v = skew_vector(M)
-    out.step(t("tf.aa_skew", v=fmtv(v), s=fmt(np.linalg.norm(v) / 2)), "vector", v)
+    out.step(t("tf.aa_skew", v=fmt_vec(v), s=fmt(np.linalg.norm(v) / 2)), "vector", v)
     for sol in sols:
         k, th = sol.values[:3], float(sol.values[3])
         sub = Result("axis_angle", (k, th), title=tl(sol.label))

@@ -1,0 +1,27 @@
+"""The one table of command modules: which module of ``robocalc.cli`` registers which top-level
+commands, in help order.
+
+``robocalc.cli`` loads only the module of the command typed (start-up time matters) and all of
+them for ``--help``; tests check the table against what each module's ``register(app)`` adds and
+against the README. To add a command family: write ``robocalc/cli/<name>.py`` with
+``register(app)`` and add one line here.
+"""
+
+from __future__ import annotations
+
+COMMANDS: list[tuple[str, list[str]]] = [
+    ("transform", ["point", "trans", "rot", "chain", "apply", "inverse", "axis-angle"]),
+    ("frame", ["frame"]),                                   # frame check / complete / solve
+    ("rotation", ["euler", "rpy", "angles", "convert"]),
+    ("quaternion", ["quat"]),                               # quat mul / conj / ...
+    ("coords", ["coords", "pose"]),                         # coords cartesian / cylindrical / ...
+    ("robot", ["robots", "fk", "dh"]),
+    ("ik", ["ik"]),
+    ("exercise", ["exercise"]),                             # exercise list / show / template
+    ("checker", ["check", "grade", "key"]),
+]
+
+#: module names in help order
+COMMAND_MODULES: list[str] = [module for module, _ in COMMANDS]
+#: top-level command name -> the module that registers it
+COMMAND_INDEX: dict[str, str] = {name: module for module, names in COMMANDS for name in names}

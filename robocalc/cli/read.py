@@ -1,0 +1,491 @@
+"""The CLI's shared readers: every command reads its arguments through these.
+
+Scalars, angles (degrees unless a unit or ``--rad``), vectors, matrices, rotations and transforms
+(a matrix, robocalc JSON, ``I``, motion steps in time order like ``'rot(z,90) trans(4,-3,7)'``, or a
+product in matrix order like ``'trans(4,-3,7)·rot(z,90)'``), Euler angles, quaternions, axes, and the
+robot argument of ``fk``/``ik`` (a shipped robot, a .toml file or an inline ``--dh`` table).
+Value arguments accept ``-`` (stdin) and ``@file``. No sympy unless ``--exact``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import sys
+from dataclasses import dataclass
+
+import numpy as np
+
+from robocalc import i18n
+from robocalc.cli import options
+from robocalc.cli.output import fmt, fmt_angle, fmt_vec
+from robocalc.core import transforms as tf
+from robocalc.errors import InputError, LimitError, NotARotationError
+
+t = i18n.t
+
+i18n.register({
+    "tf.rounded": {"en": "orthonormal only to {e:.2g} (‖RᵀR−I‖, det = {d:.6g}): rounded entries, used as given",
+                   "mk": "ортонормирана само до {e:.2g} (‖RᵀR−I‖, det = {d:.6g}): заокружени елементи, користени како што се"},
+    "tf.forced": {"en": "--force: {msg}", "mk": "--force: {msg}"},
+    "rot.from_transform": {"en": "4x4 transform: its rotation part is used (p = [{p}] is not part of the answer)",
+                           "mk": "трансформациска матрица 4x4: се користи ротацискиот дел (p = [{p}] не влегува во одговорот)"},
+    "rot.quat_normalised": {"en": "q was not a unit quaternion (‖q‖ = {n}): q/‖q‖ is used",
+                            "mk": "q не е единичен кватернион (‖q‖ = {n}): се користи q/‖q‖"},
+})
+
+#: rotations entered with rounded entries pass with a note up to this ‖RᵀR − I‖_F (the core's one
+#: limit, core.transforms.ROUNDED_ROTATION_TOL, for every command)
+ROUNDED_TOL = tf.ROUNDED_ROTATION_TOL
+#: below this the matrix is a rotation to working precision, no note
+EXACT_TOL = 1e-9
+
+CTX = {"ignore_unknown_options": True}   # negative numbers (-4, -3,5,-5) are values, not options
+
+# ---------------------------------------------------------------- input helpers
+
+def parsing():
+    from robocalc import parsing as p
+
+    return p
+
+
+def read(text: str) -> str:
+    return parsing().read_input(text)
+
+
+def split_top(text: str, seps: str = ",") -> list[str]:
+    """Split at ``seps`` outside brackets/parentheses (a tiny splitter, no evaluation)."""
+    out, depth, cur = [], 0, []
+    for ch in text:
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+            if depth < 0:
+                raise InputError(f"unbalanced ')' in {text!r}")
+        if depth == 0 and ch in seps:
+            out.append("".join(cur))
+            cur = []
+        else:
+            cur.append(ch)
+    if depth != 0:
+        raise InputError(f"unbalanced brackets in {text!r}")
+    out.append("".join(cur))
+    return [s.strip() for s in out if s.strip()]
+
+
+def values_from(args: list[str], n: int, what: str) -> list[str]:
+    """``n`` value texts from ``a b c`` or ``a,b,c`` or ``[a b c]`` (kept as text for the parser)."""
+    if len(args) == 1:
+        s = read(args[0]).strip()
+        if s.startswith("{"):
+            vec = parsing().parse_vector(s, n=n)
+            return [repr(float(x)) for x in vec]
+        if s.startswith("[") and s.endswith("]"):
+            s = s[1:-1]
+        parts = split_top(s, ", \t")
+    else:
+        parts = [a.strip() for a in args]
+    if len(parts) != n:
+        raise InputError(f"{what} needs {n} values, got {len(parts)}: {' '.join(args)}")
+    return parts
+
+
+def scalar(text: str, exact: bool = False):
+    return parsing().parse_scalar(text, exact=exact)
+
+
+def angle(text: str, exact: bool = False):
+    return parsing().parse_angle(text, rad=options.current.rad, exact=exact)
+
+
+def vector(text: str, n: int | None = None) -> np.ndarray:
+    return np.asarray(parsing().parse_vector(read(text), n=n), dtype=float)
+
+
+# ---------------------------------------------------------------- rotation validity (exit 3)
+
+def require_rotation(R, notes: list[str]) -> np.ndarray:
+    """R if it is a rotation: the core decides (check_rotation with the rounded-rotation limit);
+    the CLI's part is the note for rounded entries, and --force (the nearest rotation). Else exit 3."""
+    try:
+        Rn, warning = tf.check_rotation(R, tol=ROUNDED_TOL, force=options.current.force)
+    except NotARotationError as e:
+        raise NotARotationError(str(e).replace("tolerance", "rounding tolerance"),
+                                e.orthonormality_error, e.det) from None
+    if warning:
+        notes.append(t("tf.forced", msg=warning))
+        return Rn
+    err, det = tf.rotation_error(Rn)
+    if err > EXACT_TOL:
+        notes.append(t("tf.rounded", e=err, d=det))
+    return Rn
+
+def require_transform(T, notes: list[str]) -> np.ndarray:
+    """A rigid 4x4 (3x3 rotations are embedded); last row must be [0 0 0 1]."""
+    T = np.asarray(T, dtype=float)
+    if T.shape == (3, 3):
+        return tf.homogeneous(require_rotation(T, notes))
+    if T.shape != (4, 4):
+        raise InputError(f"a homogeneous transform is 4x4 (or a 3x3 rotation), got {'x'.join(map(str, T.shape))}")
+    if np.max(np.abs(T[3] - [0, 0, 0, 1])) > 1e-9:
+        if not options.current.force:
+            from robocalc.errors import InvalidValueError
+
+            raise InvalidValueError(f"not a homogeneous transform: last row {T[3].tolist()} is not [0 0 0 1]")
+        notes.append(t("tf.forced", msg="last row replaced by [0 0 0 1]"))
+    return tf.homogeneous(require_rotation(T[:3, :3], notes), T[:3, 3])
+
+
+# ---------------------------------------------------------------- motion steps
+
+@dataclass
+class ParsedStep:
+    relative_to: str
+    matrix: np.ndarray
+    label: str          # book notation, e.g. "R(y,180°)", "Trans(5,0,0)"
+    exact: object = None
+
+
+_PREFIX = {"fixed": "fixed", "f": "fixed", "moving": "moving", "m": "moving"}
+_ROT_NAMES = {"rot", "r"}
+_TRANS_NAMES = {"trans", "t", "tr"}
+
+
+def parse_step(text: str, default: str = "fixed") -> ParsedStep:
+    """``[fixed:|moving:]rot(axis, angle)`` / ``trans(dx,dy,dz)`` / a matrix; n,o,a imply moving."""
+    s = text.strip()
+    rel = None
+    head, sep, tail = s.partition(":")
+    if sep and head.strip().lower() in _PREFIX and "(" not in head and "[" not in head:
+        rel, s = _PREFIX[head.strip().lower()], tail.strip()
+    exact = options.current.exact
+    if s[:1] in "[{" or s.lower() in ("i", "eye"):
+        M = np.eye(4) if s.lower() in ("i", "eye") else np.asarray(parsing().parse_matrix(s), float)
+        M = require_transform(M, [])
+        return ParsedStep(rel or default, M, "T", exact_of(M) if exact else None)
+    i = s.find("(")
+    if i <= 0 or not s.endswith(")"):
+        raise InputError(f"cannot read the step {text!r}: write rot(z,90), trans(4,-3,7) or moving:rot(a,-90)")
+    name, inner = s[:i].strip().lower(), s[i + 1:-1]
+    args = split_top(inner, ",")
+    if name in _TRANS_NAMES:
+        if len(args) == 1:
+            args = values_from(args, 3, "trans")
+        if len(args) != 3:
+            raise InputError(f"trans needs 3 values (dx, dy, dz), got {len(args)} in {text!r}")
+        d = [float(scalar(a)) for a in args]
+        ex = None
+        if exact:
+            ex = exact_trans([scalar(a, exact=True) for a in args])
+        return ParsedStep(rel or default, tf.trans(*d), f"Trans({','.join(fmt(x) for x in d)})", ex)
+    if name in _ROT_NAMES:
+        if len(args) not in (2, 3):
+            raise InputError(f"rot needs (axis, angle) or (axis, angle, point), got {len(args)} in {text!r}")
+        ax, th_text = args[0], args[1]
+        th = float(angle(th_text))
+        point = vector(args[2], 3) if len(args) == 3 else None
+        axl = ax.strip().lower()
+        if axl in tf.AXES:
+            implied = "moving" if axl in tf.MOVING_AXES else "fixed"
+            if rel is not None and rel != implied:
+                other = "xyz"["noa".index(axl)] if axl in "noa" else "noa"["xyz".index(axl)]
+                raise InputError(f"{axl} is an axis of the {implied} frame; write {rel}:rot({other},...)"
+                                 f" or rot({axl},...) without the prefix")
+            rel = implied
+            M = tf.rot(axl, th) if point is None else tf.rot_about_axis(np.eye(3)[tf.AXES[axl]], th, point)
+            label = f"R({axl},{fmt_angle(th)})"
+            ex = exact_rot(axl, angle(th_text, exact=True), point) if exact else None
+        else:
+            k = vector(ax, 3)
+            M = tf.rot_about_axis(k, th, point)
+            label = f"R([{fmt_vec(tf.unit_axis(k)[0])}],{fmt_angle(th)})"
+            ex = exact_rot(k, angle(th_text, exact=True), point) if exact else None
+        return ParsedStep(rel or default, M, label, ex)
+    raise InputError(f"unknown step {name!r} in {text!r}: use rot(...) or trans(...)")
+
+
+def parse_product(text: str, default: str = "fixed") -> ParsedStep:
+    """``A·B·C`` (or ``A*B*C``): the matrix product in the order written, as the book prints it
+    (``Trans(5,0,0)·R(y,180°)·R(a,−90°)·Trans(0,0,5)``, Ex. 2.10), one step of the sequence."""
+    s = text.strip()
+    rel = None
+    head, sep, tail = s.partition(":")
+    if sep and head.strip().lower() in _PREFIX and "(" not in head and "[" not in head:
+        rel, s = _PREFIX[head.strip().lower()], tail
+    factors = split_top(s, "·*")
+    if any(len(split_top(f, " \t\n;")) != 1 for f in factors):
+        raise InputError(f"{text.strip()!r} mixes a product (·, *) with a list of steps: write either the "
+                         "product in matrix order, rot(y,90)·trans(1,0,0), or the steps in time order, "
+                         "'trans(1,0,0) rot(y,90)'")
+    parsed = [parse_step(f, default) for f in factors]
+    M = np.eye(4)
+    for p in parsed:
+        M = M @ p.matrix
+    ex = None
+    if options.current.exact:
+        import sympy as sp
+
+        ex = sp.eye(4)
+        for p in parsed:
+            ex = ex * p.exact
+    return ParsedStep(rel or default, M, "·".join(p.label for p in parsed), ex)
+
+
+def parse_steps(args: list[str], default: str = "fixed") -> list[ParsedStep]:
+    """Steps in time order (separated by spaces, newlines or ';'); a product ``A·B`` is one step."""
+    steps: list[ParsedStep] = []
+    for a in args:
+        text = read(a)
+        if len(split_top(text, "·*")) > 1:
+            steps.append(parse_product(text, default))
+            continue
+        for piece in split_top(text, " \t\n;"):
+            steps.append(parse_step(piece, default))
+    if not steps:
+        raise InputError("no steps given: e.g. robocalc chain 'rot(z,90)' 'trans(4,-3,7)'")
+    return steps
+
+
+def book_product(steps: list[ParsedStep], start_label: str | None = None) -> str:
+    order = tf.book_order([(s.relative_to, s.matrix) for s in steps])
+    fixed = [steps[i].label for i in order if steps[i].relative_to == "fixed"]
+    moving = [steps[i].label for i in order if steps[i].relative_to == "moving"]
+    mid = [start_label] if start_label else []
+    return "·".join(fixed + mid + moving) or "I"
+
+
+def looks_like_steps(text: str) -> bool:
+    s = text.strip()
+    if not s or s[0] in "[{(-+0123456789.":
+        return False
+    low = s.lower()
+    return "(" in s and any(low.startswith(p) for p in ("rot", "r(", "trans", "t(", "tr(", "fixed:", "moving:",
+                                                        "f:", "m:"))
+
+
+def read_transform(text: str, notes: list[str], default: str = "fixed") -> np.ndarray:
+    """A 4x4 from matrix text, JSON, ``I``, or motion steps (composed in time order)."""
+    s = read(text).strip()
+    if is_identity(s):
+        return np.eye(4)
+    if looks_like_steps(s):
+        return tf.compose([(p.relative_to, p.matrix) for p in parse_steps([s], default)])[0]
+    M = np.asarray(parsing().parse_matrix(s), float)
+    return require_transform(M, notes)
+
+
+def is_identity(text: str) -> bool:
+    return text.strip().lower() in ("i", "eye", "identity")
+
+
+def read_matrix(text: str) -> np.ndarray:
+    s = read(text).strip()
+    if is_identity(s):
+        return np.eye(4)
+    if looks_like_steps(s):
+        return tf.compose([(p.relative_to, p.matrix) for p in parse_steps([s])])[0]
+    return np.asarray(parsing().parse_matrix(s), float)
+
+
+# ---------------------------------------------------------------- exact (sympy, only with --exact)
+
+def exact_trans(d):
+    import sympy as sp
+
+    M = sp.eye(4)
+    M[0, 3], M[1, 3], M[2, 3] = d
+    return M
+
+
+def exact_rot(axis, theta, point=None):
+    import sympy as sp
+
+    c, s = sp.cos(theta), sp.sin(theta)
+    if isinstance(axis, str):
+        i = tf.AXES[axis]
+        j, k = (i + 1) % 3, (i + 2) % 3
+        R = sp.eye(3)
+        R[j, j], R[j, k], R[k, j], R[k, k] = c, -s, s, c
+    else:
+        kv = sp.Matrix([sp.nsimplify(float(x), rational=True) for x in axis])
+        kv = kv / sp.sqrt(sum(x ** 2 for x in kv))
+        K = sp.Matrix([[0, -kv[2], kv[1]], [kv[2], 0, -kv[0]], [-kv[1], kv[0], 0]])
+        R = c * sp.eye(3) + s * K + (1 - c) * kv * kv.T
+    M = sp.eye(4)
+    M[:3, :3] = R
+    if point is not None:
+        p = [sp.nsimplify(float(x), rational=True) for x in point]
+        M = exact_trans(p) * M * exact_trans([-x for x in p])
+    return sp.simplify(M)
+
+
+def exact_of(M):
+    """Exact form of a computed matrix: recognise √2, √3 multiples and simple fractions."""
+    import sympy as sp
+
+    def one(x):
+        if abs(x) < 1e-12:
+            return sp.Integer(0)
+        e = sp.nsimplify(float(x), [sp.sqrt(2), sp.sqrt(3), sp.sqrt(5), sp.sqrt(6)], tolerance=1e-10)
+        return e if abs(float(e) - x) < 1e-9 else sp.Float(x, 15)
+
+    arr = np.asarray(M, float)
+    return sp.Matrix(arr.shape[0], arr.shape[1] if arr.ndim > 1 else 1, [one(x) for x in arr.ravel()])
+
+
+def exact_input(text: str, M):
+    """The exact matrix the user wrote (√3/2 stays √3/2); steps, ``I`` and the floats of a JSON
+    without an ``exact`` field are recognised from the numbers instead (no 8660254037844387/10¹⁶)."""
+    import sympy as sp
+
+    if looks_like_steps(text) or is_identity(text):
+        return exact_of(M)
+    E = sp.Matrix(parsing().parse_matrix_exact(text))
+    if any(isinstance(e, sp.Rational) and e.q > 10 ** 6 for e in E):
+        return exact_of(np.array(E.evalf(), dtype=float))
+    return E
+
+
+def exact_product(steps: list[ParsedStep], start=None):
+    import sympy as sp
+
+    T = sp.eye(4) if start is None else start
+    for s in steps:
+        T = s.exact * T if s.relative_to == "fixed" else T * s.exact
+    return sp.simplify(T)
+
+
+# ---------------------------------------------------------------- orientations
+
+_STEPS = re.compile(r"\s*((fixed|moving|f|m)\s*:\s*)?(rot|trans|tr|r|t)\s*\(", re.IGNORECASE)
+
+
+def read_rotation(text: str, notes: list[str]) -> tuple[np.ndarray, str | None]:
+    """A 3x3 rotation or the rotation part of a 4x4 transform; returns (R, raw text, None for steps).
+    Rounded entries are used as printed, as the book does (with a note); --force repairs."""
+    p = parsing()
+    raw = p.read_input(text)
+    if _STEPS.match(raw):
+        # motion steps such as 'rot(z,30) rot(y,45)', as every transform argument takes them
+        M, raw = read_matrix(raw), None
+    else:
+        M = np.asarray(p.parse_matrix(raw), dtype=float)
+    if M.shape == (4, 4):
+        if raw is not None or np.any(M[:3, 3] != 0):
+            notes.append(t("rot.from_transform", p=fmt_vec(M[:3, 3])))
+        M = M[:3, :3]
+    elif M.shape != (3, 3):
+        raise InputError(f"a 3x3 rotation matrix (or a 4x4 transform) is needed, got "
+                         f"{'x'.join(str(n) for n in M.shape)}")
+    return require_rotation(M, notes), raw
+
+
+def read_quaternion(text: str, notes: list[str]) -> np.ndarray:
+    """A quaternion w,x,y,z made unit (a note when it was not)."""
+    from robocalc.core import quaternion as Q
+
+    p = parsing()
+    q = np.asarray(p.parse_vector(p.read_input(text), n=4), dtype=float)
+    n = Q.norm(q)
+    if abs(n - 1.0) > 1e-6:
+        qn = Q.normalise(q)   # raises for the zero quaternion
+        notes.append(t("rot.quat_normalised", n=f"{n:.6g}"))
+        return qn
+    return q / n
+
+
+def read_angles(text: str) -> np.ndarray:
+    """Three angles '30,45,60' (degrees unless a unit or --rad) -> radians."""
+    p = parsing()
+    return np.asarray(p.parse_angles(p.read_input(text), rad=options.current.rad, n=3), dtype=float)
+
+
+def read_axis(text: str) -> np.ndarray:
+    """x, y, z, n, o, a or a vector '1,1,0'."""
+    s = text.strip().lower()
+    if s in ("x", "y", "z", "n", "o", "a"):
+        return np.eye(3)["xyzxyz".index(s) % 3 if s in "xyz" else "noa".index(s)]
+    p = parsing()
+    return np.asarray(p.parse_vector(p.read_input(text), n=3), dtype=float)
+
+
+def read_seq(seq: str | None, axes: str) -> str:
+    """An angle sequence (--seq) checked against the axes (moving / fixed)."""
+    from robocalc.core.euler import _check_seq
+
+    if seq is None:
+        raise InputError("--seq is required here (one of zxz xyx yzy zyz xzx yxy xyz yzx zxy xzy zyx yxz)")
+    return _check_seq(seq, axes.strip().lower())
+
+
+# ---------------------------------------------------------------- robots (fk, ik)
+
+#: batch input larger than this is refused (the batch path reads files itself: 1 MB is too small)
+MAX_BATCH_BYTES = 50_000_000
+
+
+def read_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict[str, float]:
+    """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}.
+
+    A name in ``angles`` (an α written as a name) is read as an angle: ``90``, ``pi/2``, ``90deg``
+    (``--rad`` for bare radians) and kept in degrees, as robot files write angles.
+    """
+    out: dict[str, float] = {}
+    for item in items or []:
+        for part in item.split(","):
+            part = part.strip()
+            if not part:
+                continue
+            if "=" not in part:
+                raise InputError(f"--param needs name=value, got {part!r}")
+            name, text = (s.strip() for s in part.split("=", 1))
+            if not name.isidentifier():
+                raise InputError(f"--param: {name!r} is not a length name")
+            if name in angles:
+                out[name] = math.degrees(float(parsing().parse_angle(text, rad=options.current.rad)))
+            else:
+                out[name] = float(parsing().parse_scalar(text))
+    return out
+
+
+def read_robot(name: str | None, dh: str | None, convention: str | None, params: list[str] | None):
+    """The robot argument of fk and ik: a shipped robot or a .toml file, or an inline --dh table;
+    --param gives its symbolic lengths values."""
+    from robocalc.core.robot import load_robot, robot_from_table
+
+    if dh is not None:
+        text = parsing().read_input(dh)
+        r = robot_from_table(text, rad=options.current.rad, convention=convention or "standard")
+    else:
+        if not name:
+            raise InputError("give a robot (see 'robocalc robots'), a .toml file, or --dh 'θ d a α; ...'")
+        r = load_robot(name)
+        if convention is not None:
+            raise InputError("--convention applies to an inline --dh table; a robot file sets its own")
+    values = read_params(params, r.angle_symbols())
+    return r.with_params(**values) if values else r
+
+
+def read_batch_text(source: str) -> str:
+    """The text of a --batch source: a file (``@`` optional) or ``-`` (stdin), up to MAX_BATCH_BYTES."""
+    if source == "-":
+        data = sys.stdin.read(MAX_BATCH_BYTES + 1)
+        if len(data) > MAX_BATCH_BYTES:
+            raise LimitError(f"batch input from stdin larger than {MAX_BATCH_BYTES} bytes")
+        return data
+    path = os.path.expanduser(source[1:] if source.startswith("@") else source)
+    try:
+        size = os.path.getsize(path)
+        if size > MAX_BATCH_BYTES:
+            raise LimitError(f"batch file '{path}' larger than {MAX_BATCH_BYTES} bytes")
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_BATCH_BYTES + 1)
+    except OSError as e:
+        raise InputError(f"cannot read '{path}': {e.strerror or e}") from None
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise InputError(f"cannot read '{path}': not UTF-8 text") from None
