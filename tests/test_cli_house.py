@@ -111,3 +111,15 @@ def test_formatting_lives_in_output_only():
     pat = re.compile(r"^def (_?fmt\w*|_deg|_num_label|_cell|_val_text|_value_text)\(", re.M)
     found = {p.stem: pat.findall(p.read_text(encoding="utf-8")) for p in CLI.glob("*.py") if p.stem != "output"}
     assert not any(found.values()), found
+
+
+def test_no_format_specs_outside_output():
+    """Numbers shown to people go through output's fmt family (no ad-hoc {x:.2g} in commands or
+    catalogues); float(f"{v:.12g}") is a rounding of a JSON value, not display."""
+    import re
+
+    spec = re.compile(r"\{[^{}]*:\.?\d*[gef]\}")
+    found = [f"{p.stem}:{n}" for p in CLI.glob("*.py") if p.stem != "output"
+             for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+             if spec.search(line) and 'float(f"' not in line]
+    assert not found, found

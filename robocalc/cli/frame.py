@@ -10,7 +10,7 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit
+from robocalc.cli.output import Result, emit, fmt_sig
 from robocalc.cli.read import CTX, ROUNDED_TOL, exact_of, parsing, read, read_matrix, read_transform, split_top
 from robocalc.errors import InputError, InvalidValueError
 
@@ -28,7 +28,7 @@ i18n.register({
     "fr.left": {"en": "left-handed (det = −1): a = −(n × o); not a frame", "mk": "левоориентиран (det = −1): a = −(n × o); не е координатен систем"},
     "fr.not_unit": {"en": "the columns are not unit vectors", "mk": "колоните не се единични вектори"},
     "fr.not_orth": {"en": "the columns are not orthogonal", "mk": "колоните не се ортогонални"},
-    "fr.rounded": {"en": "holds only to {e:.2g} (rounded entries)", "mk": "важи само до {e:.2g} (заокружени елементи)"},
+    "fr.rounded": {"en": "holds only to {e} (rounded entries)", "mk": "важи само до {e} (заокружени елементи)"},
     "fr.bad_row": {"en": "the last row is not [0 0 0 1]", "mk": "последниот ред не е [0 0 0 1]"},
     "fr.complete": {"en": "completions of the frame", "mk": "дополнувања на матрицата"},
     "fr.rh": {"en": "right-handed (det = +1)", "mk": "десноориентиран (det = +1)"},
@@ -37,11 +37,11 @@ i18n.register({
     "fr.hidden": {"en": "{n} left-handed completion(s) (det −1) left out; --left-handed lists them",
                   "mk": "{n} левоориентирани дополнувања (det −1) се изоставени; --left-handed ги прикажува"},
     "fr.complete_rounded": {"en": "the given entries are rounded: the frame conditions (2.20) hold only to "
-                                  "the rounding ({e:g}), an unknown within it of 0 is 0",
+                                  "the rounding ({e}), an unknown within it of 0 is 0",
                             "mk": "дадените елементи се заокружени: условите (2.20) важат само до "
-                                  "заокружувањето ({e:g}), непознат елемент толку близу до 0 е 0"},
+                                  "заокружувањето ({e}), непознат елемент толку близу до 0 е 0"},
     "fr.solve": {"en": "{x} = {formula}", "mk": "{x} = {formula}"},
-    "fr.residual": {"en": "check: the equation holds to {e:.2g}", "mk": "проверка: равенката важи до {e:.2g}"},
+    "fr.residual": {"en": "check: the equation holds to {e}", "mk": "проверка: равенката важи до {e}"},
 })
 
 frame_app = typer.Typer(help="Frames: check (2.20), complete (Ex. 2.3), solve a chain (Ex. 2.13).",
@@ -71,7 +71,7 @@ def cmd_check(T: str = typer.Argument(..., help="The frame matrix (4x4 or 3x3), 
         problems.append(t("fr.bad_row"))
     worst = max([abs(x - 1) for x in rep.norms] + [abs(x) for x in rep.dots] + [rep.cross_error])
     if rep.valid and worst > 1e-9:
-        problems.append(t("fr.rounded", e=worst))
+        problems.append(t("fr.rounded", e=fmt_sig(worst)))
     verdict = t("fr.valid") if rep.valid else t("fr.invalid")
     r = Result("record", {
         "verdict": Result("text", verdict, title=t("fr.verdict")),
@@ -138,7 +138,7 @@ def cmd_complete(
     except NoSolutionError:
         # the book's rounded entries (0.866, 0.707) satisfy (2.20) only to the rounding
         sols = complete_frame(M, tol=ROUNDED_TOL, include_left_handed=True, rounded=True)
-        notes.append(t("fr.complete_rounded", e=ROUNDED_TOL))
+        notes.append(t("fr.complete_rounded", e=fmt_sig(ROUNDED_TOL, 6)))
     shown = [c for c in sols if c.right_handed or left_handed]
     hidden = len(sols) - len(shown)
     out = Result("solutions", [], title=t("fr.complete"), notes=notes,
@@ -249,7 +249,7 @@ def cmd_solve(
     for n in sorted(known):
         r.step(n, "transform", known[n])
     if res > 1e-9:
-        r.notes.append(t("fr.residual", e=res))
+        r.notes.append(t("fr.residual", e=fmt_sig(res)))
     try:
         inverse_transform(X, tol=1e-3)
     except Exception as e:   # an inconsistent chain still gets an answer, flagged

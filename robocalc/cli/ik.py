@@ -10,7 +10,7 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt_joint
+from robocalc.cli.output import Result, emit, fmt_joint, fmt_sig
 from robocalc.cli.read import read_batch_text, read_robot
 from robocalc.errors import InputError, NoSolutionError
 
@@ -393,7 +393,7 @@ def cmd_ik(
         for i, s in enumerate(rep.solutions, 1):
             row = {"#": str(i), t("ik.branch"): _label(s.label)}
             row.update({j.name: fmt_joint(v, j.revolute) for v, j in zip(s.values, rb.joints)})
-            row[t("ik.residual")] = f"{s.meta.get('residual', math.nan):.0e}"
+            row[t("ik.residual")] = fmt_sig(s.meta.get('residual', math.nan), 0, "e")
             rows.append(row)
             if s.family:
                 notes.append(f"[{i}] {_note(s.family)}")
@@ -404,7 +404,7 @@ def cmd_ik(
     lines = []
     for s in rep.solutions:
         vals = ", ".join(f"{j.name} = {fmt_joint(v, j.revolute)}" for v, j in zip(s.values, rb.joints))
-        res = f"{t('ik.residual')} {s.meta.get('residual', math.nan):.0e}"
+        res = f"{t('ik.residual')} {fmt_sig(s.meta.get('residual', math.nan), 0, 'e')}"
         lines.append(Result("text", f"{vals}  ({res})", title=_label(s.label),
                             notes=[_note(s.family)] if s.family else []))
     emit(Result("solutions", lines, title=title, notes=notes, meta=meta, steps=steps))

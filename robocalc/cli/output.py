@@ -199,6 +199,11 @@ def fmt_angle(theta: float, rad: bool | None = None) -> str:
     return fmt(math.degrees(theta)) + "°"
 
 
+def angle_value(theta: float) -> float:
+    """An angle (radians inside) as a number in the shown unit: degrees, or radians with --rad."""
+    return theta if options.current.rad else math.degrees(theta)
+
+
 def fmt_vec(v: Any) -> str:
     """The entries of a vector, comma-separated: ``1, 0.5, -2`` (put inside [...] by the caller)."""
     import numpy as np

@@ -13,7 +13,7 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, tl
+from robocalc.cli.output import Result, emit, fmt_sig, tl
 from robocalc.cli.read import CTX, parsing, read_angles, read_axis, read_rotation, read_seq
 from robocalc.cli.rotation import angles_result, exact_angle
 from robocalc.errors import InputError
@@ -71,7 +71,7 @@ def _unit(q: np.ndarray, notes: list[str]) -> np.ndarray:
     n = Q.norm(q)
     qn = Q.normalise(q)
     if abs(n - 1.0) > 1e-6:
-        notes.append(i18n.t("q.not_unit", n=f"{n:.6g}"))
+        notes.append(i18n.t("q.not_unit", n=fmt_sig(n, 6)))
     return qn
 
 

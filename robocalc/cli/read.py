@@ -19,15 +19,15 @@ import numpy as np
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import fmt, fmt_angle, fmt_vec
+from robocalc.cli.output import fmt, fmt_angle, fmt_sig, fmt_vec
 from robocalc.core import transforms as tf
 from robocalc.errors import InputError, LimitError, NotARotationError
 
 t = i18n.t
 
 i18n.register({
-    "tf.rounded": {"en": "orthonormal only to {e:.2g} (‖RᵀR−I‖, det = {d:.6g}): rounded entries, used as given",
-                   "mk": "ортонормирана само до {e:.2g} (‖RᵀR−I‖, det = {d:.6g}): заокружени елементи, користени како што се"},
+    "tf.rounded": {"en": "orthonormal only to {e} (‖RᵀR−I‖, det = {d}): rounded entries, used as given",
+                   "mk": "ортонормирана само до {e} (‖RᵀR−I‖, det = {d}): заокружени елементи, користени како што се"},
     "tf.forced": {"en": "--force: {msg}", "mk": "--force: {msg}"},
     "rot.from_transform": {"en": "4x4 transform: its rotation part is used (p = [{p}] is not part of the answer)",
                            "mk": "трансформациска матрица 4x4: се користи ротацискиот дел (p = [{p}] не влегува во одговорот)"},
@@ -120,7 +120,7 @@ def require_rotation(R, notes: list[str]) -> np.ndarray:
         return Rn
     err, det = tf.rotation_error(Rn)
     if err > EXACT_TOL:
-        notes.append(t("tf.rounded", e=err, d=det))
+        notes.append(t("tf.rounded", e=fmt_sig(err), d=fmt_sig(det, 6)))
     return Rn
 
 def require_transform(T, notes: list[str]) -> np.ndarray:
@@ -392,7 +392,7 @@ def read_quaternion(text: str, notes: list[str]) -> np.ndarray:
     n = Q.norm(q)
     if abs(n - 1.0) > 1e-6:
         qn = Q.normalise(q)   # raises for the zero quaternion
-        notes.append(t("rot.quat_normalised", n=f"{n:.6g}"))
+        notes.append(t("rot.quat_normalised", n=fmt_sig(n, 6)))
         return qn
     return q / n
 

@@ -18,7 +18,7 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt_angle, tl
+from robocalc.cli.output import Result, angle_value, emit, fmt_angle, fmt_sig, tl
 from robocalc.cli.read import CTX, parsing, read_angles, read_axis, read_quaternion, read_rotation, read_seq
 from robocalc.errors import InputError
 
@@ -110,10 +110,6 @@ def _title(seq: str, axes: str, rpy: bool = False) -> str:
 
 # ---------------------------------------------------------------- matrix → angles
 
-def _display(x: float) -> float:
-    return x if options.current.rad else math.degrees(x)
-
-
 def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, notes: list[str] | None = None,
                   raw: str | None = None) -> Result:
     """All branches of ``R`` as a ``solutions`` Result with steps (and exact angles with --exact)."""
@@ -137,7 +133,7 @@ def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, note
             sub_notes.append(text)
             meta = {"family": text, "free": list(s.free),
                     "combination": {"angles": c["text"], "coefficients": c["coefficients"],
-                                    "value": _display(c["value"])}}
+                                    "value": angle_value(c["value"])}}
             title = i18n.t("rot.gimbal_label", mid=mid, locked=fmt_angle(c["middle"]))
             axis_letter = (seq if axes == "moving" else seq[::-1])[1]
             first_letter = (seq if axes == "moving" else seq[::-1])[0]
@@ -147,7 +143,7 @@ def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, note
             title = s.label
             if s.meta.get("middle_measure", 1.0) < NEAR_GIMBAL:
                 measure = f"|sin {names[1]}|" if seq[0] == seq[2] else f"|cos {names[1]}|"
-                sub_notes.append(i18n.t("rot.near_gimbal", measure=measure, value=f"{s.meta['middle_measure']:.2g}"))
+                sub_notes.append(i18n.t("rot.near_gimbal", measure=measure, value=fmt_sig(s.meta['middle_measure'])))
             _steps_for_branch(out, R, seq, axes, s, names)
         sub = Result("angles", s.values, title=title, labels=labels, notes=sub_notes, meta=meta)
         if exact is not None and _agrees(exact[n], s.values):
@@ -171,7 +167,7 @@ def _steps_for_branch(out: Result, R, seq: str, axes: str, s, names) -> None:
         a = math.atan2(y, x)
         worst = max(worst, abs(wrap_angle(a - float(v))))
         rows.append({"angle": nm, "formula": f"atan2({yt}, {xt})", "y": float(y), "x": float(x),
-                     "value": _display(a)})
+                     "value": angle_value(a)})
     notes = [i18n.t("rot.steps.differs", d=fmt_angle(worst))] if worst > 1e-9 else []
     out.step(f"{i18n.t('rot.steps.branch', label=s.label)} — {how}", "table", rows, notes=notes,
              meta={"columns": ["angle", "formula", "y", "x", "value"], "unit": "rad" if options.current.rad else "deg",

@@ -14,7 +14,7 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_vec, tl
+from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_sig, fmt_vec, tl
 from robocalc.cli.read import (CTX, angle, book_product, exact_input, exact_of, exact_product, exact_rot, exact_trans,
                                looks_like_steps, parse_steps, read, read_matrix, read_transform, require_rotation,
                                require_transform, scalar, split_top, values_from, vector)
@@ -49,8 +49,8 @@ i18n.register({
                           "mk": "w = 0: вектор на правец; транслацијата не дејствува"},
     "tf.inverse": {"en": "inverse matrix", "mk": "инверзна матрица"},
     "tf.inv_row": {"en": "row {i}: −p·{c} = {expr}", "mk": "ред {i}: −p·{c} = {expr}"},
-    "tf.check_ti": {"en": "T·T⁻¹ = I to {e:.2g} (the entries are rounded)",
-                    "mk": "T·T⁻¹ = I до {e:.2g} (елементите се заокружени)"},
+    "tf.check_ti": {"en": "T·T⁻¹ = I to {e} (the entries are rounded)",
+                    "mk": "T·T⁻¹ = I до {e} (елементите се заокружени)"},
     "tf.aa": {"en": "axis and angle of rotation", "mk": "произволна оска и агол на ротација"},
     "tf.aa_trace": {"en": "(2.60) Trag R = {tr}, cos θ = (Trag R − 1)/2 = {c}, θ ∈ [0°, 180°]",
                     "mk": "(2.60) Trag R = {tr}, cos θ = (Trag R − 1)/2 = {c}, θ ∈ [0°, 180°]"},
@@ -334,7 +334,7 @@ def cmd_inverse(
         r.step(t("tf.inv_row", i=i + 1, c=c, expr=expr), "scalar", Ti[i, 3])
     e = float(np.max(np.abs(M @ Ti - np.eye(4))))
     if e > 1e-9:
-        notes.append(t("tf.check_ti", e=e))
+        notes.append(t("tf.check_ti", e=fmt_sig(e)))
     if options.current.exact:
         import sympy as sp
 
