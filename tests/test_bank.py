@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from robocalc.checker import operations
-from robocalc.checker.bank import (KINDS, compute_accepted, compute_alternatives,
+from robocalc.checker.kinds import KINDS
+from robocalc.checker.bank import (compute_accepted, compute_alternatives,
                                    compute_part_key, exercise_from_dict, load_bank, validate_exercise)
 from robocalc.errors import InputError
 from reference import Rx, Ry, Rz

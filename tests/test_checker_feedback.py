@@ -8,7 +8,9 @@ import numpy as np
 
 from robocalc.checker import kinds
 from robocalc.checker.bank import Part
-from robocalc.checker.feedback import RULE_CODES, homogeneous_inverse
+from robocalc.checker.compare import compare
+from robocalc.checker.feedback import RULE_CODES
+from robocalc.core.transforms import inverse_transform
 from robocalc.core.euler import angles_to_matrix, matrix_to_angles
 
 
@@ -18,7 +20,7 @@ def P(kind, **options):
 
 
 def verdict(kind, s, t, raw=None, alternatives=None, **opts):
-    return kinds.compare(kind, s, t, kinds.Ctx(P(kind, **opts), raw, alternatives or {}))
+    return compare(kind, s, t, kinds.Ctx(P(kind, **opts), raw, alternatives or {}))
 
 
 R = angles_to_matrix(np.radians([30, 45, 60]), "zyz", "moving")
@@ -66,7 +68,7 @@ def test_left_handed_frame():
 
 
 def test_inverse_transform():
-    check(verdict("transform", homogeneous_inverse(T), T), "T.inverse", "ᴮT_A instead of ᴬT_B")
+    check(verdict("transform", inverse_transform(T), T), "T.inverse", "ᴮT_A instead of ᴬT_B")
 
 
 def test_transform_rotation_block_transposed():
@@ -157,7 +159,7 @@ def test_polynomial_order():
 
 def test_unrecognised_mistake_gets_the_parts_hint():
     part = Part(id="a", kind="scalar", prompt={}, key_spec={"value": 0}, hints={"en": ["Use (2.12)."]})
-    v = kinds.compare("scalar", 3.3, 1.0, kinds.Ctx(part, "3.3"))
+    v = compare("scalar", 3.3, 1.0, kinds.Ctx(part, "3.3"))
     assert v.hint == "Use (2.12)." and v.code == ""
 
 

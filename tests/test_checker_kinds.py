@@ -9,6 +9,9 @@ import numpy as np
 import pytest
 
 from robocalc.checker import kinds
+from robocalc.checker.compare import compare, grade_value
+from robocalc.checker.kinds.base import precision_of
+from robocalc.checker.kinds.sets import max_matching
 from robocalc.checker.bank import Part
 from robocalc.checker.verdict import STATUSES, Verdict
 from robocalc.core.euler import angles_to_matrix, matrix_to_angles
@@ -20,7 +23,7 @@ def P(kind, *, tolerance=None, labels=None, **options):
 
 
 def grade(kind, raw, key, **opts) -> Verdict:
-    return kinds.grade_value(kind, raw, key, kinds.Ctx(P(kind, **opts), raw))
+    return grade_value(kind, raw, key, kinds.Ctx(P(kind, **opts), raw))
 
 
 def Rz(deg):
@@ -72,9 +75,9 @@ def test_scalar_rounded_answers_and_too_few_sig_figs():
 
 
 def test_scalar_text_is_kept_1200_vs_12():
-    assert kinds.precision_of("1.200") == (3, 4)
-    assert kinds.precision_of("1.2") == (1, 2)
-    assert kinds.precision_of("2.98e-3") == (5, 3)
+    assert precision_of("1.200") == (3, 4)
+    assert precision_of("1.2") == (1, 2)
+    assert precision_of("2.98e-3") == (5, 3)
 
 
 def test_integer_kind():
@@ -235,7 +238,7 @@ def test_solution_set_extras_cost_credit_and_duplicates_count_once():
 def test_optimal_matching_beats_greedy():
     # student 0 matches both keys, student 1 only key 0: greedy (0->0) leaves 1 unmatched
     adj = [[True, True], [True, False]]
-    m = kinds.max_matching(adj)
+    m = max_matching(adj)
     assert sorted(m) == [0, 1]
     key = [np.array([0.0]), np.array([0.004])]
     v = grade("solution_set", ["[0.002]", "[-0.002]"], key, element="vector", tolerance={"atol": 0.003})
@@ -247,7 +250,7 @@ def test_solution_set_verified_by_a_hook():
     part = P("solution_set", element="vector")
     ctx = kinds.Ctx(part, None, verify=lambda v: abs(np.linalg.norm(v) - 1) < 1e-3)
     s = kinds.parse("solution_set", ["[1, 0]", "[0.6, 0.8]"], ctx)
-    assert kinds.compare("solution_set", s, key, ctx).ok
+    assert compare("solution_set", s, key, ctx).ok
 
 
 # ---------------------------------------------------------------- polynomial, choice, yesno
@@ -317,10 +320,10 @@ def test_numeric_grading_does_not_import_sympy():
     import subprocess
 
     code = ("import sys, numpy as np\n"
-            "from robocalc.checker import kinds, grading, answers, gradebook, feedback\n"
+            "from robocalc.checker import kinds, compare, grading, answers, gradebook, feedback\n"
             "from robocalc.checker.bank import Part\n"
             "p = Part(id='a', kind='rotation', prompt={}, key_spec={'value': 0})\n"
-            "v = kinds.grade_value('rotation', '[1 0 0; 0 1 0; 0 0 1]', np.eye(3), kinds.Ctx(p, None))\n"
+            "v = compare.grade_value('rotation', '[1 0 0; 0 1 0; 0 0 1]', np.eye(3), kinds.Ctx(p, None))\n"
             "assert v.ok\n"
             "print('sympy' in sys.modules)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
@@ -328,8 +331,10 @@ def test_numeric_grading_does_not_import_sympy():
 
 
 def test_every_kind_has_a_comparison():
-    from robocalc.checker.bank import KINDS
-    assert set(KINDS) <= set(kinds.KINDS)
+    for k in kinds.REGISTRY.values():
+        assert all(callable(f) for f in (k.parse, k.compare, k.literal, k.to_raw, k.how_to_write)), k.name
+        assert set(k.title) == {"en", "mk"} and len(k.doc) == 3, k.name
+    assert kinds.KINDS == tuple(kinds.REGISTRY)
 
 
 def test_messages_in_macedonian():

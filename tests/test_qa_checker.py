@@ -239,6 +239,7 @@ def test_verified_ik_solutions_do_not_count_a_listed_branch_again():
     import numpy as np
 
     from robocalc.checker import kinds
+    from robocalc.checker.compare import compare
     from robocalc.checker.bank import Part
 
     part = Part(id="a", kind="solution_set", prompt={}, key_spec={"value": 0}, labels=["up", "down"],
@@ -247,7 +248,7 @@ def test_verified_ik_solutions_do_not_count_a_listed_branch_again():
     reach = lambda q: any(np.allclose(np.cos(q - k), 1) for k in key)      # "FK reaches the target"
     raw = ["[30, 20]", "[390, 20]"]
     ctx = kinds.Ctx(part, raw, verify=reach)
-    v = kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
+    v = compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
     assert v.status == "partial" and v.details["matched"] == 1 and "repeats" in v.hint
     assert math.isclose(v.score, 0.5)
 
@@ -338,6 +339,7 @@ def test_two_slightly_different_copies_of_one_triple_are_still_one_branch():
     import numpy as np
 
     from robocalc.checker import kinds
+    from robocalc.checker.compare import compare
     from robocalc.checker.bank import Part
 
     part = Part(id="b", kind="solution_set", prompt={}, key_spec={"value": 0}, labels=["θ > 0", "θ < 0"],
@@ -345,11 +347,11 @@ def test_two_slightly_different_copies_of_one_triple_are_still_one_branch():
     key = [np.radians([30.0, 10.0, 60.0]), np.radians([210.0, -10.0, 240.0])]
     raw = ["[30.5, 10, 59.5]", "[29.5, 10, 60.5]"]
     ctx = kinds.Ctx(part, raw)
-    v = kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
+    v = compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
     assert v.status == "partial" and v.details["matched"] == 1 and "repeats" in v.hint
     raw = ["[30.5, 10, 59.5]", "[209.5, -10, 240.5]"]
     ctx = kinds.Ctx(part, raw)
-    assert kinds.compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx).ok
+    assert compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx).ok
 
 
 def test_cyrillic_part_letters_follow_the_macedonian_alphabet():

@@ -26,14 +26,6 @@ from typing import Any, Iterator
 
 from robocalc.errors import InputError
 
-#: answer kinds (docs/exercise-format.md)
-KINDS = frozenset({
-    "scalar", "integer", "angle", "vector", "matrix", "rotation", "transform", "angles",
-    "quaternion", "axis_angle", "solution_set", "polynomial", "choice", "yesno",
-    "symbolic", "symbolic_matrix",
-})
-#: element kinds a solution set may hold
-ELEMENT_KINDS = KINDS - {"solution_set", "choice", "yesno", "symbolic", "symbolic_matrix"}
 TYPES = ("exercise", "example")
 LANGS = ("en", "mk")
 
@@ -342,8 +334,8 @@ def _resolve_ref(value: Any, exercise: Exercise, overrides: dict[str, Any] | Non
 
 def evaluate_spec(exercise: Exercise, spec: dict[str, Any], overrides: dict[str, Any] | None = None,
                   _done: dict[str, Any] | None = None, _stack: tuple[str, ...] = ()) -> Any:
-    """Value of ``{op, args}`` (an operation call) or ``{value}`` (a literal, parsed by the op
-    ``literal`` with the part's kind) in the context of ``exercise``."""
+    """Value of ``{op, args}`` (an operation call) or ``{value}`` (a literal, read by the
+    kind's ``literal``, robocalc.checker.kinds) in the context of ``exercise``."""
     from robocalc.checker import operations
 
     if "op" in spec:
@@ -353,12 +345,12 @@ def evaluate_spec(exercise: Exercise, spec: dict[str, Any], overrides: dict[str,
 
 
 def _part_value(exercise: Exercise, part: Part, overrides, done, stack) -> Any:
-    from robocalc.checker import operations
+    from robocalc.checker import kinds
 
     spec = part.key_spec
     if "op" in spec:
         return evaluate_spec(exercise, spec, overrides, done, stack)
-    return operations.literal(part.kind, spec["value"], part.options)
+    return kinds.literal(part.kind, spec["value"], part.options)
 
 
 def compute_part_key(exercise: Exercise, part: Part | str, overrides: dict[str, Any] | None = None) -> Any:
@@ -380,15 +372,15 @@ def compute_key(exercise: Exercise) -> dict[str, Any]:
 
 def _named_values(exercise: Exercise, part: Part, field_name: str,
                   overrides: dict[str, Any] | None) -> dict[str, Any]:
-    from robocalc.checker import operations
+    from robocalc.checker import kinds
 
     out: dict[str, Any] = {}
     for name, spec in (part.options.get(field_name) or {}).items():
         if "op" in spec:
             out[name] = evaluate_spec(exercise, spec, overrides, {}, ())   # may use "$parts.<own id>"
         else:
-            out[name] = operations.literal(part.kind, _resolve_ref(spec["value"], exercise, overrides, {}, ()),
-                                           part.options)
+            out[name] = kinds.literal(part.kind, _resolve_ref(spec["value"], exercise, overrides, {}, ()),
+                                      part.options)
     return out
 
 
@@ -416,6 +408,8 @@ def compute_accepted(exercise: Exercise, part: Part | str,
 
 def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
     """Problems with an exercise definition (empty list = valid). Does not compute keys."""
+    from robocalc.checker import kinds
+
     problems: list[str] = []
     m = _ID_RE.match(ex.id)
     if not m:
@@ -453,28 +447,14 @@ def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
         if p.id in seen:
             problems.append(f"{where}: duplicate part id")
         seen.add(p.id)
-        if p.kind not in KINDS:
+        kind = kinds.REGISTRY.get(p.kind)      # the registry decides what the bank accepts
+        if kind is None:
             problems.append(f"{where}: unknown kind {p.kind!r}")
         for lang in LANGS:
             if not p.prompt.get(lang, "").strip():
                 problems.append(f"{where}: prompt lacks {lang}")
-        if p.kind == "solution_set":
-            if p.element not in ELEMENT_KINDS:
-                problems.append(f"{where}: solution_set needs element = one of {sorted(ELEMENT_KINDS)}")
-            if not p.labels:
-                problems.append(f"{where}: solution_set needs labels (one per branch)")
-            for lang in LANGS:
-                other = p.options.get(f"labels_{lang}")
-                if other is not None and (not isinstance(other, list) or len(other) != len(p.labels)):
-                    problems.append(f"{where}: labels_{lang} needs one label per branch, as labels")
-        if p.kind == "choice":
-            ch = p.options.get("choices")
-            if not isinstance(ch, dict) or not ch:
-                problems.append(f"{where}: choice needs choices = {{id = {{en, mk}}}}")
-            elif "value" in p.key_spec and p.key_spec["value"] not in ch:
-                problems.append(f"{where}: key {p.key_spec['value']!r} is not among the choices")
-        if p.kind in ("symbolic", "symbolic_matrix") and not isinstance(p.options.get("variables"), dict):
-            problems.append(f"{where}: {p.kind} needs variables = {{name = domain}}")
+        if kind is not None and kind.validate is not None:
+            problems.extend(f"{where}: {msg}" for msg in kind.validate(p))
         if p.ecf is not None and p.ecf not in seen:
             problems.append(f"{where}: ecf names {p.ecf!r}, which is not an earlier part")
         specs = [("key", p.key_spec)]

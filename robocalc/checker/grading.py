@@ -14,6 +14,8 @@ import numpy as np
 
 from robocalc import i18n
 from robocalc.checker import kinds
+from robocalc.checker.compare import compare
+from robocalc.checker.kinds.base import ATOL, RTOL, geodesic, rot_tol
 from robocalc.checker.answers import BadValue, Submission, deadline, raw_text
 from robocalc.checker.verdict import Verdict, invalid, missing
 from robocalc.errors import InputError, LimitError, RobocalcError
@@ -166,13 +168,13 @@ def _fk_verifier(bank_mod, ex, part, key):
     except (RobocalcError, ValueError, TypeError, KeyError, AttributeError, ArithmeticError):
         return None
     ctx = kinds.Ctx(part, None)
-    pos_tol = max(ctx.tol("atol", kinds.ATOL), ctx.tol("rtol", kinds.RTOL) * float(np.linalg.norm(Ts[0][:3, 3])))
+    pos_tol = max(ctx.tol("atol", ATOL), ctx.tol("rtol", RTOL) * float(np.linalg.norm(Ts[0][:3, 3])))
 
     def verify(q) -> bool:
         T = fk(q)
         if float(np.linalg.norm(T[:3, 3] - Ts[0][:3, 3])) > pos_tol:
             return False
-        return not pose or kinds.geodesic(Ts[0][:3, :3], T[:3, :3]) <= kinds.rot_tol(ctx)
+        return not pose or geodesic(Ts[0][:3, :3], T[:3, :3]) <= rot_tol(ctx)
 
     return verify
 
@@ -194,7 +196,7 @@ def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
         return invalid(f"{type(e).__name__}: {e}", hint=i18n.t("chk.fix_format")), None
     try:
         with deadline(time_limit):
-            v = kinds.compare(part.kind, val, key, ctx)
+            v = compare(part.kind, val, key, ctx)
             if v.status != "correct":
                 v = _accepted_reading(ex, part, val, ctx, bank_mod) or v
             if v.status != "correct" and part.ecf:
@@ -209,7 +211,7 @@ def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
 
 def _accepted_reading(ex, part, val, ctx, bank_mod) -> Verdict | None:
     for name, alt in _accepted(bank_mod, ex, part).items():
-        v = kinds.compare(part.kind, val, alt, ctx)
+        v = compare(part.kind, val, alt, ctx)
         if v.ok:
             v.message += " " + i18n.t("grd.accepted", name=name)
             v.code = "accepted"
@@ -225,7 +227,7 @@ def _ecf(ex, part, val, ctx, parsed, status, bank_mod) -> Verdict | None:
         alt_key = bank_mod.compute_part_key(ex, part, overrides={src: parsed[src]})
     except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
         return None
-    v = kinds.compare(part.kind, val, alt_key, kinds.Ctx(part, ctx.raw))
+    v = compare(part.kind, val, alt_key, kinds.Ctx(part, ctx.raw))
     if not v.ok:
         return None
     credit = float(part.options.get("ecf_credit", 1.0))

@@ -24,6 +24,13 @@ from typing import Any, Callable
 
 import numpy as np
 
+from robocalc.checker.values import Computed, _unwrap
+from robocalc.checker.values import angle as _angle
+from robocalc.checker.values import angles as _angles
+from robocalc.checker.values import matrix as _matrix
+from robocalc.checker.values import scalar as _scalar
+from robocalc.checker.values import unknown_matrix as _unknown_matrix
+from robocalc.checker.values import vector as _vector
 from robocalc.errors import InputError
 
 
@@ -54,92 +61,6 @@ def op(name: str, *, solutions: bool = False, **params: str):
 
 
 # ---------------------------------------------------------------- argument parsing
-
-@dataclass(frozen=True)
-class Computed:
-    """A value already in robocalc's internal units (a part's key, a student's answer, the
-    result of a nested call): argument parsers pass it through unchanged (no degrees→radians)."""
-
-    value: Any
-
-
-def _unwrap(func):
-    def parse(v):
-        if isinstance(v, Computed):
-            return v.value
-        return func(v)
-    parse.__name__ = func.__name__
-    return parse
-
-
-def _parsing():
-    from robocalc import parsing
-
-    return parsing
-
-
-@_unwrap
-def _scalar(v: Any) -> float:
-    if isinstance(v, bool):
-        raise InputError("a number is needed, not a boolean")
-    if isinstance(v, (int, float, np.floating, np.integer)):
-        return float(v)
-    if isinstance(v, str):
-        return float(_parsing().parse_scalar(v))
-    raise InputError(f"a number is needed, got {v!r}")
-
-
-@_unwrap
-def _angle(v: Any) -> float:
-    """Radians; a bare number (TOML or text) is degrees, as everywhere in robocalc."""
-    if isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool):
-        return math.radians(float(v))
-    if isinstance(v, str):
-        return float(_parsing().parse_angle(v))
-    raise InputError(f"an angle is needed, got {v!r}")
-
-
-@_unwrap
-def _vector(v: Any) -> np.ndarray:
-    if isinstance(v, np.ndarray):
-        return v.astype(float).ravel()
-    if isinstance(v, (list, tuple)):
-        return np.array([_scalar(x) for x in v], dtype=float)
-    if isinstance(v, str):
-        return np.asarray(_parsing().parse_vector(v), dtype=float)
-    raise InputError(f"a vector is needed, got {v!r}")
-
-
-@_unwrap
-def _matrix(v: Any) -> np.ndarray:
-    if isinstance(v, np.ndarray):
-        return v.astype(float)
-    if isinstance(v, (list, tuple)):
-        return np.array([[_scalar(x) for x in row] for row in v], dtype=float)
-    if isinstance(v, str):
-        return np.asarray(_parsing().parse_matrix(v), dtype=float)
-    raise InputError(f"a matrix is needed, got {v!r}")
-
-
-@_unwrap
-def _unknown_matrix(v: Any) -> np.ndarray:
-    """A matrix given as rows of entries where ``"?"`` marks an unknown (NaN)."""
-    if not isinstance(v, (list, tuple)):
-        raise InputError("a matrix with unknowns is a list of rows; write '?' for an unknown entry")
-    return np.array([[math.nan if (isinstance(x, str) and x.strip() == "?") else _scalar(x)
-                      for x in row] for row in v], dtype=float)
-
-
-@_unwrap
-def _angles(v: Any) -> np.ndarray:
-    if isinstance(v, np.ndarray):
-        return v.astype(float).ravel()
-    if isinstance(v, (list, tuple)):
-        return np.array([_angle(x) for x in v], dtype=float)
-    if isinstance(v, str):
-        return np.asarray(_parsing().parse_angles(v), dtype=float)
-    raise InputError(f"angles are needed, got {v!r}")
-
 
 @_unwrap
 def _robot(v: Any):
@@ -259,51 +180,6 @@ def _select(out: Any, branch: int | None, component: Any) -> Any:
             raise InputError(f"branch {branch} does not exist ({len(vals)} branch(es))")
         return vals[int(branch)]
     return vals
-
-
-# ---------------------------------------------------------------- literal keys
-
-def literal(kind: str, value: Any, options: dict | None = None) -> Any:
-    """A key written in the exercise file (``key = { value = ... }``) as a value of ``kind``."""
-    options = options or {}
-    if kind == "scalar":
-        return _scalar(value)
-    if kind == "integer":
-        return int(_scalar(value))
-    if kind == "angle":
-        if options.get("unit") == "rad" and isinstance(value, (int, float)):
-            return float(value)
-        return _angle(value)
-    if kind in ("vector", "quaternion", "polynomial"):
-        return _vector(value)
-    if kind in ("matrix", "rotation", "transform"):
-        return _matrix(value)
-    if kind == "angles":
-        return _angles(value)
-    if kind == "axis_angle":
-        if isinstance(value, dict):
-            return _vector(value["axis"]), _angle(value["angle"])
-        k, th = value
-        return _vector(k), _angle(th)
-    if kind == "solution_set":
-        el = options.get("element", "vector")
-        return [literal(el, v, options) for v in value]
-    if kind == "choice":
-        return str(value)
-    if kind == "yesno":
-        if isinstance(value, bool):
-            return value
-        t = str(value).strip().lower()
-        if t in ("yes", "y", "true", "да"):
-            return True
-        if t in ("no", "n", "false", "не"):
-            return False
-        raise InputError(f"yes or no, not {value!r}")
-    if kind == "symbolic":
-        return str(value)
-    if kind == "symbolic_matrix":
-        return [[str(x) for x in row] for row in value]
-    raise InputError(f"unknown answer kind {kind!r}")
 
 
 # ================================================================ operations

@@ -227,7 +227,8 @@ def key_self_test(bank) -> list[str]:
     from robocalc.checker import bank as bank_mod
     from robocalc.checker.answers import build_submission
     from robocalc.checker.grading import grade_submission
-    from robocalc.checker.kinds import Ctx, grade_value, key_to_raw
+    from robocalc.checker.compare import grade_value
+    from robocalc.checker.kinds import Ctx, key_to_raw
 
     problems: list[str] = []
     answers = _key_answers(bank, lambda eid, e: problems.append(f"{eid}: {t('ck.st_no_key')}: {e}"))

@@ -46,29 +46,6 @@ i18n.register({
     "exr.template.angles": {"en": "Bare angles are degrees (or write 30deg, pi/6).",
                             "mk": "Аглите без единица се во степени (или 30deg, pi/6)."},
     "exr.template.no_parts": {"en": "not auto-gradable: {reason}", "mk": "не се оценува автоматски: {reason}"},
-    # how to write each kind
-    "exr.fmt.scalar": {"en": "a number, e.g. 8.944 or sqrt(80)", "mk": "број, на пр. 8.944 или sqrt(80)"},
-    "exr.fmt.integer": {"en": "a whole number, e.g. 6", "mk": "цел број, на пр. 6"},
-    "exr.fmt.angle": {"en": "an angle, e.g. 63.43 (degrees) or 1.107rad", "mk": "агол, на пр. 63.43 (степени) или 1.107rad"},
-    "exr.fmt.angle_rad": {"en": "an angle in radians, e.g. 1.107", "mk": "агол во радијани, на пр. 1.107"},
-    "exr.fmt.vector": {"en": "a vector, e.g. [1, 2, 3]", "mk": "вектор, на пр. [1, 2, 3]"},
-    "exr.fmt.matrix": {"en": "a matrix, e.g. [1 0 0; 0 1 0; 0 0 1]", "mk": "матрица, на пр. [1 0 0; 0 1 0; 0 0 1]"},
-    "exr.fmt.angles": {"en": "angles in degrees, e.g. [30, 45, 60]", "mk": "агли во степени, на пр. [30, 45, 60]"},
-    "exr.fmt.joints": {"en": "joint values [{jt}]: angles in degrees, lengths as numbers",
-                       "mk": "вредности на зглобовите [{jt}]: аглите во степени, должините како броеви"},
-    "exr.fmt.quaternion": {"en": "a quaternion, scalar first, e.g. [0.7071, 0, 0, 0.7071]",
-                           "mk": "кватернион, скаларот прв, на пр. [0.7071, 0, 0, 0.7071]"},
-    "exr.fmt.axis_angle": {"en": "axis and angle, e.g. \"[0, 0, 1], 90\"", "mk": "оска и агол, на пр. \"[0, 0, 1], 90\""},
-    "exr.fmt.solution_set": {"en": "a list of {n} solutions, each {el}", "mk": "листа од {n} решенија, секое {el}"},
-    "exr.fmt.solution_set_1": {"en": "a list of one solution, {el}", "mk": "листа од едно решение, {el}"},
-    "exr.fmt.polynomial": {"en": "coefficients, highest power first, e.g. [1, 0, -3]",
-                           "mk": "коефициенти, од највисокиот степен, на пр. [1, 0, -3]"},
-    "exr.fmt.choice": {"en": "one of: {choices}", "mk": "едно од: {choices}"},
-    "exr.fmt.yesno": {"en": "yes or no (да / не)", "mk": "да или не (yes / no)"},
-    "exr.fmt.symbolic": {"en": "an expression in {vars}", "mk": "израз во {vars}"},
-    "exr.fmt.symbolic_matrix": {"en": "rows of expressions in {vars}, e.g. [[\"C1\", \"-S1\"], [\"S1\", \"C1\"]]",
-                                "mk": "редови изрази во {vars}, на пр. [[\"C1\", \"-S1\"], [\"S1\", \"C1\"]]"},
-    "exr.fmt.shorthand": {"en": " (C1 = cos θ1, S23 = sin(θ2+θ3) allowed)", "mk": " (дозволено C1 = cos θ1, S23 = sin(θ2+θ3))"},
 })
 
 exercise_app = typer.Typer(
@@ -106,21 +83,11 @@ def _type_name(kind: str) -> str:
     return t(f"exr.type.{kind}")
 
 
-_KIND_NAMES = {
-    "scalar": ("number", "број"), "integer": ("integer", "цел број"), "angle": ("angle", "агол"),
-    "vector": ("vector", "вектор"), "matrix": ("matrix", "матрица"), "rotation": ("rotation matrix", "матрица на ротација"),
-    "transform": ("homogeneous transform", "хомогена трансформација"), "angles": ("angles", "агли"),
-    "quaternion": ("quaternion", "кватернион"), "axis_angle": ("axis and angle", "оска и агол"),
-    "solution_set": ("set of solutions", "множество решенија"), "polynomial": ("polynomial", "полином"),
-    "choice": ("choice", "избор"), "yesno": ("yes / no", "да / не"), "symbolic": ("expression", "израз"),
-    "symbolic_matrix": ("matrix of expressions", "матрица од изрази"),
-}
-i18n.register({f"exr.kindname.{k}": {"en": en, "mk": mk} for k, (en, mk) in _KIND_NAMES.items()})
-
-
 def _kind_name(kind: str) -> str:
     """The answer kind for people (JSON keeps the stable id)."""
-    return t(f"exr.kindname.{kind}") if kind in _KIND_NAMES else kind
+    from robocalc.checker.kinds import title
+
+    return title(kind)
 
 
 def _label(key: str, stable: str) -> str:
@@ -129,30 +96,10 @@ def _label(key: str, stable: str) -> str:
 
 
 def how_to_write(part) -> str:
-    """One line telling a student how to write an answer to ``part`` (its kind and options)."""
-    kind = part.kind
-    o = part.options
-    if kind == "solution_set":
-        el = o.get("element", "vector")
-        el_part = type(part)(id=part.id, kind=el, prompt=part.prompt, key_spec=part.key_spec,
-                             options={k: v for k, v in o.items() if k != "element"})
-        return t("exr.fmt.solution_set_1" if len(part.labels) == 1 else "exr.fmt.solution_set",
-                 n=len(part.labels) or "?", el=how_to_write(el_part))
-    if kind == "vector" and o.get("joint_types"):
-        return t("exr.fmt.joints", jt=", ".join(o["joint_types"]))
-    if kind in ("rotation", "transform", "matrix"):
-        return t("exr.fmt.matrix")
-    if kind == "angle" and o.get("unit") == "rad":
-        return t("exr.fmt.angle_rad")
-    if kind == "choice":
-        ch = o.get("choices") or {}
-        return t("exr.fmt.choice", choices=", ".join(f"{k} = {_txt(v) if isinstance(v, dict) else v}"
-                                                      for k, v in ch.items()))
-    if kind in ("symbolic", "symbolic_matrix"):
-        names = ", ".join(sorted((o.get("variables") or {}).keys()))
-        s = t(f"exr.fmt.{kind}", vars=names)
-        return s + (t("exr.fmt.shorthand") if o.get("shorthand") else "")
-    return t(f"exr.fmt.{kind}")
+    """One line telling a student how to write an answer to ``part`` (from its kind's record)."""
+    from robocalc.checker.kinds import how_to_write as kind_how_to_write
+
+    return kind_how_to_write(part)
 
 
 def _given_text(v) -> str:
