@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import json
 import math
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -396,3 +398,73 @@ def test_toml_arrays_of_strings_and_numbers():
     assert grade("matrix", [["1", "0"], [0, "cos(0)"]], np.eye(2)).ok
     assert grade("angles", ["30deg", 45, "pi/3"], np.radians([30, 45, 60])).ok
     assert grade("vector", [1, True, 3], np.array([1.0, 1, 3])).status == "invalid"
+
+
+# ---------------------------------------------------------------- the registry (issue 7)
+
+JOINTS_BANK = Path(__file__).parent / "data" / "checker" / "joints"
+
+
+def test_joints_prismatic_entry_is_a_length():
+    p = P("joints", joint_types="RP")
+    v = kinds.parse("joints", "[126.87, 5]", kinds.Ctx(p, None))
+    assert v[0] == pytest.approx(math.radians(126.87)) and v[1] == pytest.approx(5.0)
+    assert kinds.key_to_raw("joints", np.array([math.radians(126.869897646), 5.0]), p) == "[126.869897646, 5]"
+    assert kinds.literal("joints", [126.869897646, 5], {"joint_types": "RP"})[1] == 5.0
+    assert grade("joints", "[126.87, 5]", np.array([math.radians(126.869897646), 5.0]), joint_types="RP").ok
+    assert not grade("joints", "[126.87, 5.5]", np.array([math.radians(126.869897646), 5.0]), joint_types="RP").ok
+
+
+def test_check_grades_a_right_answer_to_an_rp_joint_part_correct(cli, tmp_path, monkeypatch):
+    monkeypatch.setenv("ROBOCALC_EXERCISES", str(JOINTS_BANK))
+    good = tmp_path / "good.toml"
+    good.write_text('[student]\nid = "s"\n\n[answers."ex-9.5"]\na = "[126.87, 5]"\nb = ["[126.87, 5]"]\n',
+                    encoding="utf-8")
+    r = cli(f"check {good} --json")
+    assert r.code == 0, r.out + r.err
+    rows = {row["part"]: row for row in json.loads(r.out)["value"]}
+    assert rows["a"]["kind"] == "joints" and rows["a"]["status"] == "correct"
+    assert rows["b"]["status"] == "correct"
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[student]\nid = "s"\n\n[answers."ex-9.5"]\na = "[126.87, 0.0873]"\n', encoding="utf-8")
+    r = cli(f"check {bad} --json")
+    assert r.code != 0
+    assert json.loads(r.out)["value"][0]["status"] == "incorrect"
+    # the key of a joints part writes the prismatic entry as a length, and grades itself correct
+    key = tmp_path / "key.toml"
+    assert cli(f"key --out {key}").code == 0
+    assert 'a = "[126.869897646, 5]"' in key.read_text(encoding="utf-8")
+    assert cli(f"check {key}").code == 0
+
+
+def test_bank_accepts_exactly_the_registered_kinds():
+    from robocalc.checker.bank import exercise_from_dict, validate_exercise
+
+    def ex(kind, **opts):
+        part = {"id": "a", "kind": kind, "prompt": {"en": "x", "mk": "x"}, "key": {"value": 1}, **opts}
+        return exercise_from_dict({"id": "ex-9.9", "number": "9.9", "type": "exercise", "chapter": 9,
+                                   "title": {"en": "t", "mk": "t"}, "statement": {"en": "s", "mk": "s"},
+                                   "parts": [part]})
+
+    assert any("unknown kind 'vectors'" in p for p in validate_exercise(ex("vectors"), check_ops=False))
+    for name in kinds.KINDS:
+        assert not any("unknown kind" in p for p in validate_exercise(ex(name), check_ops=False)), name
+    assert not validate_exercise(ex("solution_set", element="joints", labels=["one"]), check_ops=False)
+    assert "joints" in kinds.element_kinds() and "choice" not in kinds.element_kinds()
+
+
+def test_docs_table_lists_exactly_the_registered_kinds():
+    text = (Path(__file__).parents[1] / "docs" / "exercise-format.md").read_text(encoding="utf-8")
+    start = text.index("| kind | key value (Python)")
+    table = text[start:text.index("\n\n", start)]
+    assert [row.split("|")[1].strip() for row in table.splitlines()[2:]] == list(kinds.KINDS)
+    assert table == kinds.docs_table(), "regenerate: python -c 'from robocalc.checker import kinds; " \
+                                        "print(kinds.docs_table())'"
+
+
+def test_how_to_write_comes_from_the_kind():
+    from robocalc.cli.exercise import how_to_write
+
+    assert how_to_write(P("joints", joint_types="RP")).startswith("joint values [R, P]")
+    assert how_to_write(P("angle", unit="rad")) == "an angle in radians, e.g. 1.107"
+    assert kinds.title("axis_angle") == "axis and angle"
