@@ -11,7 +11,7 @@ import numpy as np
 
 from robocalc import i18n
 from robocalc.checker import values
-from robocalc.checker.kinds.base import (ATOL, MIN_SIG, RTOL, Ctx, Finding, Kind, _arg, _entries,
+from robocalc.checker.kinds.base import (ATOL, MIN_SIG, RTOL, Ctx, Finding, Kind, _arg,
                                          _entry_verdict, _finite, _g, _matrix_names, _parsing, _shape,
                                          _unit, _vec_text, angle_tol, fixed_text, geodesic, has_unit,
                                          joint_types, ok, plain, rot_tol, rounding_halves, rule, wrap_angle)

@@ -23,8 +23,9 @@ from robocalc.checker.verdict import Verdict, deg, invalid, num, numeric
 
 def _rotation_check(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
     """Rotation part: reflection, orthonormality, geodesic angle — in that order."""
-    det = float(np.linalg.det(s))
-    ortho = float(np.linalg.norm(s.T @ s - np.eye(3)))
+    from robocalc.core.transforms import rotation_error
+
+    ortho, det = rotation_error(s)
     if det < 0:
         v = Verdict("incorrect", 0.0, i18n.t("chk.reflection", det=num(det)), code="R.left_handed",
                     details={"metric": "det R", "error": det, "threshold": 0.0, "near_miss": False})
