@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+import json
 import math
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from robocalc.checker import kinds
+from robocalc.checker.compare import compare, grade_value
+from robocalc.checker.kinds.base import precision_of
+from robocalc.checker.kinds.sets import max_matching
 from robocalc.checker.bank import Part
 from robocalc.checker.verdict import STATUSES, Verdict
 from robocalc.core.euler import angles_to_matrix, matrix_to_angles
@@ -20,7 +25,7 @@ def P(kind, *, tolerance=None, labels=None, **options):
 
 
 def grade(kind, raw, key, **opts) -> Verdict:
-    return kinds.grade_value(kind, raw, key, kinds.Ctx(P(kind, **opts), raw))
+    return grade_value(kind, raw, key, kinds.Ctx(P(kind, **opts), raw))
 
 
 def Rz(deg):
@@ -72,9 +77,9 @@ def test_scalar_rounded_answers_and_too_few_sig_figs():
 
 
 def test_scalar_text_is_kept_1200_vs_12():
-    assert kinds.precision_of("1.200") == (3, 4)
-    assert kinds.precision_of("1.2") == (1, 2)
-    assert kinds.precision_of("2.98e-3") == (5, 3)
+    assert precision_of("1.200") == (3, 4)
+    assert precision_of("1.2") == (1, 2)
+    assert precision_of("2.98e-3") == (5, 3)
 
 
 def test_integer_kind():
@@ -235,7 +240,7 @@ def test_solution_set_extras_cost_credit_and_duplicates_count_once():
 def test_optimal_matching_beats_greedy():
     # student 0 matches both keys, student 1 only key 0: greedy (0->0) leaves 1 unmatched
     adj = [[True, True], [True, False]]
-    m = kinds.max_matching(adj)
+    m = max_matching(adj)
     assert sorted(m) == [0, 1]
     key = [np.array([0.0]), np.array([0.004])]
     v = grade("solution_set", ["[0.002]", "[-0.002]"], key, element="vector", tolerance={"atol": 0.003})
@@ -247,7 +252,7 @@ def test_solution_set_verified_by_a_hook():
     part = P("solution_set", element="vector")
     ctx = kinds.Ctx(part, None, verify=lambda v: abs(np.linalg.norm(v) - 1) < 1e-3)
     s = kinds.parse("solution_set", ["[1, 0]", "[0.6, 0.8]"], ctx)
-    assert kinds.compare("solution_set", s, key, ctx).ok
+    assert compare("solution_set", s, key, ctx).ok
 
 
 # ---------------------------------------------------------------- polynomial, choice, yesno
@@ -317,10 +322,10 @@ def test_numeric_grading_does_not_import_sympy():
     import subprocess
 
     code = ("import sys, numpy as np\n"
-            "from robocalc.checker import kinds, grading, answers, gradebook, feedback\n"
+            "from robocalc.checker import kinds, compare, grading, answers, gradebook, feedback\n"
             "from robocalc.checker.bank import Part\n"
             "p = Part(id='a', kind='rotation', prompt={}, key_spec={'value': 0})\n"
-            "v = kinds.grade_value('rotation', '[1 0 0; 0 1 0; 0 0 1]', np.eye(3), kinds.Ctx(p, None))\n"
+            "v = compare.grade_value('rotation', '[1 0 0; 0 1 0; 0 0 1]', np.eye(3), kinds.Ctx(p, None))\n"
             "assert v.ok\n"
             "print('sympy' in sys.modules)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
@@ -328,8 +333,10 @@ def test_numeric_grading_does_not_import_sympy():
 
 
 def test_every_kind_has_a_comparison():
-    from robocalc.checker.bank import KINDS
-    assert set(KINDS) <= set(kinds.KINDS)
+    for k in kinds.REGISTRY.values():
+        assert all(callable(f) for f in (k.parse, k.compare, k.literal, k.to_raw, k.how_to_write)), k.name
+        assert set(k.title) == {"en", "mk"} and len(k.doc) == 3, k.name
+    assert kinds.KINDS == tuple(kinds.REGISTRY)
 
 
 def test_messages_in_macedonian():
@@ -391,3 +398,73 @@ def test_toml_arrays_of_strings_and_numbers():
     assert grade("matrix", [["1", "0"], [0, "cos(0)"]], np.eye(2)).ok
     assert grade("angles", ["30deg", 45, "pi/3"], np.radians([30, 45, 60])).ok
     assert grade("vector", [1, True, 3], np.array([1.0, 1, 3])).status == "invalid"
+
+
+# ---------------------------------------------------------------- the registry (issue 7)
+
+JOINTS_BANK = Path(__file__).parent / "data" / "checker" / "joints"
+
+
+def test_joints_prismatic_entry_is_a_length():
+    p = P("joints", joint_types="RP")
+    v = kinds.parse("joints", "[126.87, 5]", kinds.Ctx(p, None))
+    assert v[0] == pytest.approx(math.radians(126.87)) and v[1] == pytest.approx(5.0)
+    assert kinds.key_to_raw("joints", np.array([math.radians(126.869897646), 5.0]), p) == "[126.869897646, 5]"
+    assert kinds.literal("joints", [126.869897646, 5], {"joint_types": "RP"})[1] == 5.0
+    assert grade("joints", "[126.87, 5]", np.array([math.radians(126.869897646), 5.0]), joint_types="RP").ok
+    assert not grade("joints", "[126.87, 5.5]", np.array([math.radians(126.869897646), 5.0]), joint_types="RP").ok
+
+
+def test_check_grades_a_right_answer_to_an_rp_joint_part_correct(cli, tmp_path, monkeypatch):
+    monkeypatch.setenv("ROBOCALC_EXERCISES", str(JOINTS_BANK))
+    good = tmp_path / "good.toml"
+    good.write_text('[student]\nid = "s"\n\n[answers."ex-9.5"]\na = "[126.87, 5]"\nb = ["[126.87, 5]"]\n',
+                    encoding="utf-8")
+    r = cli(f"check {good} --json")
+    assert r.code == 0, r.out + r.err
+    rows = {row["part"]: row for row in json.loads(r.out)["value"]}
+    assert rows["a"]["kind"] == "joints" and rows["a"]["status"] == "correct"
+    assert rows["b"]["status"] == "correct"
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[student]\nid = "s"\n\n[answers."ex-9.5"]\na = "[126.87, 0.0873]"\n', encoding="utf-8")
+    r = cli(f"check {bad} --json")
+    assert r.code != 0
+    assert json.loads(r.out)["value"][0]["status"] == "incorrect"
+    # the key of a joints part writes the prismatic entry as a length, and grades itself correct
+    key = tmp_path / "key.toml"
+    assert cli(f"key --out {key}").code == 0
+    assert 'a = "[126.869897646, 5]"' in key.read_text(encoding="utf-8")
+    assert cli(f"check {key}").code == 0
+
+
+def test_bank_accepts_exactly_the_registered_kinds():
+    from robocalc.checker.bank import exercise_from_dict, validate_exercise
+
+    def ex(kind, **opts):
+        part = {"id": "a", "kind": kind, "prompt": {"en": "x", "mk": "x"}, "key": {"value": 1}, **opts}
+        return exercise_from_dict({"id": "ex-9.9", "number": "9.9", "type": "exercise", "chapter": 9,
+                                   "title": {"en": "t", "mk": "t"}, "statement": {"en": "s", "mk": "s"},
+                                   "parts": [part]})
+
+    assert any("unknown kind 'vectors'" in p for p in validate_exercise(ex("vectors"), check_ops=False))
+    for name in kinds.KINDS:
+        assert not any("unknown kind" in p for p in validate_exercise(ex(name), check_ops=False)), name
+    assert not validate_exercise(ex("solution_set", element="joints", labels=["one"]), check_ops=False)
+    assert "joints" in kinds.element_kinds() and "choice" not in kinds.element_kinds()
+
+
+def test_docs_table_lists_exactly_the_registered_kinds():
+    text = (Path(__file__).parents[1] / "docs" / "exercise-format.md").read_text(encoding="utf-8")
+    start = text.index("| kind | key value (Python)")
+    table = text[start:text.index("\n\n", start)]
+    assert [row.split("|")[1].strip() for row in table.splitlines()[2:]] == list(kinds.KINDS)
+    assert table == kinds.docs_table(), "regenerate: python -c 'from robocalc.checker import kinds; " \
+                                        "print(kinds.docs_table())'"
+
+
+def test_how_to_write_comes_from_the_kind():
+    from robocalc.cli.exercise import how_to_write
+
+    assert how_to_write(P("joints", joint_types="RP")).startswith("joint values [R, P]")
+    assert how_to_write(P("angle", unit="rad")) == "an angle in radians, e.g. 1.107"
+    assert kinds.title("axis_angle") == "axis and angle"
