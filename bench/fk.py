@@ -46,7 +46,7 @@ def _plain_numpy_fk(table: np.ndarray, Q: np.ndarray) -> np.ndarray:
 
 
 def bench(n: int = N) -> dict[str, float]:
-    from robocalc.core.robot import load_robot
+    from robocalc.robots import load_robot
 
     puma = load_robot("puma560")
     rng = np.random.default_rng(0)

@@ -25,7 +25,7 @@ def _random_q(robot, n: int, rng) -> np.ndarray:
 
 def analytic(name: str, n: int = 10_000) -> None:
     from robocalc.core.ik import solve_ik_batch
-    from robocalc.core.robot import load_robot
+    from robocalc.robots import load_robot
 
     robot = load_robot(name)
     rng = np.random.default_rng(0)
@@ -48,7 +48,7 @@ def analytic(name: str, n: int = 10_000) -> None:
 
 def numeric(name: str = "puma560", n: int = 1000, seeds: int = 16, budget: float = 40.0) -> None:
     from robocalc.core.ik.numeric import solve_numeric
-    from robocalc.core.robot import load_robot
+    from robocalc.robots import load_robot
     from robocalc.errors import NoSolutionError
 
     robot = load_robot(name)

@@ -12,7 +12,7 @@ import pytest
 import sympy
 
 from robocalc.core import symbolic
-from robocalc.core.robot import load_robot
+from robocalc.robots import load_robot
 
 
 def fk_json(cli, line):

@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 
-from robocalc.core.robot import load_robot
+from robocalc.robots import load_robot
 
 D = np.radians
 

@@ -17,7 +17,7 @@ import pytest
 
 mr = pytest.importorskip("modern_robotics", reason="peer check needs the test extra: pip install modern_robotics")
 
-from robocalc.core.robot import DATA_DIR, list_robots, load_robot  # noqa: E402
+from robocalc.robots import DATA_DIR, list_robots, load_robot  # noqa: E402
 from reference import robot_rows  # noqa: E402
 
 

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from robocalc.core.ik import SOLVERS, solve_ik, solve_ik_batch, solve_ik_report
 from robocalc.core.ik.wrist import solve_spherical_wrist
-from robocalc.core.robot import list_robots, load_robot
+from robocalc.robots import list_robots, load_robot
 from robocalc.errors import InputError, NoSolutionError, NotARotationError
 
 D = np.radians

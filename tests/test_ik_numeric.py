@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from robocalc.core.ik import solve_ik, solve_ik_report
 from robocalc.core.ik.numeric import _log_rot, solve_numeric
-from robocalc.core.robot import load_robot
+from robocalc.robots import load_robot
 from robocalc.errors import NoSolutionError
 
 D = np.radians

@@ -132,7 +132,7 @@ def test_family_on_the_axis_shows_the_joint_value_it_names(cli):
 
 
 def test_stanford_with_d2_0_wrist_centre_on_the_axis(cli):
-    from robocalc.core.robot import load_robot
+    from robocalc.robots import load_robot
 
     rb = load_robot("stanford").with_params(d2=0.0)
     q = np.array([D(30), 0.0, 0.5, D(40), D(50), D(20)])
@@ -269,7 +269,7 @@ def test_numeric_finds_every_branch_of_a_6r_pose_by_default(cli):
 # ---------------------------------------------------------------- --lang mk
 
 def test_ik_notes_families_and_errors_in_macedonian(cli):
-    from robocalc.core.robot import load_robot
+    from robocalc.robots import load_robot
 
     T = mat(load_robot("stanford").fk(np.array([D(30), D(60), 0.8, D(40), 0.0, D(20)])))
     r = cli(f"ik stanford '{T}' --lang mk")

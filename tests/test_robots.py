@@ -10,7 +10,8 @@ import pytest
 import sympy
 
 from robocalc.core import symbolic
-from robocalc.core.robot import DATA_DIR, Joint, Robot, list_robots, load_robot
+from robocalc.core.robot import Joint, Robot
+from robocalc.robots import DATA_DIR, list_robots, load_robot
 from robocalc.errors import InputError
 from reference import robot_rows, rotx, rotz, trans
 
@@ -308,7 +309,7 @@ def test_exact_fk_equals_numeric(name, q):
     ("q-30 0.5 1 pi/2", "R", None),
 ])
 def test_robot_from_table_syntax(text, types, table):
-    from robocalc.core.robot import robot_from_table
+    from robocalc.robots import robot_from_table
 
     r = robot_from_table(text)
     assert r.types == types
@@ -323,7 +324,7 @@ def test_robot_from_table_syntax(text, types, table):
 
 
 def test_robot_from_table_rad_and_modified():
-    from robocalc.core.robot import robot_from_table
+    from robocalc.robots import robot_from_table
 
     r = robot_from_table("q 0 1 1.5", rad=True, convention="modified")
     assert r.joints[0].alpha == pytest.approx(1.5) and r.convention == "modified"
@@ -339,7 +340,7 @@ def test_robot_from_table_rad_and_modified():
     ("q 0 0 0; 0 q 0 0; q d2 0 0", "d2 is both a length"),
 ])
 def test_robot_from_table_errors(text, msg):
-    from robocalc.core.robot import robot_from_table
+    from robocalc.robots import robot_from_table
 
     with pytest.raises(InputError, match=msg):
         r = robot_from_table(text)
@@ -348,7 +349,7 @@ def test_robot_from_table_errors(text, msg):
 
 def test_modified_puma_merges_parallel_joints():
     # Craig's Puma table: joints 2 and 3 parallel (α2 = 0) -> C23 as in Craig (3.14)
-    from robocalc.core.robot import robot_from_table
+    from robocalc.robots import robot_from_table
 
     r = robot_from_table("q 0 0 0; q 0 0 -90; q d3 a2 0; q d4 a3 -90; q 0 0 90; q 0 0 -90", convention="modified")
     r = r.with_params(d3=0.15, a2=0.43, d4=0.43, a3=0.02)
@@ -365,3 +366,70 @@ def test_joint_variable_column_holds_no_constant():
     with pytest.raises(InputError, match="offset"):
         Joint("R", theta=0.5)
     assert Joint("P", d="q").type == "P"
+
+
+# ---------------------------------------------------------------- the core stays pure (issue 7)
+
+_IMPURE = ("robocalc.parsing", "robocalc.cli", "robocalc.checker", "robocalc.robots",
+           "tomllib", "pathlib", "os", "io", "sys", "csv", "json")
+
+
+def _imports(tree) -> set[str]:
+    import ast
+
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            out.add(base)
+            out |= {f"{base}.{a.name}" for a in node.names}
+    return out
+
+
+@pytest.mark.parametrize("path", sorted(str(p) for p in (DATA_DIR.parent.parent / "core").rglob("*.py")))
+def test_core_modules_do_no_io(path):
+    import ast
+    from pathlib import Path
+
+    tree = ast.parse(Path(path).read_text(encoding="utf-8"))
+    bad = sorted(m for m in _imports(tree) if any(m == b or m.startswith(b + ".") for b in _IMPURE))
+    assert not bad, f"{path} imports {bad}"
+    calls = {n.func.id for n in ast.walk(tree) if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)}
+    assert not calls & {"open", "print", "input", "eval", "exec"}, path
+
+
+def test_named_angles_are_radians_inside_the_robot(tmp_path):
+    from robocalc.robots import robot_from_dict, robot_from_table
+
+    r = robot_from_dict({"joints": [{"type": "R", "a": 1, "alpha": "al"}, {"type": "P", "theta": "-th"}],
+                         "params": {"al": 90, "th": "pi/6"}})
+    assert r.angle_symbols() == {"al", "th"}
+    assert r.params == {"al": pytest.approx(math.pi / 2, abs=0), "th": pytest.approx(math.pi / 6)}
+    tab = r.numeric_table()
+    assert tab[0, 3] == math.pi / 2 and tab[1, 0] == pytest.approx(-math.pi / 6)
+    # with_params takes the Robot's units: radians for a named angle
+    r2 = robot_from_table("q 0 1 al; q 0 1 0").with_params(al=math.pi / 2)
+    np.testing.assert_allclose(r2.fk([0.0, 0.0]), robot_from_table("q 0 1 90; q 0 1 0").fk([0.0, 0.0]),
+                               atol=1e-15)
+    # joint angles, offsets, limits and a base of quarter turns: radians, exact zeros
+    r3 = robot_from_dict({"joints": [{"type": "R", "alpha": "pi/2", "offset": 30, "limits": ["-pi", 90]}],
+                          "base": [["rotz", 90]]})
+    assert r3.joints[0].alpha == math.pi / 2 and r3.joints[0].offset == math.radians(30)
+    assert r3.joints[0].limits == (-math.pi, math.pi / 2)
+    assert r3.base[0, 0] == 0.0 and r3.base[1, 0] == 1.0
+
+
+def test_named_angle_shown_in_degrees(cli, tmp_path):
+    f = tmp_path / "arm.toml"
+    f.write_text('name = "arm"\njoints = [{ type = "R", d = 0, a = 1, alpha = "al" }]\n'
+                 '[params]\nal = 30\n', encoding="utf-8")
+    r = cli(f"robots {f} --json")
+    assert r.code == 0, r.err
+    assert r.json["meta"]["params"] == {"al": 30.0}
+    r = cli(f"fk {f} 10 --json")
+    assert r.code == 0 and r.json["meta"]["params"] == {"al": 30.0}
+    r = cli(f"fk {f} 10 --param al=pi/4 --json")
+    assert r.code == 0 and r.json["meta"]["params"] == {"al": 45.0}
+    assert "al = 30" in cli(f"robots {f}").out

@@ -143,7 +143,7 @@ def _angles(v: Any) -> np.ndarray:
 
 @_unwrap
 def _robot(v: Any):
-    from robocalc.core import robot as core_robot
+    from robocalc import robots as core_robot
 
     if isinstance(v, str):
         return core_robot.load_robot(v)

@@ -83,7 +83,7 @@ def _parse_params(items: list[str] | None, angles: set[str] = frozenset()) -> di
     """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}.
 
     A name in ``angles`` (an α written as a name) is read as an angle: ``90``, ``pi/2``, ``90deg``
-    (``--rad`` for bare radians) and kept in degrees, as robot files write angles.
+    (``--rad`` for bare radians), kept in radians like every angle of the Robot.
     """
     out: dict[str, float] = {}
     for item in items or []:
@@ -97,14 +97,21 @@ def _parse_params(items: list[str] | None, angles: set[str] = frozenset()) -> di
             if not name.isidentifier():
                 raise InputError(f"--param: {name!r} is not a length name")
             if name in angles:
-                out[name] = math.degrees(float(_parsing().parse_angle(text, rad=options.current.rad)))
+                out[name] = float(_parsing().parse_angle(text, rad=options.current.rad))
             else:
                 out[name] = float(_parsing().parse_scalar(text))
     return out
 
 
+def _shown_params(robot, params: dict[str, float]) -> dict[str, float]:
+    """Symbol values as robot files and --param write them: a named angle in degrees."""
+    angles = robot.angle_symbols()
+    # 12 digits undo the degree-radian round trip (30 -> 29.999999999999996)
+    return {k: (float(f"{math.degrees(v):.12g}") if k in angles else v) for k, v in params.items()}
+
+
 def _robot(name: str | None, dh: str | None, convention: str | None, params: list[str] | None):
-    from robocalc.core.robot import load_robot, robot_from_table
+    from robocalc.robots import load_robot, robot_from_table
 
     if dh is not None:
         text = _parsing().read_input(dh)
@@ -186,7 +193,7 @@ def _meta(robot) -> dict:
             "types": robot.types}
     used = {k: v for k, v in robot.params.items() if k in robot.symbols()}
     if used:
-        meta["params"] = used
+        meta["params"] = _shown_params(robot, used)
     return meta
 
 
@@ -227,7 +234,7 @@ def _dh_rows(robot) -> tuple[list[dict], list[dict]]:
 
 def cmd_robots(name: Optional[str] = typer.Argument(None, help="A shipped robot or a .toml file: show its D-H table.")) -> None:
     """List the shipped robot arms, or show one robot's D-H table."""
-    from robocalc.core.robot import list_robots, load_robot
+    from robocalc.robots import list_robots, load_robot
 
     if name is None:
         robots = [load_robot(n) for n in list_robots()]
@@ -242,8 +249,9 @@ def cmd_robots(name: Optional[str] = typer.Argument(None, help="A shipped robot 
     r = load_robot(name)
     human, machine = _dh_rows(r)
     notes = [t("robots.convention", c=t(f"robots.{r.convention}")), t("robots.variable")]
-    if r.params:
-        notes.append(t("robots.params", p=", ".join(f"{k} = {fmt(v)}" for k, v in r.params.items())))
+    shown = _shown_params(r, r.params)
+    if shown:
+        notes.append(t("robots.params", p=", ".join(f"{k} = {fmt(v)}" for k, v in shown.items())))
     if r.ik_solver:
         notes.append(t("robots.ik", s=r.ik_solver))
     for what, m in (("base", r.base), ("tool", r.tool)):
@@ -254,7 +262,7 @@ def cmd_robots(name: Optional[str] = typer.Argument(None, help="A shipped robot 
     notes.extend(r.notes)
     rows = machine if options.current.json else human
     meta = {"columns": list(rows[0].keys()), "name": r.name, "convention": r.convention,
-            "params": r.params, "ik": r.ik_solver, "example": r.example, "title": r.title}
+            "params": shown, "ik": r.ik_solver, "example": r.example, "title": r.title}
     if r.base is not None:
         meta["base"] = r.base
     if r.tool is not None:
@@ -335,7 +343,7 @@ def _fk_symbolic(robot, given_names: set[str]) -> None:
             res.notes.append(t("fk.with_base_tool", what=t(f"fk.{what}")))
     res.meta.pop("params", None)
     if given:
-        res.meta["params"] = given
+        res.meta["params"] = _shown_params(robot, given)
     if options.current.steps:
         for i in range(1, robot.n):
             P = symbolic.symbolic_fk(robot, params=given, upto=i)
@@ -510,7 +518,7 @@ def cmd_fk(
 
 def _dh_entry(text: str, angle: bool):
     """A name (θ2, l2) stays a name; anything else goes through the safe parser."""
-    from robocalc.core.robot import _is_number_word
+    from robocalc.robots import _is_number_word
 
     import re
 

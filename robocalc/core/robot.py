@@ -1,37 +1,19 @@
-"""Robot arms described by D-H tables: the model, TOML files, the book's shipped arms.
+"""Robot arms described by D-H tables: the model (joints, convention, base/tool, FK).
 
 A :class:`Robot` is a list of :class:`Joint` rows (θ, d, a, α) in one convention, optional
-constant ``base``/``tool`` transforms, and default values for symbolic lengths (``a2 = "l2"``).
+constant ``base``/``tool`` transforms, and values for symbolic lengths (``a2 = "l2"``).
 ``fk(q) = base·A_1(q_1)·…·A_n(q_n)·tool`` (2.190)/(2.195).
 
-Robot TOML (angles in degrees, lengths in any one unit)::
-
-    name = "stanford"
-    title = "Stanford arm"
-    example = "2.25, 2.28"
-    convention = "standard"          # or "modified" (Craig)
-    ik = "stanford"                  # analytic solver name, optional
-    [params]                         # default values of the symbolic lengths (a named α: degrees)
-    d2 = 0.2
-    joints = [                       # one row per joint: θ, d, a, α; R varies θ, P varies d
-      { type = "R", d = 0, a = 0, alpha = -90 },
-      { type = "R", d = "d2", a = 0, alpha = 90 },
-      { type = "P", theta = 0, a = 0, alpha = 0, limits = [0, 1] },
-      ...
-    ]
-
-Optional per joint: ``offset`` (θ = q + offset for R, degrees; d = q + offset for P), ``name``,
-``limits`` ([lo, hi], degrees for R). Optional ``base``/``tool``: a 4x4 list of rows, or a
-list of elementary motions ``[["rotz", 90], ["trans", 0, 0, 0.1]]`` (post-multiplied).
+Everything here is radians: the joints' θ/α/offset/limits and a named angle's value in
+``params``. Reading robots (TOML files, the shipped arms, inline ``--dh`` tables) is
+:mod:`robocalc.robots`; showing degrees is the CLI's business.
 """
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass, field, replace
-from pathlib import Path
-from typing import Any, Union
+from typing import Union
 
 import numpy as np
 
@@ -40,12 +22,8 @@ from robocalc.errors import InputError, LimitError
 
 Value = Union[float, str]
 
-DATA_DIR = Path(__file__).resolve().parent.parent / "data" / "robots"
-
 MAX_JOINTS = 32
-MAX_TOML_BYTES = 64_000
 
-_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 # a symbolic length, optionally negated: "l2", "-d4"
 _SYMBOL = re.compile(r"^\s*([+-]?)\s*([A-Za-z_][A-Za-z0-9_]*)\s*$")
 
@@ -86,7 +64,11 @@ class Joint:
 
 @dataclass(eq=False)
 class Robot:
-    """A serial arm: D-H joints, convention, base/tool, IK solver name, symbolic-length defaults."""
+    """A serial arm: D-H joints, convention, base/tool, IK solver name, symbolic-length values.
+
+    ``params`` maps a symbol to its value: a length, or (for a name in :meth:`angle_symbols`)
+    an angle in radians.
+    """
 
     name: str
     joints: list[Joint]
@@ -150,7 +132,7 @@ class Robot:
         return sorted(s for s in self.symbols() if s not in self.params)
 
     def with_params(self, **values: float) -> "Robot":
-        """A copy with (some) symbolic lengths given numeric values."""
+        """A copy with (some) symbols given numeric values (lengths; named angles in radians)."""
         unknown = sorted(set(values) - self.symbols())
         if unknown:
             known = ", ".join(sorted(self.symbols())) or "none"
@@ -161,7 +143,7 @@ class Robot:
     # ------------------------------------------------------------ numbers
 
     def angle_symbols(self) -> set[str]:
-        """Names standing for angles (an α, or a prismatic joint's θ): their values are degrees."""
+        """Names standing for angles (an α, or a prismatic joint's θ): their values are radians."""
         out: set[str] = set()
         for j in self.joints:
             for v in ((j.alpha,) if j.revolute else (j.theta, j.alpha)):
@@ -169,8 +151,8 @@ class Robot:
                     out.add(_SYMBOL.match(v).group(2))
         return out
 
-    def _value(self, v: Value, what: str, angle: bool = False) -> float:
-        """A table entry as a number; a named angle's value (degrees, as in the files) in radians."""
+    def _value(self, v: Value, what: str) -> float:
+        """A table entry as a number: itself, or the value of the symbol it names (± sign)."""
         if not isinstance(v, str):
             return float(v)
         m = _SYMBOL.match(v)
@@ -180,8 +162,6 @@ class Robot:
         if name not in self.params:
             raise InputError(f"{self.name}: {name} has no value; give it with --param {name}=...")
         x = float(self.params[name])
-        if angle:
-            x = math.radians(x)
         return -x if sign == "-" else x
 
     def numeric_table(self) -> np.ndarray:
@@ -189,10 +169,10 @@ class Robot:
         if self._numeric is None:
             rows = []
             for i, j in enumerate(self.joints, 1):
-                th = j.offset if j.revolute else self._value(j.theta, f"joint {i} θ", angle=True)
+                th = j.offset if j.revolute else self._value(j.theta, f"joint {i} θ")
                 d = self._value(j.d, f"joint {i} d") if j.revolute else j.offset
                 rows.append((th, d, self._value(j.a, f"joint {i} a"),
-                             self._value(j.alpha, f"joint {i} α", angle=True)))
+                             self._value(j.alpha, f"joint {i} α")))
             self._numeric = np.array(rows, dtype=float)
         return self._numeric
 
@@ -250,285 +230,3 @@ def _as_transform(m, what: str) -> np.ndarray:
     if arr.shape != (4, 4):
         raise InputError(f"{what} must be a 4x4 transform")
     return arr
-
-
-# ------------------------------------------------------------ TOML
-
-
-def _elementary(ops: list, what: str) -> np.ndarray:
-    """Post-multiplied elementary motions: ["rotx"|"roty"|"rotz", deg] or ["trans", x, y, z]."""
-    T = np.eye(4)
-    for op in ops:
-        if not isinstance(op, list) or not op or not isinstance(op[0], str):
-            raise InputError(f"{what}: each motion is a list like [\"rotz\", 90] or [\"trans\", 0, 0, 1]")
-        kind = op[0].strip().lower()
-        args = [_num(x, f"{what} {kind}") for x in op[1:]]
-        M = np.eye(4)
-        if kind in ("rotx", "roty", "rotz") and len(args) == 1:
-            c, s = math.cos(math.radians(args[0])), math.sin(math.radians(args[0]))
-            c, s = (0.0 if abs(c) < 1e-15 else c), (0.0 if abs(s) < 1e-15 else s)
-            i, k = {"rotx": (1, 2), "roty": (2, 0), "rotz": (0, 1)}[kind]
-            M[i, i], M[i, k], M[k, i], M[k, k] = c, -s, s, c
-        elif kind == "trans" and len(args) == 3:
-            M[:3, 3] = args
-        else:
-            raise InputError(f"{what}: unknown motion {op!r}")
-        T = T @ M
-    return T
-
-
-def _num(x: Any, what: str, angle: bool = False) -> float:
-    """A number from (possibly untrusted) TOML: numbers as they are, text via the safe parser."""
-    if isinstance(x, bool):
-        raise InputError(f"{what}: expected a number, got {x!r}")
-    if isinstance(x, (int, float)):
-        v = float(x)
-        if not math.isfinite(v):
-            raise InputError(f"{what}: not a finite number")
-        return v
-    if isinstance(x, str):
-        from robocalc import parsing
-
-        if angle:
-            return math.degrees(parsing.parse_angle(x))
-        return float(parsing.parse_scalar(x))
-    raise InputError(f"{what}: expected a number, got {type(x).__name__}")
-
-
-def _length(x: Any, what: str) -> Value:
-    if isinstance(x, str) and _SYMBOL.match(x):
-        sign, name = _SYMBOL.match(x).groups()
-        return ("-" if sign == "-" else "") + name
-    return _num(x, what)
-
-
-def _angle_rad(x: Any, what: str) -> Value:
-    """Angles are degrees in files; a symbol name is kept (it must get a value in params)."""
-    if isinstance(x, str) and _SYMBOL.match(x):
-        sign, name = _SYMBOL.match(x).groups()
-        return ("-" if sign == "-" else "") + name
-    return math.radians(_num(x, what, angle=True))
-
-
-_JOINT_KEYS = {"type", "theta", "d", "a", "alpha", "offset", "name", "limits"}
-
-
-def robot_from_dict(data: dict, *, source: str = "") -> Robot:
-    """Build a Robot from parsed TOML (see the module docstring for the keys)."""
-    if not isinstance(data, dict):
-        raise InputError("a robot file is a TOML table")
-    rows = data.get("joints")
-    if not isinstance(rows, list) or not rows:
-        raise InputError(f"{source or 'robot'}: 'joints' must be a non-empty list of D-H rows")
-    if len(rows) > MAX_JOINTS:
-        raise LimitError(f"at most {MAX_JOINTS} joints")
-    joints = []
-    for i, row in enumerate(rows, 1):
-        if not isinstance(row, dict):
-            raise InputError(f"joint {i}: expected a table like {{type = \"R\", d = 0, a = 0, alpha = 90}}")
-        extra = set(row) - _JOINT_KEYS
-        if extra:
-            raise InputError(f"joint {i}: unknown key(s) {', '.join(sorted(extra))}")
-        jt = str(row.get("type", "R")).upper()
-        if jt not in ("R", "P"):
-            raise InputError(f"joint {i}: type must be R or P")
-        w = f"joint {i}"
-        offset_raw = row.get("offset", 0)
-        offset = math.radians(_num(offset_raw, f"{w} offset", angle=True)) if jt == "R" else _num(offset_raw, f"{w} offset")
-        limits = row.get("limits")
-        if limits is not None:
-            if not isinstance(limits, list) or len(limits) != 2:
-                raise InputError(f"{w}: limits = [low, high]")
-            lo, hi = (_num(v, f"{w} limits", angle=(jt == "R")) for v in limits)
-            if jt == "R":
-                lo, hi = math.radians(lo), math.radians(hi)
-            if lo > hi:
-                raise InputError(f"{w}: lower limit above upper limit")
-            limits = (lo, hi)
-        if jt == "R":
-            if "theta" in row and not _is_var(str(row["theta"])) and row["theta"] not in (0, 0.0):
-                raise InputError(f"{w}: θ is the variable of a revolute joint; use offset for a constant part")
-            theta: Value = 0.0
-            d = _length(row.get("d", 0), f"{w} d")
-        else:
-            theta = _angle_rad(row.get("theta", 0), f"{w} θ")
-            if "d" in row and not _is_var(str(row["d"])) and row["d"] not in (0, 0.0):
-                raise InputError(f"{w}: d is the variable of a prismatic joint; use offset for a constant part")
-            d = 0.0
-        joints.append(Joint(jt, theta, d, _length(row.get("a", 0), f"{w} a"),
-                            _angle_rad(row.get("alpha", 0), f"{w} α"), offset,
-                            str(row.get("name", "")), limits))
-    params_raw = data.get("params", {}) or {}
-    if not isinstance(params_raw, dict):
-        raise InputError("params must be a table of name = value")
-    params = {}
-    for k, v in params_raw.items():
-        if not _IDENT.match(k):
-            raise InputError(f"params: {k!r} is not a valid length name")
-        params[k] = _num(v, f"params.{k}")
-
-    def frame(key: str):
-        v = data.get(key)
-        if v is None:
-            return None
-        if isinstance(v, list) and len(v) == 4 and all(isinstance(r, list) and len(r) == 4
-                                                       and not isinstance(r[0], str) for r in v):
-            return np.array([[_num(x, key) for x in r] for r in v])
-        if isinstance(v, list):
-            return _elementary(v, key)
-        raise InputError(f"{key}: a 4x4 list of rows or a list of motions")
-
-    name = str(data.get("name") or (Path(source).stem if source else "robot"))
-    return Robot(
-        name=name,
-        joints=joints,
-        convention=str(data.get("convention", "standard")),
-        base=frame("base"),
-        tool=frame("tool"),
-        ik_solver=(str(data["ik"]) if data.get("ik") else None),
-        description=str(data.get("description", "")),
-        params=params,
-        title=str(data.get("title", "")),
-        example=str(data.get("example", "")),
-        aliases=[str(a) for a in data.get("aliases", []) or []],
-        notes=[str(a) for a in data.get("notes", []) or []],
-        source=source,
-    )
-
-
-def _read_toml(path: Path) -> dict:
-    import tomllib
-
-    try:
-        size = path.stat().st_size
-    except OSError as e:
-        raise InputError(f"cannot read robot file {path}: {e.strerror}") from None
-    if size > MAX_TOML_BYTES:
-        raise LimitError(f"robot file {path} is larger than {MAX_TOML_BYTES} bytes")
-    try:
-        with open(path, "rb") as f:
-            return tomllib.load(f)
-    except tomllib.TOMLDecodeError as e:
-        raise InputError(f"{path}: not valid TOML: {e}") from None
-    except OSError as e:
-        raise InputError(f"cannot read robot file {path}: {e.strerror}") from None
-
-
-def _norm(name: str) -> str:
-    return name.strip().lower().replace("_", "-").replace(" ", "-")
-
-
-def list_robots() -> list[str]:
-    """Names of the shipped robots (robocalc/data/robots/*.toml)."""
-    return sorted(p.stem for p in DATA_DIR.glob("*.toml"))
-
-
-def _aliases() -> dict[str, str]:
-    out = {}
-    for p in DATA_DIR.glob("*.toml"):
-        try:
-            data = _read_toml(p)
-        except InputError:  # pragma: no cover - shipped data is tested
-            continue
-        for a in data.get("aliases", []) or []:
-            out[_norm(str(a))] = p.stem
-    return out
-
-
-def load_robot(name_or_path: str) -> Robot:
-    """A shipped robot by name (or alias, e.g. ``example-2.25``) or a robot TOML file path."""
-    text = str(name_or_path).strip()
-    if not text:
-        raise InputError("no robot given")
-    key = _norm(text)
-    shipped = DATA_DIR / f"{key}.toml"
-    if "/" not in text and not text.endswith(".toml"):
-        if shipped.is_file():
-            return robot_from_dict(_read_toml(shipped), source=shipped.name)
-        alias = _aliases().get(key)
-        if alias:
-            p = DATA_DIR / f"{alias}.toml"
-            return robot_from_dict(_read_toml(p), source=p.name)
-    path = Path(text).expanduser()
-    if path.is_file():
-        return robot_from_dict(_read_toml(path), source=str(path))
-    raise InputError(f"unknown robot {text!r}: choose one of {', '.join(list_robots())} or give a .toml file")
-
-
-# ------------------------------------------------------------ inline tables
-
-_VAR = re.compile(r"^(?:q\d*|θ\d*|theta\d*|d\d*)?\*$|^q\d*$", re.IGNORECASE)
-_VAR_OFFSET = re.compile(r"^(q\d*|[^\s+\-*]*\*)\s*([+-].+)$", re.IGNORECASE)
-
-
-def _split_var(tok: str) -> tuple[bool, str | None]:
-    """Is ``tok`` the joint variable (``q``, ``q2``, ``θ1*``, ``d3*``), and its offset text."""
-    t = tok.strip()
-    if _VAR.match(t):
-        return True, None
-    m = _VAR_OFFSET.match(t)
-    if m and (m.group(1).lower().startswith("q") or m.group(1).endswith("*")):
-        return True, m.group(2)
-    return False, None
-
-
-def robot_from_table(text: str, *, rad: bool = False, convention: str = "standard",
-                     name: str = "dh") -> Robot:
-    """A Robot from an inline D-H table: rows ``θ d a α`` separated by ``;`` (or new lines).
-
-    The joint variable is written ``q`` (or ``q1``, or the book's ``θ1*`` / ``d3*``), optionally
-    with an offset ``q+90``. Its column makes the joint R (θ) or P (d). Other entries: numbers
-    (angles in degrees unless ``rad`` or a unit: ``pi/2``, ``0.5rad``), or length names
-    (``l2``, ``-d4``) that then need values. Example: ``"q 0 0 -90; q d2 0 90; 0 q 0 0"``.
-    """
-    from robocalc import parsing
-
-    if len(text) > 10_000:
-        raise LimitError("D-H table too long")
-    rows = [r for r in re.split(r"[;\n]", text) if r.strip()]
-    if not rows:
-        raise InputError("empty D-H table: give rows 'θ d a α' separated by ';'")
-    if len(rows) > MAX_JOINTS:
-        raise LimitError(f"at most {MAX_JOINTS} joints")
-    joints = []
-    for i, row in enumerate(rows, 1):
-        toks = [t for t in re.split(r"[,\s]+", row.strip().strip("[]")) if t]
-        if len(toks) != 4:
-            raise InputError(f"D-H row {i} ({row.strip()!r}): need 4 entries θ d a α, got {len(toks)}")
-        var = [_split_var(t) for t in toks]
-        which = [k for k, (is_var, _) in enumerate(var) if is_var]
-        if len(which) != 1 or which[0] not in (0, 1):
-            raise InputError(f"D-H row {i} ({row.strip()!r}): mark exactly one joint variable, "
-                             "q in the θ column (revolute) or in the d column (prismatic)")
-        k = which[0]
-        off_text = var[k][1]
-
-        def angle(t: str, what: str) -> Value:
-            if _SYMBOL.match(t) and not _is_number_word(t):
-                sign, nm = _SYMBOL.match(t).groups()
-                return ("-" if sign == "-" else "") + nm
-            return float(parsing.parse_angle(t, rad=rad))
-
-        def length(t: str, what: str) -> Value:
-            if _SYMBOL.match(t) and not _is_number_word(t):
-                sign, nm = _SYMBOL.match(t).groups()
-                return ("-" if sign == "-" else "") + nm
-            return float(parsing.parse_scalar(t))
-
-        a = length(toks[2], "a")
-        alpha = angle(toks[3], "α")
-        if k == 0:
-            offset = float(parsing.parse_angle(off_text, rad=rad)) if off_text else 0.0
-            joints.append(Joint("R", 0.0, length(toks[1], "d"), a, alpha, offset))
-        else:
-            offset = float(parsing.parse_scalar(off_text)) if off_text else 0.0
-            th = angle(toks[0], "θ")
-            if isinstance(th, str):
-                raise InputError(f"D-H row {i}: a prismatic joint's θ must be a number")
-            joints.append(Joint("P", th, 0.0, a, alpha, offset))
-    return Robot(name=name, joints=joints, convention=convention, description="inline D-H table")
-
-
-def _is_number_word(t: str) -> bool:
-    """Words the parser reads as numbers, not length names."""
-    return t.strip().lstrip("+-").lower() in ("pi", "π", "inf", "nan", "e", "tau")

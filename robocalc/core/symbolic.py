@@ -80,8 +80,8 @@ def _entry(robot: Robot, v, params: dict, angle: bool):
         m = _SYMBOL.match(v)
         sign, name = m.groups()
         if name in params:
-            # a named angle's value is in degrees, as every angle of a robot file
-            val = _exact_number(float(params[name])) if not angle else _exact_angle(math.radians(float(params[name])))
+            # a named angle's value is radians, as every angle of a Robot
+            val = _exact_angle(float(params[name])) if angle else _exact_number(float(params[name]))
         else:
             val = length_symbol(name)
         return -val if sign == "-" else val
