@@ -2,8 +2,8 @@
 
 Used where no closed form exists (the book, §2.9: "numerical methods are used"). Several
 seeded starts run together (vectorised); every converged start is wrapped, fitted into the
-joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz) comes
-from the same pass over the link matrices A_i as the pose (standard or modified D-H, base, tool).
+joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz,
+:mod:`robocalc.core.jacobian`) comes from the same pass over the link matrices A_i as the pose.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from robocalc.core import solutions
+from robocalc.core.jacobian import fk_jacobian
 from robocalc.errors import NoSolutionError
 
 RES_TOL = 1e-10      # position and orientation residual a start must reach
@@ -80,37 +81,6 @@ def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
     return np.vstack([first[None], rest])
 
 
-def _frames(robot, q: np.ndarray):
-    """End pose (S, 4, 4) and the geometric Jacobian (S, 6, n) from one pass over the A_i."""
-    mats = robot.link_transforms(q)
-    S = q.shape[0]
-    F = np.broadcast_to(robot.base if robot.base is not None else np.eye(4), (S, 4, 4))
-    axes, origins = [], []
-    std = robot.convention == "standard"
-    for A in mats:
-        if std:                              # joint i turns about z_(i-1) (2.189)
-            axes.append(F[:, :3, 2])
-            origins.append(F[:, :3, 3])
-        F = F @ A
-        if not std:                          # modified D-H: about z_i
-            axes.append(F[:, :3, 2])
-            origins.append(F[:, :3, 3])
-    Te = F @ robot.tool if robot.tool is not None else F
-    pe = Te[:, :3, 3]
-    J = np.zeros((S, 6, robot.n))
-    for i, j in enumerate(robot.joints):
-        z = axes[i]
-        if j.revolute:
-            r = pe - origins[i]
-            J[:, 0, i] = z[:, 1] * r[:, 2] - z[:, 2] * r[:, 1]
-            J[:, 1, i] = z[:, 2] * r[:, 0] - z[:, 0] * r[:, 2]
-            J[:, 2, i] = z[:, 0] * r[:, 1] - z[:, 1] * r[:, 0]
-            J[:, 3:, i] = z
-        else:
-            J[:, :3, i] = z
-    return Te, J
-
-
 _ROWS = {"pose": [0, 1, 2, 3, 4, 5], "xyz": [0, 1, 2], "xy": [0, 1], "xyphi": [0, 1, 5]}
 
 
@@ -127,7 +97,7 @@ def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int =
     q = np.clip(np.array(q, dtype=float), lo, hi)
     S, n = q.shape
     lam = np.full(S, 1e-3)
-    Tq, J = _frames(robot, q)
+    Tq, J = fk_jacobian(robot, q)
     J = J[:, rows]
     e = _error(Tq, Tt, mode)
     cost = np.sum(e * e, axis=-1)
@@ -152,7 +122,7 @@ def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int =
         except np.linalg.LinAlgError:
             dq = (np.linalg.pinv(A2) @ g[..., None])[..., 0]
         qn = np.clip(q[idx] + dq, lo, hi)
-        Tn, Jn = _frames(robot, qn)
+        Tn, Jn = fk_jacobian(robot, qn)
         en = _error(Tn, Tt, mode)
         cn = np.sum(en * en, axis=-1)
         better = cn < cost[idx]
@@ -213,7 +183,7 @@ def free_joints(robot, q: np.ndarray, mode: str) -> list[int]:
     """
     if mode not in ("xy", "xyz"):
         return []
-    _, J = _frames(robot, np.asarray(q, dtype=float)[None])
+    _, J = fk_jacobian(robot, np.asarray(q, dtype=float)[None])
     tol = 1e-9 * _scale(robot)
     return [i for i, j in enumerate(robot.joints)
             if j.revolute and float(np.linalg.norm(J[0, :3, i])) < tol]
@@ -229,7 +199,7 @@ def _rest_free(robot, T: np.ndarray, q: np.ndarray, mode: str, tol: float) -> np
     q2 = np.array(q, dtype=float)
     for i in free:
         q2[i] = min(max(0.0, lo[i]), hi[i])
-    Tq, _ = _frames(robot, q2[None])
+    Tq, _ = fk_jacobian(robot, q2[None])
     if np.linalg.norm(_error(Tq, T, mode)[0]) <= tol:
         return q2
     return q
