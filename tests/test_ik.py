@@ -124,7 +124,10 @@ def test_wrist_singularity_reports_family(name, q):
 
 
 def test_spherical_wrist_180_difference_family():
-    from robocalc.core.ik._common import rz3
+    from robocalc.core.transforms import rot3
+
+    def rz3(t):
+        return rot3("z", t)
 
     R = rz3(0.3) @ np.diag([-1.0, 1.0, -1.0]) @ rz3(0.1)
     sols = solve_spherical_wrist(R)

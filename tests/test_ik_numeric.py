@@ -10,7 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from robocalc.core.ik import solve_ik, solve_ik_report
-from robocalc.core.ik.numeric import _log_rot, solve_numeric
+from robocalc.core.axis_angle import rotation_vector
+from robocalc.core.ik.numeric import solve_numeric
 from robocalc.robots import load_robot
 from robocalc.errors import NoSolutionError
 
@@ -97,8 +98,8 @@ def test_auto_falls_back_to_numeric_for_rrr():
 
 
 def test_log_rot_near_pi():
-    from robocalc.core.ik._common import rz3
+    from robocalc.core.transforms import rot3
 
-    w = _log_rot(rz3(np.array([math.pi - 1e-9, 0.3, 1e-9])))
+    w = rotation_vector(rot3("z", np.array([math.pi - 1e-9, 0.3, 1e-9])))
     assert w[0, 2] == pytest.approx(math.pi - 1e-9, abs=1e-6) or w[0, 2] == pytest.approx(-(math.pi - 1e-9), abs=1e-6)
     assert w[1, 2] == pytest.approx(0.3) and w[2, 2] == pytest.approx(1e-9)

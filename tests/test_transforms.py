@@ -152,3 +152,71 @@ def test_matrix_from_axis_angle_is_vectorised():
     th = np.linspace(0, 1, 5)
     Rs = matrix_from_axis_angle([0, 0, 2], th)
     assert Rs.shape == (5, 3, 3) and np.allclose(Rs[3], tf.rot3("z", th[3]))
+
+
+# ---------------------------------------------------------------- one primitive, one place (issue 7)
+
+def test_rot3_is_vectorised_and_matches_the_scalar_form():
+    t = np.array([[0.3, -1.2], [2.0, np.pi]])
+    for axis in "xyzno":
+        R = tf.rot3(axis, t)
+        assert R.shape == (2, 2, 3, 3)
+        for idx in np.ndindex(2, 2):
+            np.testing.assert_array_equal(R[idx], tf.rot3(axis, float(t[idx])))
+    np.testing.assert_allclose(tf.rot3("y", 0.4), [[np.cos(0.4), 0, np.sin(0.4)], [0, 1, 0],
+                                                   [-np.sin(0.4), 0, np.cos(0.4)]], atol=1e-16)
+    from robocalc.core.euler import elementary
+
+    np.testing.assert_array_equal(elementary("x", t), tf.rot3("x", t))
+
+
+@given(st.lists(angles, min_size=3, max_size=3), st.lists(coords, min_size=3, max_size=3))
+def test_homogeneous_inverse_is_the_inverse(eul, p):
+    T = tf.trans(*p) @ tf.rot("z", eul[0]) @ tf.rot("y", eul[1]) @ tf.rot("x", eul[2])
+    Ti = tf.homogeneous_inverse(T)
+    np.testing.assert_allclose(Ti @ T, np.eye(4), atol=1e-11)
+    np.testing.assert_allclose(Ti, np.linalg.inv(T), atol=1e-11)
+    np.testing.assert_array_equal(tf.inverse_transform(T), Ti)
+    assert Ti[3].tolist() == [0, 0, 0, 1]
+
+
+def test_homogeneous_inverse_batched_and_rotations():
+    rng = np.random.default_rng(5)
+    T = np.array([tf.trans(*rng.normal(size=3)) @ tf.rot("x", a) @ tf.rot("z", 2 * a) for a in rng.normal(size=6)])
+    Ti = tf.homogeneous_inverse(T.reshape(2, 3, 4, 4))
+    assert Ti.shape == (2, 3, 4, 4)
+    np.testing.assert_allclose(Ti.reshape(6, 4, 4) @ T, np.broadcast_to(np.eye(4), (6, 4, 4)), atol=1e-12)
+    R = tf.rot3("z", 0.7)
+    np.testing.assert_array_equal(tf.homogeneous_inverse(R), R.T)
+    with pytest.raises(InputError):
+        tf.homogeneous_inverse(np.eye(2))
+
+
+def test_classify_rotation_is_the_rounded_policy():
+    R = tf.rot3("z", np.pi / 6)
+    assert tf.classify_rotation(R)[0] == "exact"
+    printed = np.round(R, 3)                         # the book's 0.866
+    kind, err, det = tf.classify_rotation(printed)
+    assert kind == "rounded" and 1e-9 < err <= tf.ROUNDED_ROTATION_TOL and det > 0
+    assert tf.classify_rotation(printed, exact_tol=1e-2)[0] == "exact"
+    assert tf.classify_rotation(np.round(R, 1))[0] == "invalid"       # 0.9, 0.5: too coarse
+    assert tf.classify_rotation(np.diag([1.0, 1.0, -1.0]))[0] == "invalid"   # a reflection
+
+
+def test_rotation_vector_agrees_with_axis_angle():
+    from robocalc.core.axis_angle import rotation_vector
+
+    rng = np.random.default_rng(8)
+    k = rng.normal(size=(200, 3))
+    k /= np.linalg.norm(k, axis=1, keepdims=True)
+    th = np.concatenate([rng.uniform(0, np.pi, 194), [0.0, 1e-12, 1e-7, np.pi / 2, np.pi - 1e-9, np.pi]])
+    R = np.array([tf.rot_axis3(ki, ti) for ki, ti in zip(k, th)])
+    w = rotation_vector(R)
+    assert w.shape == (200, 3)
+    for Ri, wi, ti in zip(R, w, th):
+        assert np.linalg.norm(wi) == pytest.approx(ti, abs=1e-12)
+        if ti > 1e-9:
+            s = axis_angle_from_matrix(Ri)[0].values
+            np.testing.assert_allclose(tf.rot_axis3(wi, np.linalg.norm(wi)), Ri, atol=1e-12)
+            assert np.allclose(wi, s[:3] * s[3], atol=1e-10) or np.allclose(wi, -s[:3] * s[3], atol=1e-10)
+    np.testing.assert_array_equal(rotation_vector(np.eye(3)), [0, 0, 0])

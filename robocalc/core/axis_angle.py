@@ -1,6 +1,8 @@
 """Rotation about an arbitrary axis k by θ and its inverse problem (§2.4.3, Example 2.6).
 
-A :class:`Solution` here has ``values = [kx, ky, kz, θ]`` (θ in radians).
+A :class:`Solution` here has ``values = [kx, ky, kz, θ]`` (θ in radians). The pieces of the
+inverse (skew part, angle, axis from the symmetric part) are batched over leading axes, and
+:func:`rotation_vector` (k·θ, the log map numeric IK descends on) is built from them.
 """
 
 from __future__ import annotations
@@ -20,29 +22,66 @@ def matrix_from_axis_angle(k, theta) -> np.ndarray:
 
 
 def skew_vector(R) -> np.ndarray:
-    """[r32 − r23, r13 − r31, r21 − r12] = 2 sin θ · k (2.62)."""
+    """[r32 − r23, r13 − r31, r21 − r12] = 2 sin θ · k (2.62); (..., 3, 3) -> (..., 3)."""
     R = np.asarray(R, dtype=float)
-    return np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]],
+                    axis=-1)
 
 
-def angle_from_trace(R) -> float:
-    """θ ∈ [0, π] from cos θ = (Trag R − 1)/2 and sin θ = |skew|/2 (2.60)–(2.61), atan2 for accuracy."""
+def _cos_sin(R) -> tuple[np.ndarray, np.ndarray]:
+    c = (np.trace(R, axis1=-2, axis2=-1) - 1.0) / 2.0
+    s = np.linalg.norm(skew_vector(R), axis=-1) / 2.0
+    return c, s
+
+
+def angle_from_trace(R):
+    """θ ∈ [0, π] from cos θ = (Trag R − 1)/2 and sin θ = |skew|/2 (2.60)–(2.61), atan2 for accuracy.
+
+    A float for one matrix, an array for (..., 3, 3).
+    """
+    c, s = _cos_sin(np.asarray(R, dtype=float))
+    th = np.arctan2(s, np.clip(c, -1.0, 1.0))
+    return float(th) if np.ndim(th) == 0 else th
+
+
+def _axis_from_symmetric(R, theta, hint=None) -> np.ndarray:
+    """k from k·kᵀ = ((R + Rᵀ)/2 − cos θ·I)/(1 − cos θ), good near θ = 180° where (2.62) fails.
+
+    Batched; ``hint`` (..., 3) picks the sign (k·hint ≥ 0) where it is given.
+    """
     R = np.asarray(R, dtype=float)
-    c = (np.trace(R) - 1.0) / 2.0
-    s = np.linalg.norm(skew_vector(R)) / 2.0
-    return float(np.arctan2(s, np.clip(c, -1.0, 1.0)))
-
-
-def _axis_from_symmetric(R, theta: float, hint=None) -> np.ndarray:
-    """k from k·kᵀ = ((R + Rᵀ)/2 − cos θ·I)/(1 − cos θ), good near θ = 180° where (2.62) fails."""
-    c = np.cos(theta)
-    B = ((R + R.T) / 2.0 - c * np.eye(3)) / (1.0 - c)
-    i = int(np.argmax(np.diag(B)))
-    k = B[:, i] / np.sqrt(max(B[i, i], 1e-300))
-    k = k / np.linalg.norm(k)
-    if hint is not None and np.dot(k, hint) < 0:
-        k = -k
+    c = np.asarray(np.cos(theta), dtype=float)[..., None, None]
+    B = ((R + np.swapaxes(R, -1, -2)) / 2.0 - c * np.eye(3)) / (1.0 - c)
+    diag = np.diagonal(B, axis1=-2, axis2=-1)
+    i = np.argmax(diag, axis=-1)[..., None]
+    col = np.take_along_axis(B, i[..., None], axis=-1)[..., 0]
+    k = col / np.sqrt(np.maximum(np.take_along_axis(diag, i, axis=-1), 1e-300))
+    k = k / np.linalg.norm(k, axis=-1, keepdims=True)
+    if hint is not None:
+        k = np.where((np.sum(k * hint, axis=-1) < 0)[..., None], -k, k)
     return k
+
+
+def rotation_vector(R) -> np.ndarray:
+    """k·θ with R = R(k, θ), θ ∈ [0, π] (2.60)–(2.63): the log map, batched (..., 3, 3) -> (..., 3).
+
+    Near θ = 0 it is skew/2 (θ/sin θ → 1); past 90° the axis comes from the symmetric part,
+    as in :func:`axis_angle_from_matrix`, so θ = 180° is exact.
+    """
+    R = np.asarray(R, dtype=float)
+    c, s = _cos_sin(R)
+    th = np.arctan2(s, np.clip(c, -1.0, 1.0))
+    v = skew_vector(R)
+    small = th < 1e-6
+    near_pi = c < 0
+    # θ/(2 sin θ), by its series where sin θ ≈ θ is tiny
+    fac = np.where(small, 0.5 + th * th / 12, th / (2 * np.where(small | near_pi, 1.0, s)))
+    out = v * fac[..., None]
+    if np.any(near_pi):
+        vv = v[near_pi]
+        hint = np.where((s[near_pi] > _EPS)[:, None], vv, 0.0)
+        out[near_pi] = _axis_from_symmetric(R[near_pi], th[near_pi], hint) * th[near_pi][:, None]
+    return out
 
 
 def axis_angle_from_matrix(R, tol: float = 1e-6, force: bool = False) -> list[Solution]:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from robocalc.core.solutions import Solution
+from robocalc.core.solutions import Solution, wrap_angle
 from robocalc.core.transforms import homogeneous, rot, rot3, trans
 from robocalc.errors import InputError, NoSolutionError
 
@@ -23,12 +23,6 @@ PARAMS: dict[str, tuple[tuple[str, bool], ...]] = {
 }
 
 _EPS = 1e-12
-
-
-def _wrap_2pi(x: float) -> float:
-    """x mod 2π in [0, 2π): the book writes the second branch as 243.4°, not −116.6°."""
-    y = float(np.mod(x, 2 * np.pi))
-    return 0.0 if abs(y - 2 * np.pi) < 1e-12 else y
 
 
 def _point(p) -> np.ndarray:
@@ -76,7 +70,7 @@ def cylindrical_inverse(p, allow_negative_r: bool = False) -> list[Solution]:
         return [Solution(np.array([0.0, 0.0, pz]), label="r = 0",
                          family="r = 0 (point on the z-axis): α is arbitrary", free=(1,))]
     alpha = float(np.arctan2(py, px))
-    alt = np.array([-r, _wrap_2pi(alpha + np.pi), pz])
+    alt = np.array([-r, wrap_angle(alpha + np.pi, positive=True), pz])
     sols = [Solution(np.array([r, alpha, pz]), label="r ≥ 0", meta={"rejected": alt,
             "atan2": (float(py), float(px))})]
     if allow_negative_r:
@@ -112,7 +106,7 @@ def spherical_inverse(p) -> list[Solution]:
     beta = float(np.arctan2(rho, pz))
     meta = {"atan2_gamma": (float(py), float(px)), "atan2_beta": (rho, float(pz))}
     return [Solution(np.array([r, beta, gamma]), label="β > 0", meta=meta),
-            Solution(np.array([r, -beta, _wrap_2pi(gamma + np.pi)]), label="β < 0, γ + 180°",
+            Solution(np.array([r, -beta, wrap_angle(gamma + np.pi, positive=True)]), label="β < 0, γ + 180°",
                      meta={"atan2_gamma": (-float(py), -float(px)), "atan2_beta": (-rho, float(pz))})]
 
 
@@ -163,7 +157,7 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
     sols: list[Solution] = []
     shoulders = [(t1, rho, "front")]
     if not on_axis:   # on the axis, 'back' is 'front' with θ1 + 180°, inside the family
-        shoulders.append((_wrap_pi(t1 + np.pi), -rho, "back"))
+        shoulders.append((wrap_angle(t1 + np.pi), -rho, "back"))
     for th1, rr, sh in shoulders:
         for sgn in ((1.0,) if straight else (1.0, -1.0)):
             # θ3 < 0 lifts the elbow above the shoulder–wrist line in front; mirrored behind
@@ -172,17 +166,12 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
                 el = "elbow stretched" if c3 > 0 else "elbow folded"
             th3 = float(np.arctan2(0.0, c3)) if straight else float(np.arctan2(sgn * s3, c3))
             th2 = float(np.arctan2(z, rr) - np.arctan2(a3 * np.sin(th3), a2 + a3 * np.cos(th3)))
-            vals = np.array([th1, _wrap_pi(th2), th3])
+            vals = np.array([th1, wrap_angle(th2), th3])
             if any(np.allclose(vals, s.values, atol=1e-9) for s in sols):
                 continue
             fam = "point on the z-axis: θ1 is arbitrary" if on_axis else None
             sols.append(Solution(vals, label=f"{sh}, {el}", family=fam, free=(0,) if on_axis else ()))
     return sols
-
-
-def _wrap_pi(x: float) -> float:
-    y = float(np.mod(x + np.pi, 2 * np.pi) - np.pi)
-    return np.pi if y <= -np.pi + 1e-15 else y
 
 
 # ---------------------------------------------------------------- dispatch

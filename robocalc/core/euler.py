@@ -30,6 +30,7 @@ from typing import NamedTuple
 import numpy as np
 
 from robocalc.core.solutions import Solution, wrap_angle
+from robocalc.core.transforms import rot3
 
 PROPER = ("zxz", "xyx", "yzy", "zyz", "xzx", "yxy")
 TAIT_BRYAN = ("xyz", "yzx", "zxy", "xzy", "zyx", "yxz")
@@ -70,17 +71,7 @@ def _parity(i: int, j: int) -> int:
 
 def elementary(axis: str, angle):
     """Rot(x|y|z, t) (2.168), right-handed and active; ``angle`` may be an array → (..., 3, 3)."""
-    t = np.asarray(angle, dtype=float)
-    c, s = np.cos(t), np.sin(t)
-    R = np.zeros(t.shape + (3, 3))
-    i = _IDX[axis]
-    j, k = (i + 1) % 3, (i + 2) % 3
-    R[..., i, i] = 1.0
-    R[..., j, j] = c
-    R[..., k, k] = c
-    R[..., k, j] = s
-    R[..., j, k] = -s
-    return R
+    return rot3(axis, angle)
 
 
 def angles_to_matrix(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarray:

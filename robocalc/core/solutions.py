@@ -39,7 +39,7 @@ def distinct(values, periodic=True, tol: float = 1e-9) -> list[int]:
         wrap = np.broadcast_to(np.asarray(periodic, dtype=bool), v.shape)
         for k in kept:
             d = v - np.asarray(values[k], dtype=float)
-            d = np.where(wrap, (d + np.pi) % (2 * np.pi) - np.pi, d)
+            d = np.where(wrap, wrap_angle(d), d)
             if np.all(np.abs(d) <= tol):
                 break
         else:
@@ -47,8 +47,21 @@ def distinct(values, periodic=True, tol: float = 1e-9) -> list[int]:
     return kept
 
 
-def wrap_angle(x):
-    """Wrap to (-π, π] (scalar or array)."""
-    y = np.mod(np.asarray(x, dtype=float) + np.pi, 2 * np.pi) - np.pi
-    y = np.where(y <= -np.pi + 1e-15, np.pi, y)
+_TWO_PI = 2 * np.pi
+
+
+def wrap_angle(x, *, positive: bool = False):
+    """Wrap to (−π, π] (scalar or array); ``positive``: to [0, 2π) (the book's 243.4°, not −116.6°).
+
+    An angle already in range comes back unchanged: fmod is exact, and so is the one ±2π
+    that follows (Sterbenz).
+    """
+    a = np.asarray(x, dtype=float)
+    if positive:
+        y = np.mod(a, _TWO_PI)
+        y = np.where(np.abs(y - _TWO_PI) < 1e-12, 0.0, y)
+    else:
+        y = np.fmod(a, _TWO_PI)
+        y = np.where(y > np.pi, y - _TWO_PI, np.where(y < -np.pi, y + _TWO_PI, y))
+        y = np.where(y <= -np.pi + 1e-15, np.pi, y)
     return float(y) if np.ndim(y) == 0 else y

@@ -21,6 +21,8 @@ FIXED_AXES = frozenset("xyz")
 #: The book prints 3-decimal matrices, whose rounding stays below 2.5e-3 (Ex. 2.20: 1.8e-3);
 #: 2-decimal ones (0.71) are off by more and need an explicit --force.
 ROUNDED_ROTATION_TOL = 5e-3
+#: ‖RᵀR − I‖_F below which a matrix is a rotation to working precision (no "rounded" note)
+EXACT_ROTATION_TOL = 1e-9
 
 
 def _axis_index(axis: str) -> int:
@@ -45,13 +47,18 @@ def trans(dx: float, dy: float, dz: float) -> np.ndarray:
     return homogeneous(p=(dx, dy, dz))
 
 
-def rot3(axis: str, theta: float) -> np.ndarray:
-    """R(x|y|z|n|o|a, θ), elementary rotation 3x3 (2.44)–(2.46)."""
+def rot3(axis: str, theta) -> np.ndarray:
+    """R(x|y|z|n|o|a, θ), elementary rotation 3x3 (2.44)–(2.46); θ an array gives (..., 3, 3)."""
     i = _axis_index(axis)
-    c, s = np.cos(theta), np.sin(theta)
+    t = np.asarray(theta, dtype=float)
+    c, s = np.cos(t), np.sin(t)
     j, k = (i + 1) % 3, (i + 2) % 3
-    R = np.eye(3)
-    R[j, j], R[j, k], R[k, j], R[k, k] = c, -s, s, c
+    R = np.zeros(t.shape + (3, 3))
+    R[..., i, i] = 1.0
+    R[..., j, j] = c
+    R[..., k, k] = c
+    R[..., k, j] = s
+    R[..., j, k] = -s
     return R
 
 
@@ -142,6 +149,18 @@ def rotation_error(R) -> tuple[float, float]:
     return float(np.linalg.norm(R.T @ R - np.eye(3))), float(np.linalg.det(R))
 
 
+def classify_rotation(R, exact_tol: float = EXACT_ROTATION_TOL) -> tuple[str, float, float]:
+    """The one policy for rotations typed with rounded entries (the book's 0.866): returns
+    (kind, ‖RᵀR − I‖_F, det R) with kind "exact" (err ≤ exact_tol, det > 0), "rounded"
+    (err ≤ ROUNDED_ROTATION_TOL, det > 0: used as printed, with a note) or "invalid"."""
+    err, det = rotation_error(R)
+    if det > 0 and err <= exact_tol:
+        return "exact", err, det
+    if det > 0 and err <= ROUNDED_ROTATION_TOL:
+        return "rounded", err, det
+    return "invalid", err, det
+
+
 def nearest_rotation(R) -> np.ndarray:
     """The rotation closest to R in the Frobenius norm (polar factor via SVD, det +1)."""
     U, _, Vt = np.linalg.svd(np.asarray(R, dtype=float))
@@ -189,15 +208,32 @@ def check_transform(T, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarr
     return out, warning
 
 
+def homogeneous_inverse(T) -> np.ndarray:
+    """T⁻¹ = [Rᵀ  −Rᵀp; 0 1], rows n, o, a and −p·n, −p·o, −p·a (2.83)–(2.84), (3.67); no check.
+
+    Batched over leading axes (..., 4, 4); a (..., 3, 3) rotation gives its transpose.
+    """
+    T = np.asarray(T, dtype=float)
+    if T.shape[-2:] == (3, 3):
+        return np.swapaxes(T, -1, -2).copy()
+    if T.shape[-2:] != (4, 4):
+        raise InputError(f"a homogeneous transform is 4x4, got {'x'.join(map(str, T.shape))}")
+    Rt = np.swapaxes(T[..., :3, :3], -1, -2)
+    out = np.zeros(T.shape)
+    out[..., :3, :3] = Rt
+    out[..., :3, 3] = -(Rt @ T[..., :3, 3:4])[..., 0]
+    out[..., 3, 3] = 1.0
+    return out
+
+
 def inverse_transform(T, tol: float = 1e-6, force: bool = False) -> np.ndarray:
-    """T⁻¹ = [Rᵀ  −Rᵀp; 0 1], i.e. rows n, o, a and −p·n, −p·o, −p·a (2.83)–(2.84)."""
+    """T⁻¹ (2.83)–(2.84) of a validated rotation or rigid transform (see homogeneous_inverse)."""
     T = np.asarray(T, dtype=float)
     if T.shape == (3, 3):
         check_rotation(T, tol, force)
-        return T.T.copy()
+        return homogeneous_inverse(T)
     check_transform(T, tol, force)
-    R, p = T[:3, :3], T[:3, 3]
-    return homogeneous(R.T, -R.T @ p)
+    return homogeneous_inverse(T)
 
 
 def apply(T, p, w: float = 1.0) -> np.ndarray:

@@ -9,15 +9,15 @@ the target by more than 1e-9 and removes duplicates. Targets: a 4x4 pose, or a p
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
 
 from robocalc.core.ik import numeric, paul6r, planar, puma, slide, spatial3r, stanford
-from robocalc.core.ik._common import FK_TOL, Cand, num
-from robocalc.core.solutions import Solution
+from robocalc.core.ik._common import FK_TOL, Cand, num, scale as _scale
+from robocalc.core.solutions import Solution, wrap_angle
+from robocalc.core.transforms import rot3
 from robocalc.errors import InputError, NoSolutionError
 
 # robot TOML `ik` name -> closed-form solver (robot, T, mode, trace, phi) -> list[Cand]
@@ -46,6 +46,9 @@ METHODS = ("auto", "analytic", "numeric")
 ROUNDED_FK_TOL = 5e-3
 # a redundant arm (more joints than the target has freedoms) shows this many points of its continuum
 REDUNDANT_SHOWN = 8
+# a target rotation closer than this to orthonormal is exact (check_transform's own tolerance);
+# up to ROUNDED_ROTATION_TOL it was typed with rounded entries
+_EXACT_TOL = 1e-6
 
 
 @dataclass
@@ -68,7 +71,7 @@ def solver_name(robot) -> str | None:
 
 def make_target(target, *, phi: float | None = None, force: bool = False):
     """(T 4x4, mode, notes) from a 4x4 pose or a point of 2 or 3 coordinates."""
-    from robocalc.core.transforms import ROUNDED_ROTATION_TOL, check_transform, rotation_error
+    from robocalc.core.transforms import check_transform, classify_rotation
 
     arr = np.asarray(target, dtype=float)
     notes: list[str] = []
@@ -77,8 +80,8 @@ def make_target(target, *, phi: float | None = None, force: bool = False):
     if arr.shape == (4, 4):
         if phi is not None:
             raise InputError("--phi goes with a point target (--xy), not with a 4x4 pose")
-        err, det = rotation_error(arr[:3, :3])
-        if 1e-6 < err <= ROUNDED_ROTATION_TOL and det > 0 and not force:
+        kind, err, _ = classify_rotation(arr[:3, :3], exact_tol=_EXACT_TOL)
+        if kind == "rounded" and not force:
             # a pose typed with the book's rounded entries (0.866): solve for the nearest rigid
             # pose, say so; the branches then reproduce it, not the rounded numbers
             T, _ = check_transform(arr, force=True)
@@ -97,8 +100,7 @@ def make_target(target, *, phi: float | None = None, force: bool = False):
         if phi is not None:
             if arr.size == 3:
                 raise InputError("--phi goes with a planar point (x, y)")
-            c, s = math.cos(phi), math.sin(phi)
-            T[:2, :2] = [[c, -s], [s, c]]
+            T[:3, :3] = rot3("z", phi)
             return T, "xyphi", notes
         return T, ("xy" if arr.size == 2 else "xyz"), notes
     raise InputError(f"an IK target is a 4x4 transform or a point (x, y[, z]), got shape {arr.shape}")
@@ -112,7 +114,7 @@ def residual(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
     r = np.max(np.abs(Tq[..., :k, 3] - Tt[..., :k, 3]), axis=-1)
     if mode == "xyphi":
         dphi = np.arctan2(Tq[..., 1, 0], Tq[..., 0, 0]) - np.arctan2(Tt[..., 1, 0], Tt[..., 0, 0])
-        r = np.maximum(r, np.abs((dphi + np.pi) % (2 * np.pi) - np.pi))
+        r = np.maximum(r, np.abs(wrap_angle(dphi)))
     return r
 
 
@@ -137,20 +139,14 @@ def _joint_values(robot, dh: np.ndarray) -> np.ndarray:
     return dh - np.where(rev, tab[:, 0], tab[:, 1])
 
 
-def _scale(robot) -> float:
-    tab = robot.numeric_table()
-    return float(max(1.0, np.sum(np.abs(tab[:, 1])) + np.sum(np.abs(tab[:, 2]))))
-
-
 def _rounded(target) -> bool:
     """Is the target a pose typed with rounded entries (the book's 0.866)? See make_target."""
-    from robocalc.core.transforms import ROUNDED_ROTATION_TOL, rotation_error
+    from robocalc.core.transforms import classify_rotation
 
     arr = np.asarray(target, dtype=float)
     if arr.shape not in ((4, 4), (3, 4)) or not np.all(np.isfinite(arr)):
         return False
-    err, det = rotation_error(arr[:3, :3])
-    return bool(1e-6 < err <= ROUNDED_ROTATION_TOL and det > 0)
+    return classify_rotation(arr[:3, :3], exact_tol=_EXACT_TOL)[0] == "rounded"
 
 
 _ROUNDED_NOTE = ("the target's entries are rounded and this arm cannot reproduce them exactly: "
@@ -371,7 +367,7 @@ def solve_ik_batch(robot, T: np.ndarray, *, verify: bool = True) -> IKBatch:
     N, B, n = Qdh.shape
     Q = _joint_values(robot, Qdh.reshape(-1, n)).reshape(N, B, n)
     rev = np.array([j.revolute for j in robot.joints])
-    Q = np.where(rev, (Q + np.pi) % (2 * np.pi) - np.pi, Q)
+    Q = np.where(rev, wrap_angle(Q), Q)
     valid = ok.copy()
     for i, j in enumerate(robot.joints):
         if j.limits is not None:

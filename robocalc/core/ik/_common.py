@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from robocalc.core.transforms import rot3
 from robocalc.errors import InputError
 
 # A branch is kept only if FK reproduces the target this closely (max |ΔT| entry).
@@ -48,25 +49,11 @@ def num(x: float) -> str:
     return "0" if s == "-0" else s
 
 
-def rz3(theta) -> np.ndarray:
-    """Rot(z, θ) as (..., 3, 3)."""
-    theta = np.asarray(theta, dtype=float)
-    c, s = np.cos(theta), np.sin(theta)
-    R = np.zeros(theta.shape + (3, 3))
-    R[..., 0, 0], R[..., 0, 1], R[..., 1, 0], R[..., 1, 1], R[..., 2, 2] = c, -s, s, c, 1.0
-    return R
-
-
-def rx3(alpha: float) -> np.ndarray:
-    c, s = math.cos(alpha), math.sin(alpha)
-    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
-
-
 def chain_rot(thetas, alphas) -> np.ndarray:
     """Rotation part of A_1…A_k: Π Rot(z,θ_i)·Rot(x,α_i), batched over θ's leading axes."""
     R = None
     for th, al in zip(thetas, alphas):
-        M = rz3(th) @ rx3(al)
+        M = rot3("z", th) @ rot3("x", al)
         R = M if R is None else R @ M
     return R
 
@@ -129,6 +116,12 @@ def reach_message(dist: float, lo: float, hi: float, what: str = "target") -> st
 
 def table(robot) -> np.ndarray:
     return robot.numeric_table()
+
+
+def scale(robot) -> float:
+    """The arm's length scale Σ|d| + Σ|a| (at least 1): tolerances and seed ranges grow with it."""
+    tab = robot.numeric_table()
+    return float(max(1.0, np.sum(np.abs(tab[:, 1])) + np.sum(np.abs(tab[:, 2]))))
 
 
 def expect(robot, solver: str, types: str, alphas_deg: list[float | None],

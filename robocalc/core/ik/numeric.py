@@ -13,33 +13,12 @@ import math
 import numpy as np
 
 from robocalc.core import solutions
+from robocalc.core.axis_angle import rotation_vector
+from robocalc.core.ik._common import scale as _scale
 from robocalc.core.jacobian import fk_jacobian
 from robocalc.errors import NoSolutionError
 
 RES_TOL = 1e-10      # position and orientation residual a start must reach
-
-
-def _log_rot(R: np.ndarray) -> np.ndarray:
-    """Rotation vector ω with exp([ω]) = R, batched (…, 3, 3); robust near 0 and 180°."""
-    tr = np.trace(R, axis1=-2, axis2=-1)
-    c = np.clip((tr - 1) / 2, -1.0, 1.0)
-    th = np.arccos(c)
-    v = np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
-                  R[..., 1, 0] - R[..., 0, 1]], axis=-1)
-    s = np.sin(th)
-    small = th < 1e-6
-    near_pi = th > np.pi - 1e-4
-    fac = np.where(small, 0.5 + th * th / 12, th / (2 * np.where(small | near_pi, 1.0, s)))
-    out = v * fac[..., None]
-    if np.any(near_pi):
-        # axis from the diagonal of (R + I)/2 = k kᵀ, sign from the antisymmetric part
-        B = (R[near_pi] + np.eye(3)) / 2
-        i = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
-        k = B[np.arange(len(i)), :, i] / np.sqrt(np.maximum(B[np.arange(len(i)), i, i], 1e-300))[:, None]
-        vv = v[near_pi]
-        sign = np.where(np.sum(k * vv, axis=-1) < 0, -1.0, 1.0)
-        out[near_pi] = k * (sign * th[near_pi])[:, None]
-    return out
 
 
 def _error(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
@@ -48,7 +27,7 @@ def _error(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
         return ep
     if mode == "xy":
         return ep[..., :2]
-    eo = _log_rot(Tt[..., :3, :3] @ np.swapaxes(Tq[..., :3, :3], -1, -2))
+    eo = rotation_vector(Tt[..., :3, :3] @ np.swapaxes(Tq[..., :3, :3], -1, -2))
     if mode == "xyphi":
         return np.concatenate([ep[..., :2], eo[..., 2:3]], axis=-1)
     return np.concatenate([ep, eo], axis=-1)
@@ -61,11 +40,6 @@ def _limits(robot):
         if j.limits is not None:
             lo[i], hi[i] = j.limits
     return lo, hi
-
-
-def _scale(robot) -> float:
-    tab = robot.numeric_table()
-    return float(max(1.0, np.sum(np.abs(tab[:, 1])) + np.sum(np.abs(tab[:, 2]))))
 
 
 def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
@@ -152,9 +126,7 @@ def fit_limits(robot, q: np.ndarray) -> np.ndarray | None:
     q = np.array(q, dtype=float)
     for i, j in enumerate(robot.joints):
         if j.revolute:
-            q[i] = math.remainder(q[i], 2 * math.pi)
-            if q[i] <= -math.pi + 1e-15:
-                q[i] = math.pi
+            q[i] = solutions.wrap_angle(q[i])
         if j.limits is not None:
             lo, hi = j.limits
             if j.revolute:

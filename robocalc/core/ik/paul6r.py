@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from robocalc.core.ik._common import Cand, clip_domain, elbow_up, elbow_word, expect, num
+from robocalc.core.solutions import wrap_angle
 from robocalc.errors import NoSolutionError
 
 SING = 1e-10
@@ -94,7 +95,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         trace.append(("θ1 = atan2(p_y, p_x), θ1 + 180° (from p_x·S1 − p_y·C1 = 0)", "angles", t1, ["θ1", "θ1 + 180°"]))
         t234 = Q[0, [0, 2, 4, 6], 1] + Q[0, [0, 2, 4, 6], 2] + Q[0, [0, 2, 4, 6], 3]
         trace.append(("θ234 = atan2(a_z, C1·a_x + S1·a_y), + 180° (2.230) for each θ1",
-                      "angles", (t234 + np.pi) % (2 * np.pi) - np.pi, ["front", "front + 180°", "back", "back + 180°"]))
+                      "angles", wrap_angle(t234), ["front", "front + 180°", "back", "back + 180°"]))
         C1, S1 = np.cos(t1), np.sin(t1)
         c3 = []
         for i in range(2):
@@ -107,21 +108,18 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
                       np.array(c3)))
         names = ["front", "front + 180°", "back", "back + 180°"]
 
-        def wrap(v):
-            return (np.asarray(v) + np.pi) % (2 * np.pi) - np.pi
-
         trace.append(("θ5 = atan2(S5, C5), S5 = C234(C1·a_x + S1·a_y) + S234·a_z, C5 = S1·a_x − C1·a_y (2.233)",
-                      "angles", wrap(Q[0, [0, 2, 4, 6], 4]), names))
+                      "angles", wrap_angle(Q[0, [0, 2, 4, 6], 4]), names))
         trace.append(("θ6 = atan2(−S234(C1·n_x + S1·n_y) + C234·n_z, −S234(C1·o_x + S1·o_y) + C234·o_z) (2.235)",
-                      "angles", wrap(Q[0, [0, 2, 4, 6], 5]), names))
+                      "angles", wrap_angle(Q[0, [0, 2, 4, 6], 5]), names))
         reach = [k for k in range(8) if ok[0, k]]
         if reach:
             labs = [f"{names[k // 2]}, {'+' if k % 2 == 0 else '−'}acos" for k in reach]
-            trace.append(("θ3 = ±acos C3 (2.228)", "angles", wrap(Q[0, reach, 2]), labs))
+            trace.append(("θ3 = ±acos C3 (2.228)", "angles", wrap_angle(Q[0, reach, 2]), labs))
             trace.append(("θ2 = atan2((C3·a3 + a2)(p_z − S234·a4) − S3·a3(p_x·C1 + p_y·S1 − C234·a4), "
                           "(C3·a3 + a2)(p_x·C1 + p_y·S1 − C234·a4) + S3·a3(p_z − S234·a4)) (2.231)",
-                          "angles", wrap(Q[0, reach, 1]), labs))
-            trace.append(("θ4 = θ234 − θ2 − θ3 (2.232)", "angles", wrap(Q[0, reach, 3]), labs))
+                          "angles", wrap_angle(Q[0, reach, 1]), labs))
+            trace.append(("θ4 = θ234 − θ2 − θ3 (2.232)", "angles", wrap_angle(Q[0, reach, 3]), labs))
     if not ok.any():
         raise NoSolutionError("target is out of reach: |C3| > 1 in (2.228) for every θ1 and θ234 "
                               f"(reach a2 + a3 + a4 = {num(a2 + a3 + a4)})")

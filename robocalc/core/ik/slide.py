@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import Cand, expect, num, rx3, rz3
+from robocalc.core.ik._common import Cand, chain_rot, expect, num
+from robocalc.core.transforms import rot3
 from robocalc.errors import InputError, NoSolutionError
 
 
@@ -45,9 +46,7 @@ def _rot_slide(c: np.ndarray, w: np.ndarray, x: float, y: float, z: float | None
 def _theta_from_orientation(robot, T: np.ndarray) -> float:
     """θ1 (D-H) from R = Rot(z,θ1)·R0, R0 the orientation at θ1 = 0 (the slides do not turn)."""
     tab = robot.numeric_table()
-    R0 = np.eye(3)
-    for i, j in enumerate(robot.joints):
-        R0 = R0 @ rz3(0.0 if i == 0 else tab[i, 0]) @ rx3(tab[i, 3])
+    R0 = chain_rot([0.0, *tab[1:, 0]], tab[:, 3])
     M = T[:3, :3] @ R0.T
     return math.atan2(M[1, 0], M[0, 0])
 
@@ -56,9 +55,9 @@ def solve_rp(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
              phi: float | None = None) -> list[Cand]:
     """Example 2.26: θ = atan2(y, x), d = √(x² + y²) (2.205)–(2.206), and (θ + 180°, −d)."""
     tab = expect(robot, "planar_rp", "RP", [None, None])
-    c = np.array([tab[0, 2], 0.0, tab[0, 1]]) + rx3(tab[0, 3]) @ (
-        rz3(tab[1, 0]) @ np.array([tab[1, 2], 0.0, 0.0]))
-    w = rx3(tab[0, 3]) @ np.array([0.0, 0.0, 1.0])
+    c = np.array([tab[0, 2], 0.0, tab[0, 1]]) + rot3("x", tab[0, 3]) @ (
+        rot3("z", tab[1, 0]) @ np.array([tab[1, 2], 0.0, 0.0]))
+    w = rot3("x", tab[0, 3]) @ np.array([0.0, 0.0, 1.0])
     x, y = float(T[0, 3]), float(T[1, 3])
     if trace is not None:
         trace.append(("d = √(x² + y²) (2.206)", "scalar", math.hypot(x, y)))
@@ -85,11 +84,11 @@ def solve_cylindrical(robot, T: np.ndarray, mode: str = "pose", trace: list | No
     tab = expect(robot, "cylindrical", "RPP", [None, None, None])
     if mode in ("xy", "xyphi"):
         raise InputError("a cylindrical-arm target needs a height: give a 4x4 pose or --xyz")
-    R1 = rx3(tab[0, 3])
-    c = np.array([tab[0, 2], 0.0, tab[0, 1]]) + R1 @ rz3(tab[1, 0]) @ np.array([tab[1, 2], 0, 0])
+    R1 = rot3("x", tab[0, 3])
+    c = np.array([tab[0, 2], 0.0, tab[0, 1]]) + R1 @ rot3("z", tab[1, 0]) @ np.array([tab[1, 2], 0, 0])
     w2 = R1 @ np.array([0.0, 0.0, 1.0])
-    R2 = R1 @ rz3(tab[1, 0]) @ rx3(tab[1, 3])
-    c = c + R2 @ rz3(tab[2, 0]) @ np.array([tab[2, 2], 0.0, 0.0])
+    R2 = R1 @ rot3("z", tab[1, 0]) @ rot3("x", tab[1, 3])
+    c = c + R2 @ rot3("z", tab[2, 0]) @ np.array([tab[2, 2], 0.0, 0.0])
     w3 = R2 @ np.array([0.0, 0.0, 1.0])
     if abs(w3[2]) > 1e-12 or np.hypot(*w2[:2]) > 1e-12:
         raise InputError("the analytic solver cylindrical needs a vertical then a horizontal slide; "

@@ -11,8 +11,9 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import FK_TOL, chain_rot, deg, rx3, zyz_branches
+from robocalc.core.ik._common import FK_TOL, chain_rot, deg, zyz_branches
 from robocalc.core.solutions import Solution, wrap_angle
+from robocalc.core.transforms import rot3
 from robocalc.errors import InputError
 
 
@@ -33,7 +34,7 @@ def decoupled_wrist(T: np.ndarray, th123: list[np.ndarray], tab: np.ndarray, s: 
     ``th123`` are the D-H θ of joints 1–3 (N, B) (a P joint's constant θ broadcast).
     """
     R03 = chain_rot(th123, tab[:3, 3])                                  # (N, B, 3, 3)
-    R06 = T[:, None, :3, :3] @ rx3(-tab[5, 3])
+    R06 = T[:, None, :3, :3] @ rot3("x", -tab[5, 3])
     R36 = np.swapaxes(R03, -1, -2) @ R06
     a, b, c, code = zyz_branches(R36)
     return a, s * b, c, code, R36
@@ -61,14 +62,10 @@ def solve_spherical_wrist(R, sign: float = 1.0) -> list[Solution]:
     out = []
     for k, lab in ((0, "S5 > 0"), (1, "S5 < 0")):
         v = np.array([wrap_angle(a[0, k]), wrap_angle(sign * b[0, k]), wrap_angle(c[0, k])])
-        Rk = chain_rot([v[0]], [0.0]) @ _ry(sign * v[1]) @ chain_rot([v[2]], [0.0])
+        Rk = rot3("z", v[0]) @ rot3("y", sign * v[1]) @ rot3("z", v[2])
         res = float(np.max(np.abs(Rk - R)))
         if res <= FK_TOL * 10:
             out.append(Solution(v, lab if sign > 0 else ("θ5 < 0" if k == 0 else "θ5 > 0"),
                                 meta={"residual": res}))
     return out
 
-
-def _ry(t: float) -> np.ndarray:
-    c, s = math.cos(t), math.sin(t)
-    return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
