@@ -7,6 +7,7 @@ from typing import Sequence
 
 import numpy as np
 
+from robocalc.core.transforms import rotation_error
 from robocalc.errors import InputError, InvalidValueError, NoSolutionError, SingularError
 
 
@@ -207,7 +208,7 @@ def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False,
     out: list[Completion] = []
     known = ~np.isnan(R0)
     for R in done:
-        err = np.linalg.norm(R.T @ R - np.eye(3))
+        err, _ = rotation_error(R)
         if err > max(tol, 1e-9) * 10 or np.max(np.abs(R[known] - R0[known]), initial=0) > tol * 10:
             continue
         if any(np.allclose(R, c.matrix[:3, :3], atol=10 * tol if rounded else 1e-9) for c in out):
