@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from robocalc.core.ik import SOLVERS, solve_ik, solve_ik_batch, solve_ik_report
 from robocalc.core.ik.wrist import solve_spherical_wrist
-from robocalc.core.robot import list_robots, load_robot
+from robocalc.robots import list_robots, load_robot
 from robocalc.errors import InputError, NoSolutionError, NotARotationError
 
 D = np.radians
@@ -124,7 +124,10 @@ def test_wrist_singularity_reports_family(name, q):
 
 
 def test_spherical_wrist_180_difference_family():
-    from robocalc.core.ik._common import rz3
+    from robocalc.core.transforms import rot3
+
+    def rz3(t):
+        return rot3("z", t)
 
     R = rz3(0.3) @ np.diag([-1.0, 1.0, -1.0]) @ rz3(0.1)
     sols = solve_spherical_wrist(R)

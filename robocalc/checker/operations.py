@@ -64,7 +64,7 @@ def op(name: str, *, solutions: bool = False, **params: str):
 
 @_unwrap
 def _robot(v: Any):
-    from robocalc.core import robot as core_robot
+    from robocalc import robots as core_robot
 
     if isinstance(v, str):
         return core_robot.load_robot(v)

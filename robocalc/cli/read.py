@@ -431,7 +431,7 @@ def read_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict
     """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}.
 
     A name in ``angles`` (an α written as a name) is read as an angle: ``90``, ``pi/2``, ``90deg``
-    (``--rad`` for bare radians) and kept in degrees, as robot files write angles.
+    (``--rad`` for bare radians), kept in radians like every angle of the Robot.
     """
     out: dict[str, float] = {}
     for item in items or []:
@@ -445,7 +445,7 @@ def read_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict
             if not name.isidentifier():
                 raise InputError(f"--param: {name!r} is not a length name")
             if name in angles:
-                out[name] = math.degrees(float(parsing().parse_angle(text, rad=options.current.rad)))
+                out[name] = float(parsing().parse_angle(text, rad=options.current.rad))
             else:
                 out[name] = float(parsing().parse_scalar(text))
     return out
@@ -454,7 +454,7 @@ def read_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict
 def read_robot(name: str | None, dh: str | None, convention: str | None, params: list[str] | None):
     """The robot argument of fk and ik: a shipped robot or a .toml file, or an inline --dh table;
     --param gives its symbolic lengths values."""
-    from robocalc.core.robot import load_robot, robot_from_table
+    from robocalc.robots import load_robot, robot_from_table
 
     if dh is not None:
         text = parsing().read_input(dh)

@@ -130,8 +130,9 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
         # is no branch angle by angle (another member of a gimbal-lock family)
         for i in range(len(s)):
             # the two triples of one rotation are ~180° apart: within 1° of each other is a repeat
+            # (1e-9 of slack: 29.5° − 30.5° in radians is a hair over 1°, and must not depend on the last bit)
             dup[i] = any(not dup[k] and np.shape(s[k]) == np.shape(s[i]) and
-                         float(np.max(np.abs(wrap_angle(np.asarray(s[i]) - np.asarray(s[k]))))) <= math.radians(1.0)
+                         float(np.max(np.abs(wrap_angle(np.asarray(s[i]) - np.asarray(s[k]))))) <= math.radians(1.0) + 1e-9
                          for k in range(i))
             same = [adj[i][j] and cmp_joints(s[i], tj, sub[i]).ok for j, tj in enumerate(t)]
             adj[i] = [False] * len(t) if dup[i] else (same if any(same) else adj[i])

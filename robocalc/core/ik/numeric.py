@@ -2,8 +2,8 @@
 
 Used where no closed form exists (the book, §2.9: "numerical methods are used"). Several
 seeded starts run together (vectorised); every converged start is wrapped, fitted into the
-joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz) comes
-from the same pass over the link matrices A_i as the pose (standard or modified D-H, base, tool).
+joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz,
+:mod:`robocalc.core.jacobian`) comes from the same pass over the link matrices A_i as the pose.
 """
 
 from __future__ import annotations
@@ -13,32 +13,12 @@ import math
 import numpy as np
 
 from robocalc.core import solutions
+from robocalc.core.axis_angle import rotation_vector
+from robocalc.core.ik._common import scale as _scale
+from robocalc.core.jacobian import fk_jacobian
 from robocalc.errors import NoSolutionError
 
 RES_TOL = 1e-10      # position and orientation residual a start must reach
-
-
-def _log_rot(R: np.ndarray) -> np.ndarray:
-    """Rotation vector ω with exp([ω]) = R, batched (…, 3, 3); robust near 0 and 180°."""
-    tr = np.trace(R, axis1=-2, axis2=-1)
-    c = np.clip((tr - 1) / 2, -1.0, 1.0)
-    th = np.arccos(c)
-    v = np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
-                  R[..., 1, 0] - R[..., 0, 1]], axis=-1)
-    s = np.sin(th)
-    small = th < 1e-6
-    near_pi = th > np.pi - 1e-4
-    fac = np.where(small, 0.5 + th * th / 12, th / (2 * np.where(small | near_pi, 1.0, s)))
-    out = v * fac[..., None]
-    if np.any(near_pi):
-        # axis from the diagonal of (R + I)/2 = k kᵀ, sign from the antisymmetric part
-        B = (R[near_pi] + np.eye(3)) / 2
-        i = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
-        k = B[np.arange(len(i)), :, i] / np.sqrt(np.maximum(B[np.arange(len(i)), i, i], 1e-300))[:, None]
-        vv = v[near_pi]
-        sign = np.where(np.sum(k * vv, axis=-1) < 0, -1.0, 1.0)
-        out[near_pi] = k * (sign * th[near_pi])[:, None]
-    return out
 
 
 def _error(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
@@ -47,7 +27,7 @@ def _error(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
         return ep
     if mode == "xy":
         return ep[..., :2]
-    eo = _log_rot(Tt[..., :3, :3] @ np.swapaxes(Tq[..., :3, :3], -1, -2))
+    eo = rotation_vector(Tt[..., :3, :3] @ np.swapaxes(Tq[..., :3, :3], -1, -2))
     if mode == "xyphi":
         return np.concatenate([ep[..., :2], eo[..., 2:3]], axis=-1)
     return np.concatenate([ep, eo], axis=-1)
@@ -62,11 +42,6 @@ def _limits(robot):
     return lo, hi
 
 
-def _scale(robot) -> float:
-    tab = robot.numeric_table()
-    return float(max(1.0, np.sum(np.abs(tab[:, 1])) + np.sum(np.abs(tab[:, 2]))))
-
-
 def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
     """Start configurations: q0 (or the limits' middle / zero) and ``count − 1`` uniform draws."""
     rng = np.random.default_rng(rng_seed)
@@ -78,37 +53,6 @@ def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
     first = np.asarray(q0, dtype=float) if q0 is not None else np.clip(np.zeros(robot.n), a, b)
     rest = a + (b - a) * rng.random((max(count - 1, 0), robot.n))
     return np.vstack([first[None], rest])
-
-
-def _frames(robot, q: np.ndarray):
-    """End pose (S, 4, 4) and the geometric Jacobian (S, 6, n) from one pass over the A_i."""
-    mats = robot.link_transforms(q)
-    S = q.shape[0]
-    F = np.broadcast_to(robot.base if robot.base is not None else np.eye(4), (S, 4, 4))
-    axes, origins = [], []
-    std = robot.convention == "standard"
-    for A in mats:
-        if std:                              # joint i turns about z_(i-1) (2.189)
-            axes.append(F[:, :3, 2])
-            origins.append(F[:, :3, 3])
-        F = F @ A
-        if not std:                          # modified D-H: about z_i
-            axes.append(F[:, :3, 2])
-            origins.append(F[:, :3, 3])
-    Te = F @ robot.tool if robot.tool is not None else F
-    pe = Te[:, :3, 3]
-    J = np.zeros((S, 6, robot.n))
-    for i, j in enumerate(robot.joints):
-        z = axes[i]
-        if j.revolute:
-            r = pe - origins[i]
-            J[:, 0, i] = z[:, 1] * r[:, 2] - z[:, 2] * r[:, 1]
-            J[:, 1, i] = z[:, 2] * r[:, 0] - z[:, 0] * r[:, 2]
-            J[:, 2, i] = z[:, 0] * r[:, 1] - z[:, 1] * r[:, 0]
-            J[:, 3:, i] = z
-        else:
-            J[:, :3, i] = z
-    return Te, J
 
 
 _ROWS = {"pose": [0, 1, 2, 3, 4, 5], "xyz": [0, 1, 2], "xy": [0, 1], "xyphi": [0, 1, 5]}
@@ -127,7 +71,7 @@ def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int =
     q = np.clip(np.array(q, dtype=float), lo, hi)
     S, n = q.shape
     lam = np.full(S, 1e-3)
-    Tq, J = _frames(robot, q)
+    Tq, J = fk_jacobian(robot, q)
     J = J[:, rows]
     e = _error(Tq, Tt, mode)
     cost = np.sum(e * e, axis=-1)
@@ -152,7 +96,7 @@ def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int =
         except np.linalg.LinAlgError:
             dq = (np.linalg.pinv(A2) @ g[..., None])[..., 0]
         qn = np.clip(q[idx] + dq, lo, hi)
-        Tn, Jn = _frames(robot, qn)
+        Tn, Jn = fk_jacobian(robot, qn)
         en = _error(Tn, Tt, mode)
         cn = np.sum(en * en, axis=-1)
         better = cn < cost[idx]
@@ -182,9 +126,7 @@ def fit_limits(robot, q: np.ndarray) -> np.ndarray | None:
     q = np.array(q, dtype=float)
     for i, j in enumerate(robot.joints):
         if j.revolute:
-            q[i] = math.remainder(q[i], 2 * math.pi)
-            if q[i] <= -math.pi + 1e-15:
-                q[i] = math.pi
+            q[i] = solutions.wrap_angle(q[i])
         if j.limits is not None:
             lo, hi = j.limits
             if j.revolute:
@@ -213,7 +155,7 @@ def free_joints(robot, q: np.ndarray, mode: str) -> list[int]:
     """
     if mode not in ("xy", "xyz"):
         return []
-    _, J = _frames(robot, np.asarray(q, dtype=float)[None])
+    _, J = fk_jacobian(robot, np.asarray(q, dtype=float)[None])
     tol = 1e-9 * _scale(robot)
     return [i for i, j in enumerate(robot.joints)
             if j.revolute and float(np.linalg.norm(J[0, :3, i])) < tol]
@@ -229,7 +171,7 @@ def _rest_free(robot, T: np.ndarray, q: np.ndarray, mode: str, tol: float) -> np
     q2 = np.array(q, dtype=float)
     for i in free:
         q2[i] = min(max(0.0, lo[i]), hi[i])
-    Tq, _ = _frames(robot, q2[None])
+    Tq, _ = fk_jacobian(robot, q2[None])
     if np.linalg.norm(_error(Tq, T, mode)[0]) <= tol:
         return q2
     return q
