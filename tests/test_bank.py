@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robocalc.checker import operations
+from robocalc.checker import values
+from robocalc.checker.ops import robots as robot_ops
 from robocalc.checker.kinds import KINDS
 from robocalc.checker.bank import (compute_accepted, compute_alternatives,
                                    compute_part_key, exercise_from_dict, load_bank, validate_exercise)
@@ -71,7 +72,7 @@ def ang_close(a, b, tol_deg):
 
 
 def given_matrix(ex, name):
-    return operations._matrix(ex.given[name])
+    return values.matrix(ex.given[name])
 
 
 # ---------------------------------------------------------------- loading and schema
@@ -338,7 +339,7 @@ def test_tait_bryan_pose_of_2_20_reproduces_T(bank):
 @pytest.mark.parametrize("eid,pid,T_name", [("example-2.16", "b", None), ("ex-2.2", "b", "T"), ("ex-2.3", "b", "T")])
 def test_spherical_branches_reach_the_point(bank, eid, pid, T_name):
     ex = bank[eid]
-    p = operations._vector(ex.given["P"]) if T_name is None else given_matrix(ex, T_name)[:3, 3]
+    p = values.vector(ex.given["P"]) if T_name is None else given_matrix(ex, T_name)[:3, 3]
     r = float(np.linalg.norm(p))
     for beta, gamma in bank.key(eid)[pid]:
         q = r * np.array([math.sin(beta) * math.cos(gamma), math.sin(beta) * math.sin(gamma), math.cos(beta)])
@@ -349,7 +350,7 @@ def test_spherical_branches_reach_the_point(bank, eid, pid, T_name):
 
 
 def test_frame_completions_of_2_3(bank):
-    F = operations._unknown_matrix(bank["example-2.3"].given["F"])
+    F = values.unknown_matrix(bank["example-2.3"].given["F"])
     known = ~np.isnan(F)
     sols = bank.key("example-2.3")["a"]
     for T in sols:
@@ -386,12 +387,12 @@ def test_quaternion_of_2_21(bank):
 ])
 def test_every_ik_branch_reproduces_the_target(bank, eid, pid, target):
     ex = bank[eid]
-    robot = operations._robot(ex.given["robot"])
+    robot = robot_ops.read_robot(ex.given["robot"])
     from robocalc.checker.bank import _resolve_ref
 
     val = _resolve_ref(f"${target}", ex, None, None, ())
     val = getattr(val, "value", val)
-    tgt = operations._matrix(val) if not isinstance(val, np.ndarray) else val
+    tgt = values.matrix(val) if not isinstance(val, np.ndarray) else val
     branches = bank.key(eid)[pid]
     branches = branches if isinstance(branches, list) else [branches]
     for q in branches:
@@ -402,7 +403,7 @@ def test_every_ik_branch_reproduces_the_target(bank, eid, pid, target):
             t = np.ravel(tgt)
             assert np.allclose(T[: t.size, 3], t, atol=1e-9)
     if "q_instance" in ex.given:          # the instance itself is one of the branches
-        q0 = operations._joint_values(robot, ex.given["q_instance"])
+        q0 = robot_ops.joint_values(robot, ex.given["q_instance"])
         rev = np.array([j.revolute for j in robot.joints])
         assert any(ang_close(q[rev], q0[rev], 1e-6) and np.allclose(q[~rev], q0[~rev]) for q in branches)
     for q in branches:
@@ -437,7 +438,7 @@ def test_symbolic_keys_agree_with_numeric_products(bank, eid, pid, build):
             env = {"phi": phi, "theta": theta, "psi": psi}
             want = moving("zxz", (phi, theta, psi))
         else:
-            robot = operations._robot(ex.given["robot"])
+            robot = robot_ops.read_robot(ex.given["robot"])
             names = {n: float(rng.uniform(0.3, 1.5)) for n in robot.symbols()}
             robot = robot.with_params(**names)
             q = rng.uniform(-math.pi, math.pi, robot.n)

@@ -1,7 +1,7 @@
 """The exercise bank: exercise definitions (``robocalc/data/exercises/*.toml``, data only) and their keys.
 
 Format: ``docs/exercise-format.md``. Keys are computed by calling named operations
-(:mod:`robocalc.checker.operations`), which call the core; nothing in an exercise file is
+(:mod:`robocalc.checker.ops`), which call the core; nothing in an exercise file is
 evaluated except through the safe parser (``robocalc.parsing``).
 
 API used by the grading engine::
@@ -255,14 +255,14 @@ class Bank(Mapping):
     def branch_labels(self, eid: str, part_id: str) -> list[str] | None:
         """The core's own labels of a solution-set part's branches (None when the key's
         operation does not return labelled branches)."""
-        from robocalc.checker import operations
+        from robocalc.checker import ops
 
         ex = self._ex[self.resolve(eid)]
         spec = ex.part(part_id).key_spec
         if "op" not in spec:
             return None
         args = _resolve_ref(spec.get("args", {}), ex, None, {}, (part_id,))
-        return operations.branch_labels(spec["op"], args)
+        return ops.branch_labels(spec["op"], args)
 
     def filter(self, chapter: int | None = None, type: str | None = None) -> list[Exercise]:
         return [e for e in self._ex.values()
@@ -296,14 +296,14 @@ def load_bank(root: str | Path | None = None) -> Bank:
 def _resolve_ref(value: Any, exercise: Exercise, overrides: dict[str, Any] | None,
                  done: dict[str, Any] | None, stack: tuple[str, ...]) -> Any:
     """Replace "$name" by the given value and "$parts.x" by part x's key (or its override)."""
+    from robocalc.checker.values import Computed
+
     if isinstance(value, str) and value.startswith("$"):
         ref = value[1:]
         if ref.startswith("$"):           # "$$text" is the literal "$text"
             return ref
         if ref.startswith("parts."):
             pid = ref[len("parts."):]
-            from robocalc.checker.operations import Computed
-
             if overrides and pid in overrides:
                 return Computed(overrides[pid])
             if done is not None and pid in done:
@@ -324,10 +324,10 @@ def _resolve_ref(value: Any, exercise: Exercise, overrides: dict[str, Any] | Non
         return [_resolve_ref(v, exercise, overrides, done, stack) for v in value]
     if isinstance(value, dict):
         if "op" in value:                 # a nested call: its value is the argument
-            from robocalc.checker import operations
+            from robocalc.checker import ops
 
             args = _resolve_ref(value.get("args", {}), exercise, overrides, done, stack)
-            return operations.Computed(operations.call(value["op"], args))
+            return Computed(ops.call(value["op"], args))
         return {k: _resolve_ref(v, exercise, overrides, done, stack) for k, v in value.items()}
     return value
 
@@ -336,11 +336,11 @@ def evaluate_spec(exercise: Exercise, spec: dict[str, Any], overrides: dict[str,
                   _done: dict[str, Any] | None = None, _stack: tuple[str, ...] = ()) -> Any:
     """Value of ``{op, args}`` (an operation call) or ``{value}`` (a literal, read by the
     kind's ``literal``, robocalc.checker.kinds) in the context of ``exercise``."""
-    from robocalc.checker import operations
+    from robocalc.checker import ops
 
     if "op" in spec:
         args = _resolve_ref(spec.get("args", {}), exercise, overrides, _done, _stack)
-        return operations.call(spec["op"], args)
+        return ops.call(spec["op"], args)
     return _resolve_ref(spec["value"], exercise, overrides, _done, _stack)
 
 
@@ -435,12 +435,12 @@ def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
         problems.append("an auto-gradable exercise needs parts")
     seen: set[str] = set()
     if check_ops:
-        from robocalc.checker import operations
+        from robocalc.checker import ops
 
         for name, g in ex.given.items():
             for call in _nested_calls(g):
                 problems.extend(f"given {name}: {msg}"
-                                for msg in operations.check_call(call["op"], call.get("args", {})))
+                                for msg in ops.check_call(call["op"], call.get("args", {})))
             _check_refs(ex, g, f"given {name}", "value", problems)
     for p in ex.parts:
         where = f"part {p.id}"
@@ -468,7 +468,7 @@ def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
             if check_ops:
                 for call in _nested_calls(spec):
                     problems.extend(f"{where}: {label}: {msg}"
-                                    for msg in operations.check_call(call["op"], call.get("args", {})))
+                                    for msg in ops.check_call(call["op"], call.get("args", {})))
             _check_refs(ex, spec, where, label, problems)
     return problems
 

@@ -154,14 +154,15 @@ def _fk_verifier(bank_mod, ex, part, key):
     branches differ in orientation) counts as a solution even if it is not listed (D3)."""
     if str(part.options.get("verify", "")).lower() != "fk" or not key:
         return None
-    from robocalc.checker import operations
+    from robocalc.checker import ops
+    from robocalc.checker.values import Computed
 
     try:
         ref = part.options.get("robot") or (part.key_spec.get("args") or {}).get("robot")
         robot = bank_mod._resolve_ref(ref, ex, None, {}, ())
 
         def fk(q):
-            return np.asarray(operations.call("robot.fk", {"robot": robot, "q": operations.Computed(np.asarray(q, float))}))
+            return np.asarray(ops.call("robot.fk", {"robot": robot, "q": Computed(np.asarray(q, float))}))
 
         Ts = [fk(q) for q in key]
         pose = all(np.allclose(T[:3, :3], Ts[0][:3, :3], atol=1e-6) for T in Ts)

@@ -1,6 +1,6 @@
 """Reading exercise-file data: a value written in an exercise (calculator text, a TOML number
 or array) as robocalc's internal value (radians for angles; a bare number is degrees), through
-:mod:`robocalc.parsing` only. Operation arguments (:mod:`robocalc.checker.operations`) and literal
+:mod:`robocalc.parsing` only. Operation arguments (:mod:`robocalc.checker.ops`) and literal
 keys (each kind's ``literal``, :mod:`robocalc.checker.kinds`) are read with these."""
 
 from __future__ import annotations
