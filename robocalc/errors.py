@@ -54,14 +54,40 @@ class InputError(RobocalcError, ValueError):
     exit_code = EXIT_BAD_INPUT
 
 
-class ParseError(InputError):
-    """A syntax error at a known position; the message names the column."""
+def at(what, line: int | None, column: int | None):
+    """``what`` (a Note) placed at a position: "<what> at [line L, ]column C" (a Note)."""
+    from robocalc.core.notes import note
 
-    def __init__(self, message: str, column: int | None = None, text: str | None = None):
+    if column is None:
+        return what
+    if line is None or line == 1:
+        return note("parse.at_column", what=what, col=column)
+    return note("parse.at_line_column", what=what, line=line, col=column)
+
+
+class ParseError(InputError):
+    """A syntax error at a known position; the message names the column.
+
+    Raised with a Note (``ParseError(note("parse.unexpected", token=")"), column=7)``), the
+    position and the hint are notes too: "unexpected ')' at column 7" / "... во колона 7".
+    ``reason`` is the English text of the error without its position."""
+
+    def __init__(self, message, column: int | None = None, text: str | None = None, *,
+                 line: int = 1, hint=None):
+        from robocalc.core.notes import Note, note
+
         self.column = column
         self.text = text
-        self.reason = message
-        super().__init__(f"{message} at column {column}" if column is not None else message)
+        self.line = line
+        self.reason = str(message)
+        self.hint = None if hint is None else str(hint)
+        if isinstance(message, Note):
+            full = at(message, line, column)
+            if hint is not None:
+                full = note("parse.hinted", what=full, hint=hint)
+            super().__init__(full)
+        else:
+            super().__init__(f"{message} at column {column}" if column is not None else message)
 
 
 class LimitError(InputError):

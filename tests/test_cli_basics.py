@@ -40,10 +40,16 @@ def test_errors_in_macedonian(cli):
     assert "имплицитно множење: напишете 3*x во колона 2" in r.err
     r = cli("nosuch --lang mk")
     assert r.code == 2 and "нема команда 'nosuch'" in r.err
-    # an English message no pattern knows stays English rather than being mangled
-    from robocalc.i18n import translate_message
-    assert translate_message("something new", "mk") == "something new"
-    assert translate_message("unexpected ')' at column 7", "en") == "unexpected ')' at column 7"
+    # a plain English message (no code) stays English rather than being mangled; a code renders
+    # in the language asked for (no translation by pattern: robocalc.i18n.translate_message is gone)
+    from robocalc import i18n, messages
+    from robocalc.errors import ParseError
+    from robocalc.core.notes import note
+    assert messages.render("something new", "mk") == "something new"
+    e = ParseError(note("parse.unexpected", token=")"), column=7)
+    assert messages.render(e.note, "en") == str(e) == "unexpected ')' at column 7"
+    assert messages.render(e.note, "mk") == "неочекувано ')' во колона 7"
+    assert not hasattr(i18n, "translate_message")
 
 
 def test_errors_in_macedonian_from_the_environment(cli, monkeypatch):

@@ -93,6 +93,7 @@ def _command(args: list[str]):
     name = _first_command(args)
     wanted = COMMAND_INDEX.get(name) if name else None
     _load_commands([wanted] if wanted else COMMAND_MODULES)
+    _use_usage_classes(app)
     root = typer.main.get_command(app)
     _add_shared_help(root)
     return root
@@ -124,6 +125,157 @@ def _click_exceptions():
     except ImportError:  # pragma: no cover - older typer
         from click.exceptions import Abort, ClickException, Exit, NoArgsIsHelpError
     return ClickException, NoArgsIsHelpError, Exit, Abort
+
+
+def _click_module():
+    """click's exceptions module (vendored by typer >= 0.25) and its control-character escape."""
+    try:
+        from typer._click import exceptions
+        from typer._click.utils import _escape_control_characters as escape
+    except ImportError:  # pragma: no cover - older typer
+        from click import exceptions
+
+        try:
+            from click.utils import _escape_control_characters as escape
+        except ImportError:
+            def escape(text: str) -> str:
+                return text
+    return exceptions, escape
+
+
+# ---------------------------------------------------------------- usage errors as notes
+#
+# click words its usage errors in English. Each is rendered instead from the exception's type
+# and attributes through a catalogue code (robocalc/messages.py, "command line"); two that click
+# raises as a bare UsageError (an unknown command, extra arguments) get their fields from the
+# group and command classes below. A note whose English differs from click's own text (a click
+# release that words it otherwise) falls back to click's text, so English never changes.
+
+class _UsageGroup(typer.core.TyperGroup):
+    """A group that remembers the unknown command name it refuses (as ``err.robocalc_note``)."""
+
+    def resolve_command(self, ctx, args):
+        exceptions, _ = _click_module()
+        try:
+            return super().resolve_command(ctx, args)
+        except exceptions.UsageError as e:
+            if type(e) is exceptions.UsageError and args and self.get_command(ctx, args[0]) is None:
+                import difflib
+
+                from robocalc.core.notes import note
+
+                matches = difflib.get_close_matches(args[0], list(self.commands)) \
+                    if getattr(self, "suggest_commands", False) and self.commands else []
+                e.robocalc_note = (note("cli.no_such_command_suggest", name=args[0],
+                                        suggestions=", ".join(f"{m!r}" for m in matches))
+                                   if matches else note("cli.no_such_command", name=args[0]))
+            raise
+
+
+class _UsageCommand(typer.core.TyperCommand):
+    """A command that names the extra arguments it refuses (as ``err.robocalc_note``)."""
+
+    def parse_args(self, ctx, args):
+        if ctx.allow_extra_args or ctx.resilient_parsing:
+            return super().parse_args(ctx, args)
+        ctx.allow_extra_args = True      # let click parse, then refuse the rest here
+        try:
+            rest = super().parse_args(ctx, args)
+        finally:
+            ctx.allow_extra_args = False
+        if rest:
+            from robocalc.core.notes import note
+
+            exceptions, escape = _click_module()
+            extra = " ".join(escape(str(a)) for a in rest)
+            err = exceptions.UsageError(f"Got unexpected extra argument(s) ({extra})", ctx)
+            err.robocalc_note = note("cli.extra_arguments", args=extra)
+            raise err
+        return rest
+
+
+def _use_usage_classes(typer_app) -> None:
+    """Every group and command of the app is built with the classes above (the modules that
+    register them need not know)."""
+    from typer.models import DefaultPlaceholder
+
+    if isinstance(typer_app.info.cls, DefaultPlaceholder) or typer_app.info.cls in (None, typer.core.TyperGroup):
+        typer_app.info.cls = _UsageGroup
+    for info in typer_app.registered_commands:
+        if info.cls in (None, typer.core.TyperCommand):
+            info.cls = _UsageCommand
+    for group in typer_app.registered_groups:
+        if group.typer_instance is not None:
+            _use_usage_classes(group.typer_instance)
+
+
+def _param_hint(e) -> str | None:
+    """The parameter a BadParameter names, as click writes it ("'--chapter' / '-c'")."""
+    hint = e.param_hint if e.param_hint is not None else (
+        e.param.get_error_hint(e.ctx) if e.param is not None else None)
+    if hint is not None and not isinstance(hint, str):
+        hint = " / ".join(repr(x) for x in hint)
+    return hint
+
+
+def _usage_candidate(e):
+    """The note of a click usage error, from its type and attributes (None: not known)."""
+    from robocalc.core.notes import note
+
+    exceptions, _ = _click_module()
+    given = getattr(e, "robocalc_note", None)
+    if given is not None:
+        return given
+    if isinstance(e, exceptions.MissingParameter):
+        hint = _param_hint(e)
+        kind = e.param_type or (e.param.param_type_name if e.param is not None else None)
+        msg = e.message
+        if e.param is not None:
+            try:
+                extra = e.param.type.get_missing_message(param=e.param, ctx=e.ctx)
+            except TypeError:  # pragma: no cover - older click: (param) only
+                extra = e.param.type.get_missing_message(e.param)
+            if extra:
+                msg = f"{msg}. {extra}" if msg else extra
+        extra = f" {msg}" if msg else ""
+        if not hint:
+            return None
+        if kind == "argument":
+            return note("cli.missing_argument", name=hint, extra=extra)
+        if kind == "option":
+            return note("cli.missing_option", name=hint, extra=extra)
+        return None
+    if isinstance(e, exceptions.BadParameter):
+        hint = _param_hint(e)
+        if hint is None:
+            return note("cli.invalid_value", reason=e.message)
+        return note("cli.invalid_value_for", name=hint, reason=e.message)
+    if isinstance(e, exceptions.NoSuchOption):
+        if e.possibilities:
+            return note("cli.no_such_option_possible", name=e.option_name,
+                        options=", ".join(sorted(e.possibilities)))
+        return note("cli.no_such_option", name=e.option_name)
+    if isinstance(e, exceptions.BadOptionUsage):
+        for n in (note("cli.option_needs_value", name=e.option_name),
+                  note("cli.option_takes_no_value", name=e.option_name)):
+            if str(n) == e.format_message():
+                return n
+    return None
+
+
+def usage_note(e):
+    """A click usage error as a Note: its message, and the --help hint when it has a context.
+    The English is click's own text exactly."""
+    from robocalc.core.notes import note
+
+    text = e.format_message()
+    n = _usage_candidate(e)
+    if n is None or str(n) != text:
+        n = note("cli.usage", text=text)
+    ctx = getattr(e, "ctx", None)
+    if ctx is not None:
+        n = note("cli.see_help", what=n, path=ctx.command_path)
+    return n
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -160,18 +312,14 @@ def main(argv: list[str] | None = None) -> int:
             sys.stdout.write(e.ctx.get_help() + "\n")
         return errors.EXIT_BAD_INPUT
     except ClickException as e:
-        hint = ""
-        ctx = getattr(e, "ctx", None)
-        if ctx is not None:
-            hint = f" (see '{ctx.command_path} --help')"
-        error_line(e.format_message() + hint)
+        error_line(usage_note(e))
         return errors.EXIT_BAD_INPUT
     except Abort:
         return 130
     except errors.RobocalcError as e:
         if debug:
             raise
-        error_line(str(e))
+        error_line(e.note if e.note is not None else str(e))
         return e.exit_code
     except BrokenPipeError:
         # e.g. `robocalc ... | head`: the reader left, which is not our error
@@ -183,7 +331,9 @@ def main(argv: list[str] | None = None) -> int:
     except RecursionError:
         if debug:
             raise
-        error_line("input nested too deeply")
+        from robocalc.core.notes import note
+
+        error_line(note("limit.input_depth"))
         return errors.EXIT_LIMIT
     except Exception as e:  # a bug: one line, not a traceback
         if debug:

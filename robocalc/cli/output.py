@@ -481,10 +481,14 @@ def console():
     return _console
 
 
-def error_line(message: str) -> None:
-    """One line on stderr: ``robocalc: error: ...``."""
-    sys.stderr.write(f"robocalc: {i18n.t('error')}: {i18n.translate_message(message)}\n")
+def error_line(message) -> None:
+    """One line on stderr: ``robocalc: error: ...``; a Note is rendered in the current language."""
+    from robocalc.messages import render
+
+    sys.stderr.write(f"robocalc: {i18n.t('error')}: {render(message)}\n")
 
 
-def warn(message: str) -> None:
-    sys.stderr.write(f"robocalc: {i18n.t('warning')}: {i18n.translate_message(message)}\n")
+def warn(message) -> None:
+    from robocalc.messages import render
+
+    sys.stderr.write(f"robocalc: {i18n.t('warning')}: {render(message)}\n")

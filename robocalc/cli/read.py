@@ -21,6 +21,7 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import fmt, fmt_angle, fmt_sig, fmt_vec
 from robocalc.core import transforms as tf
+from robocalc.core.notes import note
 from robocalc.errors import InputError, LimitError, NotARotationError
 
 t = i18n.t
@@ -113,8 +114,11 @@ def require_rotation(R, notes: list[str]) -> np.ndarray:
     try:
         Rn, warning = tf.check_rotation(R, tol=ROUNDED_TOL, force=options.current.force)
     except NotARotationError as e:
-        raise NotARotationError(str(e).replace("tolerance", "rounding tolerance"),
-                                e.orthonormality_error, e.det) from None
+        # the core refused it at the rounded-rotation limit; --force refuses only a singular one
+        fields = dict(err=e.orthonormality_error, det=e.det, tol=ROUNDED_TOL)
+        why = (note("rotation.not_rotation_singular", **fields) if options.current.force
+               else note("rotation.not_rotation", **fields))
+        raise NotARotationError(why, e.orthonormality_error, e.det) from None
     if warning:
         notes.append(t("tf.forced", msg=warning))
         return Rn
@@ -134,7 +138,7 @@ def require_transform(T, notes: list[str]) -> np.ndarray:
         if not options.current.force:
             from robocalc.errors import InvalidValueError
 
-            raise InvalidValueError(f"not a homogeneous transform: last row {T[3].tolist()} is not [0 0 0 1]")
+            raise InvalidValueError(note("transform.last_row", row=T[3].tolist()))
         notes.append(t("tf.forced", msg="last row replaced by [0 0 0 1]"))
     return tf.homogeneous(require_rotation(T[:3, :3], notes), T[:3, 3])
 
@@ -484,8 +488,8 @@ def read_batch_text(source: str) -> str:
         with open(path, "rb") as fh:
             raw = fh.read(MAX_BATCH_BYTES + 1)
     except OSError as e:
-        raise InputError(f"cannot read '{path}': {e.strerror or e}") from None
+        raise InputError(note("read.cannot_read", path=path, reason=str(e.strerror or e))) from None
     try:
         return raw.decode("utf-8-sig")
     except UnicodeDecodeError:
-        raise InputError(f"cannot read '{path}': not UTF-8 text") from None
+        raise InputError(note("read.not_utf8", path=path)) from None

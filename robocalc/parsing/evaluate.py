@@ -7,24 +7,24 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from robocalc.errors import InputError, LimitError
+from robocalc.core.notes import note
+from robocalc.errors import InputError, LimitError, at
 from robocalc.parsing.limits import LIMITS
-from robocalc.parsing.nodes import (Add, Call, Const, Mul, Neg, Node, Num, Pow, Sym, Unit,
-                                    where)
+from robocalc.parsing.nodes import Add, Call, Const, Mul, Neg, Node, Num, Pow, Sym, Unit
 
 
 class DomainError(InputError):
     """A value outside a function's domain (sqrt(-1), log(0), 1/0); names the column."""
 
-    def __init__(self, message: str, line: int = 1, column: int | None = None):
-        self.reason = message
+    def __init__(self, message, line: int = 1, column: int | None = None):
+        self.reason = str(message)
         self.line = line
         self.column = column
-        super().__init__(f"{message} {where(line, column)}" if column is not None else message)
+        super().__init__(at(message, line, column))
 
 
 def _too_large(line: int, col: int) -> LimitError:
-    err = LimitError(f"number too large {where(line, col)}")
+    err = LimitError(at(note("limit.too_large"), line, col))
     err.column = col
     return err
 
@@ -37,11 +37,9 @@ _NP = {
     "csc": lambda x: 1.0 / np.sin(x),
 }
 _OVERFLOWING = {"exp", "sinh", "cosh"}
-_DOMAIN_TEXT = {
-    "sqrt": "sqrt of a negative number",
-    "log": "log of a number ≤ 0",
-    "asin": "asin of a number outside [-1, 1]",
-    "acos": "acos of a number outside [-1, 1]",
+_DOMAIN_NOTE = {   # function -> what its domain error says
+    "sqrt": note("domain.sqrt"), "log": note("domain.log"),
+    "asin": note("domain.asin"), "acos": note("domain.acos"),
 }
 
 
@@ -56,7 +54,7 @@ def evaluate(node: Node, env: Mapping[str, Any] | None = None, *, strict: bool =
         try:
             v = _ev(node, env, strict)
         except RecursionError:
-            raise LimitError("expression nested too deeply") from None
+            raise LimitError(note("limit.expression_depth")) from None
     if isinstance(v, np.ndarray) and v.ndim == 0:
         return float(v)
     if isinstance(v, np.generic):
@@ -78,7 +76,7 @@ def _ev(node: Node, env, strict: bool):
         try:
             v = env[node.name]
         except KeyError:
-            raise InputError(f"no value for '{node.name}'") from None
+            raise InputError(note("eval.no_value", name=node.name)) from None
         return np.asarray(v, dtype=float) if not isinstance(v, (float, int)) else np.float64(v)
     if t is Neg:
         return -_ev(node.operand, env, strict)
@@ -103,7 +101,7 @@ def _ev(node: Node, env, strict: bool):
                     raise _too_large(ln, col)
             else:
                 if strict and bool(np.any(v == 0)):
-                    raise DomainError("division by zero", ln, col)
+                    raise DomainError(note("domain.division_by_zero"), ln, col)
                 acc = acc / v
                 if strict and _bad(acc):
                     raise _too_large(ln, col)
@@ -114,9 +112,9 @@ def _ev(node: Node, env, strict: bool):
         r = np.power(b, e)
         if strict and _bad(r):
             if bool(np.any((b == 0) & (e < 0))):
-                raise DomainError("division by zero (0 to a negative power)", node.line, node.col)
+                raise DomainError(note("domain.zero_negative_power"), node.line, node.col)
             if bool(np.any(np.isnan(r))):
-                raise DomainError("math domain error: negative number to a fractional power",
+                raise DomainError(note("domain.math", what=note("domain.fractional_power")),
                                   node.line, node.col)
             raise _too_large(node.line, node.col)
         return r
@@ -126,8 +124,8 @@ def _ev(node: Node, env, strict: bool):
         if strict and _bad(r):
             if node.name in _OVERFLOWING:
                 raise _too_large(node.line, node.col)
-            text = _DOMAIN_TEXT.get(node.name, f"{node.name} is undefined here")
-            raise DomainError(f"math domain error: {text}", node.line, node.col)
+            what = _DOMAIN_NOTE.get(node.name) or note("domain.undefined", name=node.name)
+            raise DomainError(note("domain.math", what=what), node.line, node.col)
         return r
     if t is Unit:
         v = _ev(node.operand, env, strict)
@@ -247,7 +245,7 @@ def to_sympy(node: Node):
                 v = go(f)
                 if op == "/":
                     if v.is_zero:
-                        raise DomainError("division by zero", ln, col)
+                        raise DomainError(note("domain.division_by_zero"), ln, col)
                     v = 1 / v
                 total += _bits(v)
                 if total > LIMITS.max_exact_bits:
@@ -258,12 +256,11 @@ def to_sympy(node: Node):
             b, e = go(n.base), go(n.exp)
             if e.is_Number:
                 if abs(e) > LIMITS.max_exponent:
-                    raise LimitError(f"exponent too large (limit {LIMITS.max_exponent}) "
-                                     f"{where(n.line, n.col)}")
+                    raise LimitError(at(note("limit.exponent", n=LIMITS.max_exponent), n.line, n.col))
                 if b.is_Number and _bits(b) * abs(float(e)) > LIMITS.max_exact_bits:
                     raise big(n.line, n.col)
             if b.is_zero and e.is_negative:
-                raise DomainError("division by zero (0 to a negative power)", n.line, n.col)
+                raise DomainError(note("domain.zero_negative_power"), n.line, n.col)
             return sympy.Pow(b, e)
         if t is Call:
             return funcs[n.name](*[go(a) for a in n.args])
@@ -275,7 +272,7 @@ def to_sympy(node: Node):
     try:
         return go(node)
     except RecursionError:
-        raise LimitError("expression nested too deeply") from None
+        raise LimitError(note("limit.expression_depth")) from None
 
 
 def check_exact(value, line: int = 1, col: int = 1):
@@ -283,6 +280,5 @@ def check_exact(value, line: int = 1, col: int = 1):
     import sympy
 
     if value.has(sympy.zoo, sympy.nan, sympy.oo, sympy.I) or value.is_extended_real is False:
-        raise DomainError("math domain error: the exact value is not a finite real number",
-                          line, col)
+        raise DomainError(note("domain.math", what=note("domain.not_finite_real")), line, col)
     return value

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from typing import Callable, Iterable
 
-from robocalc.errors import LimitError, ParseError
+from robocalc.core.notes import Note, note
+from robocalc.errors import LimitError, ParseError, at
 from robocalc.parsing import shorthand as _sh
 from robocalc.parsing.lexer import Token, perr, tokenize
 from robocalc.parsing.limits import LIMITS
-from robocalc.parsing.nodes import (Add, Call, Const, ListVal, Mul, Neg, Node, Num, Pow, Sym,
-                                    Unit, where)
+from robocalc.parsing.nodes import Add, Call, Const, ListVal, Mul, Neg, Node, Num, Pow, Sym, Unit
 
 FUNCTIONS = {  # canonical name -> number of arguments
     "sin": 1, "cos": 1, "tan": 1, "asin": 1, "acos": 1, "atan": 1, "atan2": 2,
@@ -49,18 +49,18 @@ def _known_words() -> list[str]:
     return [*FUNCTIONS, *FUNCTION_ALIASES, "pi", "e", *UNITS]
 
 
-def suggest(word: str, candidates: Iterable[str]) -> str | None:
-    """``"did you mean 'x'?"`` for a close match, else None."""
+def suggest(word: str, candidates: Iterable[str]) -> Note | None:
+    """``did you mean 'x'?`` (a Note) for a close match, else None."""
     import difflib   # only on the error path
 
     m = difflib.get_close_matches(word, list(candidates), n=1, cutoff=0.6)
     if not m and word.lower() != word:
         m = difflib.get_close_matches(word.lower(), list(candidates), n=1, cutoff=0.6)
-    return f"did you mean '{m[0]}'?" if m else None
+    return note("parse.did_you_mean", word=m[0]) if m else None
 
 
 def numeric_resolver(tok: Token) -> Node:
-    raise perr(f"unknown name '{tok.text}'", tok.line, tok.col, suggest(tok.text, _known_words()))
+    raise perr(note("parse.unknown_name", name=tok.text), tok.line, tok.col, suggest(tok.text, _known_words()))
 
 
 def symbol_resolver(symbols=None, shorthand: bool = False) -> Resolver:
@@ -76,7 +76,7 @@ def symbol_resolver(symbols=None, shorthand: bool = False) -> Resolver:
 
     def check(name: str, tok: Token) -> None:
         if allowed is not None and name not in allowed:
-            raise perr(f"'{tok.text}' is not a variable of this exercise", tok.line, tok.col,
+            raise perr(note("parse.not_a_variable", name=tok.text), tok.line, tok.col,
                        suggest(name, sorted(allowed)) or suggest(tok.text, sorted(allowed)))
 
     def resolve(tok: Token) -> Node:
@@ -84,14 +84,14 @@ def symbol_resolver(symbols=None, shorthand: bool = False) -> Resolver:
         if callable(symbols):
             name = symbols(raw)
             if name is None:
-                raise perr(f"'{raw}' is not a variable of this exercise", tok.line, tok.col)
+                raise perr(note("parse.not_a_variable", name=raw), tok.line, tok.col)
         else:
             name = _sh.canonical(raw) if shorthand else raw
         if isinstance(name, tuple):
             func, thetas = name
             for th in thetas:
                 if allowed is not None and th not in allowed:
-                    raise perr(f"'{raw}' uses {th}, which is not a variable of this exercise",
+                    raise perr(note("parse.uses_not_a_variable", name=raw, symbol=th),
                                tok.line, tok.col)
             syms = [Sym(th, raw, tok.line, tok.col) for th in thetas]
             arg = syms[0] if len(syms) == 1 else Add(syms, [1] * len(syms), tok.line, tok.col)
@@ -138,14 +138,15 @@ class Parser:
 
     def unexpected(self, t: Token) -> ParseError:
         if t.kind == "end":
-            return perr("unexpected end of input", t.line, t.col)
+            return perr(note("parse.end"), t.line, t.col)
         hint = None
         before = self.toks[self.i - 2] if self.i > 1 else None
         if t.text == "," and self.i > 0 and self.toks[self.i - 1].kind == "num" and not t.sp \
                 and self.toks[self.i + 1].kind == "num" and not self.toks[self.i + 1].sp \
                 and not (before is not None and before.text in ("(", "[", ",")):
-            hint = f"use a decimal point: {self.toks[self.i - 1].text}.{self.toks[self.i + 1].text}"
-        return perr(f"unexpected '{t.text}'", t.line, t.col, hint)
+            hint = note("parse.hint_decimal_point", whole=self.toks[self.i - 1].text,
+                        fraction=self.toks[self.i + 1].text)
+        return perr(note("parse.unexpected", token=t.text), t.line, t.col, hint)
 
     def expect_end(self) -> None:
         if self.cur.kind != "end":
@@ -154,7 +155,7 @@ class Parser:
     def _enter(self, t: Token) -> None:
         self.depth += 1
         if self.depth > LIMITS.max_depth:
-            raise LimitError(f"nesting deeper than {LIMITS.max_depth} levels {where(t.line, t.col)}")
+            raise LimitError(at(note("limit.depth", n=LIMITS.max_depth), t.line, t.col))
 
     def splits(self, j: int) -> bool:
         """Inside a list, does token ``j`` start a new entry (space/newline-separated)?"""
@@ -248,7 +249,7 @@ class Parser:
                 prev = self.toks[self.i - 1]
                 if self._unit_at(self.i - 1) is not None:
                     raise self.unexpected(t)
-                raise perr(f"implicit multiplication: write {prev.text}*{t.text}", t.line, t.col)
+                raise perr(note("parse.implicit_product", left=prev.text, right=t.text), t.line, t.col)
             else:
                 break
         return left
@@ -271,7 +272,7 @@ class Parser:
                 self.advance()
                 return Call("sqrt", [self.expr(_POW)], t.line, t.col)
             if t.text == "[":
-                raise perr("unexpected '[' (a list is not allowed here)", t.line, t.col)
+                raise perr(note("parse.list_not_allowed"), t.line, t.col)
         raise self.unexpected(t)
 
     def _sub(self):
@@ -289,7 +290,7 @@ class Parser:
             self.advance()
             return inner
         if t.kind == "end":
-            raise perr("unclosed '('", open_.line, open_.col)
+            raise perr(note("parse.unclosed", bracket="("), open_.line, open_.col)
         raise self.unexpected(t)
 
     def name(self) -> Node:
@@ -298,16 +299,16 @@ class Parser:
         if func is not None:
             nxt = self.cur
             if not (nxt.kind == "op" and nxt.text == "("):
-                raise perr(f"'{t.text}' is a function: write {t.text}(...)", t.line, t.col)
+                raise perr(note("parse.function_without_call", name=t.text), t.line, t.col)
             return self.call(t, func)
         const = _const_name(t.text)
         if const is not None:
             return Const(const, t.line, t.col)
         if t.text.lower() in UNITS:
-            raise perr(f"unit '{t.text}' without a number", t.line, t.col)
+            raise perr(note("parse.unit_without_number", unit=t.text), t.line, t.col)
         nxt = self.cur
         if nxt.kind == "op" and nxt.text == "(" and not nxt.sp:
-            raise perr(f"unknown function '{t.text}'", t.line, t.col,
+            raise perr(note("parse.unknown_function", name=t.text), t.line, t.col,
                        suggest(t.text, [*FUNCTIONS, *FUNCTION_ALIASES]))
         return self.resolve(t)
 
@@ -328,13 +329,14 @@ class Parser:
                     self.advance()
                     break
                 if t.kind == "end":
-                    raise perr("unclosed '('", open_.line, open_.col)
+                    raise perr(note("parse.unclosed", bracket="("), open_.line, open_.col)
                 raise self.unexpected(t)
         self.in_list, self.units_in_group = saved
         n = FUNCTIONS[func]
         if len(args) != n:
-            raise perr(f"{name_tok.text} takes {n} argument{'s' if n > 1 else ''}, got {len(args)}",
-                       name_tok.line, name_tok.col)
+            msg = (note("parse.arguments_1", name=name_tok.text, got=len(args)) if n == 1 else
+                   note("parse.arguments", name=name_tok.text, n=n, got=len(args)))
+            raise perr(msg, name_tok.line, name_tok.col)
         return Call(func, args, name_tok.line, name_tok.col)
 
     # ------------------------------------------------------------ lists
@@ -348,7 +350,7 @@ class Parser:
             t = self.cur
             if t.kind == "end":
                 if open_ is not None:
-                    raise perr(f"unclosed '{open_.text}'", open_.line, open_.col)
+                    raise perr(note("parse.unclosed", bracket=open_.text), open_.line, open_.col)
                 if after_comma:
                     raise self.unexpected(t)
                 break
@@ -381,7 +383,7 @@ class Parser:
             rows[-1].append(item)
             self.entries += not isinstance(item, ListVal)
             if self.entries > LIMITS.max_entries:
-                raise LimitError(f"more than {LIMITS.max_entries} entries")
+                raise LimitError(note("limit.entries", n=LIMITS.max_entries))
         self.in_list, self.units_in_group = saved
         return [r for r in rows if r]
 
@@ -418,11 +420,11 @@ def parse_node(text: str, resolve: Resolver = numeric_resolver, *, angle: bool =
     """One expression filling all of ``text``."""
     p = Parser(text, resolve, angle=angle)
     if p.cur.kind == "end":
-        raise perr("empty input", p.cur.line, p.cur.col)
+        raise perr(note("parse.empty"), p.cur.line, p.cur.col)
     try:
         node = p.expr(0)
     except RecursionError:   # only if LIMITS.max_depth was raised too far
-        raise LimitError("nesting too deep") from None
+        raise LimitError(note("limit.nesting")) from None
     p.expect_end()
     return node
 
@@ -431,11 +433,11 @@ def parse_rows(text: str, resolve: Resolver = numeric_resolver, *, angle: bool =
     """Top-level list (``1,2,3``, ``[1 2; 3 4]``, ``[[1,2],[3,4]]``, multi-line rows)."""
     p = Parser(text, resolve, angle=angle)
     if p.cur.kind == "end":
-        raise perr("empty input", p.cur.line, p.cur.col)
+        raise perr(note("parse.empty"), p.cur.line, p.cur.col)
     try:
         rows = p.list_body(None)
     except RecursionError:
-        raise LimitError("nesting too deep") from None
+        raise LimitError(note("limit.nesting")) from None
     if len(rows) == 1 and len(rows[0]) == 1 and isinstance(rows[0][0], ListVal):
         rows = rows[0][0].rows
     return rows

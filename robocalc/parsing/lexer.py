@@ -5,9 +5,9 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from robocalc.errors import LimitError, ParseError
+from robocalc.core.notes import Note, note
+from robocalc.errors import LimitError, ParseError, at
 from robocalc.parsing.limits import LIMITS
-from robocalc.parsing.nodes import where
 
 # One character to one character, so columns stay those of the original text.
 _NORMALIZE = str.maketrans({
@@ -39,26 +39,20 @@ class Token:
     value: float = 0.0   # for numbers
 
 
-def perr(message: str, line: int, col: int, hint: str | None = None) -> ParseError:
+def perr(message: Note, line: int, col: int, hint: Note | None = None) -> ParseError:
     """A ParseError whose text is "<message> at [line L, ]column C[ (hint)]"."""
-    err = ParseError(message, column=col)
-    err.line = line
-    err.hint = hint
-    text = f"{message} {where(line, col)}" + (f" ({hint})" if hint else "")
-    err.args = (text,)
-    return err
+    return ParseError(message, column=col, line=line, hint=hint)
 
 
 def _number(text: str, line: int, col: int) -> float:
     if len(text) > LIMITS.max_number_len:
-        raise LimitError(f"number literal longer than {LIMITS.max_number_len} characters "
-                         f"{where(line, col)}")
+        raise LimitError(at(note("limit.number_length", n=LIMITS.max_number_len), line, col))
     mant, _, exp = text.lower().partition("e")
     if exp and abs(int(exp)) > LIMITS.max_exponent:
-        raise LimitError(f"number too large {where(line, col)}")
+        raise LimitError(at(note("limit.too_large"), line, col))
     value = float(text)
     if value == float("inf"):
-        raise LimitError(f"number too large {where(line, col)}")
+        raise LimitError(at(note("limit.too_large"), line, col))
     return value
 
 
@@ -78,9 +72,9 @@ def tokenize(text: str) -> list[Token]:
             prev = toks[-1] if toks else None
             if ch == "." and prev is not None and not sp and (
                     prev.kind == "name" or prev.text in (")", "]")):
-                raise perr("attribute access is not allowed", line, col)
-            hint = "a Cyrillic letter: type names in Latin letters" if "\u0400" <= ch <= "\u04ff" else None
-            raise perr(f"unexpected character {ch!r}", line, col, hint)
+                raise perr(note("parse.attribute"), line, col)
+            hint = note("parse.hint_cyrillic") if "\u0400" <= ch <= "\u04ff" else None
+            raise perr(note("parse.character", char=ch), line, col, hint)
         kind = m.lastgroup
         s = m.group()
         end = m.end()
@@ -96,7 +90,7 @@ def tokenize(text: str) -> list[Token]:
         tok = Token(kind, s, line, col, sp, nl)
         if kind == "num":
             if end < n and text[end] == ".":
-                raise perr(f"malformed number '{s}.'", line, col)
+                raise perr(note("parse.malformed_number", text=s), line, col)
             tok.value = _number(s, line, col)
         elif kind == "op" and s == "**":
             tok.text = "^"

@@ -10,6 +10,7 @@ from typing import Any, Iterable
 
 import numpy as np
 
+from robocalc.core.notes import Note, note
 from robocalc.errors import InputError, LimitError
 from robocalc.parsing.evaluate import (check_exact, evaluate, exact_number, has_unit, rad_dim,
                                        to_sympy)
@@ -36,13 +37,13 @@ def read_input(text: str) -> str:
         return _pick_solution(read_input(pick.group(1)), int(pick.group(2)), text)
     if text == "-":
         if sys.stdin is None:
-            raise InputError("cannot read standard input: there is none")
+            raise InputError(note("read.no_stdin"))
         try:
             data = sys.stdin.read(limit + 1)
         except UnicodeDecodeError:
-            raise InputError("cannot read standard input: not UTF-8 text") from None
+            raise InputError(note("read.stdin_not_utf8")) from None
         if len(data) > limit:
-            raise LimitError(f"input from stdin larger than {limit} characters")
+            raise LimitError(note("limit.stdin", n=limit))
         return data
     if isinstance(text, str) and text.startswith("@"):
         path = text[1:]
@@ -50,13 +51,13 @@ def read_input(text: str) -> str:
             with open(os.path.expanduser(path), "rb") as fh:
                 raw = fh.read(limit + 1)
         except OSError as e:
-            raise InputError(f"cannot read '{path}': {e.strerror or e}") from None
+            raise InputError(note("read.cannot_read", path=path, reason=str(e.strerror or e))) from None
         if len(raw) > limit:
-            raise LimitError(f"file '{path}' larger than {limit} bytes")
+            raise LimitError(note("limit.file", path=path, n=limit))
         try:
             return raw.decode("utf-8-sig")
         except UnicodeDecodeError:
-            raise InputError(f"cannot read '{path}': not UTF-8 text") from None
+            raise InputError(note("read.not_utf8", path=path)) from None
     return _text(text, limit)
 
 
@@ -71,20 +72,19 @@ def _pick_solution(data: str, n: int, spelled: str) -> str:
     except (json.JSONDecodeError, RecursionError):
         obj = None
     if not isinstance(obj, dict) or obj.get("kind") != "solutions" or not isinstance(obj.get("value"), list):
-        raise InputError(f"'{spelled}' picks a branch of robocalc's solutions JSON, "
-                         "but the input is not one")
+        raise InputError(note("pick.not_solutions", spelled=spelled))
     branches = obj["value"]
     if not 1 <= n <= len(branches):
-        raise InputError(f"'{spelled}': there {'is' if len(branches) == 1 else 'are'} "
-                         f"{len(branches)} solution(s), numbered from 1")
+        raise InputError(note("pick.range_1", spelled=spelled, n=len(branches)) if len(branches) == 1
+                         else note("pick.range", spelled=spelled, n=len(branches)))
     return json.dumps(branches[n - 1], ensure_ascii=False)
 
 
 def _text(text: Any, limit: int) -> str:
     if not isinstance(text, str):
-        raise InputError(f"expected text, got {type(text).__name__}")
+        raise InputError(note("value.not_text", type=type(text).__name__))
     if len(text) > limit:
-        raise LimitError(f"input longer than {limit} characters")
+        raise LimitError(note("limit.input", n=limit))
     return text
 
 
@@ -103,32 +103,32 @@ def _json_obj(text: str) -> dict | None:
     try:
         obj = json.loads(s)
     except RecursionError:
-        raise LimitError("JSON nested too deeply") from None
+        raise LimitError(note("limit.json_depth")) from None
     except json.JSONDecodeError as e:
-        raise perr(f"invalid JSON: {e.msg}", e.lineno, e.colno) from None
+        raise perr(note("json.invalid", reason=e.msg), e.lineno, e.colno) from None
     if not isinstance(obj, dict) or "value" not in obj:
-        raise InputError('a JSON object needs a "value" (as printed by robocalc --json)')
+        raise InputError(note("json.no_value"))
     kind = obj.get("kind")
     if kind == "solutions" and isinstance(obj["value"], list) and len(obj["value"]) == 1 \
             and isinstance(obj["value"][0], dict) and "value" in obj["value"][0]:
         obj = obj["value"][0]            # a single solution (e.g. at gimbal lock) is the value
         kind = obj.get("kind")
     if kind == "solutions":
-        n = len(obj["value"]) if isinstance(obj["value"], list) else "several"
-        raise InputError(f"this JSON holds {n} solutions: pick one with -#N (stdin) or @file#N, e.g. -#1")
+        raise InputError(note("json.solutions", n=len(obj["value"])) if isinstance(obj["value"], list)
+                         else note("json.several_solutions"))
     if kind in ("record", "table", "text"):
-        raise InputError(f"JSON of kind '{kind}' is not a single value")
+        raise InputError(note("json.not_single", kind=kind))
     unit = obj.get("unit")
     if unit not in (None, "deg", "rad"):
-        raise InputError(f"unknown unit '{unit}' in JSON (deg or rad)")
+        raise InputError(note("json.unit", unit=unit))
     return obj
 
 
 def _jnum(x: Any) -> float:
     if x is None:
-        raise InputError("the JSON value holds null (a number that was not finite)")
+        raise InputError(note("json.null"))
     if not _is_number(x):
-        raise InputError(f"expected a number in the JSON value, got {str(x)[:40]!r}")
+        raise InputError(note("json.not_a_number", got=str(x)[:40]))
     return float(x)
 
 
@@ -146,15 +146,15 @@ def _jgrid(value: Any) -> list[list[float]]:
     if _is_number(value) or value is None:
         return [[_jnum(value)]]
     if not isinstance(value, list) or not value:
-        raise InputError("expected a list of numbers in the JSON value")
+        raise InputError(note("json.not_a_list"))
     if all(not isinstance(v, list) for v in value):
         if len(value) > LIMITS.max_entries:
-            raise LimitError(f"more than {LIMITS.max_entries} entries")
+            raise LimitError(note("limit.entries", n=LIMITS.max_entries))
         return [[_jnum(v) for v in value]]
     rows = []
     for r in value:
         if not isinstance(r, list) or any(isinstance(v, list) for v in r):
-            raise InputError("expected a matrix (list of rows of numbers) in the JSON value")
+            raise InputError(note("json.not_a_matrix"))
         rows.append([_jnum(v) for v in r])
     _check_ragged(rows)
     _check_size(rows)
@@ -166,14 +166,14 @@ def _jgrid(value: Any) -> list[list[float]]:
 def _check_ragged(grid: list[list]) -> None:
     for k, r in enumerate(grid[1:], 2):
         if len(r) != len(grid[0]):
-            raise InputError(f"row {k} has {len(r)} {'entry' if len(r) == 1 else 'entries'}, "
-                             f"expected {len(grid[0])}")
+            raise InputError(note("shape.row_1", row=k, want=len(grid[0])) if len(r) == 1
+                             else note("shape.row", row=k, n=len(r), want=len(grid[0])))
 
 
 def _grid(rows: list[list]) -> list[list[Node]]:
     """A 2-D grid of expression nodes from parsed rows (MATLAB rows or nested JSON lists)."""
     if not rows:
-        raise InputError("empty list")
+        raise InputError(note("parse.empty_list"))
     items = [x for r in rows for x in r]
     lists = [x for x in items if isinstance(x, ListVal)]
     if not lists:
@@ -182,16 +182,16 @@ def _grid(rows: list[list]) -> list[list[Node]]:
         grid = []
         for lv in lists:
             if not lv.rows:
-                raise perr("empty list", lv.line, lv.col)
+                raise perr(note("parse.empty_list"), lv.line, lv.col)
             if len(lv.rows) != 1:
-                raise perr("a nested list must be one row", lv.line, lv.col)
+                raise perr(note("parse.nested_list_row"), lv.line, lv.col)
             inner = lv.rows[0]
             for x in inner:
                 if isinstance(x, ListVal):
-                    raise perr("lists nested too deeply", x.line, x.col)
+                    raise perr(note("parse.lists_too_deep"), x.line, x.col)
             grid.append(inner)
     else:
-        raise perr("cannot mix numbers and lists", lists[0].line, lists[0].col)
+        raise perr(note("parse.mixed_list"), lists[0].line, lists[0].col)
     _check_ragged(grid)
     if len(grid) > 1:
         _check_size(grid)
@@ -200,7 +200,7 @@ def _grid(rows: list[list]) -> list[list[Node]]:
 
 def _check_size(grid: list[list]) -> None:
     if len(grid) > LIMITS.max_dim or len(grid[0]) > LIMITS.max_dim:
-        raise LimitError(f"matrix larger than {LIMITS.max_dim}×{LIMITS.max_dim}")
+        raise LimitError(note("limit.matrix", n=LIMITS.max_dim))
 
 
 def _as_vector(grid: list[list]) -> list:
@@ -208,7 +208,7 @@ def _as_vector(grid: list[list]) -> list:
         return list(grid[0])
     if all(len(r) == 1 for r in grid):
         return [r[0] for r in grid]
-    raise InputError(f"expected a vector, got a {len(grid)}×{len(grid[0])} matrix")
+    raise InputError(note("shape.not_a_vector", rows=len(grid), cols=len(grid[0])))
 
 
 def _check_n(count: int, n: int | Iterable[int] | None) -> None:
@@ -216,8 +216,7 @@ def _check_n(count: int, n: int | Iterable[int] | None) -> None:
         return
     allowed = [n] if isinstance(n, int) else sorted(n)
     if count not in allowed:
-        want = " or ".join(str(a) for a in allowed)
-        raise InputError(f"expected {want} entries, got {count}")
+        raise InputError(note("shape.entries", want=_either(allowed), got=count))
 
 
 def _shapes(shape) -> list[tuple] | None:
@@ -233,6 +232,12 @@ def _fmt_shape(s: tuple) -> str:
     return "×".join("N" if d is None else str(d) for d in s)
 
 
+def _either(items: list) -> Note | str:
+    """``a``, or "a or b or c" as a Note."""
+    head, *rest = [str(x) for x in items]
+    return note("parse.either", a=head, b=_either(rest)) if rest else head
+
+
 def _check_shape(m: int, n: int, shape) -> None:
     allowed = _shapes(shape)
     if allowed is None:
@@ -240,8 +245,7 @@ def _check_shape(m: int, n: int, shape) -> None:
     for a in allowed:
         if (a[0] is None or a[0] == m) and (a[1] is None or a[1] == n):
             return
-    want = " or ".join(_fmt_shape(a) for a in allowed)
-    raise InputError(f"expected a {want} matrix, got {m}×{n}")
+    raise InputError(note("shape.matrix", want=_either([_fmt_shape(a) for a in allowed]), rows=m, cols=n))
 
 
 # ---------------------------------------------------------------- scalars and angles
@@ -335,13 +339,13 @@ def _python_grid(value: Any) -> list[list]:
     elif isinstance(value, np.ndarray) and value.ndim in (1, 2):
         rows = value.reshape(1, -1).tolist() if value.ndim == 1 else value.tolist()
     else:
-        raise InputError(f"expected text or a list of numbers, got {type(value).__name__}")
+        raise InputError(note("value.not_text_or_list", type=type(value).__name__))
     if not rows or not rows[0]:
-        raise InputError("empty list")
+        raise InputError(note("parse.empty_list"))
     for r in rows:
         for x in r:
             if not (isinstance(x, str) or _is_number(x)):
-                raise InputError(f"expected a number or text, got {type(x).__name__}")
+                raise InputError(note("value.not_number_or_text", type=type(x).__name__))
     _check_ragged(rows)
     return rows
 
@@ -361,7 +365,7 @@ def parse_vector(text: str, *, n: int | Iterable[int] | None = None) -> np.ndarr
         obj = _json_obj(s)
         if obj is not None:
             if obj.get("kind") == "axis_angle":
-                raise InputError("an axis-angle value is not a vector (use its \"axis\")")
+                raise InputError(note("json.axis_angle_not_vector"))
             out = np.array(_as_vector(_jgrid(obj["value"])), dtype=float)
         else:
             nodes = _as_vector(_grid(parse_rows(s)))
@@ -427,14 +431,14 @@ def parse_axis_angle(text: str, *, rad: bool = False) -> tuple[np.ndarray, float
     if obj is not None:
         v = obj["value"]
         if not isinstance(v, dict) or "axis" not in v or "angle" not in v:
-            raise InputError('expected {"axis": [...], "angle": ...} in the JSON value')
+            raise InputError(note("json.not_axis_angle"))
         axis = np.array(_as_vector(_jgrid(v["axis"])), dtype=float)
         angle = _jnum(v["angle"]) * _json_angle_scale(obj, rad)
     else:
         rows = parse_rows(s, angle=True)
         items = [x for r in rows for x in r]
         if len(items) != 2 or not isinstance(items[0], ListVal) or isinstance(items[1], ListVal):
-            raise InputError("expected an axis and an angle, e.g. '[0,0,1], 90deg'")
+            raise InputError(note("value.not_axis_angle"))
         axis = np.array([evaluate(x) for x in _as_vector(_grid(items[0].rows))], dtype=float)
         angle = _angle(items[1], rad, False)
     _check_n(len(axis), 3)
