@@ -174,6 +174,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
               "(rounding tolerance {tol:g}; singular, cannot be repaired)",
         "mk": "не е ротациона матрица: грешка на ортонормираност ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
               "(толеранција на заокружување {tol:g}; сингуларна, не може да се поправи)"},
+    "rotation.shape": {"en": "a 3x3 rotation matrix (or a 4x4 transform) is needed, got {shape}",
+                       "mk": "потребна е ротациона матрица 3x3 (или трансформација 4x4), а е дадена {shape}"},
     "transform.last_row": {"en": "not a homogeneous transform: last row {row} is not [0 0 0 1]",
                            "mk": "не е хомогена трансформација: последниот ред {row} не е [0 0 0 1]"},
 

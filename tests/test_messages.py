@@ -11,14 +11,19 @@ import pytest
 from robocalc import errors, messages
 from robocalc.core.notes import Note, joined, note
 
-CORE = Path(__file__).resolve().parents[1] / "robocalc" / "core"
+PKG = Path(__file__).resolve().parents[1] / "robocalc"
+CORE = PKG / "core"
+#: the modules whose messages are notes: the core, the parser, and the CLI modules converted so far
+NOTE_SOURCES = [*sorted(CORE.rglob("*.py")), *sorted((PKG / "parsing").rglob("*.py")), PKG / "errors.py",
+                PKG / "cli" / "__init__.py", PKG / "cli" / "read.py", PKG / "cli" / "output.py"]
 
 
 def _emitted_codes() -> tuple[set[str], list[str]]:
-    """Every code the core can emit: the literal first argument of each note()/Note() call.
-    A call whose code is not a literal is reported, so that the walk misses nothing."""
+    """Every code the core, the parser and the converted CLI modules can emit: the literal first
+    argument of each note()/Note() call. A call whose code is not a literal is reported, so that
+    the walk misses nothing."""
     codes, dynamic = set(), []
-    for path in sorted(CORE.rglob("*.py")):
+    for path in NOTE_SOURCES:
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for n in ast.walk(tree):
             if isinstance(n, ast.Call) and getattr(n.func, "id", getattr(n.func, "attr", None)) in ("note", "Note"):
@@ -28,7 +33,7 @@ def _emitted_codes() -> tuple[set[str], list[str]]:
                 if isinstance(first, ast.Constant) and isinstance(first.value, str):
                     codes.add(first.value)
                 else:
-                    dynamic.append(f"{path.relative_to(CORE)}:{n.lineno}")
+                    dynamic.append(f"{path.relative_to(PKG)}:{n.lineno}")
     return codes, dynamic
 
 
@@ -76,3 +81,54 @@ def test_an_error_raised_with_a_note_reads_in_english_and_keeps_its_note():
 
 def test_an_unknown_code_is_shown_as_code_not_a_crash():
     assert messages.render(Note("no.such", {"x": 1}), "en") == "no.such(x=1)"
+
+
+def test_the_walk_sees_the_parser_and_the_command_line():
+    codes, _ = _emitted_codes()
+    assert {"parse.unexpected", "parse.at_column", "shape.matrix", "domain.math", "limit.too_large",
+            "read.cannot_read", "cli.missing_argument", "cli.no_such_command", "cli.see_help",
+            "rotation.not_rotation"} <= codes
+
+
+def test_no_regex_translation_outside_the_core_and_ik():
+    """No (English pattern, Macedonian template) tables remain (issue 7 item 2); the core's and
+    cli/ik.py's are another share of the work."""
+    import re
+
+    from robocalc import i18n
+
+    assert not hasattr(i18n, "translate_message") and not hasattr(i18n, "_MESSAGE_PATTERNS_MK")
+    cyrillic = re.compile(r"[\u0400-\u04ff]")
+    found = []
+    for path in sorted(PKG.rglob("*.py")):
+        rel = path.relative_to(PKG).as_posix()
+        if rel.startswith("core/") or rel == "cli/ik.py":
+            continue
+        for n in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(n, ast.Tuple) and len(n.elts) == 2 and all(
+                    isinstance(e, ast.Constant) and isinstance(e.value, str) for e in n.elts):
+                en, mk = (e.value for e in n.elts)
+                if cyrillic.search(mk) and not cyrillic.search(en):
+                    found.append(f"{rel}:{n.lineno}")
+    assert not found, found
+
+
+@pytest.mark.parametrize("n,en,mk", [
+    (errors.ParseError(note("parse.unknown_function", name="sinn"), column=1, line=1,
+                       hint=note("parse.did_you_mean", word="sin")).note,
+     "unknown function 'sinn' at column 1 (did you mean 'sin'?)",
+     "непозната функција 'sinn' во колона 1 (дали мислевте на 'sin'?)"),
+    (errors.ParseError(note("parse.unknown_name", name="x"), column=5, line=2).note,
+     "unknown name 'x' at line 2, column 5", "непознато име 'x' во ред 2, колона 5"),
+    (note("shape.matrix", want=note("parse.either", a="3×3", b=note("parse.either", a="4×4", b="N×3")),
+          rows=2, cols=2),
+     "expected a 3×3 or 4×4 or N×3 matrix, got 2×2", "се очекува матрица 3×3 или 4×4 или N×3, а е дадена 2×2"),
+])
+def test_parser_notes_render_in_both_languages(n, en, mk):
+    assert messages.render(n, "en") == en and messages.render(n, "mk") == mk
+
+
+def test_a_parse_error_keeps_its_reason_and_position():
+    e = errors.ParseError(note("parse.unexpected", token=")"), column=7)
+    assert (e.reason, e.column, e.line, str(e)) == ("unexpected ')'", 7, 1, "unexpected ')' at column 7")
+    assert errors.ParseError("plain", column=3).note is None and str(errors.ParseError("plain", 3)) == "plain at column 3"

@@ -382,8 +382,7 @@ def read_rotation(text: str, notes: list[str]) -> tuple[np.ndarray, str | None]:
             notes.append(t("rot.from_transform", p=fmt_vec(M[:3, 3])))
         M = M[:3, :3]
     elif M.shape != (3, 3):
-        raise InputError(f"a 3x3 rotation matrix (or a 4x4 transform) is needed, got "
-                         f"{'x'.join(str(n) for n in M.shape)}")
+        raise InputError(note("rotation.shape", shape="x".join(str(n) for n in M.shape)))
     return require_rotation(M, notes), raw
 
 
