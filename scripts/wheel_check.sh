@@ -7,7 +7,10 @@ py="${PYTHON:-python3}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-"$py" -m pip wheel --quiet --no-deps -w "$work/dist" "$root"
+# build from the tracked files only (what a fresh clone has), away from the checkout's build/
+mkdir "$work/src"
+git -C "$root" ls-files -z | (cd "$root" && tar --null -T - -cf -) | tar -C "$work/src" -xf -
+"$py" -m pip wheel --quiet --no-deps -w "$work/dist" "$work/src"
 "$py" -m venv "$work/venv"
 "$work/venv/bin/python" -m pip install --quiet "$work"/dist/robocalc-*.whl
 
