@@ -30,6 +30,324 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "term.wrist_centre": {"en": "the wrist centre", "mk": "центарот на дланката"},
     "term.wrist_point": {"en": "the wrist point", "mk": "точката на дланката"},
 
+    # ---- inverse kinematics: branch labels (robocalc/core/ik)
+    "ik.elbow.up": {"en": "elbow up", "mk": "лакт горе"},
+    "ik.elbow.down": {"en": "elbow down", "mk": "лакт долу"},
+    "ik.elbow.left": {"en": "elbow left", "mk": "лакт лево"},
+    "ik.elbow.right": {"en": "elbow right", "mk": "лакт десно"},
+    "ik.elbow.stretched": {"en": "elbow stretched", "mk": "лакт испружен"},
+    "ik.elbow.folded": {"en": "elbow folded", "mk": "лакт свиткан"},
+    "ik.elbow.either": {"en": "elbow up/down", "mk": "лакт горе/долу"},
+    "ik.elbow.sign": {"en": "elbow {joint} {rel} 0", "mk": "лакт {joint} {rel} 0"},
+    "ik.label.elbow_sign": {"en": "{elbow} ({joint} {rel} 0)", "mk": "{elbow} ({joint} {rel} 0)"},
+    "ik.label.elbow_folded": {"en": "{elbow} ({joint} = 180°)", "mk": "{elbow} ({joint} = 180°)"},
+    "ik.label.folded": {"en": "folded ({joint} = 180°)", "mk": "лакт свиткан ({joint} = 180°)"},
+    "ik.label.heading": {"en": "heading φ", "mk": "насока φ"},
+    "ik.label.numeric": {"en": "numeric {i}", "mk": "нумеричко {i}"},
+    "ik.label.front": {"en": "front, {elbow}", "mk": "напред, {elbow}"},
+    "ik.label.back": {"en": "back, {elbow}", "mk": "назад, {elbow}"},
+    "ik.label.book": {"en": "{label} (the book's branch)", "mk": "{label} (решението во книгата)"},
+    "ik.label.pair": {"en": "{a}, {b}", "mk": "{a}, {b}"},
+    "ik.label.triple": {"en": "{a}, {b}, {c}", "mk": "{a}, {b}, {c}"},
+    "ik.shoulder.right_root": {"en": "shoulder right (+√)", "mk": "рамо десно (+√)"},
+    "ik.shoulder.left_root": {"en": "shoulder left (−√)", "mk": "рамо лево (−√)"},
+    "ik.shoulder.front": {"en": "shoulder front", "mk": "рамо напред"},
+    "ik.shoulder.back": {"en": "shoulder back", "mk": "рамо назад"},
+    "ik.label.slide_reversed": {"en": "{shoulder}, slide reversed", "mk": "{shoulder}, обратно издолжување"},
+    "ik.arm.right": {"en": "right arm", "mk": "десна рака"},
+    "ik.arm.left": {"en": "left arm", "mk": "лева рака"},
+    "ik.wrist.flipped": {"en": "{joint} < 0 (wrist flipped)", "mk": "{joint} < 0 (превртена дланка)"},
+    "ik.wrist.singular": {"en": "wrist singular", "mk": "сингуларна дланка"},
+
+    # ---- inverse kinematics: families (a joint left free)
+    "ik.family.shoulder": {"en": "target at the shoulder: {joint} is arbitrary (shown with {joint} = 0)",
+                           "mk": "целта е во рамото: {joint} е произволен (прикажано со {joint} = 0)"},
+    "ik.family.shoulder_both": {"en": "target at the shoulder: {j1} and {j2} are arbitrary, {d} = 0",
+                                "mk": "целта е во рамото: {j1} и {j2} се произволни, {d} = 0"},
+    "ik.family.joint_axis": {"en": "target on the joint axis: {joint} is arbitrary (shown with {joint} = 0)",
+                             "mk": "целта е на оската на зглобот: {joint} е произволен (прикажано со {joint} = 0)"},
+    "ik.family.base_axis": {"en": "target on the base axis: {joint} is arbitrary (shown with {joint} = 0)",
+                            "mk": "целта е на оската на основата: {joint} е произволен (прикажано со {joint} = 0)"},
+    "ik.family.base_axis_at": {"en": "target on the base axis: {joint} is arbitrary (shown with {joint} = {value:deg})",
+                               "mk": "целта е на оската на основата: {joint} е произволен "
+                                     "(прикажано со {joint} = {value:deg})"},
+    "ik.family.tool_axis": {"en": "{joint} turns the tool about its own axis: free for a point (shown as {value:deg})",
+                            "mk": "{joint} ја врти алатката околу нејзината оска: слободен е за точка "
+                                  "(прикажано како {value:deg})"},
+    "ik.family.wc_base_axis": {"en": "the wrist centre is on the base axis: {joint} is arbitrary, the wrist makes up "
+                                     "for it (shown with {joint} = 0)",
+                               "mk": "центарот на дланката е на оската на основата: {joint} е произволен, дланката "
+                                     "го надоместува (прикажано со {joint} = 0)"},
+    "ik.family.wc_shoulder": {"en": "the wrist centre is at the shoulder ({d} = −{d4}): {joint} is arbitrary "
+                                    "(shown with {joint} = 0)",
+                              "mk": "центарот на дланката е во рамото ({d} = −{d4}): {joint} е произволен "
+                                    "(прикажано со {joint} = 0)"},
+    "ik.family.wc_shoulder_both": {"en": "the wrist centre is at the shoulder ({d} = −{d4}): {j1} and {j2} are "
+                                         "arbitrary, the wrist makes up for them (shown with {j1} = {j2} = 0)",
+                                   "mk": "центарот на дланката е во рамото ({d} = −{d4}): {j1} и {j2} се произволни, "
+                                         "дланката ги надоместува (прикажано со {j1} = {j2} = 0)"},
+    "ik.family.wrist_sum": {"en": "wrist singularity {j5} = 0°: only {j4} + {j6} = {value:deg} is determined "
+                                  "(shown with {j4} = 0)",
+                            "mk": "сингуларитет на дланката {j5} = 0°: определен е само збирот {j4} + {j6} = "
+                                  "{value:deg} (прикажано со {j4} = 0)"},
+    "ik.family.wrist_difference": {"en": "wrist singularity {j5} = 180°: only {j4} − {j6} = {value:deg} is "
+                                         "determined (shown with {j4} = 0)",
+                                   "mk": "сингуларитет на дланката {j5} = 180°: определена е само разликата "
+                                         "{j4} − {j6} = {value:deg} (прикажано со {j4} = 0)"},
+    "ik.family.p_base_axis": {"en": "p on the base axis: {joint} is not fixed by {equation} (shown with {joint} = "
+                                    "0° and 180°)",
+                              "mk": "p е на оската на основата: {joint} не е определен од {equation} (прикажано "
+                                    "со {joint} = 0° и 180°)"},
+    "ik.family.theta234_free": {"en": "θ5 = 0° or 180°: θ234 = θ2 + θ3 + θ4 is free and only θ234 ± θ6 is "
+                                      "determined (shown with the last link along the reach)",
+                                "mk": "θ5 = 0° или 180°: θ234 = θ2 + θ3 + θ4 е слободен и определено е само "
+                                      "θ234 ± θ6 (прикажано со последниот крак во правецот на дофатот)"},
+    "ik.family.axis_through_point_1": {"en": "{joints} turns about an axis through the target point: arbitrary "
+                                             "(shown with {joints} = 0)",
+                                       "mk": "{joints} ротира околу оска низ целната точка: произволна вредност "
+                                             "(прикажано со {joints} = 0)"},
+    "ik.family.axis_through_point": {"en": "{joints} turn about an axis through the target point: arbitrary "
+                                           "(shown with {joints} = 0)",
+                                     "mk": "{joints} ротираат околу оска низ целната точка: произволни вредности "
+                                           "(прикажано со {joints} = 0)"},
+
+    # ---- inverse kinematics: notes on a result
+    "ik.note.limits_left_out": {"en": "{n} branch(es) outside the joint limits left out",
+                                "mk": "{n} гранки надвор од границите на зглобовите се изоставени"},
+    "ik.note.more_orientation": {"en": "{n} more branch(es) reach the position with another orientation (give only "
+                                       "the point, e.g. --xyz, to see them)",
+                                 "mk": "уште {n} гранки ја достигнуваат позицијата со друга ориентација (дадете "
+                                       "само точка, на пр. --xyz, за да ги видите)"},
+    "ik.note.more_heading": {"en": "{n} more branch(es) reach the point with another heading (leave out --phi to "
+                                   "see them)",
+                             "mk": "уште {n} гранки ја достигнуваат точката со друга насока (изоставете --phi за "
+                                   "да ги видите)"},
+    "ik.note.failed_fk": {"en": "{n} candidate(s) failed the FK check (residual > {tol:g}) and were left out",
+                          "mk": "{n} кандидати не ја поминаа FK проверката (грешка > {tol:g}) и се изоставени"},
+    "ik.note.rounded_rotation": {"en": "the target's rotation has rounded entries (‖RᵀR−I‖ = {err:.2g}): solved for "
+                                       "the nearest rotation",
+                                 "mk": "ротацијата на целта има заокружени елементи (‖RᵀR−I‖ = {err:.2g}): решено "
+                                       "е за најблиската ротација"},
+    "ik.note.rounded_fit": {"en": "the target's entries are rounded and this arm cannot reproduce them exactly: each "
+                                  "branch is the closest fit (FK residual up to {r:.1g})",
+                            "mk": "елементите на целта се заокружени и оваа рака не може точно да ги постигне: "
+                                  "секоја гранка е најблиското приближување (FK грешка до {r:.1g})"},
+    "ik.note.heading_fit": {"en": "{n} joints cannot fit a point and a heading φ exactly unless they agree: each "
+                                  "branch is the closest fit (FK residual up to {r:.1g}, position and φ in radians)",
+                            "mk": "{n} зглоба не можат точно да постигнат точка и насока φ освен ако тие се "
+                                  "усогласени: секоја гранка е најблиското приближување (FK грешка до {r:.1g}, "
+                                  "позиција и φ во радијани)"},
+    "ik.note.unknown_solver": {"en": "the robot names the IK solver {solver!r}, which does not exist (solvers: "
+                                     "{solvers}); solved numerically",
+                               "mk": "роботот го наведува решавачот {solver!r}, кој не постои (решавачи: "
+                                     "{solvers}); решено е нумерички"},
+    "ik.note.closed_form_na": {"en": "closed form not applicable ({reason}); solved numerically",
+                               "mk": "аналитичкото решение не е применливо ({reason}); решено е нумерички"},
+    "ik.note.closed_form_rounded": {"en": "the closed form finds no exact solution for the rounded target "
+                                          "({reason}); the closest fit was found numerically",
+                                    "mk": "аналитичкото решение нема точно решение за заокружената цел ({reason}); "
+                                          "најблиското приближување е најдено нумерички"},
+    "ik.note.redundant": {"en": "the arm is redundant for this target: the solutions form a continuum; {shown} of "
+                                "the points the {seeds} seeded starts converged to are shown",
+                          "mk": "раката е редундантна за оваа цел: решенијата образуваат континуум; прикажани се "
+                                "{shown} од точките кон кои конвергираа {seeds} почетни конфигурации"},
+    "ik.note.singular_continuum": {"en": "near a singular configuration the closest fits of the rounded target form "
+                                         "a continuum; {shown} of the {total} the starts converged to are shown",
+                                   "mk": "близу до сингуларна конфигурација најблиските приближувања на "
+                                         "заокружената цел образуваат континуум; прикажани се {shown} од {total} "
+                                         "до кои конвергираа почетните конфигурации"},
+    "ik.note.numeric": {"en": "numeric: {n} distinct solution(s) from {seeds} seeded starts; other branches may exist",
+                        "mk": "нумерички: {n} различни решенија од {seeds} почетни конфигурации; може да постојат "
+                              "и други гранки"},
+
+    # ---- inverse kinematics: no solution (errors.NoSolutionError)
+    "ik.reach_beyond": {"en": "{what:term} is out of reach: it is {dist:.6g} from the shoulder, {excess:.6g} beyond "
+                              "the reach {reach:.6g}",
+                        "mk": "{what:term} е надвор од дофатот: оддалеченоста од рамото е {dist:.6g}, за "
+                              "{excess:.6g} поголема од дофатот {reach:.6g}"},
+    "ik.reach_inside": {"en": "{what:term} is out of reach: it is {dist:.6g} from the shoulder, inside the inner "
+                              "limit {inner:.6g}",
+                        "mk": "{what:term} е надвор од дофатот: оддалеченоста од рамото е {dist:.6g}, помала од "
+                              "внатрешната граница {inner:.6g}"},
+    "ik.reach_slide": {"en": "target is out of reach: no slide extension puts the tip at distance {dist:.6g} from "
+                             "the axis",
+                       "mk": "целта е надвор од дофатот: ниедно издолжување на лизгачот не го доведува врвот на "
+                             "оддалеченост {dist:.6g} од оската"},
+    "ik.reach_radial": {"en": "target is out of reach of the radial slide",
+                        "mk": "целта е надвор од дофатот на радијалниот лизгач"},
+    "ik.reach_offset_d2": {"en": "target is out of reach: r = √(p_x² + p_y²) = {r:.6g} is less than the shoulder "
+                                 "offset d2 = {d2:.6g} (2.215)",
+                           "mk": "целта е надвор од дофатот: r = √(p_x² + p_y²) = {r:.6g} е помало од "
+                                 "поместувањето на рамото d2 = {d2:.6g} (2.215)"},
+    "ik.reach_c3": {"en": "target is out of reach: |C3| > 1 in (2.228) for every θ1 and θ234 (reach a2 + a3 + a4 = "
+                          "{reach:.6g})",
+                    "mk": "целта е надвор од дофатот: |C3| > 1 во (2.228) за секои θ1 и θ234 (дофат a2 + a3 + a4 = "
+                          "{reach:.6g})"},
+    "ik.reach_offset_wc": {"en": "target is out of reach: the wrist centre is {dist:.6g} from the base axis, less "
+                                 "than the shoulder offset {offset:.6g}",
+                           "mk": "целта е надвор од дофатот: центарот на дланката е на {dist:.6g} од оската на "
+                                 "основата, помалку од поместувањето на рамото {offset:.6g}"},
+    "ik.no_candidates": {"en": "no inverse-kinematics solution", "mk": "нема решение на инверзната кинематика"},
+    "ik.all_outside_limits": {"en": "all {n} branch(es) reaching the target lie outside the joint limits",
+                              "mk": "сите {n} гранки што ја достигнуваат целта се надвор од границите на зглобовите"},
+    "ik.wrong_orientation": {"en": "no branch reproduces the target pose: the position is reachable, but not with "
+                                   "this orientation",
+                             "mk": "ниедна гранка не ја постигнува целната положба: позицијата е достижна, но не "
+                                   "со оваа ориентација"},
+    "ik.wrong_heading": {"en": "no branch reaches the point with this heading φ: the point is reachable, but not "
+                               "with this φ (leave out --phi to see its branches)",
+                         "mk": "ниедна гранка не ја достигнува точката со оваа насока φ: точката е достижна, но не "
+                               "со оваа φ (изоставете --phi за да ги видите нејзините гранки)"},
+    "ik.wrong_orientation_best": {"en": "no branch reproduces the target pose: the position may be reachable, but "
+                                        "not with this orientation (best FK residual {r:.6g})",
+                                  "mk": "ниедна гранка не ја постигнува целната положба: позицијата можеби е "
+                                        "достижна, но не со оваа ориентација (најмала FK грешка {r:.6g})"},
+    "ik.no_branch_best": {"en": "no branch reaches the target (best FK residual {r:.6g})",
+                          "mk": "ниедна гранка не ја достигнува целта (најмала FK грешка {r:.6g})"},
+    "ik.numeric_failed": {"en": "no inverse-kinematics solution found from {starts} starts (best residual: "
+                                "position {p:.3g}, orientation {o:.3g} rad); the target is probably out of reach",
+                          "mk": "не е најдено решение на инверзната кинематика од {starts} почетни конфигурации "
+                                "(најмала грешка: позиција {p:.3g}, ориентација {o:.3g} rad); целта веројатно е "
+                                "надвор од дофатот"},
+
+    # ---- inverse kinematics: a target or a solver that does not fit (errors.InputError)
+    "ik.needs_standard": {"en": "the analytic solver {solver} needs standard D-H; use --method numeric",
+                          "mk": "аналитичкиот решавач {solver} бара стандардна D-H конвенција; користете "
+                                "--method numeric"},
+    "ik.needs_joints": {"en": "the analytic solver {solver} needs joints {types}, {robot} has {has}; use --method "
+                              "numeric",
+                        "mk": "аналитичкиот решавач {solver} бара зглобови {types}, а {robot} има {has}; "
+                              "користете --method numeric"},
+    "ik.needs_alpha": {"en": "the analytic solver {solver} needs α{i} = {alpha_deg:g}°; use --method numeric",
+                       "mk": "аналитичкиот решавач {solver} бара α{i} = {alpha_deg:g}°; користете --method numeric"},
+    "ik.needs_alpha_90": {"en": "the analytic solver {solver} needs α{i} = ±90°; use --method numeric",
+                          "mk": "аналитичкиот решавач {solver} бара α{i} = ±90°; користете --method numeric"},
+    "ik.needs_zero": {"en": "the analytic solver {solver} needs {what}{i} = 0; use --method numeric",
+                      "mk": "аналитичкиот решавач {solver} бара {what}{i} = 0; користете --method numeric"},
+    "ik.needs_spherical_wrist": {"en": "the analytic solver {solver} needs a spherical wrist (a4 = a5 = d5 = 0, "
+                                       "α4 = −α5 = ±90°); use --method numeric",
+                                 "mk": "аналитичкиот решавач {solver} бара сферична дланка (a4 = a5 = d5 = 0, "
+                                       "α4 = −α5 = ±90°); користете --method numeric"},
+    "ik.needs_slides": {"en": "the analytic solver {solver} needs a vertical then a horizontal slide; use --method "
+                              "numeric",
+                        "mk": "аналитичкиот решавач {solver} бара вертикален, па хоризонтален лизгач; користете "
+                              "--method numeric"},
+    "ik.planar3r_point": {"en": "a planar 3R arm is redundant for a point: give the orientation (--phi) or use "
+                                "--method numeric",
+                          "mk": "планарната 3R рака е редундантна за точка: дадете ја ориентацијата (--phi) или "
+                                "користете --method numeric"},
+    "ik.scara_height": {"en": "a SCARA target needs a height: give a 4x4 pose or --xyz",
+                        "mk": "на целта на SCARA ѝ треба висина: дадете 4x4 положба или --xyz"},
+    "ik.cylindrical_height": {"en": "a cylindrical-arm target needs a height: give a 4x4 pose or --xyz",
+                              "mk": "на целта на цилиндричната рака ѝ треба висина: дадете 4x4 положба или --xyz"},
+    "ik.target_not_finite": {"en": "the target has non-finite entries", "mk": "целта има елементи што не се конечни"},
+    "ik.phi_with_pose": {"en": "--phi goes with a point target (--xy), not with a 4x4 pose",
+                         "mk": "--phi оди со точка како цел (--xy), не со 4x4 положба"},
+    "ik.phi_with_planar": {"en": "--phi goes with a planar point (x, y)", "mk": "--phi оди со точка во рамнина (x, y)"},
+    "ik.target_shape": {"en": "an IK target is a 4x4 transform or a point (x, y[, z]), got shape {shape}",
+                        "mk": "целта на инверзната кинематика е трансформација 4x4 или точка (x, y[, z]), а е "
+                              "дадена форма {shape}"},
+    "ik.point_with_tool": {"en": "a point target with a tool offset needs --method numeric",
+                           "mk": "точка како цел со поместување на алатот бара --method numeric"},
+    "ik.unknown_method": {"en": "unknown IK method {method!r}: choose {choices}",
+                          "mk": "непознат метод за инверзна кинематика {method!r}: изберете {choices}"},
+    "ik.pose_needed": {"en": "{robot} has {n} joints: give a 4x4 pose, not a point",
+                       "mk": "{robot} има {n} зглобови: дадете 4x4 положба, не точка"},
+    "ik.no_analytic": {"en": "{robot} has no analytic IK solver; use --method numeric (solvers exist for: {solvers})",
+                       "mk": "{robot} нема аналитички решавач; користете --method numeric (решавачи постојат за: "
+                             "{solvers})"},
+    "ik.no_batch": {"en": "vectorised IK exists for {solvers}, not {robot}",
+                    "mk": "векторизирана инверзна кинематика постои за {solvers}, не за {robot}"},
+
+    # ---- robots and D-H tables (robocalc/core/robot.py, core/dh.py, robocalc/robots.py)
+    "term.base": {"en": "base", "mk": "основата"},
+    "term.tool": {"en": "tool", "mk": "алатот"},
+    "robot.joint_type": {"en": "joint type must be R or P, not {type!r}",
+                         "mk": "типот на зглобот мора да биде R или P, а не {type!r}"},
+    "robot.revolute_constant": {"en": "θ is the variable of a revolute joint; put a constant part in offset",
+                                "mk": "θ е променливата на ротационен зглоб; константниот дел ставете го во offset"},
+    "robot.prismatic_constant": {"en": "d is the variable of a prismatic joint; put a constant part in offset",
+                                 "mk": "d е променливата на транслаторен зглоб; константниот дел ставете го во "
+                                       "offset"},
+    "robot.no_joints": {"en": "a robot needs at least one joint", "mk": "на роботот му треба барем еден зглоб"},
+    "robot.max_joints": {"en": "at most {n} joints", "mk": "најмногу {n} зглобови"},
+    "robot.names_differ": {"en": "joint names must differ: {names}", "mk": "имињата на зглобовите мора да се "
+                                                                             "различни: {names}"},
+    "robot.length_is_joint": {"en": "{name} is both a length of the table and a joint variable; rename the length",
+                              "mk": "{name} е и должина во табелата и променлива на зглоб; преименувајте ја "
+                                    "должината"},
+    "robot.no_length": {"en": "{robot} has no length named {names} (its symbols: {known})",
+                        "mk": "{robot} нема должина со име {names} (неговите симболи: {known})"},
+    "robot.no_length_no_symbols": {"en": "{robot} has no length named {names} (its symbols: none)",
+                                   "mk": "{robot} нема должина со име {names} (нема симболи)"},
+    "robot.entry": {"en": "joint {i} {entry}", "mk": "зглоб {i} {entry}"},
+    "robot.not_number_or_length": {"en": "{what}: {value!r} is not a number or a length name",
+                                   "mk": "{what}: {value!r} не е број ниту име на должина"},
+    "robot.no_value": {"en": "{robot}: {name} has no value; give it with --param {name}=...",
+                       "mk": "{robot}: {name} нема вредност; дадете ја со --param {name}=..."},
+    "robot.n_values": {"en": "{robot} has {n} joints ({names}); got {got} value(s)",
+                       "mk": "{robot} има {n} зглобови ({names}); дадени се {got} вредности"},
+    "robot.not_transform": {"en": "{what:term} must be a 4x4 transform",
+                            "mk": "{what:term} мора да биде трансформација 4x4"},
+    "dh.convention": {"en": "unknown D-H convention {convention!r}: choose standard or modified",
+                      "mk": "непозната D-H конвенција {convention!r}: изберете standard или modified"},
+    "dh.table_rows": {"en": "a D-H table needs rows of four values θ, d, a, α",
+                      "mk": "на D-H табелата ѝ требаат редови од четири вредности θ, d, a, α"},
+    "dh.n_values": {"en": "{n} joint values needed, got {got}",
+                    "mk": "потребни се {n} вредности на зглобовите, а се дадени {got}"},
+    "robots.motion_form": {"en": '{what}: each motion is a list like ["rotz", 90] or ["trans", 0, 0, 1]',
+                           "mk": '{what}: секое движење е листа како ["rotz", 90] или ["trans", 0, 0, 1]'},
+    "robots.unknown_motion": {"en": "{what}: unknown motion {op!r}", "mk": "{what}: непознато движење {op!r}"},
+    "robots.not_a_number": {"en": "{what}: expected a number, got {value!r}",
+                            "mk": "{what}: се очекува број, а е дадено {value!r}"},
+    "robots.not_a_number_type": {"en": "{what}: expected a number, got {type}",
+                                 "mk": "{what}: се очекува број, а е дадено {type}"},
+    "robots.not_finite": {"en": "{what}: not a finite number", "mk": "{what}: не е конечен број"},
+    "robots.not_table": {"en": "a robot file is a TOML table", "mk": "датотеката на роботот е TOML-табела"},
+    "robots.joints_list": {"en": "{source}: 'joints' must be a non-empty list of D-H rows",
+                           "mk": "{source}: 'joints' мора да биде непразна листа од D-H редови"},
+    "robots.joints_list_robot": {"en": "robot: 'joints' must be a non-empty list of D-H rows",
+                                 "mk": "робот: 'joints' мора да биде непразна листа од D-H редови"},
+    "robots.joint_form": {"en": 'joint {i}: expected a table like {{type = "R", d = 0, a = 0, alpha = 90}}',
+                          "mk": 'зглоб {i}: се очекува табела како {{type = "R", d = 0, a = 0, alpha = 90}}'},
+    "robots.unknown_keys": {"en": "joint {i}: unknown key(s) {keys}", "mk": "зглоб {i}: непознати клучеви {keys}"},
+    "robots.joint_type": {"en": "joint {i}: type must be R or P", "mk": "зглоб {i}: типот мора да биде R или P"},
+    "robots.limits_form": {"en": "joint {i}: limits = [low, high]", "mk": "зглоб {i}: limits = [долна, горна]"},
+    "robots.limits_order": {"en": "joint {i}: lower limit above upper limit",
+                            "mk": "зглоб {i}: долната граница е над горната"},
+    "robots.revolute_theta": {"en": "joint {i}: θ is the variable of a revolute joint; use offset for a constant "
+                                    "part",
+                              "mk": "зглоб {i}: θ е променливата на ротационен зглоб; за константен дел користете "
+                                    "offset"},
+    "robots.prismatic_d": {"en": "joint {i}: d is the variable of a prismatic joint; use offset for a constant part",
+                           "mk": "зглоб {i}: d е променливата на транслаторен зглоб; за константен дел користете "
+                                 "offset"},
+    "robots.params_table": {"en": "params must be a table of name = value",
+                            "mk": "params мора да биде табела од име = вредност"},
+    "robots.param_name": {"en": "params: {name!r} is not a valid length name",
+                          "mk": "params: {name!r} не е важечко име на должина"},
+    "robots.frame_form": {"en": "{key}: a 4x4 list of rows or a list of motions",
+                          "mk": "{key}: листа од редови 4x4 или листа од движења"},
+    "robots.cannot_read": {"en": "cannot read robot file {path}: {reason}",
+                           "mk": "не може да се прочита датотеката на роботот {path}: {reason}"},
+    "robots.too_large": {"en": "robot file {path} is larger than {n} bytes",
+                         "mk": "датотеката на роботот {path} е поголема од {n} бајти"},
+    "robots.not_toml": {"en": "{path}: not valid TOML: {reason}", "mk": "{path}: не е важечки TOML: {reason}"},
+    "robots.none_given": {"en": "no robot given", "mk": "не е даден робот"},
+    "robots.unknown": {"en": "unknown robot {name!r}: choose one of {names} or give a .toml file",
+                       "mk": "непознат робот {name!r}: изберете еден од {names} или дадете .toml датотека"},
+    "robots.dh_too_long": {"en": "D-H table too long", "mk": "D-H табелата е предолга"},
+    "robots.dh_empty": {"en": "empty D-H table: give rows 'θ d a α' separated by ';'",
+                        "mk": "празна D-H табела: дадете редови 'θ d a α' одделени со ';'"},
+    "robots.dh_row_entries": {"en": "D-H row {i} ({row!r}): need 4 entries θ d a α, got {got}",
+                              "mk": "D-H редот {i} ({row!r}): потребни се 4 елементи θ d a α, а се дадени {got}"},
+    "robots.dh_row_variable": {"en": "D-H row {i} ({row!r}): mark exactly one joint variable, q in the θ column "
+                                     "(revolute) or in the d column (prismatic)",
+                               "mk": "D-H редот {i} ({row!r}): означете точно една променлива на зглоб, q во "
+                                     "колоната θ (ротационен) или во колоната d (транслаторен)"},
+    "robots.dh_prismatic_theta": {"en": "D-H row {i}: a prismatic joint's θ must be a number",
+                                  "mk": "D-H редот {i}: θ на транслаторен зглоб мора да биде број"},
+
     # ---- parser: positions and hints (robocalc/parsing, errors.ParseError)
     "parse.at_column": {"en": "{what} at column {col}", "mk": "{what} во колона {col}"},
     "parse.at_line_column": {"en": "{what} at line {line}, column {col}",

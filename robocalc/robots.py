@@ -34,6 +34,8 @@ from typing import Any
 
 import numpy as np
 
+from robocalc.core.dh import SNAP
+from robocalc.core.notes import note
 from robocalc.core.robot import _SYMBOL, MAX_JOINTS, Joint, Robot, Value, _is_var
 from robocalc.core.transforms import rot
 from robocalc.errors import InputError, LimitError
@@ -44,9 +46,6 @@ MAX_TOML_BYTES = 64_000
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
-# cos(90°) is 6e-17 in floating point: an exact 0 keeps a base/tool of quarter turns clean
-_SNAP = 1e-15
-
 
 # ------------------------------------------------------------ TOML
 
@@ -55,18 +54,18 @@ def _elementary(ops: list, what: str) -> np.ndarray:
     T = np.eye(4)
     for op in ops:
         if not isinstance(op, list) or not op or not isinstance(op[0], str):
-            raise InputError(f"{what}: each motion is a list like [\"rotz\", 90] or [\"trans\", 0, 0, 1]")
+            raise InputError(note("robots.motion_form", what=what))
         kind = op[0].strip().lower()
         if kind in ("rotx", "roty", "rotz") and len(op) == 2:
             M = rot(kind[3], _angle(op[1], f"{what} {kind}"))
-            M[np.abs(M) < _SNAP] = 0.0
+            M[np.abs(M) < SNAP] = 0.0     # a base/tool of quarter turns stays exact (cos 90° = 6e-17)
         elif kind == "trans" and len(op) == 4:
             M = np.eye(4)
             M[:3, 3] = [_num(x, f"{what} {kind}") for x in op[1:]]
         else:
             for x in op[1:]:          # a bad number is named before the motion
                 _num(x, f"{what} {kind}")
-            raise InputError(f"{what}: unknown motion {op!r}")
+            raise InputError(note("robots.unknown_motion", what=what, op=op))
         T = T @ M
     return T
 
@@ -74,17 +73,17 @@ def _elementary(ops: list, what: str) -> np.ndarray:
 def _num(x: Any, what: str) -> float:
     """A number from (possibly untrusted) TOML: numbers as they are, text via the safe parser."""
     if isinstance(x, bool):
-        raise InputError(f"{what}: expected a number, got {x!r}")
+        raise InputError(note("robots.not_a_number", what=what, value=x))
     if isinstance(x, (int, float)):
         v = float(x)
         if not math.isfinite(v):
-            raise InputError(f"{what}: not a finite number")
+            raise InputError(note("robots.not_finite", what=what))
         return v
     if isinstance(x, str):
         from robocalc import parsing
 
         return float(parsing.parse_scalar(x))
-    raise InputError(f"{what}: expected a number, got {type(x).__name__}")
+    raise InputError(note("robots.not_a_number_type", what=what, type=type(x).__name__))
 
 
 def _angle(x: Any, what: str) -> float:
@@ -118,56 +117,59 @@ _JOINT_KEYS = {"type", "theta", "d", "a", "alpha", "offset", "name", "limits"}
 def robot_from_dict(data: dict, *, source: str = "") -> Robot:
     """Build a Robot from parsed TOML (see the module docstring for the keys)."""
     if not isinstance(data, dict):
-        raise InputError("a robot file is a TOML table")
+        raise InputError(note("robots.not_table"))
     rows = data.get("joints")
     if not isinstance(rows, list) or not rows:
-        raise InputError(f"{source or 'robot'}: 'joints' must be a non-empty list of D-H rows")
+        raise InputError(note("robots.joints_list", source=source) if source else note("robots.joints_list_robot"))
     if len(rows) > MAX_JOINTS:
-        raise LimitError(f"at most {MAX_JOINTS} joints")
+        raise LimitError(note("robot.max_joints", n=MAX_JOINTS))
     joints = []
     for i, row in enumerate(rows, 1):
         if not isinstance(row, dict):
-            raise InputError(f"joint {i}: expected a table like {{type = \"R\", d = 0, a = 0, alpha = 90}}")
+            raise InputError(note("robots.joint_form", i=i))
         extra = set(row) - _JOINT_KEYS
         if extra:
-            raise InputError(f"joint {i}: unknown key(s) {', '.join(sorted(extra))}")
+            raise InputError(note("robots.unknown_keys", i=i, keys=", ".join(sorted(extra))))
         jt = str(row.get("type", "R")).upper()
         if jt not in ("R", "P"):
-            raise InputError(f"joint {i}: type must be R or P")
-        w = f"joint {i}"
+            raise InputError(note("robots.joint_type", i=i))
+
+        def w(entry: str):
+            return note("robot.entry", i=i, entry=entry)
+
         offset_raw = row.get("offset", 0)
-        offset = _angle(offset_raw, f"{w} offset") if jt == "R" else _num(offset_raw, f"{w} offset")
+        offset = _angle(offset_raw, w("offset")) if jt == "R" else _num(offset_raw, w("offset"))
         limits = row.get("limits")
         if limits is not None:
             if not isinstance(limits, list) or len(limits) != 2:
-                raise InputError(f"{w}: limits = [low, high]")
-            lo, hi = ((_angle if jt == "R" else _num)(v, f"{w} limits") for v in limits)
+                raise InputError(note("robots.limits_form", i=i))
+            lo, hi = ((_angle if jt == "R" else _num)(v, w("limits")) for v in limits)
             if lo > hi:
-                raise InputError(f"{w}: lower limit above upper limit")
+                raise InputError(note("robots.limits_order", i=i))
             limits = (lo, hi)
         if jt == "R":
             if "theta" in row and not _is_var(str(row["theta"])) and row["theta"] not in (0, 0.0):
-                raise InputError(f"{w}: θ is the variable of a revolute joint; use offset for a constant part")
+                raise InputError(note("robots.revolute_theta", i=i))
             theta: Value = 0.0
-            d = _length(row.get("d", 0), f"{w} d")
+            d = _length(row.get("d", 0), w("d"))
         else:
-            theta = _angle_rad(row.get("theta", 0), f"{w} θ")
+            theta = _angle_rad(row.get("theta", 0), w("θ"))
             if "d" in row and not _is_var(str(row["d"])) and row["d"] not in (0, 0.0):
-                raise InputError(f"{w}: d is the variable of a prismatic joint; use offset for a constant part")
+                raise InputError(note("robots.prismatic_d", i=i))
             d = 0.0
-        joints.append(Joint(jt, theta, d, _length(row.get("a", 0), f"{w} a"),
-                            _angle_rad(row.get("alpha", 0), f"{w} α"), offset,
+        joints.append(Joint(jt, theta, d, _length(row.get("a", 0), w("a")),
+                            _angle_rad(row.get("alpha", 0), w("α")), offset,
                             str(row.get("name", "")), limits))
     params_raw = data.get("params", {}) or {}
     if not isinstance(params_raw, dict):
-        raise InputError("params must be a table of name = value")
+        raise InputError(note("robots.params_table"))
     # a named angle (an α, a prismatic joint's θ) is degrees in the file, radians in the Robot
     angles = {j.alpha for j in joints} | {j.theta for j in joints if not j.revolute}
     angles = {_SYMBOL.match(v).group(2) for v in angles if isinstance(v, str)}
     params = {}
     for k, v in params_raw.items():
         if not _IDENT.match(k):
-            raise InputError(f"params: {k!r} is not a valid length name")
+            raise InputError(note("robots.param_name", name=k))
         params[k] = _angle(v, f"params.{k}") if k in angles else _num(v, f"params.{k}")
 
     def frame(key: str):
@@ -179,7 +181,7 @@ def robot_from_dict(data: dict, *, source: str = "") -> Robot:
             return np.array([[_num(x, key) for x in r] for r in v])
         if isinstance(v, list):
             return _elementary(v, key)
-        raise InputError(f"{key}: a 4x4 list of rows or a list of motions")
+        raise InputError(note("robots.frame_form", key=key))
 
     name = str(data.get("name") or (Path(source).stem if source else "robot"))
     return Robot(
@@ -205,16 +207,16 @@ def _read_toml(path: Path) -> dict:
     try:
         size = path.stat().st_size
     except OSError as e:
-        raise InputError(f"cannot read robot file {path}: {e.strerror}") from None
+        raise InputError(note("robots.cannot_read", path=str(path), reason=e.strerror)) from None
     if size > MAX_TOML_BYTES:
-        raise LimitError(f"robot file {path} is larger than {MAX_TOML_BYTES} bytes")
+        raise LimitError(note("robots.too_large", path=str(path), n=MAX_TOML_BYTES))
     try:
         with open(path, "rb") as f:
             return tomllib.load(f)
     except tomllib.TOMLDecodeError as e:
-        raise InputError(f"{path}: not valid TOML: {e}") from None
+        raise InputError(note("robots.not_toml", path=str(path), reason=str(e))) from None
     except OSError as e:
-        raise InputError(f"cannot read robot file {path}: {e.strerror}") from None
+        raise InputError(note("robots.cannot_read", path=str(path), reason=e.strerror)) from None
 
 
 def _norm(name: str) -> str:
@@ -242,7 +244,7 @@ def load_robot(name_or_path: str) -> Robot:
     """A shipped robot by name (or alias, e.g. ``example-2.25``) or a robot TOML file path."""
     text = str(name_or_path).strip()
     if not text:
-        raise InputError("no robot given")
+        raise InputError(note("robots.none_given"))
     key = _norm(text)
     shipped = DATA_DIR / f"{key}.toml"
     if "/" not in text and not text.endswith(".toml"):
@@ -255,7 +257,7 @@ def load_robot(name_or_path: str) -> Robot:
     path = Path(text).expanduser()
     if path.is_file():
         return robot_from_dict(_read_toml(path), source=str(path))
-    raise InputError(f"unknown robot {text!r}: choose one of {', '.join(list_robots())} or give a .toml file")
+    raise InputError(note("robots.unknown", name=text, names=", ".join(list_robots())))
 
 
 # ------------------------------------------------------------ inline tables
@@ -287,22 +289,21 @@ def robot_from_table(text: str, *, rad: bool = False, convention: str = "standar
     from robocalc import parsing
 
     if len(text) > 10_000:
-        raise LimitError("D-H table too long")
+        raise LimitError(note("robots.dh_too_long"))
     rows = [r for r in re.split(r"[;\n]", text) if r.strip()]
     if not rows:
-        raise InputError("empty D-H table: give rows 'θ d a α' separated by ';'")
+        raise InputError(note("robots.dh_empty"))
     if len(rows) > MAX_JOINTS:
-        raise LimitError(f"at most {MAX_JOINTS} joints")
+        raise LimitError(note("robot.max_joints", n=MAX_JOINTS))
     joints = []
     for i, row in enumerate(rows, 1):
         toks = [t for t in re.split(r"[,\s]+", row.strip().strip("[]")) if t]
         if len(toks) != 4:
-            raise InputError(f"D-H row {i} ({row.strip()!r}): need 4 entries θ d a α, got {len(toks)}")
+            raise InputError(note("robots.dh_row_entries", i=i, row=row.strip(), got=len(toks)))
         var = [_split_var(t) for t in toks]
         which = [k for k, (is_var, _) in enumerate(var) if is_var]
         if len(which) != 1 or which[0] not in (0, 1):
-            raise InputError(f"D-H row {i} ({row.strip()!r}): mark exactly one joint variable, "
-                             "q in the θ column (revolute) or in the d column (prismatic)")
+            raise InputError(note("robots.dh_row_variable", i=i, row=row.strip()))
         k = which[0]
         off_text = var[k][1]
 
@@ -327,7 +328,7 @@ def robot_from_table(text: str, *, rad: bool = False, convention: str = "standar
             offset = float(parsing.parse_scalar(off_text)) if off_text else 0.0
             th = angle(toks[0], "θ")
             if isinstance(th, str):
-                raise InputError(f"D-H row {i}: a prismatic joint's θ must be a number")
+                raise InputError(note("robots.dh_prismatic_theta", i=i))
             joints.append(Joint("P", th, 0.0, a, alpha, offset))
     return Robot(name=name, joints=joints, convention=convention, description="inline D-H table")
 

@@ -50,7 +50,7 @@ def test_example_2_27_four_branches():
     got = sorted(tuple(np.round(as_deg(r, s.values), 2)) for s in sols)
     want = sorted([(30.0, 20.0, 50.0), (30.0, 62.38, -50.0), (-150.0, 117.62, 50.0), (-150.0, 160.0, -50.0)])
     assert got == want
-    assert "book" in sols[0].label
+    assert "book" in str(sols[0].label)
 
 
 def test_example_2_28_stanford_all_branches():
@@ -93,7 +93,7 @@ def test_puma_eight_branches_without_limits():
     T = r.fk(D([10, 20, 30, 40, 50, 60]))
     sols = solve_ik(r, T)
     assert len(sols) == 8
-    labels = {s.label for s in sols}
+    labels = {str(s.label) for s in sols}
     assert any("left arm" in x for x in labels) and any("elbow up" in x for x in labels)
     assert any("wrist flipped" in x for x in labels)
 
@@ -104,7 +104,7 @@ def test_puma_joint_limits_honoured():
     rep = solve_ik_report(r, T)
     for s in rep.solutions:
         assert r.out_of_limits(s.values) == []
-    assert any("joint limits" in n for n in rep.notes)
+    assert any("joint limits" in str(n) for n in rep.notes)
 
 
 # ------------------------------------------------------------ singular, unreachable, invalid
@@ -119,7 +119,7 @@ def test_wrist_singularity_reports_family(name, q):
     sols = solve_ik(r, T)
     fam = [s for s in sols if s.family]
     assert fam and all(s.free == (3,) for s in fam)
-    assert "θ4 + θ6" in fam[0].family
+    assert "θ4 + θ6" in str(fam[0].family)
     assert all(fk_err(r, s.values, T) < 1e-9 for s in sols)
 
 
@@ -131,7 +131,7 @@ def test_spherical_wrist_180_difference_family():
 
     R = rz3(0.3) @ np.diag([-1.0, 1.0, -1.0]) @ rz3(0.1)
     sols = solve_spherical_wrist(R)
-    assert len(sols) == 1 and "θ4 − θ6" in sols[0].family
+    assert len(sols) == 1 and "θ4 − θ6" in str(sols[0].family)
     assert sols[0].meta["value"] == pytest.approx(0.2)
     two = solve_spherical_wrist(rz3(0.3) @ np.array([[math.cos(1), 0, math.sin(1)], [0, 1, 0],
                                                       [-math.sin(1), 0, math.cos(1)]]) @ rz3(0.1))

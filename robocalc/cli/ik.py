@@ -12,7 +12,8 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt_joint, fmt_sig
 from robocalc.cli.read import read_batch_text, read_robot
-from robocalc.errors import InputError, NoSolutionError
+from robocalc.errors import InputError
+from robocalc.messages import render
 
 t = i18n.t
 
@@ -31,142 +32,6 @@ i18n.register({
     "ik.two_targets": {"en": "give either a 4x4 target or --xy/--xyz, not both",
                        "mk": "дадете или 4x4 цел или --xy/--xyz, не двете"},
 })
-
-# branch-label words in Macedonian (the book's terms, ch2c digest §7)
-_MK = [("shoulder right", "рамо десно"), ("shoulder left", "рамо лево"),
-       ("shoulder front", "рамо напред"), ("shoulder back", "рамо назад"),
-       ("right arm", "десна рака"), ("left arm", "лева рака"), ("elbow up", "лакт горе"),
-       ("elbow down", "лакт долу"), ("elbow stretched", "лакт испружен"), ("elbow θ3", "лакт θ3"),
-       ("elbow left", "лакт лево"), ("elbow right", "лакт десно"),
-       ("elbow folded", "лакт свиткан"), ("heading φ", "насока φ"), ("wrist flipped", "превртена дланка"),
-       ("wrist singular", "сингуларна дланка"), ("slide reversed", "обратно издолжување"),
-       ("the book's branch", "решението во книгата"), ("front", "напред"), ("back", "назад"),
-       ("numeric", "нумеричко")]
-
-
-# the IK core's notes, families and errors in Macedonian (whole sentences; a family may join
-# several with "; "); an unmatched sentence stays in English
-_MK_SENTENCES = [
-    (r"(\d+) branch\(es\) outside the joint limits left out",
-     "{0} гранки надвор од границите на зглобовите се изоставени"),
-    (r"(\d+) more branch\(es\) reach the position with another orientation \(give only the point, "
-     r"e\.g\. --xyz, to see them\)",
-     "уште {0} гранки ја достигнуваат позицијата со друга ориентација (дадете само точка, на пр. "
-     "--xyz, за да ги видите)"),
-    (r"(\d+) more branch\(es\) reach the point with another heading \(leave out --phi to see them\)",
-     "уште {0} гранки ја достигнуваат точката со друга насока (изоставете --phi за да ги видите)"),
-    (r"no branch reaches the point with this heading φ: the point is reachable, but not with this φ "
-     r"\(leave out --phi to see its branches\)",
-     "ниедна гранка не ја достигнува точката со оваа насока φ: точката е достижна, но не со оваа φ "
-     "(изоставете --phi за да ги видите нејзините гранки)"),
-    (r"the robot names the IK solver '([^']*)', which does not exist \(solvers: (.*)\); solved numerically",
-     "роботот го наведува решавачот '{0}', кој не постои (решавачи: {1}); решено е нумерички"),
-    (r"the closed form finds no exact solution for the rounded target \((.*)\); the closest fit was "
-     r"found numerically",
-     "аналитичкото решение нема точно решение за заокружената цел ({0}); најблиското приближување е "
-     "најдено нумерички"),
-    (r"near a singular configuration the closest fits of the rounded target form a continuum; (\d+) of "
-     r"the (\d+) the starts converged to are shown",
-     "близу до сингуларна конфигурација најблиските приближувања на заокружената цел образуваат "
-     "континуум; прикажани се {0} од {1} до кои конвергираа почетните конфигурации"),
-    (r"(\d+) candidate\(s\) failed the FK check \(residual > (\S+)\) and were left out",
-     "{0} кандидати не ја поминаа FK проверката (грешка > {1}) и се изоставени"),
-    (r"the target's rotation has rounded entries \((.*)\): solved for the nearest rotation",
-     "ротацијата на целта има заокружени елементи ({0}): решено е за најблиската ротација"),
-    (r"the target's entries are rounded and this arm cannot reproduce them exactly: each branch is "
-     r"the closest fit \(FK residual up to (\S+)\)",
-     "елементите на целта се заокружени и оваа рака не може точно да ги постигне: секоја гранка е "
-     "најблиското приближување (FK грешка до {0})"),
-    (r"(\d+) joints cannot fit a point and a heading φ exactly unless they agree: each branch is the "
-     r"closest fit \(FK residual up to (\S+), position and φ in radians\)",
-     "{0} зглоба не можат точно да постигнат точка и насока φ освен ако тие се усогласени: секоја гранка "
-     "е најблиското приближување (FK грешка до {1}, позиција и φ во радијани)"),
-    (r"numeric: (\d+) distinct solution\(s\) from (\d+) seeded starts; other branches may exist",
-     "нумерички: {0} различни решенија од {1} почетни конфигурации; може да постојат и други гранки"),
-    (r"the arm is redundant for this target: the solutions form a continuum; (\d+) of the points the "
-     r"(\d+) seeded starts converged to are shown",
-     "раката е редундантна за оваа цел: решенијата образуваат континуум; прикажани се {0} од точките "
-     "кон кои конвергираа {1} почетни конфигурации"),
-    (r"closed form not applicable \((.*)\); solved numerically",
-     "аналитичкото решение не е применливо ({0}); решено е нумерички"),
-    (r"wrist singularity (θ\d) = 0°: only (θ\d) \+ (θ\d) = (\S+) is determined \(shown with (θ\d) = 0\)",
-     "сингуларитет на дланката {0} = 0°: определен е само збирот {1} + {2} = {3} (прикажано со {4} = 0)"),
-    (r"wrist singularity (θ\d) = 180°: only (θ\d) − (θ\d) = (\S+) is determined \(shown with (θ\d) = 0\)",
-     "сингуларитет на дланката {0} = 180°: определена е само разликата {1} − {2} = {3} "
-     "(прикажано со {4} = 0)"),
-    (r"target on the base axis: (θ\d) is arbitrary \(shown with (θ\d) = 0°?\)",
-     "целта е на оската на основата: {0} е произволен (прикажано со {1} = 0)"),
-    (r"target on the joint axis: θ is arbitrary \(shown with θ = 0\)",
-     "целта е на оската на зглобот: θ е произволен (прикажано со θ = 0)"),
-    (r"target at the shoulder: θ1 and θ2 are arbitrary, d3 = 0",
-     "целта е во рамото: θ1 и θ2 се произволни, d3 = 0"),
-    (r"target at the shoulder: θ1 is arbitrary \(shown with θ1 = 0\)",
-     "целта е во рамото: θ1 е произволен (прикажано со θ1 = 0)"),
-    (r"the wrist centre is on the base axis: θ1 is arbitrary, the wrist makes up for it \(shown with θ1 = 0\)",
-     "центарот на дланката е на оската на основата: θ1 е произволен, дланката го надоместува "
-     "(прикажано со θ1 = 0)"),
-    (r"the wrist centre is at the shoulder \(d3 = −d4\): θ2 is arbitrary \(shown with θ2 = 0\)",
-     "центарот на дланката е во рамото (d3 = −d4): θ2 е произволен (прикажано со θ2 = 0)"),
-    (r"the wrist centre is at the shoulder \(d3 = −d4\): θ1 and θ2 are arbitrary, the wrist makes up "
-     r"for them \(shown with θ1 = θ2 = 0\)",
-     "центарот на дланката е во рамото (d3 = −d4): θ1 и θ2 се произволни, дланката ги надоместува "
-     "(прикажано со θ1 = θ2 = 0)"),
-    (r"(.+) turns? about an axis through the target point: arbitrary \(shown with (.+) = 0\)",
-     "{0} ротира околу оска низ целната точка: произволна вредност (прикажано со {1} = 0)"),
-    (r"p on the base axis: θ1 is not fixed by (.*) \(shown with θ1 = 0° and 180°\)",
-     "p е на оската на основата: θ1 не е определен од {0} (прикажано со θ1 = 0° и 180°)"),
-    (r"θ5 = 0° or 180°: θ234 = θ2 \+ θ3 \+ θ4 is free and only θ234 ± θ6 is determined \(shown with "
-     r"the last link along the reach\)",
-     "θ5 = 0° или 180°: θ234 = θ2 + θ3 + θ4 е слободен и определено е само θ234 ± θ6 (прикажано со "
-     "последниот крак во правецот на дофатот)"),
-    (r"(target|the wrist centre|the wrist point) is out of reach: it is (\S+) from the shoulder, (\S+) "
-     r"beyond the reach (\S+)",
-     "{0} е надвор од дофатот: оддалеченоста од рамото е {1}, за {2} поголема од дофатот {3}"),
-    (r"(target|the wrist centre|the wrist point) is out of reach: it is (\S+) from the shoulder, inside "
-     r"the inner limit (\S+)",
-     "{0} е надвор од дофатот: оддалеченоста од рамото е {1}, помала од внатрешната граница {2}"),
-    (r"all (\d+) branch\(es\) reaching the target lie outside the joint limits",
-     "сите {0} гранки што ја достигнуваат целта се надвор од границите на зглобовите"),
-    (r"no branch reproduces the target pose: the position is reachable, but not with this orientation",
-     "ниедна гранка не ја постигнува целната положба: позицијата е достижна, но не со оваа ориентација"),
-    (r"no branch reproduces the target pose: the position may be reachable, but not with this "
-     r"orientation \(best FK residual (\S+)\)",
-     "ниедна гранка не ја постигнува целната положба: позицијата можеби е достижна, но не со оваа "
-     "ориентација (најмала FK грешка {0})"),
-    (r"no branch reaches the target \(best FK residual (\S+)\)",
-     "ниедна гранка не ја достигнува целта (најмала FK грешка {0})"),
-    (r"no inverse-kinematics solution found from (\d+) starts \(best residual: position (\S+), "
-     r"orientation (\S+) rad\); the target is probably out of reach",
-     "не е најдено решение на инверзната кинематика од {0} почетни конфигурации (најмала грешка: "
-     "позиција {1}, ориентација {2} rad); целта веројатно е надвор од дофатот"),
-]
-
-
-_WHAT_MK = {"target": "целта", "the wrist centre": "центарот на дланката", "the wrist point": "точката на дланката"}
-
-
-def _note(text: str) -> str:
-    """A note, family or error of the IK core in the current language (whole sentences)."""
-    import re
-
-    if i18n.get_lang() != "mk" or not text:
-        return text
-    for pattern, template in _MK_SENTENCES:
-        m = re.fullmatch(pattern, text)
-        if m:
-            return template.format(*(_WHAT_MK.get(g, g) for g in m.groups()))
-    if "; " in text:
-        return "; ".join(_note(p) for p in text.split("; "))
-    return text
-
-
-def _label(text: str) -> str:
-    if i18n.get_lang() != "mk":
-        return text
-    for en, mk in _MK:
-        text = text.replace(en, mk)
-    return text
-
 
 def _parsing():
     from robocalc import parsing
@@ -286,17 +151,18 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
         except RobocalcError as e:
             failed += 1
             first = first or e.exit_code
-            line.update({"solutions": [], "error": _note(str(e)), "code": e.exit_code})
+            line.update({"solutions": [], "error": render(e.note or str(e)), "code": e.exit_code})
         else:
             sols = []
             for sol in rep.solutions:
                 q = [float(v) * k for v, k in zip(sol.values, scale)]
-                e = {"branch": _label(sol.label), "q": [round(v, digits) if digits is not None else v for v in q],
+                e = {"branch": render(sol.label), "q": [round(v, digits) if digits is not None else v for v in q],
                      "residual": sol.meta.get("residual")}
                 if sol.family:
-                    e.update({"family": sol.family, "free": [rb.joint_names[i] for i in sol.free]})
+                    # scripts read the family in English, whatever --lang (as the `ik --json` meta)
+                    e.update({"family": render(sol.family, "en"), "free": [rb.joint_names[i] for i in sol.free]})
                 sols.append(e)
-            line.update({"solutions": sols, "notes": [_note(n) for n in rep.notes]})
+            line.update({"solutions": sols, "notes": [render(n) for n in rep.notes]})
         sys.stdout.write(json.dumps(line, ensure_ascii=False) + "\n")
     if failed:
         # the exit code of the first pose that failed: 4 (no solution), 3 (not rigid), 2 (bad entries)
@@ -306,12 +172,12 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
 
 
 def _entry(robot, sol) -> Result:
-    notes = [_note(sol.family)] if sol.family else []
+    notes = [render(sol.family)] if sol.family else []
     meta = {"residual": sol.meta.get("residual"), "method": sol.meta.get("method")}
     if sol.family:
-        meta["family"] = sol.family
+        meta["family"] = render(sol.family, "en")      # stable for scripts; people read the note
         meta["free"] = [robot.joint_names[i] for i in sol.free]
-    label = _label(sol.label)
+    label = render(sol.label)
     if all(j.revolute for j in robot.joints):
         return Result("angles", np.asarray(sol.values), title=label, labels=robot.joint_names,
                       notes=notes, meta=meta)
@@ -371,32 +237,27 @@ def cmd_ik(
         return
     tgt = _target(target, xy, xyz)
     ph = float(_parsing().parse_angle(phi, rad=opts.rad)) if phi is not None else None
-    try:
-        rep = solve_ik_report(rb, tgt, method=method, phi=ph, seeds=seeds, rng_seed=seed,
-                              force=opts.force, steps=opts.steps)
-    except NoSolutionError as e:
-        if i18n.get_lang() != "mk":
-            raise
-        raise NoSolutionError(_note(str(e))) from None
+    rep = solve_ik_report(rb, tgt, method=method, phi=ph, seeds=seeds, rng_seed=seed,
+                          force=opts.force, steps=opts.steps)
     title = t("ik.title", robot=rb.title or rb.name, method=t(f"ik.{rep.method}"))
     steps = [_step(it) for it in rep.trace]
     meta = {"robot": rb.name, "method": rep.method, "solver": rep.solver, "mode": rep.mode,
             "joints": rb.joint_names, "types": rb.types}
     if opts.json:
         emit(Result("solutions", [_entry(rb, s) for s in rep.solutions], title=title,
-                    notes=[_note(n) for n in rep.notes], meta=meta, steps=steps))
+                    notes=[render(n) for n in rep.notes], meta=meta, steps=steps))
         return
-    notes = [_note(n) for n in rep.notes]
+    notes = [render(n) for n in rep.notes]
     if rb.n <= 3:
         cols = ["#", t("ik.branch"), *rb.joint_names, t("ik.residual")]
         rows = []
         for i, s in enumerate(rep.solutions, 1):
-            row = {"#": str(i), t("ik.branch"): _label(s.label)}
+            row = {"#": str(i), t("ik.branch"): render(s.label)}
             row.update({j.name: fmt_joint(v, j.revolute) for v, j in zip(s.values, rb.joints)})
             row[t("ik.residual")] = fmt_sig(s.meta.get('residual', math.nan), 0, "e")
             rows.append(row)
             if s.family:
-                notes.append(f"[{i}] {_note(s.family)}")
+                notes.append(f"[{i}] {render(s.family)}")
         emit(Result("table", rows, title=title, notes=notes, meta={**meta, "columns": cols},
                     steps=steps))
         return
@@ -405,8 +266,8 @@ def cmd_ik(
     for s in rep.solutions:
         vals = ", ".join(f"{j.name} = {fmt_joint(v, j.revolute)}" for v, j in zip(s.values, rb.joints))
         res = f"{t('ik.residual')} {fmt_sig(s.meta.get('residual', math.nan), 0, 'e')}"
-        lines.append(Result("text", f"{vals}  ({res})", title=_label(s.label),
-                            notes=[_note(s.family)] if s.family else []))
+        lines.append(Result("text", f"{vals}  ({res})", title=render(s.label),
+                            notes=[render(s.family)] if s.family else []))
     emit(Result("solutions", lines, title=title, notes=notes, meta=meta, steps=steps))
 
 

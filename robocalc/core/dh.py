@@ -15,20 +15,21 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from robocalc.core.notes import note
 from robocalc.errors import InputError
 
 CONVENTIONS = ("standard", "modified")
 
 # cos(π/2) is 6e-17 in floating point; the book's tables are full of ±90°, and an exact 0
 # keeps printed matrices (and JSON) clean. Far below any meaningful difference.
-_SNAP = 1e-15
+SNAP = 1e-15
 
 
 def _cs(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     c, s = np.cos(x), np.sin(x)
     if c.size <= 64:   # constants and small arrays; a big batch is not worth two more passes
-        c = np.where(np.abs(c) < _SNAP, 0.0, c)
-        s = np.where(np.abs(s) < _SNAP, 0.0, s)
+        c = np.where(np.abs(c) < SNAP, 0.0, c)
+        s = np.where(np.abs(s) < SNAP, 0.0, s)
     return c, s
 
 
@@ -38,7 +39,7 @@ def _scalar(x) -> bool:
 
 def _cs1(x: float) -> tuple[float, float]:
     c, s = math.cos(x), math.sin(x)
-    return (0.0 if abs(c) < _SNAP else c), (0.0 if abs(s) < _SNAP else s)
+    return (0.0 if abs(c) < SNAP else c), (0.0 if abs(s) < SNAP else s)
 
 
 def _dh_scalar(theta: float, d: float, a: float, alpha: float, convention: str) -> np.ndarray:
@@ -64,7 +65,7 @@ def check_convention(convention: str) -> str:
                "mdh": "modified", "craig": "modified", "proximal": "modified"}
     c = aliases.get(c, c)
     if c not in CONVENTIONS:
-        raise InputError(f"unknown D-H convention {convention!r}: choose standard or modified")
+        raise InputError(note("dh.convention", convention=convention))
     return c
 
 
@@ -148,13 +149,13 @@ def fk_dh(table, q=None, types: str | None = None, convention: str = "standard")
     """
     rows = np.asarray(table, dtype=float)
     if rows.ndim != 2 or rows.shape[1] != 4:
-        raise InputError("a D-H table needs rows of four values θ, d, a, α")
+        raise InputError(note("dh.table_rows"))
     n = rows.shape[0]
     if q is None:
         return chain(dh_matrix(*rows[i], convention=convention) for i in range(n))
     q = np.asarray(q, dtype=float)
     if q.shape[-1] != n:
-        raise InputError(f"{n} joint values needed, got {q.shape[-1]}")
+        raise InputError(note("dh.n_values", n=n, got=q.shape[-1]))
     types = (types or "R" * n).upper()
     mats = []
     for i in range(n):

@@ -18,6 +18,7 @@ from typing import Union
 import numpy as np
 
 from robocalc.core.dh import check_convention, dh_matrix
+from robocalc.core.notes import note
 from robocalc.errors import InputError, LimitError
 
 Value = Union[float, str]
@@ -48,14 +49,12 @@ class Joint:
     def __post_init__(self) -> None:
         t = str(self.type).upper()
         if t not in ("R", "P"):
-            raise InputError(f"joint type must be R or P, not {self.type!r}")
+            raise InputError(note("robot.joint_type", type=self.type))
         self.type = t
         # the variable's own column holds no constant: that is what offset is for
         var = self.theta if t == "R" else self.d
         if not (_is_var(var) or (not isinstance(var, str) and float(var) == 0.0)):
-            col = "θ" if t == "R" else "d"
-            raise InputError(f"{col} is the variable of a {'revolute' if t == 'R' else 'prismatic'} joint; "
-                             "put a constant part in offset")
+            raise InputError(note("robot.revolute_constant") if t == "R" else note("robot.prismatic_constant"))
 
     @property
     def revolute(self) -> bool:
@@ -87,9 +86,9 @@ class Robot:
     def __post_init__(self) -> None:
         self.convention = check_convention(self.convention)
         if not self.joints:
-            raise InputError("a robot needs at least one joint")
+            raise InputError(note("robot.no_joints"))
         if len(self.joints) > MAX_JOINTS:
-            raise LimitError(f"at most {MAX_JOINTS} joints")
+            raise LimitError(note("robot.max_joints", n=MAX_JOINTS))
         self.base = None if self.base is None else _as_transform(self.base, "base")
         self.tool = None if self.tool is None else _as_transform(self.tool, "tool")
         for i, j in enumerate(self.joints):
@@ -97,10 +96,10 @@ class Robot:
                 j.name = (f"θ{i + 1}" if j.revolute else f"d{i + 1}")
         names = [j.name for j in self.joints]
         if len(set(names)) != len(names):
-            raise InputError(f"joint names must differ: {', '.join(names)}")
+            raise InputError(note("robot.names_differ", names=", ".join(names)))
         clash = sorted(self.symbols() & set(names))
         if clash:
-            raise InputError(f"{clash[0]} is both a length of the table and a joint variable; rename the length")
+            raise InputError(note("robot.length_is_joint", name=clash[0]))
         self._numeric: np.ndarray | None = None
 
     # ------------------------------------------------------------ description
@@ -135,8 +134,10 @@ class Robot:
         """A copy with (some) symbols given numeric values (lengths; named angles in radians)."""
         unknown = sorted(set(values) - self.symbols())
         if unknown:
-            known = ", ".join(sorted(self.symbols())) or "none"
-            raise InputError(f"{self.name} has no length named {', '.join(unknown)} (its symbols: {known})")
+            known = ", ".join(sorted(self.symbols()))
+            names = ", ".join(unknown)
+            raise InputError(note("robot.no_length", robot=self.name, names=names, known=known) if known
+                             else note("robot.no_length_no_symbols", robot=self.name, names=names))
         params = {**self.params, **{k: float(v) for k, v in values.items()}}
         return replace(self, joints=[replace(j) for j in self.joints], params=params)
 
@@ -151,16 +152,16 @@ class Robot:
                     out.add(_SYMBOL.match(v).group(2))
         return out
 
-    def _value(self, v: Value, what: str) -> float:
+    def _value(self, v: Value, what) -> float:
         """A table entry as a number: itself, or the value of the symbol it names (± sign)."""
         if not isinstance(v, str):
             return float(v)
         m = _SYMBOL.match(v)
         if not m:
-            raise InputError(f"{what}: {v!r} is not a number or a length name")
+            raise InputError(note("robot.not_number_or_length", what=what, value=v))
         sign, name = m.groups()
         if name not in self.params:
-            raise InputError(f"{self.name}: {name} has no value; give it with --param {name}=...")
+            raise InputError(note("robot.no_value", robot=self.name, name=name))
         x = float(self.params[name])
         return -x if sign == "-" else x
 
@@ -169,10 +170,10 @@ class Robot:
         if self._numeric is None:
             rows = []
             for i, j in enumerate(self.joints, 1):
-                th = j.offset if j.revolute else self._value(j.theta, f"joint {i} θ")
-                d = self._value(j.d, f"joint {i} d") if j.revolute else j.offset
-                rows.append((th, d, self._value(j.a, f"joint {i} a"),
-                             self._value(j.alpha, f"joint {i} α")))
+                th = j.offset if j.revolute else self._value(j.theta, note("robot.entry", i=i, entry="θ"))
+                d = self._value(j.d, note("robot.entry", i=i, entry="d")) if j.revolute else j.offset
+                rows.append((th, d, self._value(j.a, note("robot.entry", i=i, entry="a")),
+                             self._value(j.alpha, note("robot.entry", i=i, entry="α"))))
             self._numeric = np.array(rows, dtype=float)
         return self._numeric
 
@@ -180,7 +181,8 @@ class Robot:
         q = np.asarray(q, dtype=float)
         if q.ndim == 0 or q.shape[-1] != self.n or q.ndim > 2:
             got = 1 if q.ndim == 0 else q.shape[-1]
-            raise InputError(f"{self.name} has {self.n} joints ({', '.join(self.joint_names)}); got {got} value(s)")
+            raise InputError(note("robot.n_values", robot=self.name, n=self.n, names=", ".join(self.joint_names),
+                                  got=got))
         return q
 
     def link_transforms(self, q) -> list[np.ndarray]:
@@ -228,5 +230,5 @@ def _is_var(v: Value) -> bool:
 def _as_transform(m, what: str) -> np.ndarray:
     arr = np.asarray(m, dtype=float)
     if arr.shape != (4, 4):
-        raise InputError(f"{what} must be a 4x4 transform")
+        raise InputError(note("robot.not_transform", what=what))
     return arr

@@ -5,6 +5,7 @@ module's one import of the robot loader)."""
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -177,7 +178,8 @@ def _ik_solve(robot, target, phi=None, min_d=None):
     T = target if isinstance(target, np.ndarray) else matrix(target)
     if T.ndim == 2 and T.shape[0] == 1:          # a point written as a row "[x, y]"
         T = T.ravel()
-    sols = ik.solve_ik(robot, T, phi=phi, method="analytic")
+    # the bank's labels are the core's labels in English (tests/test_bank.py compares them)
+    sols = [replace(s, label=str(s.label)) for s in ik.solve_ik(robot, T, phi=phi, method="analytic")]
     if min_d is not None:
         pris = [i for i, j in enumerate(robot.joints) if not j.revolute]
         sols = [s for s in sols if all(s.values[i] >= min_d - 1e-12 for i in pris)]

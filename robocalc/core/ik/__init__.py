@@ -15,7 +15,8 @@ from typing import Callable
 import numpy as np
 
 from robocalc.core.ik import numeric, paul6r, planar, puma, slide, spatial3r, stanford
-from robocalc.core.ik._common import FK_TOL, Cand, num, scale as _scale
+from robocalc.core.ik._common import FK_TOL, Cand, scale as _scale
+from robocalc.core.notes import Note, note
 from robocalc.core.solutions import Solution, wrap_angle
 from robocalc.core.transforms import rot3
 from robocalc.errors import InputError, NoSolutionError
@@ -58,7 +59,7 @@ class IKReport:
     solutions: list[Solution]
     method: str
     solver: str | None = None
-    notes: list[str] = field(default_factory=list)
+    notes: list[Note] = field(default_factory=list)
     trace: list = field(default_factory=list)
     mode: str = "pose"
 
@@ -74,19 +75,18 @@ def make_target(target, *, phi: float | None = None, force: bool = False):
     from robocalc.core.transforms import check_transform, classify_rotation
 
     arr = np.asarray(target, dtype=float)
-    notes: list[str] = []
+    notes: list = []
     if not np.all(np.isfinite(arr)):
-        raise InputError("the target has non-finite entries")
+        raise InputError(note("ik.target_not_finite"))
     if arr.shape == (4, 4):
         if phi is not None:
-            raise InputError("--phi goes with a point target (--xy), not with a 4x4 pose")
+            raise InputError(note("ik.phi_with_pose"))
         kind, err, _ = classify_rotation(arr[:3, :3], exact_tol=_EXACT_TOL)
         if kind == "rounded" and not force:
             # a pose typed with the book's rounded entries (0.866): solve for the nearest rigid
             # pose, say so; the branches then reproduce it, not the rounded numbers
             T, _ = check_transform(arr, force=True)
-            notes.append(f"the target's rotation has rounded entries (‖RᵀR−I‖ = {err:.2g}): "
-                         "solved for the nearest rotation")
+            notes.append(note("ik.note.rounded_rotation", err=float(err)))
             return T, "pose", notes
         T, warning = check_transform(arr, force=force)
         if warning:
@@ -99,11 +99,11 @@ def make_target(target, *, phi: float | None = None, force: bool = False):
         T[: arr.size, 3] = arr
         if phi is not None:
             if arr.size == 3:
-                raise InputError("--phi goes with a planar point (x, y)")
+                raise InputError(note("ik.phi_with_planar"))
             T[:3, :3] = rot3("z", phi)
             return T, "xyphi", notes
         return T, ("xy" if arr.size == 2 else "xyz"), notes
-    raise InputError(f"an IK target is a 4x4 transform or a point (x, y[, z]), got shape {arr.shape}")
+    raise InputError(note("ik.target_shape", shape=arr.shape))
 
 
 def residual(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
@@ -123,7 +123,7 @@ def _to_local(robot, T: np.ndarray, mode: str) -> np.ndarray:
     from robocalc.core.transforms import inverse_transform
 
     if robot.tool is not None and mode != "pose" and np.any(np.abs(robot.tool[:3, 3]) > 0):
-        raise InputError("a point target with a tool offset needs --method numeric")
+        raise InputError(note("ik.point_with_tool"))
     out = T
     if robot.base is not None:
         out = inverse_transform(robot.base, force=True) @ out
@@ -149,23 +149,22 @@ def _rounded(target) -> bool:
     return classify_rotation(arr[:3, :3], exact_tol=_EXACT_TOL)[0] == "rounded"
 
 
-_ROUNDED_NOTE = ("the target's entries are rounded and this arm cannot reproduce them exactly: "
-                 "each branch is the closest fit (FK residual up to {r})")
-_HEADING_NOTE = ("{n} joints cannot fit a point and a heading φ exactly unless they agree: each branch "
-                 "is the closest fit (FK residual up to {r}, position and φ in radians)")
+# the note on closest fits: a rounded pose, or a point and a heading for an arm of fewer than 3 joints
+_ROUNDED_NOTE = "ik.note.rounded_fit"
+_HEADING_NOTE = "ik.note.heading_fit"
 
 
 def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
-            loose: float | None = None, loose_note: str = _ROUNDED_NOTE) -> tuple[list[Solution], list[str]]:
+            loose: float | None = None, loose_note: str = _ROUNDED_NOTE) -> tuple[list[Solution], list[Note]]:
     """Verify, fit into limits and deduplicate the candidates.
 
     ``loose``: the target's entries are rounded, so an arm with fewer joints than the pose has
     freedoms (2R, RRR, spherical, ...) cannot reproduce it exactly; a branch is then kept when a
     least-squares polish brings its FK within ``loose`` of it (and said so).
     """
-    notes: list[str] = []
+    notes: list[Note] = []
     if not cands:
-        raise NoSolutionError("no inverse-kinematics solution")
+        raise NoSolutionError(note("ik.no_candidates"))
     Q = np.array([_joint_values(robot, np.asarray(c.values, dtype=float)) for c in cands])
     res = residual(robot.fk(Q), T, mode)
     tol = FK_TOL * max(1.0, _scale(robot) / 10)
@@ -211,38 +210,34 @@ def _finish(robot, cands: list[Cand], T: np.ndarray, mode: str, method: str,
         kept.append((c, qf, float(r)))
     if not kept:
         if n_lim:
-            raise NoSolutionError(f"all {n_lim} branch(es) reaching the target lie outside the joint limits")
+            raise NoSolutionError(note("ik.all_outside_limits", n=n_lim))
         if mode == "pose" and n_orient:
-            raise NoSolutionError("no branch reproduces the target pose: the position is reachable, "
-                                  "but not with this orientation")
+            raise NoSolutionError(note("ik.wrong_orientation"))
         if mode == "xyphi" and n_orient:
-            raise NoSolutionError("no branch reaches the point with this heading φ: the point is "
-                                  "reachable, but not with this φ (leave out --phi to see its branches)")
+            raise NoSolutionError(note("ik.wrong_heading"))
         if mode == "pose":
-            raise NoSolutionError("no branch reproduces the target pose: the position may be reachable, "
-                                  f"but not with this orientation (best FK residual {num(np.min(res))})")
-        raise NoSolutionError(f"no branch reaches the target (best FK residual {num(np.min(res))})")
+            raise NoSolutionError(note("ik.wrong_orientation_best", r=float(np.min(res))))
+        raise NoSolutionError(note("ik.no_branch_best", r=float(np.min(res))))
     n_round = sum(1 for _, _, r in kept if r > tol)
     # least-squares polishes of one branch agree to ~1e-8, not to the exact branches' 1e-9
     idx = numeric.distinct(robot, [q for _, q, _ in kept], tol=1e-6 if n_round else 1e-9)
     if n_round:
         worst = max(kept[i][2] for i in idx)
-        notes.append(loose_note.format(r=f"{worst:.1g}", n=robot.n))
+        notes.append(note("ik.note.heading_fit", r=worst, n=robot.n) if loose_note == _HEADING_NOTE
+                     else note("ik.note.rounded_fit", r=worst))
     sols = []
     for i in idx:
         c, q, r = kept[i]
         meta = {"residual": r, "method": method, **c.meta}
         sols.append(Solution(q, c.label, c.family, tuple(c.free), meta))
     if n_lim:
-        notes.append(f"{n_lim} branch(es) outside the joint limits left out")
+        notes.append(note("ik.note.limits_left_out", n=n_lim))
     if n_orient and mode == "xyphi":
-        notes.append(f"{n_orient} more branch(es) reach the point with another heading "
-                     "(leave out --phi to see them)")
+        notes.append(note("ik.note.more_heading", n=n_orient))
     elif n_orient:
-        notes.append(f"{n_orient} more branch(es) reach the position with another orientation "
-                     "(give only the point, e.g. --xyz, to see them)")
+        notes.append(note("ik.note.more_orientation", n=n_orient))
     if n_fk and method == "analytic":
-        notes.append(f"{n_fk} candidate(s) failed the FK check (residual > {tol:g}) and were left out")
+        notes.append(note("ik.note.failed_fk", n=n_fk, tol=float(tol)))
     return sols, notes
 
 
@@ -252,7 +247,7 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
     """Every IK branch of ``robot`` for ``target`` (see module doc), with notes and steps."""
     method = (method or "auto").lower()
     if method not in METHODS:
-        raise InputError(f"unknown IK method {method!r}: choose {', '.join(METHODS)}")
+        raise InputError(note("ik.unknown_method", method=method, choices=", ".join(METHODS)))
     T, mode, notes = make_target(target, phi=phi, force=force)
     loose = ROUNDED_FK_TOL if _rounded(target) else None
     loose_note = _ROUNDED_NOTE
@@ -262,10 +257,9 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
     name = solver_name(robot)
     if robot.ik_solver and name is None and method != "numeric":
         # a misspelt `ik = "stanfrod"` in a robot file would otherwise go numeric silently
-        notes.append(f"the robot names the IK solver {robot.ik_solver!r}, which does not exist "
-                     f"(solvers: {', '.join(sorted(SOLVERS))}); solved numerically")
+        notes.append(note("ik.note.unknown_solver", solver=robot.ik_solver, solvers=", ".join(sorted(SOLVERS))))
     if mode != "pose" and robot.n >= 6:
-        raise InputError(f"{robot.name} has {robot.n} joints: give a 4x4 pose, not a point")
+        raise InputError(note("ik.pose_needed", robot=robot.name, n=robot.n))
     trace: list = [] if steps else None
     closed_err: NoSolutionError | None = None
     if method in ("auto", "analytic") and name is not None:
@@ -275,7 +269,7 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
         except InputError as e:
             if method == "analytic":
                 raise
-            notes.append(f"closed form not applicable ({e}); solved numerically")
+            notes.append(note("ik.note.closed_form_na", reason=_reason(e)))
         except NoSolutionError as e:
             # a rounded pose at the edge of the workspace (arm stretched) can fall just outside
             # it: the closest fit is then found numerically; a target really out of reach keeps
@@ -283,14 +277,12 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
             if not loose or method == "analytic":
                 raise
             closed_err = e
-            notes.append(f"the closed form finds no exact solution for the rounded target ({e}); "
-                         "the closest fit was found numerically")
+            notes.append(note("ik.note.closed_form_rounded", reason=_reason(e)))
         else:
             sols, more = _finish(robot, cands, T, mode, "analytic", loose, loose_note)
             return IKReport(sols, "analytic", name, notes + more, trace or [], mode)
     elif method == "analytic":
-        raise InputError(f"{robot.name} has no analytic IK solver; use --method numeric "
-                         f"(solvers exist for: {', '.join(sorted(SOLVERS))})")
+        raise InputError(note("ik.no_analytic", robot=robot.name, solvers=", ".join(sorted(SOLVERS))))
     try:
         found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed, accept=loose)
     except NoSolutionError:
@@ -303,26 +295,30 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
         fam = None
         if free:
             names = ", ".join(robot.joint_names[k] for k in free)
-            fam = (f"{names} turn{'s' if len(free) == 1 else ''} about an axis through the target point: "
-                   f"arbitrary (shown with {names} = 0)")
-        cands.append(Cand(_dh_of(robot, q), f"numeric {i + 1}", fam, tuple(free),
+            if len(free) == 1:
+                fam = note("ik.family.axis_through_point_1", joints=names)
+            else:
+                fam = note("ik.family.axis_through_point", joints=names)
+        cands.append(Cand(_dh_of(robot, q), note("ik.label.numeric", i=i + 1), fam, tuple(free),
                           meta={"residual_position": float(r[0]), "residual_orientation": float(r[1])}))
     sols, more = _finish(robot, cands, T, mode, "numeric", loose, loose_note)
     if robot.n > {"pose": 6, "xyz": 3, "xy": 2, "xyphi": 3}[mode]:
         # every start lands somewhere else on the continuum: a few samples, not one per start
         shown = sols[:REDUNDANT_SHOWN]
-        notes.append(f"the arm is redundant for this target: the solutions form a continuum; "
-                     f"{len(shown)} of the points the {seeds} seeded starts converged to are shown")
+        notes.append(note("ik.note.redundant", shown=len(shown), seeds=seeds))
         return IKReport(shown, "numeric", None, notes + more, trace or [], mode)
     if loose and len(sols) > REDUNDANT_SHOWN:
         # a rounded pose next to a singular one (θ5 ≈ 0): the closest fits spread along the
         # family the exact pose would have had
-        notes.append(f"near a singular configuration the closest fits of the rounded target form a "
-                     f"continuum; {REDUNDANT_SHOWN} of the {len(sols)} the starts converged to are shown")
+        notes.append(note("ik.note.singular_continuum", shown=REDUNDANT_SHOWN, total=len(sols)))
         return IKReport(sols[:REDUNDANT_SHOWN], "numeric", None, notes + more, trace or [], mode)
-    notes.append(f"numeric: {len(sols)} distinct solution(s) from {seeds} seeded starts; "
-                 "other branches may exist")
+    notes.append(note("ik.note.numeric", n=len(sols), seeds=seeds))
     return IKReport(sols, "numeric", None, notes + more, trace or [], mode)
+
+
+def _reason(e: Exception):
+    """An error's note (rendered inside another note in the same language), or its text."""
+    return getattr(e, "note", None) or str(e)
 
 
 _PHI = {"planar_2r", "planar_3r", "scara", "planar_rp", "cylindrical", "spatial_3r"}
@@ -345,7 +341,7 @@ def solve_ik(robot, target, *, method: str = "auto", phi: float | None = None, s
 class IKBatch:
     q: np.ndarray          # (N, B, n) joint values (R wrapped to (−π, π])
     valid: np.ndarray      # (N, B) reachable, within limits and FK-verified
-    labels: list[str]      # branch labels ({} = elbow up/down, filled per pose by `elbow_up`)
+    labels: list[Note]     # branch labels ("elbow up/down": which one per pose is `elbow_up`)
     residual: np.ndarray   # (N, B) FK residual (max |ΔT|), inf where unreachable
     elbow_up: np.ndarray | None = None
 
@@ -354,7 +350,7 @@ def solve_ik_batch(robot, T: np.ndarray, *, verify: bool = True) -> IKBatch:
     """Vectorised all-branch IK for N poses (Puma 560, 6R of 2.29, Stanford): (N, 8, n) + mask."""
     name = solver_name(robot)
     if name not in BATCH:
-        raise InputError(f"vectorised IK exists for {', '.join(sorted(BATCH))}, not {robot.name}")
+        raise InputError(note("ik.no_batch", solvers=", ".join(sorted(BATCH)), robot=robot.name))
     T = np.asarray(T, dtype=float)
     if T.ndim == 2:
         T = T[None]

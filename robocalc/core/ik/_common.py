@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from robocalc.core.notes import Note, note
 from robocalc.core.transforms import rot3
 from robocalc.errors import InputError
 
@@ -30,23 +31,11 @@ class Cand:
     """One unverified branch: D-H variables, label, optional degenerate family."""
 
     values: np.ndarray
-    label: str
-    family: str | None = None
+    label: Note | str
+    family: Note | None = None
     free: tuple[int, ...] = ()
-    notes: list[str] = field(default_factory=list)
+    notes: list[Note] = field(default_factory=list)
     meta: dict = field(default_factory=dict)
-
-
-def deg(x: float) -> str:
-    """An angle (radians) as a short degree string for messages and family sentences."""
-    v = math.degrees(float(x))
-    s = f"{v:.4f}".rstrip("0").rstrip(".")
-    return ("0" if s in ("-0", "") else s) + "°"
-
-
-def num(x: float) -> str:
-    s = f"{float(x):.6g}"
-    return "0" if s == "-0" else s
 
 
 def chain_rot(thetas, alphas) -> np.ndarray:
@@ -91,6 +80,16 @@ def elbow_word(up: bool, theta: float) -> str:
     return "up" if up else "down"
 
 
+_ELBOWS = {"up": note("ik.elbow.up"), "down": note("ik.elbow.down"), "left": note("ik.elbow.left"),
+           "right": note("ik.elbow.right"), "stretched": note("ik.elbow.stretched"),
+           "folded": note("ik.elbow.folded")}
+
+
+def elbow(word: str) -> Note:
+    """The label part "elbow up" (… down, left, right, stretched, folded) for a word of :func:`elbow_word`."""
+    return _ELBOWS[word]
+
+
 def two_link(u, v, l1, l2):
     """Planar 2R on (u, v): both elbows. Returns θ1 (…, 2), θ2 (…, 2), reachable mask (…).
 
@@ -106,12 +105,11 @@ def two_link(u, v, l1, l2):
     return t1, t2, ok
 
 
-def reach_message(dist: float, lo: float, hi: float, what: str = "target") -> str:
+def reach_message(dist: float, lo: float, hi: float, what: str = "target") -> Note:
+    """Why a point is out of an arm's annulus lo ≤ r ≤ hi; ``what`` a term ("target", "wrist_centre")."""
     if dist > hi:
-        return (f"{what} is out of reach: it is {num(dist)} from the shoulder, "
-                f"{num(dist - hi)} beyond the reach {num(hi)}")
-    return (f"{what} is out of reach: it is {num(dist)} from the shoulder, "
-            f"inside the inner limit {num(lo)}")
+        return note("ik.reach_beyond", what=what, dist=float(dist), excess=float(dist - hi), reach=float(hi))
+    return note("ik.reach_inside", what=what, dist=float(dist), inner=float(lo))
 
 
 def table(robot) -> np.ndarray:
@@ -132,19 +130,18 @@ def expect(robot, solver: str, types: str, alphas_deg: list[float | None],
     must vanish.
     """
     if robot.convention != "standard":
-        raise InputError(f"the analytic solver {solver} needs standard D-H; use --method numeric")
+        raise InputError(note("ik.needs_standard", solver=solver))
     if robot.types != types:
-        raise InputError(f"the analytic solver {solver} needs joints {types}, {robot.name} has "
-                         f"{robot.types}; use --method numeric")
+        raise InputError(note("ik.needs_joints", solver=solver, types=types, robot=robot.name, has=robot.types))
     tab = robot.numeric_table()
     for i, al in enumerate(alphas_deg):
         if al is not None and abs(math.degrees(tab[i, 3]) - al) > 1e-9:
-            raise InputError(f"the analytic solver {solver} needs α{i + 1} = {al:g}°; "
-                             "use --method numeric")
+            # the solver's structure is written in degrees (α = 90°, as the book's tables)
+            raise InputError(note("ik.needs_alpha", solver=solver, i=i + 1, alpha_deg=al))
     col = {"theta": 0, "d": 1, "a": 2}
     for i, what in zero:
         if abs(tab[i, col[what]]) > 1e-12:
-            raise InputError(f"the analytic solver {solver} needs {what}{i + 1} = 0; use --method numeric")
+            raise InputError(note("ik.needs_zero", solver=solver, what=what, i=i + 1))
     return tab
 
 
@@ -184,14 +181,12 @@ def zyz_branches(R: np.ndarray):
     return a, bb, c, code
 
 
-def wrist_family(code: int, combo: float, i4: int = 3, i6: int = 5) -> tuple[str, tuple[int, ...]]:
-    """The family sentence for a singular spherical wrist (θ5 = 0 or 180°)."""
-    n4, n6 = f"θ{i4 + 1}", f"θ{i6 + 1}"
+def wrist_family(code: int, combo: float, i4: int = 3, i6: int = 5) -> tuple[Note, tuple[int, ...]]:
+    """The family for a singular spherical wrist (θ5 = 0 or 180°): only θ4 ± θ6 = ``combo`` is fixed."""
+    names = {"j4": f"θ{i4 + 1}", "j5": f"θ{i4 + 2}", "j6": f"θ{i6 + 1}", "value": float(combo)}
     if code > 0:
-        return (f"wrist singularity θ{i4 + 2} = 0°: only {n4} + {n6} = {deg(combo)} is determined"
-                f" (shown with {n4} = 0)", (i4,))
-    return (f"wrist singularity θ{i4 + 2} = 180°: only {n4} − {n6} = {deg(combo)} is determined"
-            f" (shown with {n4} = 0)", (i4,))
+        return note("ik.family.wrist_sum", **names), (i4,)
+    return note("ik.family.wrist_difference", **names), (i4,)
 
 
 def wrist_centre(T: np.ndarray, tab: np.ndarray) -> np.ndarray:

@@ -16,6 +16,7 @@ from robocalc.core import solutions
 from robocalc.core.axis_angle import rotation_vector
 from robocalc.core.ik._common import scale as _scale
 from robocalc.core.jacobian import fk_jacobian
+from robocalc.core.notes import note
 from robocalc.errors import NoSolutionError
 
 RES_TOL = 1e-10      # position and orientation residual a start must reach
@@ -198,8 +199,6 @@ def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 64
     fitted = [(qi, r) for qi, r in fitted if qi is not None]
     if not fitted:
         best = res[np.argmin(res.sum(axis=1))]
-        raise NoSolutionError(
-            f"no inverse-kinematics solution found from {len(starts)} starts (best residual: position "
-            f"{best[0]:.3g}, orientation {best[1]:.3g} rad); the target is probably out of reach")
+        raise NoSolutionError(note("ik.numeric_failed", starts=len(starts), p=float(best[0]), o=float(best[1])))
     keep = distinct(robot, [qi for qi, _ in fitted])
     return [fitted[i] for i in keep]

@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import Cand, clip_domain, elbow_up, elbow_word, expect, num
+from robocalc.core.ik._common import Cand, clip_domain, elbow, elbow_up, elbow_word, expect
+from robocalc.core.notes import joined, note
 from robocalc.core.solutions import wrap_angle
 from robocalc.errors import NoSolutionError
 
@@ -64,8 +65,10 @@ def batch(robot, T: np.ndarray, th234_override: np.ndarray | None = None):
     Q[..., 5] = t6[..., None]
     up = elbow_up(U4, V4, a2 * np.cos(t2), a2 * np.sin(t2))
     okm = np.broadcast_to(ok[..., None], t3.shape)
-    labels = [f"shoulder {sh}, θ234 {w}, elbow {{}}" for sh in ("front", "back")
-              for w in ("(2.230)", "+ 180°") for _ in (0, 1)]
+    # the elbow (up/down per pose, see the returned mask) is filled in by `solve`
+    labels = [note("ik.label.triple", a=sh, b=w, c=note("ik.elbow.either"))
+              for sh in (note("ik.shoulder.front"), note("ik.shoulder.back"))
+              for w in ("θ234 (2.230)", "θ234 + 180°") for _ in (0, 1)]
     return Q.reshape(N, 8, 6), okm.reshape(N, 8), labels, up.reshape(N, 8)
 
 
@@ -76,10 +79,9 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     Tb = T[None]
     a = T[:3, 2]
     p = T[:3, 3] - d6 * a
-    fam_notes: list[tuple[str, tuple[int, ...]]] = []
+    fam_notes: list[tuple] = []
     if math.hypot(p[0], p[1]) < SING:
-        fam_notes.append(("p on the base axis: θ1 is not fixed by p_x·S1 − p_y·C1 = 0 "
-                          "(shown with θ1 = 0° and 180°)", (0,)))
+        fam_notes.append((note("ik.family.p_base_axis", joint="θ1", equation="p_x·S1 − p_y·C1 = 0"), (0,)))
     Q, ok, labels, up = batch(robot, Tb)
     t1 = Q[0, ::4, 0]
     k = np.cos(t1) * a[0] + np.sin(t1) * a[1]
@@ -89,8 +91,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         reach = np.arctan2(p[2] - d1, p[0] * np.cos(t1) + p[1] * np.sin(t1))
         override = reach[None, :, None] + np.array([0.0, np.pi])
         Q, ok, labels, up = batch(robot, Tb, override)
-        fam_notes.append(("θ5 = 0° or 180°: θ234 = θ2 + θ3 + θ4 is free and only θ234 ± θ6 is "
-                          "determined (shown with the last link along the reach)", ()))
+        fam_notes.append((note("ik.family.theta234_free"), ()))
     if trace is not None:
         trace.append(("θ1 = atan2(p_y, p_x), θ1 + 180° (from p_x·S1 − p_y·C1 = 0)", "angles", t1, ["θ1", "θ1 + 180°"]))
         t234 = Q[0, [0, 2, 4, 6], 1] + Q[0, [0, 2, 4, 6], 2] + Q[0, [0, 2, 4, 6], 3]
@@ -121,18 +122,18 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
                           "angles", wrap_angle(Q[0, reach, 1]), labs))
             trace.append(("θ4 = θ234 − θ2 − θ3 (2.232)", "angles", wrap_angle(Q[0, reach, 3]), labs))
     if not ok.any():
-        raise NoSolutionError("target is out of reach: |C3| > 1 in (2.228) for every θ1 and θ234 "
-                              f"(reach a2 + a3 + a4 = {num(a2 + a3 + a4)})")
+        raise NoSolutionError(note("ik.reach_c3", reach=float(a2 + a3 + a4)))
     out = []
     for kk in range(8):
         if not ok[0, kk]:
             continue
         v = Q[0, kk].copy()
-        lab = labels[kk].format(elbow_word(bool(up[0, kk]), float(v[2])))
-        lab += ", θ5 > 0" if np.sin(v[4]) > 1e-12 else (", θ5 < 0" if np.sin(v[4]) < -1e-12 else "")
+        lab = note("ik.label.triple", **{**labels[kk].fields, "c": elbow(elbow_word(bool(up[0, kk]), float(v[2])))})
+        if abs(np.sin(v[4])) > 1e-12:
+            lab = note("ik.label.pair", a=lab, b="θ5 > 0" if np.sin(v[4]) > 0 else "θ5 < 0")
         fam, free = None, ()
         if fam_notes:
-            fam = "; ".join(f for f, _ in fam_notes)
+            fam = fam_notes[0][0] if len(fam_notes) == 1 else joined(*(f for f, _ in fam_notes))
             free = tuple(sorted({i for _, fr in fam_notes for i in fr}))
         out.append(Cand(v, lab, fam, free))
     return out

@@ -10,11 +10,14 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import Cand, elbow_up, elbow_word, expect, reach_message, two_link
+from robocalc.core.ik._common import Cand, elbow, elbow_up, elbow_word, expect, reach_message, two_link
+from robocalc.core.notes import note
 from robocalc.errors import InputError, NoSolutionError
 
 
-def _elbows(x: float, y: float, l1: float, l2: float, trace, what="target"):
+def _elbows(x: float, y: float, l1: float, l2: float, trace, what="target", sideways=False):
+    """Both elbows for (x, y): [(θ1, θ2, label)]; ``sideways``: the SCARA's elbow swings in the
+    horizontal plane, left/right of the line to the target (seen from above), not up/down."""
     t1, t2, ok = two_link(np.array([x]), np.array([y]), l1, l2)
     dist = math.hypot(x, y)
     if trace is not None:
@@ -29,8 +32,14 @@ def _elbows(x: float, y: float, l1: float, l2: float, trace, what="target"):
     for k in range(2):
         a, b = float(t1[0, k]), float(t2[0, k])
         up = bool(elbow_up(x, y, l1 * math.cos(a), l1 * math.sin(a)))
-        rel = "= 180°" if elbow_word(up, b) == "folded" else ("<" if b < 0 else ">" if b > 0 else "=") + " 0"
-        out.append((a, b, f"elbow {elbow_word(up, b)} (θ2 {rel})"))
+        word = elbow_word(up, b)
+        if sideways:
+            word = {"up": "left", "down": "right"}.get(word, word)
+        if word == "folded":
+            out.append((a, b, note("ik.label.elbow_folded", elbow=elbow(word), joint="θ2")))
+        else:
+            rel = "<" if b < 0 else ">" if b > 0 else "="
+            out.append((a, b, note("ik.label.elbow_sign", elbow=elbow(word), joint="θ2", rel=rel)))
     return out
 
 
@@ -61,10 +70,10 @@ def solve_2r(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
                 if math.hypot(x, y) > l1 + l2 + 1e-9 or math.hypot(x, y) < abs(l1 - l2) - 1e-9:
                     raise
         # the heading's own solution, exact even where acos loses digits (arm stretched)
-        return out + [Cand(np.array([t1, ph - t1]), "heading φ")]
+        return out + [Cand(np.array([t1, ph - t1]), note("ik.label.heading"))]
     if math.hypot(x, y) < 1e-12 and abs(l1 - l2) < 1e-12:
-        return [Cand(np.array([0.0, math.pi]), "folded (θ2 = 180°)",
-                     "target at the shoulder: θ1 is arbitrary (shown with θ1 = 0)", (0,))]
+        return [Cand(np.array([0.0, math.pi]), note("ik.label.folded", joint="θ2"),
+                     note("ik.family.shoulder", joint="θ1"), (0,))]
     return [Cand(np.array([a, b]), lab) for a, b, lab in _elbows(x, y, l1, l2, trace)]
 
 
@@ -73,8 +82,7 @@ def solve_3r(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
     """Planar 3R (Example 2.23) with orientation φ = θ1 + θ2 + θ3: two branches."""
     tab = expect(robot, "planar_3r", "RRR", [0, 0, 0])
     if mode == "xy":
-        raise InputError("a planar 3R arm is redundant for a point: give the orientation (--phi) "
-                         "or use --method numeric")
+        raise InputError(note("ik.planar3r_point"))
     l1, l2, l3 = tab[0, 2], tab[1, 2], tab[2, 2]
     ph = _heading(T, mode, phi)
     x, y = float(T[0, 3]) - l3 * math.cos(ph), float(T[1, 3]) - l3 * math.sin(ph)
@@ -82,7 +90,7 @@ def solve_3r(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
         trace.append(("φ = θ1 + θ2 + θ3", "angle", ph))
         trace.append(("wrist point (x − l3·Cφ, y − l3·Sφ)", "point", np.array([x, y])))
     out = []
-    for a, b, lab in _elbows(x, y, l1, l2, trace, "the wrist point"):
+    for a, b, lab in _elbows(x, y, l1, l2, trace, "wrist_point"):
         out.append(Cand(np.array([a, b, ph - a - b]), lab))
     return out
 
@@ -92,21 +100,17 @@ def solve_scara(robot, T: np.ndarray, mode: str = "pose", trace: list | None = N
     """SCARA (RRPR, α2 = 180°): 2R for (x, y), d3 from z, θ4 from the heading of n."""
     tab = expect(robot, "scara", "RRPR", [0, 180, 0, 0], [(2, "a"), (3, "a")])
     if mode in ("xy", "xyphi"):
-        raise InputError("a SCARA target needs a height: give a 4x4 pose or --xyz")
+        raise InputError(note("ik.scara_height"))
     x, y, z = (float(v) for v in T[:3, 3])
     d3 = tab[0, 1] + tab[1, 1] - tab[3, 1] - z
     if trace is not None:
         trace.append(("d3 = d1 + d2 − d4 − z", "scalar", d3))
     out = []
     ph = math.atan2(T[1, 0], T[0, 0])
-    for a, b, lab in _elbows(x, y, tab[0, 2], tab[1, 2], trace):
-        # the SCARA's elbow swings in the horizontal plane: left/right of the line to the
-        # target (seen from above), not up/down
-        lab = lab.replace("elbow up", "elbow left").replace("elbow down", "elbow right")
+    for a, b, lab in _elbows(x, y, tab[0, 2], tab[1, 2], trace, sideways=True):
         if mode == "xyz":
             out.append(Cand(np.array([a, b, d3, 0.0]), lab,
-                            "θ4 turns the tool about its own axis: free for a point (shown as 0°)",
-                            (3,)))
+                            note("ik.family.tool_axis", joint="θ4", value=0.0), (3,)))
         else:
             out.append(Cand(np.array([a, b, d3, a + b - tab[2, 0] - ph]), lab))
     return out

@@ -10,16 +10,17 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import (DOMAIN_TOL, Cand, elbow_up, elbow_word, expect, num, reach_message,
+from robocalc.core.ik._common import (DOMAIN_TOL, Cand, elbow, elbow_up, elbow_word, expect, reach_message,
                                       two_link, wrist_centre, wrist_family)
 from robocalc.core.ik.wrist import check_wrist, decoupled_wrist
+from robocalc.core.notes import note
 from robocalc.errors import InputError, NoSolutionError
 
 
 def _geometry(robot):
     tab = expect(robot, "puma560", "RRRRRR", [90, 0, None, None, None, None], [(0, "a")])
     if abs(abs(math.sin(tab[2, 3])) - 1) > 1e-12:
-        raise InputError("the analytic solver puma560 needs α3 = ±90°; use --method numeric")
+        raise InputError(note("ik.needs_alpha_90", solver="puma560", i=3))
     s = check_wrist(tab, "puma560")
     return tab, s
 
@@ -57,8 +58,10 @@ def batch(robot, T: np.ndarray):
     for k in range(3):
         Q[..., k] = th[k][..., None]
     Q[..., 3], Q[..., 4], Q[..., 5] = a[..., order], b[..., order], c[..., order]
-    labels = [f"{arm} arm, elbow {{}}, {wr}" for arm in ("right", "left") for _ in (0, 1)
-              for wr in ("θ5 > 0", "θ5 < 0 (wrist flipped)")]
+    # the elbow (up/down per pose, see the returned mask) is filled in by `solve`
+    labels = [note("ik.label.triple", a=arm, b=note("ik.elbow.either"), c=wr)
+              for arm in (note("ik.arm.right"), note("ik.arm.left")) for _ in (0, 1)
+              for wr in ("θ5 > 0", note("ik.wrist.flipped", joint="θ5"))]
     return (Q.reshape(N, 8, 6), np.repeat(ok.reshape(N, 4), 2, axis=1), labels,
             np.repeat(code, 2, axis=1), np.repeat(up.reshape(N, 4), 2, axis=1))
 
@@ -73,11 +76,10 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         trace.append(("wrist centre p_c = p − d6·a (2.213)", "vector", wc[0].copy()))
         trace.append(("θ1 (right, left arm)", "angles", t1[0], ["right", "left"]))
     if u2[0] < -DOMAIN_TOL:
-        raise NoSolutionError(f"target is out of reach: the wrist centre is {num(math.hypot(X[0], Y[0]))}"
-                              f" from the base axis, less than the shoulder offset {num(abs(w))}")
+        raise NoSolutionError(note("ik.reach_offset_wc", dist=math.hypot(X[0], Y[0]), offset=abs(float(w))))
     if not ok.any():
         dist = math.hypot(math.sqrt(max(u2[0], 0)), Z[0])
-        raise NoSolutionError(reach_message(dist, abs(a2 - L3), a2 + L3, "the wrist centre"))
+        raise NoSolutionError(reach_message(dist, abs(a2 - L3), a2 + L3, "wrist_centre"))
     Q, okm, labels, code, upm = batch(robot, Tb)
     if trace is not None:
         trace.append(("θ2 (right arm: two elbows)", "angles", t2[0, 0], ["+acos", "−acos"]))
@@ -87,11 +89,13 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         if not okm[0, k]:
             continue
         beta = Q[0, k, 2] + math.atan2(-math.sin(tab[2, 3]) * tab[3, 1], tab[2, 2])   # elbow angle
-        lab = labels[k].format(elbow_word(bool(upm[0, k]), 0.0 if abs(beta) < 1e-15 else beta))
+        word = elbow_word(bool(upm[0, k]), 0.0 if abs(beta) < 1e-15 else beta)
+        parts = {**labels[k].fields, "b": elbow(word)}
         fam, free = None, ()
         if code[0, k]:
             combo = Q[0, k, 5] if code[0, k] > 0 else -Q[0, k, 5]
             fam, free = wrist_family(int(code[0, k]), combo)
-            lab = lab.split(", θ5")[0] + ", wrist singular"
+            parts["c"] = note("ik.wrist.singular")
+        lab = note("ik.label.triple", **parts)
         out.append(Cand(Q[0, k].copy(), lab, fam, free))
     return out

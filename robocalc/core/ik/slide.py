@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import Cand, chain_rot, expect, num
+from robocalc.core.ik._common import Cand, chain_rot, expect
+from robocalc.core.notes import note
 from robocalc.core.transforms import rot3
 from robocalc.errors import InputError, NoSolutionError
 
@@ -64,15 +65,14 @@ def solve_rp(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
         trace.append(("θ = atan2(y, x) (2.205)", "angle", math.atan2(y, x)))
     sols = _rot_slide(c, w, x, y, None, tab[0, 0])
     if not sols:
-        raise NoSolutionError(f"target is out of reach: no slide extension puts the tip at "
-                              f"distance {num(math.hypot(x, y))} from the axis")
+        raise NoSolutionError(note("ik.reach_slide", dist=math.hypot(x, y)))
     out = []
     for th, d in sols:
         fam, free = None, ()
         if math.hypot(x, y) < 1e-12 and mode == "pose":
             th = _theta_from_orientation(robot, T)
         elif math.hypot(x, y) < 1e-12:
-            fam, free = "target on the joint axis: θ is arbitrary (shown with θ = 0)", (0,)
+            fam, free = note("ik.family.joint_axis", joint="θ"), (0,)
         out.append(Cand(np.array([th, d]), "d > 0" if d > 0 else ("d < 0 (θ + 180°)" if d < 0
                                                                    else "d = 0"), fam, free))
     return out
@@ -83,7 +83,7 @@ def solve_cylindrical(robot, T: np.ndarray, mode: str = "pose", trace: list | No
     """Cylindrical arm: θ1 = atan2(y, x), height d2 = z, radius d3 = ±√(x² + y²)."""
     tab = expect(robot, "cylindrical", "RPP", [None, None, None])
     if mode in ("xy", "xyphi"):
-        raise InputError("a cylindrical-arm target needs a height: give a 4x4 pose or --xyz")
+        raise InputError(note("ik.cylindrical_height"))
     R1 = rot3("x", tab[0, 3])
     c = np.array([tab[0, 2], 0.0, tab[0, 1]]) + R1 @ rot3("z", tab[1, 0]) @ np.array([tab[1, 2], 0, 0])
     w2 = R1 @ np.array([0.0, 0.0, 1.0])
@@ -91,22 +91,21 @@ def solve_cylindrical(robot, T: np.ndarray, mode: str = "pose", trace: list | No
     c = c + R2 @ rot3("z", tab[2, 0]) @ np.array([tab[2, 2], 0.0, 0.0])
     w3 = R2 @ np.array([0.0, 0.0, 1.0])
     if abs(w3[2]) > 1e-12 or np.hypot(*w2[:2]) > 1e-12:
-        raise InputError("the analytic solver cylindrical needs a vertical then a horizontal slide; "
-                         "use --method numeric")
+        raise InputError(note("ik.needs_slides", solver="cylindrical"))
     x, y, z = (float(v) for v in T[:3, 3])
     d2 = (z - c[2]) / w2[2]
     if trace is not None:
         trace.append(("d2 (height) from z", "scalar", d2))
     sols = _rot_slide(c + d2 * w2, w3, x, y, None, tab[0, 0])
     if not sols:
-        raise NoSolutionError("target is out of reach of the radial slide")
+        raise NoSolutionError(note("ik.reach_radial"))
     out = []
     for th, d3 in sols:
         fam, free = None, ()
         if math.hypot(x, y) < 1e-12 and mode == "pose":
             th = _theta_from_orientation(robot, T)
         elif math.hypot(x, y) < 1e-12:
-            fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0)", (0,)
+            fam, free = note("ik.family.base_axis", joint="θ1"), (0,)
         out.append(Cand(np.array([th, d2, d3]), "d3 > 0" if d3 >= 0 else "d3 < 0 (θ1 + 180°)",
                         fam, free))
     return out

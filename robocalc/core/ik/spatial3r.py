@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import Cand, elbow_up, elbow_word, expect, reach_message, two_link
+from robocalc.core.ik._common import Cand, elbow, elbow_up, elbow_word, expect, reach_message, two_link
+from robocalc.core.notes import note
 from robocalc.errors import NoSolutionError
 
 
@@ -39,7 +40,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None,
         t1 = math.atan2(T[0, 2], -T[1, 2])      # z3 = (S1, −C1, 0): the arm's plane
     elif axis:
         t1 = 0.0
-        fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0°)", (0,)
+        fam, free = note("ik.family.base_axis_at", joint="θ1", value=0.0), (0,)
     else:
         t1 = math.atan2(y, x)
     a, b, ok = two_link(np.array([d]), np.array([zz]), l2, l3)
@@ -50,9 +51,13 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None,
         th2, th3 = float(a[0, k]), float(b[0, k])
         up = bool(elbow_up(d, zz, l2 * math.cos(th2), l2 * math.sin(th2)))
         word = elbow_word(up, th3)
-        if axis and word in ("up", "down"):
-            word = f"θ3 {'>' if th3 > 0 else '<'} 0"     # above/below the vertical line means nothing
-        lab = f"front, elbow {word}" + (" (the book's branch)" if k == 0 else "")
+        if axis and word in ("up", "down"):     # above/below the vertical line means nothing
+            part = note("ik.elbow.sign", joint="θ3", rel=">" if th3 > 0 else "<")
+        else:
+            part = elbow(word)
+        lab = note("ik.label.front", elbow=part)
+        if k == 0:
+            lab = note("ik.label.book", label=lab)
         out.append(Cand(np.array([t1, th2, th3]), lab, fam, free))
     if axis and mode != "pose":
         # on the axis the "back" pair (θ1 + 180°, 180° − θ2, −θ3) is the front pair's other
@@ -62,6 +67,6 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None,
     for k in range(2):
         th2, th3 = math.pi - float(a[0, k]), -float(b[0, k])
         up = bool(elbow_up(-d if d else -1e-300, zz, l2 * math.cos(th2), l2 * math.sin(th2)))
-        lab = f"back, elbow {elbow_word(up, th3)}"
+        lab = note("ik.label.back", elbow=elbow(elbow_word(up, th3)))
         out.append(Cand(np.array([t1 + math.pi, th2, th3]), lab, fam, free))
     return out

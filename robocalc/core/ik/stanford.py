@@ -8,13 +8,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from robocalc.core.ik._common import (DOMAIN_TOL, Cand, chain_rot, deg, expect, num,
-                                      wrist_centre, wrist_family)
+from robocalc.core.ik._common import DOMAIN_TOL, Cand, chain_rot, expect, wrist_centre, wrist_family
 from robocalc.core.ik.wrist import check_wrist, decoupled_wrist
+from robocalc.core.notes import note
 from robocalc.errors import NoSolutionError
 
-POS_LABELS = ["shoulder right (+√)", "shoulder left (−√)",
-              "shoulder right (+√), slide reversed", "shoulder left (−√), slide reversed"]
+_RIGHT, _LEFT = note("ik.shoulder.right_root"), note("ik.shoulder.left_root")
+POS_LABELS = [_RIGHT, _LEFT, note("ik.label.slide_reversed", shoulder=_RIGHT),
+              note("ik.label.slide_reversed", shoulder=_LEFT)]
+
+
+def _with_wrist(pos, wrist: str):
+    """A position branch with its wrist sign: "shoulder right (+√), S5 > 0"."""
+    return note("ik.label.pair", a=pos, b=wrist)
 
 
 def _geometry(robot, n: int):
@@ -58,7 +64,7 @@ def batch(robot, T: np.ndarray):
     for k, arr in enumerate((t1, t2, d3)):
         Q[..., k] = arr[..., None]
     Q[..., 3], Q[..., 4], Q[..., 5] = a, b, c
-    labels = [f"{p}, {'S5 > 0' if (w == 0) == (s > 0) else 'S5 < 0'}"
+    labels = [_with_wrist(p, "S5 > 0" if (w == 0) == (s > 0) else "S5 < 0")
               for p in POS_LABELS for w in (0, 1)]
     return (Q.reshape(N, 8, 6), np.repeat(ok, 2, axis=1),
             labels, np.repeat(code, 2, axis=1))
@@ -78,8 +84,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
                       "vector", wc[0].copy()))
         trace.append(("r = √(p_x² + p_y²)", "scalar", r))
     if r < abs(d2) - 1e-12:
-        raise NoSolutionError(f"target is out of reach: r = √(p_x² + p_y²) = {num(r)} is less than "
-                              f"the shoulder offset d2 = {num(abs(d2))} (2.215)")
+        raise NoSolutionError(note("ik.reach_offset_d2", r=r, d2=abs(float(d2))))
     t1, t2, d3, ok = position(wc, tab)
     axis = r < 1e-12 and abs(d2) < 1e-12
     Lz = float(np.hypot(np.sqrt(max(r * r - d2 * d2, 0.0)), pz - tab[0, 1]))
@@ -96,10 +101,10 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
                 t1[0, k] = np.arctan2(T[1, 0], T[0, 0]) + (0.0 if k in (0, 2) else np.pi)
             elif axis:
                 # ±√ coincide on the axis: one family per sign of the slide, shown with θ1 = 0
-                fam, free = "target on the base axis: θ1 is arbitrary (shown with θ1 = 0)", (0,)
+                fam, free = note("ik.family.base_axis", joint="θ1"), (0,)
                 t1[0, k] = tab[0, 0]
             if Lz < 1e-12:
-                fam, free = "target at the shoulder: θ1 and θ2 are arbitrary, d3 = 0", (0, 1)
+                fam, free = note("ik.family.shoulder_both", j1="θ1", j2="θ2", d="d3"), (0, 1)
                 t1[0, k], t2[0, k] = tab[0, 0], tab[1, 0]
             out.append(Cand(np.array([t1[0, k], t2[0, k], d3[0, k]]), POS_LABELS[k], fam, free))
         return out
@@ -126,23 +131,20 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
             v = np.array([t1[0, k], t2[0, k], d3[0, k], a[0, k, w], b[0, k, w], c[0, k, w]])
             fam, free = None, ()
             if axis and Lz < 1e-12:
-                fam, free = ("the wrist centre is at the shoulder (d3 = −d4): θ1 and θ2 are arbitrary, "
-                             "the wrist makes up for them (shown with θ1 = θ2 = 0)"), (0, 1)
+                fam, free = note("ik.family.wc_shoulder_both", d="d3", d4="d4", j1="θ1", j2="θ2"), (0, 1)
             elif axis:
-                fam, free = ("the wrist centre is on the base axis: θ1 is arbitrary, the wrist makes up "
-                             "for it (shown with θ1 = 0)"), (0,)
+                fam, free = note("ik.family.wc_base_axis", joint="θ1"), (0,)
             elif Lz < 1e-12:
-                fam, free = ("the wrist centre is at the shoulder (d3 = −d4): θ2 is arbitrary "
-                             "(shown with θ2 = 0)"), (1,)
+                fam, free = note("ik.family.wc_shoulder", d="d3", d4="d4", joint="θ2"), (1,)
             cd = int(code[0, k])
-            lab = f"{POS_LABELS[k]}, {'S5 > 0' if (w == 0) == (s > 0) else 'S5 < 0'}"
+            lab = _with_wrist(POS_LABELS[k], "S5 > 0" if (w == 0) == (s > 0) else "S5 < 0")
             if cd:
                 combo = c[0, k, w] if cd > 0 else -c[0, k, w]
                 wf, wfree = wrist_family(cd, combo)
-                fam, free = (f"{fam}; {wf}", free + wfree) if fam else (wf, wfree)
-                lab = f"{POS_LABELS[k]}, S5 = 0"
+                fam, free = (fam + wf, free + wfree) if fam else (wf, wfree)
+                lab = _with_wrist(POS_LABELS[k], "S5 = 0")
             out.append(Cand(v, lab, fam, free))
     return out
 
 
-__all__ = ["batch", "solve", "position", "deg"]
+__all__ = ["batch", "solve", "position"]

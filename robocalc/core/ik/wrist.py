@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from robocalc.core.ik._common import FK_TOL, chain_rot, deg, zyz_branches
+from robocalc.core.ik._common import FK_TOL, chain_rot, zyz_branches
+from robocalc.core.notes import note
 from robocalc.core.solutions import Solution, wrap_angle
 from robocalc.core.transforms import rot3
 from robocalc.errors import InputError
@@ -23,8 +24,7 @@ def check_wrist(tab: np.ndarray, solver: str) -> float:
     al4, al5 = tab[3, 3], tab[4, 3]
     if (abs(a4) > 1e-12 or abs(a5) > 1e-12 or abs(d5) > 1e-12
             or abs(abs(math.sin(al4)) - 1) > 1e-12 or abs(math.sin(al4) + math.sin(al5)) > 1e-12):
-        raise InputError(f"the analytic solver {solver} needs a spherical wrist (a4 = a5 = d5 = 0, "
-                         "α4 = −α5 = ±90°); use --method numeric")
+        raise InputError(note("ik.needs_spherical_wrist", solver=solver))
     return -math.sin(al4)
 
 
@@ -54,8 +54,8 @@ def solve_spherical_wrist(R, sign: float = 1.0) -> list[Solution]:
     if code:
         combo = c[0, 0] if code > 0 else -c[0, 0]
         what = "θ4 + θ6" if code > 0 else "θ4 − θ6"
-        fam = (f"wrist singularity θ5 = {'0' if code > 0 else '180'}°: only {what} = {deg(combo)}"
-               " is determined (shown with θ4 = 0)")
+        names = {"j4": "θ4", "j5": "θ5", "j6": "θ6", "value": float(combo)}
+        fam = note("ik.family.wrist_sum", **names) if code > 0 else note("ik.family.wrist_difference", **names)
         return [Solution(np.array([0.0, sign * b[0, 0], wrap_angle(c[0, 0])]), "θ5 = 0" if code > 0
                          else "θ5 = 180°", family=fam, free=(0,), meta={"combination": what,
                                                                          "value": float(combo)})]
