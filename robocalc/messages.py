@@ -196,6 +196,275 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "cli.option_needs_value": {"en": "Option {name!r} requires an argument.", "mk": "опцијата {name!r} бара вредност"},
     "cli.option_takes_no_value": {"en": "Option {name!r} does not take a value.",
                                   "mk": "опцијата {name!r} не прима вредност"},
+
+    # ---- orientation: Euler, RPY and Tait-Bryan angles (robocalc/core/euler.py)
+    "euler.branch_proper_positive": {"en": "{mid} ∈ (0°, 180°)", "mk": "{mid} ∈ (0°, 180°)"},
+    "euler.branch_proper_negative": {"en": "{mid} ∈ (−180°, 0°)", "mk": "{mid} ∈ (−180°, 0°)"},
+    "euler.branch_tait_bryan_inner": {"en": "{mid} ∈ (−90°, 90°)", "mk": "{mid} ∈ (−90°, 90°)"},
+    "euler.branch_tait_bryan_outer": {"en": "|{mid}| > 90°", "mk": "|{mid}| > 90°"},
+    "euler.gimbal_lock": {"en": "{mid} = {locked:deg} (gimbal lock)",
+                          "mk": "{mid} = {locked:deg} (сингуларитет на координатите)"},
+    "euler.gimbal_family": {
+        "en": "{combo} = {value:deg}: only the {kind:term} is determined ({mid} = {locked:deg}, gimbal lock); "
+              "{free} set to 0",
+        "mk": "{combo} = {value:deg}: определен е само {kind:term} ({mid} = {locked:deg}, сингуларитет на "
+              "координатите); избрано е {free} = 0"},
+    "term.sum": {"en": "sum", "mk": "збирот"},
+    "term.difference": {"en": "difference", "mk": "разликата"},
+    "euler.unknown_sequence": {"en": "unknown angle sequence {seq!r}: choose one of {choices}",
+                               "mk": "непозната низа на агли {seq!r}: изберете една од {choices}"},
+    "euler.unknown_axes": {"en": "axes must be 'moving' or 'fixed', not {axes!r}",
+                           "mk": "оските се 'moving' (подвижни) или 'fixed' (неподвижни), а не {axes!r}"},
+    "euler.three_angles": {"en": "three angles are needed, got shape {shape}",
+                           "mk": "потребни се три агли, а е дадена форма {shape}"},
+    "euler.rotation_shape": {"en": "a 3x3 rotation (or 4x4 transform) is needed, got shape {shape}",
+                             "mk": "потребна е ротација 3x3 (или трансформација 4x4), а е дадена форма {shape}"},
+    "euler.proper_not_tait_bryan": {"en": "{seq} is a proper Euler sequence, not Tait-Bryan",
+                                    "mk": "{seq} е низа на Ојлерови агли, не на Тејт-Брајанови"},
+
+    # ---- orientation: axis-angle and quaternions (robocalc/core/axis_angle.py, quaternion.py)
+    "axis_angle.identity": {"en": "θ = 0", "mk": "θ = 0"},
+    "axis_angle.identity_family": {"en": "θ = 0: the identity, every axis k gives it",
+                                   "mk": "θ = 0: единична матрица, секоја оска k ја дава"},
+    "axis_angle.branch": {"en": "k, θ", "mk": "k, θ"},
+    "axis_angle.branch_negative": {"en": "−k, −θ", "mk": "−k, −θ"},
+    "axis_angle.half_turn": {"en": "k, θ = 180°", "mk": "k, θ = 180°"},
+    "axis_angle.half_turn_negative": {"en": "−k, θ = 180°", "mk": "−k, θ = 180°"},
+    "quaternion.identity_family": {"en": "θ = 0 (identity): every axis k gives it; k = z shown",
+                                   "mk": "θ = 0 (единична ротација): секоја оска k ја дава; прикажана е k = z"},
+    "quaternion.shape": {"en": "a quaternion has 4 components [w, x, y, z], got shape {shape}",
+                         "mk": "кватернионот има 4 компоненти [w, x, y, z], а е дадена форма {shape}"},
+    "quaternion.zero": {"en": "the zero quaternion has no inverse and is not a rotation",
+                        "mk": "нултиот кватернион нема инверзен и не е ротација"},
+    "quaternion.zero_axis": {"en": "the rotation axis must not be the zero vector",
+                             "mk": "оската на ротација не смее да биде нултиот вектор"},
+    "quaternion.vector_shape": {"en": "a vector of 3 components is needed, got shape {shape}",
+                                "mk": "потребен е вектор со 3 компоненти, а е дадена форма {shape}"},
+
+    # ---- transforms and rotation checks (robocalc/core/transforms.py)
+    "transform.unknown_axis": {"en": "unknown axis {axis!r}: use x, y, z, n, o or a",
+                               "mk": "непозната оска {axis!r}: користете x, y, z, n, o или a"},
+    "transform.axis_components": {"en": "an axis needs 3 components, got {n}",
+                                  "mk": "за оската се потребни 3 компоненти, а се дадени {n}"},
+    "transform.zero_axis": {"en": "the rotation axis is the zero vector", "mk": "оската на ротација е нултиот вектор"},
+    "transform.point_coordinates": {"en": "a point needs 3 coordinates, got {n}",
+                                    "mk": "за точката се потребни 3 координати, а се дадени {n}"},
+    "transform.step_relative": {"en": "a step is relative to 'fixed' or 'moving', not {rel!r}",
+                                "mk": "чекорот е во однос на 'fixed' (референтниот) или 'moving' (подвижниот) "
+                                      "систем, а не {rel!r}"},
+    "transform.not_4x4": {"en": "a homogeneous transform is 4x4, got {shape}",
+                          "mk": "хомогената трансформација е 4x4, а е дадена {shape}"},
+    "transform.last_row_is": {"en": "not a homogeneous transform: last row is {row}, not [0 0 0 1]",
+                              "mk": "не е хомогена трансформација: последниот ред е {row}, а не [0 0 0 1]"},
+    "transform.last_row_replaced": {"en": "last row replaced by [0 0 0 1]",
+                                    "mk": "последниот ред е заменет со [0 0 0 1]"},
+    "transform.apply_shape": {"en": "apply needs a 3x3 or 4x4 matrix, got {shape}",
+                              "mk": "за apply е потребна матрица 3x3 или 4x4, а е дадена {shape}"},
+    "transform.point_shape": {"en": "a point has 3 coordinates (or 4 homogeneous), got {n}",
+                              "mk": "точката има 3 координати (или 4 хомогени), а се дадени {n}"},
+    "rotation.not_3x3": {"en": "a rotation matrix is 3x3, got {shape}",
+                         "mk": "ротационата матрица е 3x3, а е дадена {shape}"},
+    "rotation.non_finite": {"en": "the matrix has non-finite entries", "mk": "матрицата има бесконечни елементи"},
+    "rotation.not_rotation_at": {
+        "en": "not a rotation matrix: orthonormality error ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(tolerance {tol:g}; --force goes on with the nearest rotation)",
+        "mk": "не е ротациона матрица: грешка на ортонормираност ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(толеранција {tol:g}; --force продолжува со најблиската ротација)"},
+    "rotation.not_rotation_singular_at": {
+        "en": "not a rotation matrix: orthonormality error ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(tolerance {tol:g}; singular, cannot be repaired)",
+        "mk": "не е ротациона матрица: грешка на ортонормираност ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(толеранција {tol:g}; сингуларна, не може да се поправи)"},
+    "rotation.nearest": {
+        "en": "not a rotation matrix: orthonormality error ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(tolerance {tol:g}); using the nearest rotation (SVD)",
+        "mk": "не е ротациона матрица: грешка на ортонормираност ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(толеранција {tol:g}); се користи најблиската ротација (SVD)"},
+    "rotation.nearest_reflection": {
+        "en": "not a rotation matrix: orthonormality error ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(tolerance {tol:g}); using the nearest rotation (SVD), which is far from the input: "
+              "det < 0 (a reflection)",
+        "mk": "не е ротациона матрица: грешка на ортонормираност ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g} "
+              "(толеранција {tol:g}); се користи најблиската ротација (SVD), која е далеку од внесената: "
+              "det < 0 (рефлексија)"},
+
+    # ---- coordinates and pose (robocalc/core/coordinates.py, pose.py)
+    "coords.cartesian": {"en": "p_x, p_y, p_z", "mk": "p_x, p_y, p_z"},
+    "coords.r_zero": {"en": "r = 0", "mk": "r = 0"},
+    "coords.r_positive": {"en": "r ≥ 0", "mk": "r ≥ 0"},
+    "coords.r_negative": {"en": "r < 0 (α + 180°)", "mk": "r < 0 (α + 180°)"},
+    "coords.cylindrical_on_axis": {"en": "r = 0 (point on the z-axis): α is arbitrary",
+                                   "mk": "r = 0 (точка на z-оската): α е произволен"},
+    "coords.origin": {"en": "r = 0 (the origin): β and γ are arbitrary",
+                      "mk": "r = 0 (координатниот почеток): β и γ се произволни"},
+    "coords.on_z_axis": {"en": "on the z-axis", "mk": "на z-оската"},
+    "coords.on_z_axis_free": {"en": "point on the z-axis: {free} is arbitrary",
+                              "mk": "точка на z-оската: {free} е произволен"},
+    "coords.beta_positive": {"en": "β > 0", "mk": "β > 0"},
+    "coords.beta_negative": {"en": "β < 0, γ + 180°", "mk": "β < 0, γ + 180°"},
+    "coords.arm_branch": {"en": "{shoulder}, {elbow}", "mk": "{shoulder}, {elbow}"},
+    "coords.front": {"en": "front", "mk": "напред"},
+    "coords.back": {"en": "back", "mk": "назад"},
+    "coords.elbow_up": {"en": "elbow up", "mk": "лактот горе"},
+    "coords.elbow_down": {"en": "elbow down", "mk": "лактот долу"},
+    "coords.elbow_stretched": {"en": "elbow stretched", "mk": "лактот испружен"},
+    "coords.elbow_folded": {"en": "elbow folded", "mk": "лактот свиткан"},
+    "coords.at_shoulder": {"en": "at the shoulder, elbow folded", "mk": "во рамото, лактот свиткан"},
+    "coords.at_shoulder_family": {"en": "wrist point at the shoulder: θ1 and θ2 are arbitrary, θ3 = 180°",
+                                  "mk": "точката е во рамото: θ1 и θ2 се произволни, θ3 = 180°"},
+    "coords.point_size": {"en": "a point has 3 coordinates, got {n}",
+                          "mk": "точката има 3 координати, а се дадени {n}"},
+    "coords.link_lengths": {"en": "link lengths a2, a3 must be positive",
+                            "mk": "должините на сегментите a2, a3 мора да бидат позитивни"},
+    "coords.overflow": {"en": "the numbers overflow (lengths too large for double precision): use smaller inputs",
+                        "mk": "пречекорување на бројките (должините се преголеми за двојна прецизност): "
+                              "внесете помали вредности"},
+    "coords.out_of_reach": {"en": "point out of reach: distance {dist:.6g} from the shoulder, reach is "
+                                  "[{low:.6g}, {high:.6g}]",
+                            "mk": "точката е надвор од дофатот: растојание {dist:.6g} од рамото, дофатот е "
+                                  "[{low:.6g}, {high:.6g}]"},
+    "coords.sys.cartesian": {"en": "cartesian coordinates", "mk": "правоаголните координати"},
+    "coords.sys.cylindrical": {"en": "cylindrical coordinates", "mk": "цилиндричните координати"},
+    "coords.sys.spherical": {"en": "spherical coordinates", "mk": "сферните координати"},
+    "coords.sys.anthropomorphic": {"en": "anthropomorphic coordinates", "mk": "антропоморфните координати"},
+    "coords.named": {"en": "{system} ({names})", "mk": "{system} ({names})"},
+    "coords.give": {"en": "give the {system}, or --inverse P", "mk": "дајте ги {system} или --inverse P"},
+    "coords.not_both": {"en": "give either the coordinates (forward) or --inverse P, not both",
+                        "mk": "дајте ги или координатите (директна задача) или --inverse P, не двете"},
+    "coords.position_size": {"en": "a position has 3 coordinates (or give a 4x4 matrix), got {n}",
+                             "mk": "позицијата има 3 координати (или дајте матрица 4x4), а се дадени {n}"},
+    "coords.unknown_system": {"en": "unknown coordinate system {system!r}: use {choices}",
+                              "mk": "непознат координатен систем {system!r}: користете {choices}"},
+    "pose.decompose_alone": {"en": "--decompose takes only the pose matrix",
+                             "mk": "--decompose прима само матрица на положбата"},
+    "pose.give": {"en": "give the position coordinates (and --orient R), or --decompose T",
+                  "mk": "дајте ги координатите на позицијата (и --orient R) или --decompose T"},
+    "pose.seq_with_angles": {"en": "--seq and --angles go together (e.g. --seq zyz --angles 30,45,60)",
+                             "mk": "--seq и --angles одат заедно (на пр. --seq zyz --angles 30,45,60)"},
+    "pose.orientation_once": {"en": "give the orientation once: --orient R or --seq/--angles",
+                              "mk": "ориентацијата дајте ја еднаш: --orient R или --seq/--angles"},
+
+    # ---- frames: checks, completion, chains (robocalc/core/frames.py, robocalc/cli/frame.py)
+    "frame.shape_check": {"en": "a frame is 4x4 (or 3x4, 3x3), got {shape}",
+                          "mk": "координатниот систем е матрица 4x4 (или 3x4, 3x3), а е дадена {shape}"},
+    "frame.shape": {"en": "a frame is 4x4 (or 3x3), got {shape}",
+                    "mk": "координатниот систем е матрица 4x4 (или 3x3), а е дадена {shape}"},
+    "frame.position_unknown": {"en": "the position column p cannot be found from the frame conditions (2.20)",
+                               "mk": "позициската колона p не може да се најде од условите (2.20)"},
+    "frame.last_row": {"en": "the last row of a frame is [0 0 0 1], got {row}",
+                       "mk": "последниот ред на координатниот систем е [0 0 0 1], а е даден {row}"},
+    "frame.entry_range": {"en": "entry ({row},{col}) = {value:g}: every entry of a rotation part lies in [−1, 1] "
+                                "(its columns are unit vectors)",
+                          "mk": "елементот ({row},{col}) = {value:g}: секој елемент на ротацискиот дел е во "
+                                "[−1, 1] (неговите колони се единични вектори)"},
+    "frame.no_termination": {"en": "frame completion did not terminate",
+                             "mk": "дополнувањето на матрицата не заврши"},
+    "frame.too_few": {"en": "too few known entries: {n} unknown(s) remain with a continuum of solutions; "
+                            "give more entries",
+                      "mk": "премалку познати елементи: остануваат {n} непознати со бесконечно многу решенија; "
+                            "дајте повеќе елементи"},
+    "frame.no_completion": {"en": "no orthonormal completion exists for the given entries",
+                            "mk": "не постои ортонормирано дополнување за дадените елементи"},
+    "frame.only_left_handed": {"en": "only left-handed completions exist (det −1); --left-handed shows them",
+                               "mk": "постојат само левоориентирани дополнувања (det −1); --left-handed ги прикажува"},
+    "frame.rows_differ": {"en": "the rows of the matrix have different lengths",
+                          "mk": "редовите на матрицата имаат различни должини"},
+    "frame.singular_chain": {"en": "a matrix in the chain is singular (not invertible)",
+                             "mk": "матрица во низата е сингуларна (нема инверзна)"},
+    "frame.chain_one_unknown": {"en": "the chain equation needs exactly one unknown",
+                                "mk": "равенката на низата треба да има точно една непозната"},
+    "frame.equation_factor": {"en": "cannot read {token!r} in the equation: use names like T0H, inv(THK)",
+                              "mk": "не може да се прочита {token!r} во равенката: користете имиња како T0H, inv(THK)"},
+    "frame.empty_side": {"en": "an empty side in the equation", "mk": "празна страна во равенката"},
+    "frame.one_equals": {"en": "the equation needs exactly one '=': e.g. 'T0H * THK = T0P * TPK'",
+                         "mk": "равенката треба да има точно едно '=': на пр. 'T0H * THK = T0P * TPK'"},
+    "frame.let": {"en": "--let needs NAME=MATRIX, got {item!r}", "mk": "--let бара ИМЕ=МАТРИЦА, а е дадено {item!r}"},
+    "frame.unknowns": {"en": "exactly one matrix must be unknown; unknown: {names}",
+                       "mk": "точно една матрица мора да биде непозната; непознати: {names}"},
+    "frame.no_unknowns": {"en": "exactly one matrix must be unknown; unknown: none",
+                          "mk": "точно една матрица мора да биде непозната; непознати: нема"},
+    "frame.unknown_once": {"en": "the unknown {name} must appear once",
+                           "mk": "непознатата {name} мора да се појави еднаш"},
+
+    # ---- command line: reading values and motion steps (robocalc/cli/read.py)
+    "read.needs_values": {"en": "{what} needs {n} values, got {got}: {args}",
+                          "mk": "за {what} се потребни {n} вредности, а се дадени {got}: {args}"},
+    "read.what_point": {"en": "a point", "mk": "точка"},
+    "read.what_homogeneous_point": {"en": "a homogeneous point", "mk": "хомогена точка"},
+    "read.what_trans": {"en": "trans", "mk": "trans"},
+    "read.unbalanced_paren": {"en": "unbalanced ')' in {text!r}", "mk": "неизбалансирана ')' во {text!r}"},
+    "read.unbalanced": {"en": "unbalanced brackets in {text!r}", "mk": "неизбалансирани загради во {text!r}"},
+    "read.homogeneous_shape": {"en": "a homogeneous transform is 4x4 (or a 3x3 rotation), got {shape}",
+                               "mk": "хомогената трансформација е 4x4 (или ротација 3x3), а е дадена {shape}"},
+    "read.step": {"en": "cannot read the step {text!r}: write rot(z,90), trans(4,-3,7) or moving:rot(a,-90)",
+                  "mk": "не може да се прочита чекорот {text!r}: напишете rot(z,90), trans(4,-3,7) или "
+                        "moving:rot(a,-90)"},
+    "read.step_trans": {"en": "trans needs 3 values (dx, dy, dz), got {n} in {text!r}",
+                        "mk": "за trans се потребни 3 вредности (dx, dy, dz), а се дадени {n} во {text!r}"},
+    "read.step_rot": {"en": "rot needs (axis, angle) or (axis, angle, point), got {n} in {text!r}",
+                      "mk": "за rot се потребни (оска, агол) или (оска, агол, точка), а се дадени {n} во {text!r}"},
+    "read.step_axis_moving": {"en": "{axis} is an axis of the moving frame; write {rel}:rot({other},...) or "
+                                    "rot({axis},...) without the prefix",
+                              "mk": "{axis} е оска на подвижниот систем; напишете {rel}:rot({other},...) или "
+                                    "rot({axis},...) без префиксот"},
+    "read.step_axis_fixed": {"en": "{axis} is an axis of the fixed frame; write {rel}:rot({other},...) or "
+                                   "rot({axis},...) without the prefix",
+                             "mk": "{axis} е оска на референтниот систем; напишете {rel}:rot({other},...) или "
+                                   "rot({axis},...) без префиксот"},
+    "read.step_unknown": {"en": "unknown step {name!r} in {text!r}: use rot(...) or trans(...)",
+                          "mk": "непознат чекор {name!r} во {text!r}: користете rot(...) или trans(...)"},
+    "read.step_mixed": {"en": "{text!r} mixes a product (·, *) with a list of steps: write either the product in "
+                              "matrix order, rot(y,90)·trans(1,0,0), or the steps in time order, "
+                              "'trans(1,0,0) rot(y,90)'",
+                        "mk": "{text!r} меша производ (·, *) со листа од чекори: напишете или производ по редот на "
+                              "матриците, rot(y,90)·trans(1,0,0), или чекори по временски редослед, "
+                              "'trans(1,0,0) rot(y,90)'"},
+    "read.no_steps": {"en": "no steps given: e.g. robocalc chain 'rot(z,90)' 'trans(4,-3,7)'",
+                      "mk": "не се дадени чекори: на пр. robocalc chain 'rot(z,90)' 'trans(4,-3,7)'"},
+    "read.seq_required": {"en": "--seq is required here (one of zxz xyx yzy zyz xzx yxy xyz yzx zxy xzy zyx yxz)",
+                          "mk": "тука е потребно --seq (едно од zxz xyx yzy zyz xzx yxy xyz yzx zxy xzy zyx yxz)"},
+    "read.param_syntax": {"en": "--param needs name=value, got {part!r}",
+                          "mk": "--param бара име=вредност, а е дадено {part!r}"},
+    "read.param_name": {"en": "--param: {name!r} is not a length name", "mk": "--param: {name!r} не е име на должина"},
+    "read.give_robot": {"en": "give a robot (see 'robocalc robots'), a .toml file, or --dh 'θ d a α; ...'",
+                        "mk": "дајте робот (видете 'robocalc robots'), датотека .toml или --dh 'θ d a α; ...'"},
+    "read.convention": {"en": "--convention applies to an inline --dh table; a robot file sets its own",
+                        "mk": "--convention важи за табела дадена со --dh; датотеката на роботот си ја задава своја"},
+    "read.batch_stdin": {"en": "batch input from stdin larger than {n} bytes",
+                         "mk": "внесот за --batch од стандардниот влез е поголем од {n} бајти"},
+    "read.batch_file": {"en": "batch file '{path}' larger than {n} bytes",
+                        "mk": "датотеката за --batch '{path}' е поголема од {n} бајти"},
+    "read.forced": {"en": "--force: {what}", "mk": "--force: {what}"},
+    "limit.overflow": {"en": "the numbers overflow (a value is too large for double precision, ~1.8e308): "
+                             "use smaller inputs",
+                       "mk": "пречекорување на бројките (вредност е преголема за двојна прецизност, ~1.8e308): "
+                             "внесете помали вредности"},
+
+    # ---- command line: orientation, transforms, quaternions, the bank (robocalc/cli/*.py)
+    "rotation.tait_bryan_for_euler": {"en": "{seq} is a Tait-Bryan sequence: use 'robocalc angles R --seq {fixed}'",
+                                      "mk": "{seq} е низа на Тејт-Брајанови агли: користете "
+                                            "'robocalc angles R --seq {fixed}'"},
+    "rotation.unknown_kind": {"en": "unknown kind {kind!r}: choose one of {choices}",
+                              "mk": "непознат вид {kind!r}: изберете еден од {choices}"},
+    "rotation.extra_arguments": {"en": "unexpected extra argument(s) {args!r}", "mk": "вишок аргументи {args!r}"},
+    "transform.zero_direction": {"en": "the zero vector has no direction", "mk": "нултиот вектор нема правец"},
+    "transform.homogeneous_point_options": {
+        "en": "a point of 4 entries is already homogeneous: drop --w, --direction and --unit",
+        "mk": "точка со 4 елементи е веќе хомогена: изоставете ги --w, --direction и --unit"},
+    "transform.w_with_point": {"en": "--w goes with a 3-coordinate point; a point of 4 entries is already "
+                                     "homogeneous (its last entry is w)",
+                               "mk": "--w оди со точка од 3 координати; точка со 4 елементи е веќе хомогена "
+                                     "(нејзиниот последен елемент е w)"},
+    "transform.point_not_3x3": {"en": "--point gives a 4x4 transform; drop --3x3",
+                                "mk": "--point дава трансформација 4x4; изоставете го --3x3"},
+    "transform.default_frame": {"en": "--default is fixed or moving", "mk": "--default е fixed или moving"},
+    "transform.axis_angle_to_matrix": {"en": "k and θ go with --to-matrix: robocalc axis-angle --to-matrix 1,1,0 30",
+                                       "mk": "k и θ одат со --to-matrix: robocalc axis-angle --to-matrix 1,1,0 30"},
+    "quaternion.mul_two": {"en": "quat mul needs at least two quaternions",
+                           "mk": "за quat mul се потребни барем два кватерниони"},
+    "exercise.type": {"en": "--type is exercise or example, not {type!r}",
+                      "mk": "--type е exercise (задача) или example (пример), а не {type!r}"},
+    "exercise.cannot_write": {"en": "cannot write {path}: {reason}", "mk": "не може да се запише {path}: {reason}"},
 }
 
 

@@ -121,7 +121,7 @@ def test_near_and_at_gimbal_lock(seq, axes, a, near, sign, high):
     if near == 0.0:
         assert len(sols) == 1
         s = sols[0]
-        assert s.family and "determined" in s.family and s.free == (0,) and s.values[0] == 0.0
+        assert s.family and "determined" in str(s.family) and s.free == (0,) and s.values[0] == 0.0
         # every member of the family reproduces R: change the free angle, keep the combination
         c = s.meta["combination"]
         coef = np.array(c["coefficients"])
@@ -138,19 +138,19 @@ def test_near_and_at_gimbal_lock(seq, axes, a, near, sign, high):
 def test_gimbal_family_wording():
     R = angles_to_matrix(np.radians([10, 0, 30]), "zyz")
     (s,) = euler.euler_zyz_from_matrix(R)
-    assert s.family.startswith("φ + ψ = 40°: only the sum is determined")
+    assert str(s.family).startswith("φ + ψ = 40°: only the sum is determined")
     R = angles_to_matrix(np.radians([10, 180, 30]), "zyz")
     (s,) = euler.euler_zyz_from_matrix(R)
-    assert s.family.startswith("φ − ψ = −20°: only the difference")
+    assert str(s.family).startswith("φ − ψ = −20°: only the difference")
     R = euler.rpy(*np.radians([20, 90, 30]))
     (s,) = euler.rpy_from_matrix(R)
-    assert "φ − η" in s.family
+    assert "φ − η" in str(s.family)
     R = euler.rpy(*np.radians([20, -90, 30]))
     (s,) = euler.rpy_from_matrix(R)
-    assert "φ + η = 50°" in s.family
+    assert "φ + η = 50°" in str(s.family)
     # (2.139): ZXY at θ2 = 90° keeps only θ1 + θ3
     (s,) = euler.tait_bryan_from_matrix(euler.tait_bryan(np.radians([20, 90, 30]), "zxy"))
-    assert s.family.startswith("θ1 + θ3 = 50°")
+    assert str(s.family).startswith("θ1 + θ3 = 50°")
 
 
 @pytest.mark.parametrize("seq,axes", COMBOS)

@@ -15,7 +15,9 @@ PKG = Path(__file__).resolve().parents[1] / "robocalc"
 CORE = PKG / "core"
 #: the modules whose messages are notes: the core, the parser, and the CLI modules converted so far
 NOTE_SOURCES = [*sorted(CORE.rglob("*.py")), *sorted((PKG / "parsing").rglob("*.py")), PKG / "errors.py",
-                PKG / "cli" / "__init__.py", PKG / "cli" / "read.py", PKG / "cli" / "output.py"]
+                PKG / "cli" / "__init__.py", PKG / "cli" / "read.py", PKG / "cli" / "output.py",
+                *(PKG / "cli" / f"{m}.py" for m in ("rotation", "quaternion", "coords", "frame", "transform",
+                                                    "exercise"))]
 
 
 def _emitted_codes() -> tuple[set[str], list[str]]:

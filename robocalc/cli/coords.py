@@ -9,11 +9,13 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_vec, tl
+from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_vec
 from robocalc.cli.read import (CTX, angle, parsing, read, read_matrix, require_rotation, require_transform, scalar,
                                values_from)
 from robocalc.core import coordinates as C
+from robocalc.core.notes import note
 from robocalc.errors import InputError
+from robocalc.messages import render
 
 t = i18n.t
 
@@ -65,13 +67,18 @@ i18n.register({
 SYMBOL = {"px": "p_x", "py": "p_y", "pz": "p_z", "r": "r", "alpha": "α", "l": "l", "beta": "β",
           "gamma": "γ", "theta1": "θ1", "theta2": "θ2", "theta3": "θ3"}
 
+#: "cylindrical coordinates" and the others, for the messages that name a system
+_SYSTEM = {"cartesian": note("coords.sys.cartesian"), "cylindrical": note("coords.sys.cylindrical"),
+           "spherical": note("coords.sys.spherical"), "anthropomorphic": note("coords.sys.anthropomorphic")}
+
 coords_app = typer.Typer(help="Position in Cartesian, cylindrical, spherical, anthropomorphic coordinates "
                               "(§2.7.1): forward, or --inverse with every branch.", no_args_is_help=True)
 
 
 def _params(system: str, args: list[str]) -> tuple[list[float], list]:
     spec = C.PARAMS[system]
-    parts = values_from(args, len(spec), f"{system} coordinates ({', '.join(SYMBOL[n] for n, _ in spec)})")
+    parts = values_from(args, len(spec), note("coords.named", system=_SYSTEM[system],
+                                              names=", ".join(SYMBOL[n] for n, _ in spec)))
     vals = [float(angle(p)) if is_angle else float(scalar(p)) for p, (_, is_angle) in zip(parts, spec)]
     ex = None
     if options.current.exact:
@@ -94,7 +101,7 @@ def _target(text: str, notes: list[str]) -> np.ndarray:
     if v.size == 4:
         v = v[:3] / v[3] if v[3] != 0 else v[:3]
     if v.size != 3:
-        raise InputError(f"a position has 3 coordinates (or give a 4x4 matrix), got {v.size}")
+        raise InputError(note("coords.position_size", n=v.size))
     return v
 
 
@@ -104,10 +111,10 @@ def branch_result(system: str, sol, title: str | None = None) -> Result:
     for (name, is_angle), v in zip(C.PARAMS[system], sol.values):
         rec[name] = Result("angle" if is_angle else "scalar", float(v), title=SYMBOL[name],
                            labels=[SYMBOL[name]] if is_angle else None)
-    r = Result("record", rec, title=title if title is not None else tl(sol.label))
+    r = Result("record", rec, title=title if title is not None else render(sol.label))
     if sol.family:
-        r.notes.append(tl(sol.family))
-        r.meta.update(family=sol.family, free=[C.PARAMS[system][i][0] for i in sol.free])
+        r.notes.append(render(sol.family))
+        r.meta.update(family=str(sol.family), free=[C.PARAMS[system][i][0] for i in sol.free])   # meta: English
     return r
 
 
@@ -140,7 +147,7 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
     notes: list[str] = []
     if inverse is not None:
         if params:
-            raise InputError("give either the coordinates (forward) or --inverse P, not both")
+            raise InputError(note("coords.not_both"))
         inverse = read(inverse)      # stdin is read once (the exact form reads the text again)
         p = _target(inverse, notes)
         extra = {"allow_negative_r": True} if (system == "cylindrical" and negative_r) else {}
@@ -166,7 +173,7 @@ def _coords(system: str, params: Optional[List[str]], inverse: Optional[str], un
         emit(out)
         return
     if not params:
-        raise InputError(f"give the {system} coordinates, or --inverse P")
+        raise InputError(note("coords.give", system=_SYSTEM[system]))
     vals, ex = _params(system, params)
     key = f"co.fwd.{system}" + (".u" if unrotated and system in ("cylindrical", "spherical") else "")
     if unrotated and system == "cylindrical":
@@ -213,7 +220,7 @@ def _exact_inverse(system, text, out, sols):
             M = sp.Matrix(parsing().parse_matrix_exact(s))
             px, py, pz = M[0, 3], M[1, 3], M[2, 3]
         else:
-            px, py, pz = [parsing().parse_scalar(x, exact=True) for x in values_from([s], 3, "a point")]
+            px, py, pz = [parsing().parse_scalar(x, exact=True) for x in values_from([s], 3, note("read.what_point"))]
     except Exception:   # exact forms are best effort; the numbers stand
         return
     deg = sp.simplify   # exact angles are radian expressions, as the parser reads them back
@@ -309,12 +316,12 @@ def cmd_pose(
 
     system = system.strip().lower()
     if system not in C.SYSTEMS:
-        raise InputError(f"unknown coordinate system {system!r}: use {', '.join(C.SYSTEMS)}")
+        raise InputError(note("coords.unknown_system", system=system, choices=", ".join(C.SYSTEMS)))
     kw = _kw(system, a2, a3, d1)
     notes: list[str] = []
     if decompose is not None:
         if params or orient:
-            raise InputError("--decompose takes only the pose matrix")
+            raise InputError(note("pose.decompose_alone"))
         M = read_matrix(decompose)
         T = require_transform(M, notes)
         out = Result("solutions", [], title=t("po.decomp", sys=t(f"co.{system}")), notes=notes)
@@ -331,7 +338,8 @@ def cmd_pose(
             from robocalc.core.euler import matrix_to_angles
 
             for o in matrix_to_angles(Ro, seq_key, axes, names=names):   # T was checked above
-                rec = branch_result(system, s, title=f"{tl(s.label)}; {o.label}" if s.label else o.label)
+                rec = branch_result(system, s, title=f"{render(s.label)}; {render(o.label)}" if s.label
+                                    else render(o.label))
                 rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
                 fam = []
                 if o.family:   # the core's sentence, in the current language (as `euler` words it)
@@ -356,14 +364,14 @@ def cmd_pose(
         emit(out)
         return
     if not params:
-        raise InputError("give the position coordinates (and --orient R), or --decompose T")
+        raise InputError(note("pose.give"))
     vals, _ = _params(system, params)
     Tpos = C.forward(system, vals, **kw)
     R = np.eye(3)
     if (seq_key is None) != (angles is None):
-        raise InputError("--seq and --angles go together (e.g. --seq zyz --angles 30,45,60)")
+        raise InputError(note("pose.seq_with_angles"))
     if orient is not None and seq_key is not None:
-        raise InputError("give the orientation once: --orient R or --seq/--angles")
+        raise InputError(note("pose.orientation_once"))
     if seq_key is not None:
         from robocalc.core.euler import angles_to_matrix
 

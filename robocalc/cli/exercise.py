@@ -14,6 +14,7 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit
+from robocalc.core.notes import note
 from robocalc.errors import InputError
 
 t = i18n.t
@@ -133,7 +134,7 @@ def cmd_list(
         ty = type_.strip().lower()
         ty = {"ex": "exercise", "exercises": "exercise", "examples": "example"}.get(ty, ty)
         if ty not in ("exercise", "example"):
-            raise InputError(f"--type is exercise or example, not {type_!r}")
+            raise InputError(note("exercise.type", type=type_))
     else:
         ty = None
     bank = _bank()
@@ -255,7 +256,7 @@ def cmd_template(
         try:
             Path(out).write_text(text, encoding="utf-8")
         except OSError as e:
-            raise InputError(f"cannot write {out}: {e.strerror}") from None
+            raise InputError(note("exercise.cannot_write", path=out, reason=e.strerror)) from None
         sys.stderr.write(f"{out}: {len(seen)} exercise(s)\n")
     elif options.current.json:
         emit(Result("text", text, title="template", meta={"ids": seen}))

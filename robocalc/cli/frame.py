@@ -12,7 +12,9 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt_sig
 from robocalc.cli.read import CTX, ROUNDED_TOL, exact_of, parsing, read, read_matrix, read_transform, split_top
+from robocalc.core.notes import note
 from robocalc.errors import InputError, InvalidValueError
+from robocalc.messages import render
 
 t = i18n.t
 
@@ -112,7 +114,7 @@ def parse_partial_matrix(text: str) -> np.ndarray:
             vals.append(np.nan if e == "?" else float(parsing().parse_scalar(e)))
         out.append(vals)
     if not out or len({len(r) for r in out}) != 1:
-        raise InputError("the rows of the matrix have different lengths")
+        raise InputError(note("frame.rows_differ"))
     return np.array(out, dtype=float)
 
 
@@ -144,7 +146,7 @@ def cmd_complete(
     out = Result("solutions", [], title=t("fr.complete"), notes=notes,
                  meta={"unknowns": [[int(i), int(j)] for i, j in zip(*np.nonzero(unknown))]})
     if not shown:
-        raise NoSolutionError("only left-handed completions exist (det −1); --left-handed shows them")
+        raise NoSolutionError(note("frame.only_left_handed"))
     for c in shown:
         sub = Result("transform" if c.matrix.shape == (4, 4) else "rotation", c.matrix,
                      title=t("fr.rh") if c.right_handed else t("fr.lh"),
@@ -173,10 +175,10 @@ def _factors(side: str) -> list[tuple[str, bool]]:
         elif tok.endswith("^-1"):
             tok, inv = tok[:-3], True
         if not _NAME.match(tok):
-            raise InputError(f"cannot read {tok!r} in the equation: use names like T0H, inv(THK)")
+            raise InputError(note("frame.equation_factor", token=tok))
         out.append((tok, inv))
     if not out:
-        raise InputError("an empty side in the equation")
+        raise InputError(note("frame.empty_side"))
     return out
 
 
@@ -196,7 +198,7 @@ def cmd_solve(
     from robocalc.core.transforms import inverse_transform
 
     if equation.count("=") != 1:
-        raise InputError("the equation needs exactly one '=': e.g. 'T0H * THK = T0P * TPK'")
+        raise InputError(note("frame.one_equals"))
     lhs_t, rhs_t = equation.split("=")
     lhs, rhs = _factors(lhs_t), _factors(rhs_t)
     known: dict[str, np.ndarray] = {}
@@ -205,15 +207,15 @@ def cmd_solve(
         name, sep, val = item.partition("=")
         name = name.strip()
         if not sep or not _NAME.match(name):
-            raise InputError(f"--let needs NAME=MATRIX, got {item!r}")
+            raise InputError(note("frame.let", item=item))
         known[name] = read_transform(val, notes)
     names = {n for n, _ in lhs + rhs}
     unknown = sorted(names - set(known))
     if len(unknown) != 1:
-        raise InputError(f"exactly one matrix must be unknown; unknown: {', '.join(unknown) or 'none'}")
+        raise InputError(note("frame.unknowns", names=", ".join(unknown)) if unknown else note("frame.no_unknowns"))
     x = unknown[0]
     if sum(n == x for n, _ in lhs + rhs) != 1:
-        raise InputError(f"the unknown {x} must appear once")
+        raise InputError(note("frame.unknown_once", name=x))
     if any(n == x for n, _ in rhs):
         lhs, rhs = rhs, lhs
     x_inv = next(inv for n, inv in lhs if n == x)
@@ -253,7 +255,7 @@ def cmd_solve(
     try:
         inverse_transform(X, tol=1e-3)
     except Exception as e:   # an inconsistent chain still gets an answer, flagged
-        r.notes.append(str(e))
+        r.notes.append(render(getattr(e, "note", None) or str(e)))
     if options.current.exact:
         r.exact = exact_of(X)
     emit(r)

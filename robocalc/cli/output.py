@@ -36,9 +36,9 @@ ANGLE_KINDS = {"angle", "angles"}
 class Result:
     kind: str
     value: Any
-    title: str = ""
+    title: Any = ""                    # text, or a core Note (rendered when shown)
     labels: list[str] | None = None
-    notes: list[str] = field(default_factory=list)
+    notes: list[Any] = field(default_factory=list)   # text or core Notes
     meta: dict[str, Any] = field(default_factory=dict)
     steps: list["Result"] = field(default_factory=list)
     exact: Any = None   # sympy object of the same shape, shown with --exact
@@ -90,6 +90,17 @@ def _angle_scale() -> float:
     return 1.0 if options.current.rad else 180.0 / math.pi
 
 
+def _text(x: Any) -> Any:
+    """A title or note as shown: a core Note in the current language, text as it is."""
+    from robocalc.core.notes import Note
+
+    if isinstance(x, Note):
+        from robocalc.messages import render
+
+        return render(x)
+    return x
+
+
 def to_json_obj(r: Result) -> dict[str, Any]:
     opts = options.current
     digits = opts.precision if opts.precision_given else None
@@ -98,12 +109,12 @@ def to_json_obj(r: Result) -> dict[str, Any]:
     if r.kind == "axis_angle":
         k, theta = value
         value = {"axis": _plain(k, digits), "angle": _plain(float(theta), digits, _angle_scale())}
-    obj: dict[str, Any] = {"kind": r.kind, "title": r.title, "value": _plain(value, digits, scale)}
+    obj: dict[str, Any] = {"kind": r.kind, "title": _text(r.title), "value": _plain(value, digits, scale)}
     if r.kind in ANGLE_KINDS or r.kind == "axis_angle":
         obj["unit"] = "rad" if opts.rad else "deg"
     if r.labels:
         obj["labels"] = list(r.labels)
-    obj["notes"] = list(r.notes)
+    obj["notes"] = [_text(n) for n in r.notes]
     obj["meta"] = _plain(r.meta, digits)
     if opts.exact and r.exact is not None:
         obj["exact"] = _exact_text(r.exact)
@@ -121,38 +132,6 @@ def _exact_text(value: Any) -> Any:
 
 
 # ---------------------------------------------------------------- people
-
-# the core's branch labels and family sentences, in Macedonian
-_LABELS_MK = {
-    "θ = 0": "θ = 0",
-    "θ = 0: the identity, every axis k gives it": "θ = 0: единична матрица, секоја оска k ја дава",
-    "r ≥ 0": "r ≥ 0",
-    "r = 0": "r = 0",
-    "r < 0 (α + 180°)": "r < 0 (α + 180°)",
-    "r = 0 (point on the z-axis): α is arbitrary": "r = 0 (точка на z-оската): α е произволен",
-    "on the z-axis": "на z-оската",
-    "point on the z-axis: γ is arbitrary": "точка на z-оската: γ е произволен",
-    "point on the z-axis: θ1 is arbitrary": "точка на z-оската: θ1 е произволен",
-    "r = 0 (the origin): β and γ are arbitrary": "r = 0 (координатниот почеток): β и γ се произволни",
-    "front, elbow up": "напред, лактот горе", "front, elbow down": "напред, лактот долу",
-    "back, elbow up": "назад, лактот горе", "back, elbow down": "назад, лактот долу",
-    "front, elbow stretched": "напред, лактот испружен", "front, elbow folded": "напред, лактот свиткан",
-    "back, elbow stretched": "назад, лактот испружен", "back, elbow folded": "назад, лактот свиткан",
-    "at the shoulder, elbow folded": "во рамото, лактот свиткан",
-    "wrist point at the shoulder: θ1 and θ2 are arbitrary, θ3 = 180°":
-        "точката е во рамото: θ1 и θ2 се произволни, θ3 = 180°",
-    "p_x, p_y, p_z": "p_x, p_y, p_z",
-}
-i18n.register({f"label:{k}": {"en": k, "mk": v} for k, v in _LABELS_MK.items()})
-
-
-def tl(text: str) -> str:
-    """A core label in the current language (unknown labels pass through)."""
-    if not text:
-        return text
-    out = i18n.t(f"label:{text}")
-    return text if out == f"label:{text}" else out
-
 
 # ---------------------------------------------------------------- numbers: the one formatter family
 
@@ -276,7 +255,7 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
     import numpy as np
 
     out: list[Any] = []
-    title = r.title
+    title = _text(r.title)
     if r.kind in ("matrix", "transform", "rotation"):
         if title:
             out.append((title, "bold"))
@@ -323,7 +302,7 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
         count = i18n.t("n_solutions_1") if n == 1 else i18n.t("n_solutions", n=n)
         out.append((f"{head} — {count}", "bold"))
         for i, sol in enumerate(r.value, 1):
-            label = sol.title or f"{i18n.t('solution')} {i}"
+            label = _text(sol.title) or f"{i18n.t('solution')} {i}"
             sub = Result(**{**sol.__dict__, "title": f"[{i}] {label}"})
             out.extend(_renderables(sub, depth + 1))
     elif r.kind == "record":
@@ -334,7 +313,7 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
             body = ", ".join(inline)
             out.append((f"{title}: {body}" if title else body, ""))
             for note in r.notes:
-                out.append((f"  {i18n.t('note')}: {note}", "yellow"))
+                out.append((f"  {i18n.t('note')}: {_text(note)}", "yellow"))
             return out
         if title:
             out.append((title, "bold"))
@@ -362,7 +341,7 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
     else:
         out.append((f"{title}: {r.value}" if title else str(r.value), ""))
     for note in r.notes:
-        out.append((f"  {i18n.t('note')}: {note}", "yellow"))
+        out.append((f"  {i18n.t('note')}: {_text(note)}", "yellow"))
     return out
 
 
@@ -378,10 +357,10 @@ def _inline(name: str, sub: Any) -> str | None:
     if sub.kind in ANGLE_KINDS and np.size(sub.value) == 1:
         if options.current.exact and sub.exact is not None:
             return None   # the angle renderer shows the exact form after the number
-        return f"{sub.labels[0] if sub.labels else (sub.title or name)} = {fmt_angle(float(np.ravel(sub.value)[0]))}"
+        return f"{sub.labels[0] if sub.labels else (_text(sub.title) or name)} = {fmt_angle(float(np.ravel(sub.value)[0]))}"
     if sub.kind == "scalar":
         val = _exact_entry(sub.exact) if (options.current.exact and sub.exact is not None) else fmt(sub.value)
-        return f"{sub.title or name} = {val}"
+        return f"{_text(sub.title) or name} = {val}"
     return None
 
 
@@ -440,8 +419,9 @@ def check_finite(r: Result) -> None:
     import numpy as np
 
     if not all(np.isfinite(v) for v in _numbers(r)):
-        raise LimitError("the numbers overflow (a value is too large for double precision, ~1.8e308): "
-                         "use smaller inputs")
+        from robocalc.core.notes import note
+
+        raise LimitError(note("limit.overflow"))
 
 
 def emit(r: Result) -> None:

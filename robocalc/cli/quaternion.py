@@ -13,10 +13,12 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt_sig, tl
+from robocalc.cli.output import Result, emit, fmt_sig
 from robocalc.cli.read import CTX, parsing, read_angles, read_axis, read_rotation, read_seq
 from robocalc.cli.rotation import angles_result, exact_angle
+from robocalc.core.notes import note
 from robocalc.errors import InputError
+from robocalc.messages import render
 
 QLABELS = ["w", "x", "y", "z"]
 
@@ -49,10 +51,6 @@ i18n.register({
     "q.from_euler": {"en": "quaternion of the angles (via the matrix), w ≥ 0",
                      "mk": "кватернион на аглите (преку матрицата), w ≥ 0"},
     "q.vector": {"en": "vector", "mk": "вектор"},
-    # the core's family sentence (robocalc.core.quaternion.to_axis_angle), shown through tl()
-    "label:θ = 0 (identity): every axis k gives it; k = z shown":
-        {"en": "θ = 0 (identity): every axis k gives it; k = z shown",
-         "mk": "θ = 0 (единична ротација): секоја оска k ја дава; прикажана е k = z"},
 })
 
 quat_app = typer.Typer(name="quat", help="Unit quaternions, scalar first [w, x, y, z] (§2.7.2.3): "
@@ -92,7 +90,7 @@ def q_mul(quats: List[str] = typer.Argument(..., help="Two or more quaternions '
     from robocalc.core import quaternion as Q
 
     if len(quats) < 2:
-        raise InputError("quat mul needs at least two quaternions")
+        raise InputError(note("quaternion.mul_two"))
     qs = [_read_q(t) for t in quats]
     res = _qres(qs[0], i18n.t("q.product"))
     acc = qs[0]
@@ -231,10 +229,10 @@ def q_to_axis_angle(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'.")) 
     qn = _unit(_read_q(q), notes)
     subs = []
     for s in Q.to_axis_angle(qn):
-        sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=tl(s.label))
+        sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=render(s.label))
         if s.family:
-            sub.notes.append(tl(s.family))
-            sub.meta = {"family": s.family, "free": list(s.free)}
+            sub.notes.append(render(s.family))
+            sub.meta = {"family": str(s.family), "free": list(s.free)}   # meta stays English
         subs.append(sub)
     emit(Result("solutions", subs, title=i18n.t("q.to_axis_angle"), notes=notes))
 

@@ -23,13 +23,13 @@ from robocalc.cli.output import fmt, fmt_angle, fmt_sig, fmt_vec
 from robocalc.core import transforms as tf
 from robocalc.core.notes import note
 from robocalc.errors import InputError, LimitError, NotARotationError
+from robocalc.messages import render
 
 t = i18n.t
 
 i18n.register({
     "tf.rounded": {"en": "orthonormal only to {e} (‖RᵀR−I‖, det = {d}): rounded entries, used as given",
                    "mk": "ортонормирана само до {e} (‖RᵀR−I‖, det = {d}): заокружени елементи, користени како што се"},
-    "tf.forced": {"en": "--force: {msg}", "mk": "--force: {msg}"},
     "rot.from_transform": {"en": "4x4 transform: its rotation part is used (p = [{p}] is not part of the answer)",
                            "mk": "трансформациска матрица 4x4: се користи ротацискиот дел (p = [{p}] не влегува во одговорот)"},
     "rot.quat_normalised": {"en": "q was not a unit quaternion (‖q‖ = {n}): q/‖q‖ is used",
@@ -65,20 +65,21 @@ def split_top(text: str, seps: str = ",") -> list[str]:
         elif ch in ")]}":
             depth -= 1
             if depth < 0:
-                raise InputError(f"unbalanced ')' in {text!r}")
+                raise InputError(note("read.unbalanced_paren", text=text))
         if depth == 0 and ch in seps:
             out.append("".join(cur))
             cur = []
         else:
             cur.append(ch)
     if depth != 0:
-        raise InputError(f"unbalanced brackets in {text!r}")
+        raise InputError(note("read.unbalanced", text=text))
     out.append("".join(cur))
     return [s.strip() for s in out if s.strip()]
 
 
-def values_from(args: list[str], n: int, what: str) -> list[str]:
-    """``n`` value texts from ``a b c`` or ``a,b,c`` or ``[a b c]`` (kept as text for the parser)."""
+def values_from(args: list[str], n: int, what) -> list[str]:
+    """``n`` value texts from ``a b c`` or ``a,b,c`` or ``[a b c]`` (kept as text for the parser);
+    ``what`` (a Note: ``note("read.what_point")``) names them in the error."""
     if len(args) == 1:
         s = read(args[0]).strip()
         if s.startswith("{"):
@@ -90,7 +91,7 @@ def values_from(args: list[str], n: int, what: str) -> list[str]:
     else:
         parts = [a.strip() for a in args]
     if len(parts) != n:
-        raise InputError(f"{what} needs {n} values, got {len(parts)}: {' '.join(args)}")
+        raise InputError(note("read.needs_values", what=what, n=n, got=len(parts), args=" ".join(args)))
     return parts
 
 
@@ -120,7 +121,7 @@ def require_rotation(R, notes: list[str]) -> np.ndarray:
                else note("rotation.not_rotation", **fields))
         raise NotARotationError(why, e.orthonormality_error, e.det) from None
     if warning:
-        notes.append(t("tf.forced", msg=warning))
+        notes.append(render(note("read.forced", what=warning)))
         return Rn
     err, det = tf.rotation_error(Rn)
     if err > EXACT_TOL:
@@ -133,13 +134,13 @@ def require_transform(T, notes: list[str]) -> np.ndarray:
     if T.shape == (3, 3):
         return tf.homogeneous(require_rotation(T, notes))
     if T.shape != (4, 4):
-        raise InputError(f"a homogeneous transform is 4x4 (or a 3x3 rotation), got {'x'.join(map(str, T.shape))}")
+        raise InputError(note("read.homogeneous_shape", shape="x".join(map(str, T.shape))))
     if np.max(np.abs(T[3] - [0, 0, 0, 1])) > 1e-9:
         if not options.current.force:
             from robocalc.errors import InvalidValueError
 
             raise InvalidValueError(note("transform.last_row", row=T[3].tolist()))
-        notes.append(t("tf.forced", msg="last row replaced by [0 0 0 1]"))
+        notes.append(render(note("read.forced", what=note("transform.last_row_replaced"))))
     return tf.homogeneous(require_rotation(T[:3, :3], notes), T[:3, 3])
 
 
@@ -172,14 +173,14 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
         return ParsedStep(rel or default, M, "T", exact_of(M) if exact else None)
     i = s.find("(")
     if i <= 0 or not s.endswith(")"):
-        raise InputError(f"cannot read the step {text!r}: write rot(z,90), trans(4,-3,7) or moving:rot(a,-90)")
+        raise InputError(note("read.step", text=text))
     name, inner = s[:i].strip().lower(), s[i + 1:-1]
     args = split_top(inner, ",")
     if name in _TRANS_NAMES:
         if len(args) == 1:
-            args = values_from(args, 3, "trans")
+            args = values_from(args, 3, note("read.what_trans"))
         if len(args) != 3:
-            raise InputError(f"trans needs 3 values (dx, dy, dz), got {len(args)} in {text!r}")
+            raise InputError(note("read.step_trans", n=len(args), text=text))
         d = [float(scalar(a)) for a in args]
         ex = None
         if exact:
@@ -187,7 +188,7 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
         return ParsedStep(rel or default, tf.trans(*d), f"Trans({','.join(fmt(x) for x in d)})", ex)
     if name in _ROT_NAMES:
         if len(args) not in (2, 3):
-            raise InputError(f"rot needs (axis, angle) or (axis, angle, point), got {len(args)} in {text!r}")
+            raise InputError(note("read.step_rot", n=len(args), text=text))
         ax, th_text = args[0], args[1]
         th = float(angle(th_text))
         point = vector(args[2], 3) if len(args) == 3 else None
@@ -196,8 +197,9 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
             implied = "moving" if axl in tf.MOVING_AXES else "fixed"
             if rel is not None and rel != implied:
                 other = "xyz"["noa".index(axl)] if axl in "noa" else "noa"["xyz".index(axl)]
-                raise InputError(f"{axl} is an axis of the {implied} frame; write {rel}:rot({other},...)"
-                                 f" or rot({axl},...) without the prefix")
+                raise InputError(note("read.step_axis_moving", axis=axl, rel=rel, other=other)
+                                 if implied == "moving" else
+                                 note("read.step_axis_fixed", axis=axl, rel=rel, other=other))
             rel = implied
             M = tf.rot(axl, th) if point is None else tf.rot_about_axis(np.eye(3)[tf.AXES[axl]], th, point)
             label = f"R({axl},{fmt_angle(th)})"
@@ -208,7 +210,7 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
             label = f"R([{fmt_vec(tf.unit_axis(k)[0])}],{fmt_angle(th)})"
             ex = exact_rot(k, angle(th_text, exact=True), point) if exact else None
         return ParsedStep(rel or default, M, label, ex)
-    raise InputError(f"unknown step {name!r} in {text!r}: use rot(...) or trans(...)")
+    raise InputError(note("read.step_unknown", name=name, text=text))
 
 
 def parse_product(text: str, default: str = "fixed") -> ParsedStep:
@@ -221,9 +223,7 @@ def parse_product(text: str, default: str = "fixed") -> ParsedStep:
         rel, s = _PREFIX[head.strip().lower()], tail
     factors = split_top(s, "·*")
     if any(len(split_top(f, " \t\n;")) != 1 for f in factors):
-        raise InputError(f"{text.strip()!r} mixes a product (·, *) with a list of steps: write either the "
-                         "product in matrix order, rot(y,90)·trans(1,0,0), or the steps in time order, "
-                         "'trans(1,0,0) rot(y,90)'")
+        raise InputError(note("read.step_mixed", text=text.strip()))
     parsed = [parse_step(f, default) for f in factors]
     M = np.eye(4)
     for p in parsed:
@@ -249,7 +249,7 @@ def parse_steps(args: list[str], default: str = "fixed") -> list[ParsedStep]:
         for piece in split_top(text, " \t\n;"):
             steps.append(parse_step(piece, default))
     if not steps:
-        raise InputError("no steps given: e.g. robocalc chain 'rot(z,90)' 'trans(4,-3,7)'")
+        raise InputError(note("read.no_steps"))
     return steps
 
 
@@ -309,10 +309,9 @@ def exact_rot(axis, theta, point=None):
 
     c, s = sp.cos(theta), sp.sin(theta)
     if isinstance(axis, str):
-        i = tf.AXES[axis]
-        j, k = (i + 1) % 3, (i + 2) % 3
-        R = sp.eye(3)
-        R[j, j], R[j, k], R[k, j], R[k, k] = c, -s, s, c
+        from robocalc.core.symbolic import rot3_symbolic
+
+        R = rot3_symbolic(axis, theta)
     else:
         kv = sp.Matrix([sp.nsimplify(float(x), rational=True) for x in axis])
         kv = kv / sp.sqrt(sum(x ** 2 for x in kv))
@@ -417,11 +416,11 @@ def read_axis(text: str) -> np.ndarray:
 
 def read_seq(seq: str | None, axes: str) -> str:
     """An angle sequence (--seq) checked against the axes (moving / fixed)."""
-    from robocalc.core.euler import _check_seq
+    from robocalc.core.euler import check_sequence
 
     if seq is None:
-        raise InputError("--seq is required here (one of zxz xyx yzy zyz xzx yxy xyz yzx zxy xzy zyx yxz)")
-    return _check_seq(seq, axes.strip().lower())
+        raise InputError(note("read.seq_required"))
+    return check_sequence(seq, axes.strip().lower())
 
 
 # ---------------------------------------------------------------- robots (fk, ik)
@@ -443,10 +442,10 @@ def read_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict
             if not part:
                 continue
             if "=" not in part:
-                raise InputError(f"--param needs name=value, got {part!r}")
+                raise InputError(note("read.param_syntax", part=part))
             name, text = (s.strip() for s in part.split("=", 1))
             if not name.isidentifier():
-                raise InputError(f"--param: {name!r} is not a length name")
+                raise InputError(note("read.param_name", name=name))
             if name in angles:
                 out[name] = float(parsing().parse_angle(text, rad=options.current.rad))
             else:
@@ -464,10 +463,10 @@ def read_robot(name: str | None, dh: str | None, convention: str | None, params:
         r = robot_from_table(text, rad=options.current.rad, convention=convention or "standard")
     else:
         if not name:
-            raise InputError("give a robot (see 'robocalc robots'), a .toml file, or --dh 'θ d a α; ...'")
+            raise InputError(note("read.give_robot"))
         r = load_robot(name)
         if convention is not None:
-            raise InputError("--convention applies to an inline --dh table; a robot file sets its own")
+            raise InputError(note("read.convention"))
     values = read_params(params, r.angle_symbols())
     return r.with_params(**values) if values else r
 
@@ -477,13 +476,13 @@ def read_batch_text(source: str) -> str:
     if source == "-":
         data = sys.stdin.read(MAX_BATCH_BYTES + 1)
         if len(data) > MAX_BATCH_BYTES:
-            raise LimitError(f"batch input from stdin larger than {MAX_BATCH_BYTES} bytes")
+            raise LimitError(note("read.batch_stdin", n=MAX_BATCH_BYTES))
         return data
     path = os.path.expanduser(source[1:] if source.startswith("@") else source)
     try:
         size = os.path.getsize(path)
         if size > MAX_BATCH_BYTES:
-            raise LimitError(f"batch file '{path}' larger than {MAX_BATCH_BYTES} bytes")
+            raise LimitError(note("read.batch_file", path=path, n=MAX_BATCH_BYTES))
         with open(path, "rb") as fh:
             raw = fh.read(MAX_BATCH_BYTES + 1)
     except OSError as e:

@@ -18,9 +18,11 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, angle_value, emit, fmt_angle, fmt_sig, tl
+from robocalc.cli.output import Result, angle_value, emit, fmt_angle, fmt_sig
 from robocalc.cli.read import CTX, parsing, read_angles, read_axis, read_quaternion, read_rotation, read_seq
+from robocalc.core.notes import note
 from robocalc.errors import InputError
+from robocalc.messages import render
 
 #: below this |sin θ| (proper) or |cos θ| (Tait-Bryan) the answer gets a "close to gimbal lock" note
 NEAR_GIMBAL = 1e-3
@@ -140,7 +142,7 @@ def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, note
             out.step(i18n.t("rot.steps.gimbal", axis=axis_letter, locked=fmt_angle(c["middle"]),
                             first=first_letter, combo=c["text"]), "angle", c["value"], labels=[c["text"]])
         else:
-            title = s.label
+            title = render(s.label)
             if s.meta.get("middle_measure", 1.0) < NEAR_GIMBAL:
                 measure = f"|sin {names[1]}|" if seq[0] == seq[2] else f"|cos {names[1]}|"
                 sub_notes.append(i18n.t("rot.near_gimbal", measure=measure, value=fmt_sig(s.meta['middle_measure'])))
@@ -169,7 +171,7 @@ def _steps_for_branch(out: Result, R, seq: str, axes: str, s, names) -> None:
         rows.append({"angle": nm, "formula": f"atan2({yt}, {xt})", "y": float(y), "x": float(x),
                      "value": angle_value(a)})
     notes = [i18n.t("rot.steps.differs", d=fmt_angle(worst))] if worst > 1e-9 else []
-    out.step(f"{i18n.t('rot.steps.branch', label=s.label)} — {how}", "table", rows, notes=notes,
+    out.step(f"{i18n.t('rot.steps.branch', label=render(s.label))} — {how}", "table", rows, notes=notes,
              meta={"columns": ["angle", "formula", "y", "x", "value"], "unit": "rad" if options.current.rad else "deg",
                    "headers": {"angle": i18n.t("rot.col.angle"), "formula": i18n.t("rot.col.formula"),
                                "value": i18n.t("rot.col.value") + (" (rad)" if options.current.rad else " (°)")}})
@@ -217,15 +219,12 @@ def exact_angle(x: float):
 def _exact_euler_matrix(ang, seq: str, axes: str):
     import sympy as sp
 
+    from robocalc.core.symbolic import rot3_symbolic
+
     ex = [exact_angle(float(a)) for a in ang]
     if any(e is None for e in ex):
         return None
-    def rot(axis, t):  # noqa: E306
-        c, s_ = sp.cos(t), sp.sin(t)
-        return {"x": sp.Matrix([[1, 0, 0], [0, c, -s_], [0, s_, c]]),
-                "y": sp.Matrix([[c, 0, s_], [0, 1, 0], [-s_, 0, c]]),
-                "z": sp.Matrix([[c, -s_, 0], [s_, c, 0], [0, 0, 1]])}[axis]
-    M = [rot(seq[n], ex[n]) for n in range(3)]
+    M = [rot3_symbolic(seq[n], ex[n]) for n in range(3)]
     out = M[0] * M[1] * M[2] if axes == "moving" else M[2] * M[1] * M[0]
     return out.applyfunc(sp.nsimplify).applyfunc(sp.simplify)
 
@@ -259,7 +258,7 @@ def cmd_euler(
     """
     seq_n = read_seq(seq, "moving")
     if seq_n[0] != seq_n[2]:
-        raise InputError(f"{seq} is a Tait-Bryan sequence: use 'robocalc angles R --seq {seq_n}'")
+        raise InputError(note("rotation.tait_bryan_for_euler", seq=seq, fixed=seq_n))
     notes: list[str] = []
     R, raw = read_rotation(matrix, notes)
     emit(angles_result(R, seq_n, "moving", notes=notes, raw=raw))
@@ -303,7 +302,7 @@ def _kind(text: str) -> str:
     k = text.strip().lower()
     k = _KIND_ALIASES.get(k, k)
     if k not in KINDS:
-        raise InputError(f"unknown kind {text!r}: choose one of {', '.join(KINDS)}")
+        raise InputError(note("rotation.unknown_kind", kind=text, choices=", ".join(KINDS)))
     return k
 
 
@@ -346,7 +345,7 @@ def cmd_convert(
         value = ",".join([value, *more])      # 'convert euler matrix 30 45 60', as trans 5 7 4
         more = []
     if more:
-        raise InputError(f"unexpected extra argument(s) {' '.join(more)!r}")
+        raise InputError(note("rotation.extra_arguments", args=" ".join(more)))
     axes_n = axes.strip().lower()
     notes: list[str] = []
     raw = None
@@ -382,10 +381,10 @@ def cmd_convert(
         sols = axis_angle_from_matrix(R, tol=1e-9, force=True)
         subs = []
         for s in sols:
-            sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=tl(s.label))
+            sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=render(s.label))
             if s.family:
-                sub.notes.append(tl(s.family))
-                sub.meta = {"family": s.family, "free": list(s.free)}
+                sub.notes.append(render(s.family))
+                sub.meta = {"family": str(s.family), "free": list(s.free)}   # meta stays English
             subs.append(sub)
         res = Result("solutions", subs, title=i18n.t("rot.axis_angle"), notes=notes)
     else:

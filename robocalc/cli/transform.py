@@ -14,12 +14,14 @@ import typer
 
 from robocalc import i18n
 from robocalc.cli import options
-from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_sig, fmt_vec, tl
+from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_sig, fmt_vec
 from robocalc.cli.read import (CTX, angle, book_product, exact_input, exact_of, exact_product, exact_rot, exact_trans,
                                looks_like_steps, parse_steps, read, read_matrix, read_transform, require_rotation,
                                require_transform, scalar, split_top, values_from, vector)
 from robocalc.core import transforms as tf
+from robocalc.core.notes import note
 from robocalc.errors import InputError
+from robocalc.messages import render
 
 t = i18n.t
 
@@ -82,10 +84,10 @@ def cmd_point(
     if len(p) == 1:
         p = [read(p[0])]         # stdin is read once, for both tries
     try:
-        parts = values_from(p, 3, "a point")
+        parts = values_from(p, 3, note("read.what_point"))
     except InputError as e3:
         try:
-            parts = values_from(p, 4, "a homogeneous point")
+            parts = values_from(p, 4, note("read.what_homogeneous_point"))
         except InputError:
             raise e3 from None
         _point_from_homogeneous(parts, w is not None or direction or unit)
@@ -97,7 +99,7 @@ def cmd_point(
     if unit or direction:
         if unit:
             if m == 0:
-                raise InputError("the zero vector has no direction")
+                raise InputError(note("transform.zero_direction"))
             vals = (vals / m) / (n / m)
             notes.append(t("tf.norm", n=fmt(n)))
         value, title = np.r_[vals, 0.0], t("tf.unit" if unit else "tf.direction")
@@ -110,7 +112,7 @@ def cmd_point(
     if options.current.exact:
         import sympy as sp
 
-        ex = [scalar(x, exact=True) for x in values_from(p, 3, "a point")]
+        ex = [scalar(x, exact=True) for x in values_from(p, 3, note("read.what_point"))]
         if unit:
             nn = sp.sqrt(sum(e ** 2 for e in ex))
             r.exact = [sp.nsimplify(e / nn) for e in ex] + [0]
@@ -125,7 +127,7 @@ def cmd_point(
 def _point_from_homogeneous(parts: list[str], other_options: bool) -> None:
     """[x y z w] -> the point (x/w, y/w, z/w) (2.6); w = 0 is a direction (2.5)."""
     if other_options:
-        raise InputError("a point of 4 entries is already homogeneous: drop --w, --direction and --unit")
+        raise InputError(note("transform.homogeneous_point_options"))
     h = np.array([float(scalar(x)) for x in parts])
     if h[3] == 0:
         r = Result("vector", h[:3], title=t("tf.direction"), labels=["x", "y", "z"],
@@ -145,7 +147,7 @@ def cmd_trans(
 
     robocalc trans 5 7 4
     """
-    parts = values_from(d, 3, "trans")
+    parts = values_from(d, 3, note("read.what_trans"))
     vals = [float(scalar(x)) for x in parts]
     r = Result("transform", tf.trans(*vals), title=f"Trans({', '.join(fmt(x) for x in vals)})")
     if options.current.exact:
@@ -167,7 +169,7 @@ def cmd_rot(
     notes: list[str] = []
     p0 = vector(point, 3) if point is not None else None
     if three and p0 is not None:
-        raise InputError("--point gives a 4x4 transform; drop --3x3")
+        raise InputError(note("transform.point_not_3x3"))
     axl = axis.strip().lower()
     r = Result("transform", None, notes=notes)
     if axl in tf.AXES:
@@ -221,7 +223,7 @@ def cmd_chain(
     """
     default = default.strip().lower()
     if default not in ("fixed", "moving"):
-        raise InputError("--default is fixed or moving")
+        raise InputError(note("transform.default_frame"))
     opts = options.current
     notes: list[str] = []
     parsed = parse_steps(steps, default)
@@ -278,8 +280,7 @@ def cmd_chain(
 
 def _check_w(pv: np.ndarray, w: str | None) -> None:
     if w is not None and pv.size == 4:
-        raise InputError("--w goes with a 3-coordinate point; a point of 4 entries is already homogeneous "
-                         "(its last entry is w)")
+        raise InputError(note("transform.w_with_point"))
 
 
 def cmd_apply(
@@ -362,7 +363,7 @@ def cmd_axis_angle(
     from robocalc.core.axis_angle import angle_from_trace, axis_angle_from_matrix, skew_vector
     if to_matrix or theta is not None:
         if not (to_matrix and theta is not None):
-            raise InputError("k and θ go with --to-matrix: robocalc axis-angle --to-matrix 1,1,0 30")
+            raise InputError(note("transform.axis_angle_to_matrix"))
         cmd_rot(R, theta, point=None, three=True)
         return
     notes: list[str] = []
@@ -372,7 +373,7 @@ def cmd_axis_angle(
         notes.append(t("tf.aa_4x4"))
         M = M[:3, :3]
     if M.shape != (3, 3):
-        raise InputError(f"a rotation matrix is 3x3, got {'x'.join(map(str, M.shape))}")
+        raise InputError(note("rotation.not_3x3", shape="x".join(map(str, M.shape))))
     M = require_rotation(M, notes)
     sols = axis_angle_from_matrix(M, tol=1.0)   # validity was decided above
     out = Result("solutions", [], title=t("tf.aa"), notes=notes)
@@ -382,10 +383,10 @@ def cmd_axis_angle(
     out.step(t("tf.aa_skew", v=fmt_vec(v), s=fmt(np.linalg.norm(v) / 2)), "vector", v)
     for sol in sols:
         k, th = sol.values[:3], float(sol.values[3])
-        sub = Result("axis_angle", (k, th), title=tl(sol.label))
+        sub = Result("axis_angle", (k, th), title=render(sol.label))
         if sol.family:
-            sub.notes.append(tl(sol.family))
-            sub.meta.update(family=sol.family, free=list(sol.free))
+            sub.notes.append(render(sol.family))
+            sub.meta.update(family=str(sol.family), free=list(sol.free))   # meta stays English
         out.value.append(sub)
     if len(sols) == 2 and abs(abs(sols[0].values[3]) - np.pi) < 1e-9:
         out.notes.append(t("tf.aa_180"))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from robocalc.core.notes import note
 from robocalc.core.solutions import Solution
 from robocalc.core.transforms import check_rotation, rot_axis3
 
@@ -95,8 +96,8 @@ def axis_angle_from_matrix(R, tol: float = 1e-6, force: bool = False) -> list[So
     v = skew_vector(R)
     s = np.linalg.norm(v) / 2.0
     if theta < _EPS * 10:
-        return [Solution(np.array([0.0, 0.0, 1.0, 0.0]), label="θ = 0",
-                         family="θ = 0: the identity, every axis k gives it", free=(0, 1, 2), meta=meta)]
+        return [Solution(np.array([0.0, 0.0, 1.0, 0.0]), label=note("axis_angle.identity"),
+                         family=note("axis_angle.identity_family"), free=(0, 1, 2), meta=meta)]
     if np.cos(theta) < 0:
         # (2.62) divides by 2 sin θ, which vanishes at 180°: take k from the symmetric part
         k = _axis_from_symmetric(R, theta, hint=v if s > _EPS else None)
@@ -104,7 +105,7 @@ def axis_angle_from_matrix(R, tol: float = 1e-6, force: bool = False) -> list[So
         k = v / (2.0 * s)
     if s <= _EPS:
         theta = np.pi
-        return [Solution(np.array([*k, np.pi]), label="k, θ = 180°", meta=meta),
-                Solution(np.array([*(-k), np.pi]), label="−k, θ = 180°", meta=meta)]
-    return [Solution(np.array([*k, theta]), label="k, θ", meta=meta),
-            Solution(np.array([*(-k), -theta]), label="−k, −θ", meta=meta)]
+        return [Solution(np.array([*k, np.pi]), label=note("axis_angle.half_turn"), meta=meta),
+                Solution(np.array([*(-k), np.pi]), label=note("axis_angle.half_turn_negative"), meta=meta)]
+    return [Solution(np.array([*k, theta]), label=note("axis_angle.branch"), meta=meta),
+            Solution(np.array([*(-k), -theta]), label=note("axis_angle.branch_negative"), meta=meta)]

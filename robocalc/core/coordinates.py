@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from robocalc.core.notes import note
 from robocalc.core.solutions import Solution, wrap_angle
 from robocalc.core.transforms import homogeneous, rot, rot3, trans
 from robocalc.errors import InputError, NoSolutionError
@@ -30,7 +31,7 @@ def _point(p) -> np.ndarray:
     if p.shape == (4,):
         p = p[:3] / p[3] if p[3] not in (0.0,) else p[:3]
     if p.shape != (3,):
-        raise InputError(f"a point has 3 coordinates, got {p.size}")
+        raise InputError(note("coords.point_size", n=p.size))
     return p
 
 
@@ -43,7 +44,7 @@ def cartesian(px: float, py: float, pz: float) -> np.ndarray:
 
 def cartesian_inverse(p) -> list[Solution]:
     """(p_x, p_y, p_z) from p: a single solution (2.98)."""
-    return [Solution(_point(p).copy(), label="p_x, p_y, p_z")]
+    return [Solution(_point(p).copy(), label=note("coords.cartesian"))]
 
 
 # ---------------------------------------------------------------- cylindrical (2.99)–(2.102)
@@ -67,14 +68,14 @@ def cylindrical_inverse(p, allow_negative_r: bool = False) -> list[Solution]:
     px, py, pz = _point(p)
     r = float(np.hypot(px, py))
     if r <= _EPS:
-        return [Solution(np.array([0.0, 0.0, pz]), label="r = 0",
-                         family="r = 0 (point on the z-axis): α is arbitrary", free=(1,))]
+        return [Solution(np.array([0.0, 0.0, pz]), label=note("coords.r_zero"),
+                         family=note("coords.cylindrical_on_axis"), free=(1,))]
     alpha = float(np.arctan2(py, px))
     alt = np.array([-r, wrap_angle(alpha + np.pi, positive=True), pz])
-    sols = [Solution(np.array([r, alpha, pz]), label="r ≥ 0", meta={"rejected": alt,
+    sols = [Solution(np.array([r, alpha, pz]), label=note("coords.r_positive"), meta={"rejected": alt,
             "atan2": (float(py), float(px))})]
     if allow_negative_r:
-        sols.append(Solution(alt, label="r < 0 (α + 180°)", meta={"atan2": (float(py), float(px))}))
+        sols.append(Solution(alt, label=note("coords.r_negative"), meta={"atan2": (float(py), float(px))}))
     return sols
 
 
@@ -96,17 +97,18 @@ def spherical_inverse(p) -> list[Solution]:
     rho = float(np.hypot(px, py))
     r = float(np.hypot(rho, pz))
     if r <= _EPS:
-        return [Solution(np.array([0.0, 0.0, 0.0]), label="r = 0",
-                         family="r = 0 (the origin): β and γ are arbitrary", free=(1, 2))]
+        return [Solution(np.array([0.0, 0.0, 0.0]), label=note("coords.r_zero"),
+                         family=note("coords.origin"), free=(1, 2))]
     if rho <= _EPS:
         beta = 0.0 if pz > 0 else np.pi
-        return [Solution(np.array([r, beta, 0.0]), label="on the z-axis",
-                         family="point on the z-axis: γ is arbitrary", free=(2,))]
+        return [Solution(np.array([r, beta, 0.0]), label=note("coords.on_z_axis"),
+                         family=note("coords.on_z_axis_free", free="γ"), free=(2,))]
     gamma = float(np.arctan2(py, px))
     beta = float(np.arctan2(rho, pz))
     meta = {"atan2_gamma": (float(py), float(px)), "atan2_beta": (rho, float(pz))}
-    return [Solution(np.array([r, beta, gamma]), label="β > 0", meta=meta),
-            Solution(np.array([r, -beta, wrap_angle(gamma + np.pi, positive=True)]), label="β < 0, γ + 180°",
+    return [Solution(np.array([r, beta, gamma]), label=note("coords.beta_positive"), meta=meta),
+            Solution(np.array([r, -beta, wrap_angle(gamma + np.pi, positive=True)]),
+                     label=note("coords.beta_negative"),
                      meta={"atan2_gamma": (-float(py), -float(px)), "atan2_beta": (-rho, float(pz))})]
 
 
@@ -131,7 +133,7 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
     """
     px, py, pz = _point(p)
     if a2 <= 0 or a3 <= 0:
-        raise InputError("link lengths a2, a3 must be positive")
+        raise InputError(note("coords.link_lengths"))
     z = pz - d1
     rho = float(np.hypot(px, py))
     with np.errstate(over="ignore", invalid="ignore"):
@@ -139,18 +141,16 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
     if not np.isfinite(c3):
         from robocalc.errors import LimitError
 
-        raise LimitError("the numbers overflow (lengths too large for double precision): use smaller inputs")
+        raise LimitError(note("coords.overflow"))
     if c3 > 1 + tol or c3 < -1 - tol:
         dist = float(np.hypot(rho, z))
-        raise NoSolutionError(f"point out of reach: distance {dist:.6g} from the shoulder, reach is "
-                              f"[{abs(a2 - a3):.6g}, {a2 + a3:.6g}]")
+        raise NoSolutionError(note("coords.out_of_reach", dist=dist, low=abs(a2 - a3), high=a2 + a3))
     c3 = float(np.clip(c3, -1.0, 1.0))
     s3 = float(np.sqrt(1.0 - c3 * c3))
     if np.hypot(rho, z) <= _EPS:
         # the wrist at the shoulder (a2 = a3, elbow folded): θ1 and θ2 are both arbitrary
-        return [Solution(np.array([0.0, 0.0, np.pi]), label="at the shoulder, elbow folded",
-                         family="wrist point at the shoulder: θ1 and θ2 are arbitrary, θ3 = 180°",
-                         free=(0, 1))]
+        return [Solution(np.array([0.0, 0.0, np.pi]), label=note("coords.at_shoulder"),
+                         family=note("coords.at_shoulder_family"), free=(0, 1))]
     straight = 1.0 - abs(c3) <= tol   # elbow stretched (θ3 = 0) or folded (180°): one elbow, not two
     on_axis = rho <= _EPS
     t1 = 0.0 if on_axis else float(np.arctan2(py, px))
@@ -158,19 +158,23 @@ def anthropomorphic_inverse(p, a2: float = 1.0, a3: float = 1.0, d1: float = 0.0
     shoulders = [(t1, rho, "front")]
     if not on_axis:   # on the axis, 'back' is 'front' with θ1 + 180°, inside the family
         shoulders.append((wrap_angle(t1 + np.pi), -rho, "back"))
+    words = {"front": note("coords.front"), "back": note("coords.back"), "up": note("coords.elbow_up"),
+             "down": note("coords.elbow_down"), "stretched": note("coords.elbow_stretched"),
+             "folded": note("coords.elbow_folded")}
     for th1, rr, sh in shoulders:
         for sgn in ((1.0,) if straight else (1.0, -1.0)):
             # θ3 < 0 lifts the elbow above the shoulder–wrist line in front; mirrored behind
-            el = "elbow up" if (sgn < 0) == (sh == "front") else "elbow down"
+            el = "up" if (sgn < 0) == (sh == "front") else "down"
             if straight:
-                el = "elbow stretched" if c3 > 0 else "elbow folded"
+                el = "stretched" if c3 > 0 else "folded"
             th3 = float(np.arctan2(0.0, c3)) if straight else float(np.arctan2(sgn * s3, c3))
             th2 = float(np.arctan2(z, rr) - np.arctan2(a3 * np.sin(th3), a2 + a3 * np.cos(th3)))
             vals = np.array([th1, wrap_angle(th2), th3])
             if any(np.allclose(vals, s.values, atol=1e-9) for s in sols):
                 continue
-            fam = "point on the z-axis: θ1 is arbitrary" if on_axis else None
-            sols.append(Solution(vals, label=f"{sh}, {el}", family=fam, free=(0,) if on_axis else ()))
+            fam = note("coords.on_z_axis_free", free="θ1") if on_axis else None
+            sols.append(Solution(vals, label=note("coords.arm_branch", shoulder=words[sh], elbow=words[el]),
+                                 family=fam, free=(0,) if on_axis else ()))
     return sols
 
 

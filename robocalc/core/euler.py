@@ -29,6 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from robocalc.core.notes import note
 from robocalc.core.solutions import Solution, wrap_angle
 from robocalc.core.transforms import rot3
 
@@ -44,16 +45,18 @@ _IDX = {"x": 0, "y": 1, "z": 2}
 _LETTER = "xyz"
 
 
-def _check_seq(seq: str, axes: str) -> str:
+def check_sequence(seq: str, axes: str = "moving") -> str:
+    """``seq`` (any of the 12, case and spaces ignored) in lower case, with ``axes`` checked to be
+    "moving" or "fixed"; an unknown one is an InputError naming the choices."""
     s = str(seq).strip().lower()
     if s not in SEQUENCES:
         from robocalc.errors import InputError
 
-        raise InputError(f"unknown angle sequence {seq!r}: choose one of {', '.join(SEQUENCES)}")
+        raise InputError(note("euler.unknown_sequence", seq=seq, choices=", ".join(SEQUENCES)))
     if axes not in AXES:
         from robocalc.errors import InputError
 
-        raise InputError(f"axes must be 'moving' or 'fixed', not {axes!r}")
+        raise InputError(note("euler.unknown_axes", axes=axes))
     return s
 
 
@@ -79,12 +82,12 @@ def angles_to_matrix(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarr
 
     ``angles`` is (3,) or (..., 3); moving axes post-multiply, fixed axes pre-multiply.
     """
-    seq = _check_seq(seq, axes)
+    seq = check_sequence(seq, axes)
     a = np.asarray(angles, dtype=float)
     if a.shape[-1:] != (3,):
         from robocalc.errors import InputError
 
-        raise InputError(f"three angles are needed, got shape {a.shape}")
+        raise InputError(note("euler.three_angles", shape=a.shape))
     R1, R2, R3 = (elementary(seq[n], a[..., n]) for n in range(3))
     if axes == "moving":
         return R1 @ R2 @ R3
@@ -143,29 +146,23 @@ def _rotation_angle_about(M: np.ndarray, axis: int) -> float:
     return math.atan2(float(M[k, j]), float(M[j, j]))
 
 
-def _fmt_deg(x: float) -> str:
-    d = math.degrees(x)
-    s = f"{d:.6f}".rstrip("0").rstrip(".")
-    return ("0" if s in ("-0", "") else s.replace("-", "−")) + "°"
-
-
 def matrix_to_angles(R, seq: str = "zyz", axes: str = "moving", *, names=None,
                      gimbal_tol: float = GIMBAL_TOL) -> list[Solution]:
     """All angle triples (radians) of rotation ``R`` for ``seq``/``axes`` (2.112, 2.120–2.122, 2.128, 2.138).
 
     Two branches in general; one :class:`Solution` with ``family``/``free`` at gimbal lock.
-    ``names`` (three strings) only word the labels and family sentences. ``meta`` of each solution has
+    ``names`` (three strings) name the angles in the labels and family notes. ``meta`` of each solution has
     ``atan2``: per angle ``(y, x, formula)`` as evaluated (moving-axes formula, indices 1-based), and
     at gimbal lock ``combination`` = {"coefficients", "value", "kind", "middle"}.
     """
-    seq = _check_seq(seq, axes)
+    seq = check_sequence(seq, axes)
     R = np.asarray(R, dtype=float)
     if R.shape == (4, 4):
         R = R[:3, :3]
     if R.shape != (3, 3):
         from robocalc.errors import InputError
 
-        raise InputError(f"a 3x3 rotation (or 4x4 transform) is needed, got shape {R.shape}")
+        raise InputError(note("euler.rotation_shape", shape=R.shape))
     proper = is_proper(seq)
     user_names = list(names) if names else (["φ", "θ", "ψ"] if proper else ["θ1", "θ2", "θ3"])
     # fixed axes = moving axes in reverse order with the angles reversed (§2.7.2.1)
@@ -196,24 +193,26 @@ def matrix_to_angles(R, seq: str = "zyz", axes: str = "moving", *, names=None,
         a_name, c_name = mnames[0], mnames[2]
         combo = f"{a_name} {'+' if s > 0 else '−'} {c_name}"
         free_name = user_names[0]
-        family = (f"{combo} = {_fmt_deg(t)}: only the {kind} is determined "
-                  f"({mid_name} = {_fmt_deg(locked)}, gimbal lock); {free_name} set to 0")
+        family = note("euler.gimbal_family", combo=combo, value=t, kind=kind, mid=mid_name,
+                      locked=locked, free=free_name)
         coeffs = [0.0, 0.0, 0.0]
         coeffs[order.index(0)] = 1.0
         coeffs[order.index(2)] = float(s)
         meta = {"combination": {"coefficients": coeffs, "value": t, "kind": kind,
                                 "middle": locked, "text": combo},
                 "atan2": None, "middle_measure": middle, "sequence": seq, "axes": axes}
-        sols.append(Solution(vals, label=f"{mid_name} = {_fmt_deg(locked)} (gimbal lock)",
+        sols.append(Solution(vals, label=note("euler.gimbal_lock", mid=mid_name, locked=locked),
                              family=family, free=(0,), meta=meta))
         return sols
 
     v2 = wrap_angle(np.array([v1[0] + math.pi, -v1[1] if proper else math.pi - v1[1], v1[2] + math.pi]))
     args2 = _second_branch_args(args, proper)
     if proper:
-        labels = (f"{mid_name} ∈ (0°, 180°)", f"{mid_name} ∈ (−180°, 0°)")
+        labels = (note("euler.branch_proper_positive", mid=mid_name),
+                  note("euler.branch_proper_negative", mid=mid_name))
     else:
-        labels = (f"{mid_name} ∈ (−90°, 90°)", f"|{mid_name}| > 90°")
+        labels = (note("euler.branch_tait_bryan_inner", mid=mid_name),
+                  note("euler.branch_tait_bryan_outer", mid=mid_name))
     for vals_m, a, lab, b in ((v1, args, labels[0], 1), (v2, args2, labels[1], 2)):
         user_args = [a[m] for m in order]
         sols.append(Solution(wrap_angle(np.asarray(vals_m)[order]), label=lab,
@@ -262,19 +261,19 @@ def rpy_from_matrix(R, **kw) -> list[Solution]:
 
 def tait_bryan(angles, seq: str = "zxy", axes: str = "moving") -> np.ndarray:
     """Tait-Bryan angles (three different axes), e.g. Example 2.20's ZXY (2.135) = Rz(θ1)·Rx(θ2)·Ry(θ3)."""
-    if is_proper(_check_seq(seq, axes)):
+    if is_proper(check_sequence(seq, axes)):
         from robocalc.errors import InputError
 
-        raise InputError(f"{seq} is a proper Euler sequence, not Tait-Bryan")
+        raise InputError(note("euler.proper_not_tait_bryan", seq=seq))
     return angles_to_matrix(angles, seq, axes)
 
 
 def tait_bryan_from_matrix(R, seq: str = "zxy", axes: str = "moving", **kw) -> list[Solution]:
     """(θ1, θ2, θ3) of a Tait-Bryan sequence (2.138 for ZXY), both branches; θ2 = ±90° is singular (2.139)."""
-    if is_proper(_check_seq(seq, axes)):
+    if is_proper(check_sequence(seq, axes)):
         from robocalc.errors import InputError
 
-        raise InputError(f"{seq} is a proper Euler sequence, not Tait-Bryan")
+        raise InputError(note("euler.proper_not_tait_bryan", seq=seq))
     return matrix_to_angles(R, seq, axes, names=("θ1", "θ2", "θ3"), **kw)
 
 
@@ -296,7 +295,7 @@ def matrices_to_angles(R, seq: str = "zyz", axes: str = "moving",
 
     Pure numpy (arctan2 on slices); same values as the scalar path, gimbal rows included.
     """
-    seq = _check_seq(seq, axes)
+    seq = check_sequence(seq, axes)
     R = np.asarray(R, dtype=float)
     if R.shape[-2:] == (4, 4):
         R = R[..., :3, :3]
@@ -407,7 +406,7 @@ def matrix_to_angles_exact(M, seq: str, axes: str = "moving"):
     :func:`matrix_to_angles`'s branches; ``None`` when M is not exactly a rotation. Imports sympy."""
     import sympy as sp
 
-    seq = _check_seq(seq, axes)
+    seq = check_sequence(seq, axes)
     M = sp.Matrix(M)
     if M.shape == (4, 4):
         M = M[:3, :3]

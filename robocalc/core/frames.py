@@ -7,6 +7,7 @@ from typing import Sequence
 
 import numpy as np
 
+from robocalc.core.notes import note
 from robocalc.core.transforms import rotation_error
 from robocalc.errors import InputError, InvalidValueError, NoSolutionError, SingularError
 
@@ -44,7 +45,7 @@ def check_frame(T, tol: float = 1e-6) -> FrameReport:
     """Check F = [n o a p; 0 0 0 1]: (2.20) n·o = n·a = o·a = 0, |n| = |o| = |a| = 1, and a = n × o."""
     T = np.asarray(T, dtype=float)
     if T.shape not in ((4, 4), (3, 4), (3, 3)):
-        raise InputError(f"a frame is 4x4 (or 3x4, 3x3), got {'x'.join(map(str, T.shape))}")
+        raise InputError(note("frame.shape_check", shape="x".join(map(str, T.shape))))
     n, o, a = T[:3, 0], T[:3, 1], T[:3, 2]
     has_last = T.shape[0] == 4
     last_ok = (not has_last) or bool(np.max(np.abs(T[3] - [0, 0, 0, 1])) <= tol)
@@ -172,29 +173,28 @@ def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False,
     """
     T = np.asarray(T, dtype=float)
     if T.shape not in ((4, 4), (3, 3)):
-        raise InputError(f"a frame is 4x4 (or 3x3), got {'x'.join(map(str, T.shape))}")
+        raise InputError(note("frame.shape", shape="x".join(map(str, T.shape))))
     full = np.eye(4)
     full[: T.shape[0], : T.shape[1]] = T
     if T.shape == (4, 4):
         if np.isnan(T[:3, 3]).any():
-            raise InputError("the position column p cannot be found from the frame conditions (2.20)")
+            raise InputError(note("frame.position_unknown"))
         last = T[3]
         if np.isnan(last).any():
             full[3] = [0, 0, 0, 1]
         elif np.max(np.abs(last - [0, 0, 0, 1])) > tol:
-            raise InvalidValueError(f"the last row of a frame is [0 0 0 1], got {last.tolist()}")
+            raise InvalidValueError(note("frame.last_row", row=last.tolist()))
     R0 = full[:3, :3].copy()
     big = np.abs(np.nan_to_num(R0)) > 1 + tol
     if big.any():
         i, j = (int(x) for x in np.argwhere(big)[0])
-        raise NoSolutionError(f"entry ({i + 1},{j + 1}) = {R0[i, j]:g}: every entry of a rotation part lies "
-                              "in [−1, 1] (its columns are unit vectors)")
+        raise NoSolutionError(note("frame.entry_range", row=i + 1, col=j + 1, value=float(R0[i, j])))
     rtol = tol if rounded else tol * tol
     stack, done, guard = [R0], [], 0
     while stack:
         guard += 1
         if guard > 10000:
-            raise SingularError("frame completion did not terminate")
+            raise SingularError(note("frame.no_termination"))
         R = stack.pop()
         if not np.isnan(R).any():
             done.append(R)
@@ -202,8 +202,7 @@ def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False,
         nxt = _branches(R, tol, rtol)
         if nxt is None:
             n = int(np.isnan(R).sum())
-            raise SingularError(f"too few known entries: {n} unknown(s) remain with a continuum of "
-                                "solutions; give more entries")
+            raise SingularError(note("frame.too_few", n=n))
         stack.extend(reversed(nxt))
     out: list[Completion] = []
     known = ~np.isnan(R0)
@@ -221,17 +220,20 @@ def complete_frame(T, tol: float = 1e-6, include_left_handed: bool = False,
     if not include_left_handed:
         out = [c for c in out if c.right_handed]
     if not out:
-        raise NoSolutionError("no orthonormal completion exists for the given entries")
+        raise NoSolutionError(note("frame.no_completion"))
     return out
 
 
 # ---------------------------------------------------------------- chains (Ex. 2.13, (2.76)–(2.79), (2.94))
 
 def _inv(M) -> np.ndarray:
+    """A general matrix inverse, on purpose not transforms.homogeneous_inverse: a chain's matrices
+    are typed with the book's rounded entries (0.866), and X must satisfy the equation as written
+    (frame solve checks its residual), which the transpose of a rounded rotation does not."""
     try:
         return np.linalg.inv(np.asarray(M, dtype=float))
     except np.linalg.LinAlgError:
-        raise SingularError("a matrix in the chain is singular (not invertible)") from None
+        raise SingularError(note("frame.singular_chain")) from None
 
 
 def _prod(ms: Sequence[np.ndarray]) -> np.ndarray:
@@ -248,7 +250,7 @@ def solve_chain(lhs: Sequence[np.ndarray | None], rhs: Sequence[np.ndarray]) -> 
     """
     idx = [i for i, m in enumerate(lhs) if m is None]
     if len(idx) != 1 or any(m is None for m in rhs):
-        raise InputError("the chain equation needs exactly one unknown")
+        raise InputError(note("frame.chain_one_unknown"))
     i = idx[0]
     before, after = lhs[:i], lhs[i + 1:]
     return _inv(_prod(before)) @ _prod(rhs) @ _inv(_prod(after))

@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from robocalc.core.notes import note
 from robocalc.core.solutions import Solution
 
 _ZERO_TOL = 1e-12
@@ -29,7 +30,7 @@ def _q(q) -> np.ndarray:
     if q.shape[-1:] != (4,):
         from robocalc.errors import InputError
 
-        raise InputError(f"a quaternion has 4 components [w, x, y, z], got shape {q.shape}")
+        raise InputError(note("quaternion.shape", shape=q.shape))
     return q
 
 
@@ -69,7 +70,7 @@ def _nonzero(q) -> np.ndarray:
     if np.any(n < _ZERO_TOL):
         from robocalc.errors import InvalidValueError
 
-        raise InvalidValueError("the zero quaternion has no inverse and is not a rotation")
+        raise InvalidValueError(note("quaternion.zero"))
     return n
 
 
@@ -106,7 +107,7 @@ def rotate(q, v) -> np.ndarray:
     if v.shape[-1:] != (3,):
         from robocalc.errors import InputError
 
-        raise InputError(f"a vector of 3 components is needed, got shape {v.shape}")
+        raise InputError(note("quaternion.vector_shape", shape=v.shape))
     pv = np.concatenate((np.zeros(v.shape[:-1] + (1,)), v), axis=-1)
     return multiply(multiply(q, pv), inverse(q))[..., 1:]
 
@@ -127,7 +128,7 @@ def from_axis_angle(k, theta) -> np.ndarray:
     if np.any(n < _ZERO_TOL):
         from robocalc.errors import InvalidValueError
 
-        raise InvalidValueError("the rotation axis must not be the zero vector")
+        raise InvalidValueError(note("quaternion.zero_axis"))
     t = np.asarray(theta, dtype=float)
     u = k / n[..., None]
     return np.concatenate((np.cos(t / 2)[..., None], u * np.sin(t / 2)[..., None]), axis=-1)
@@ -145,11 +146,11 @@ def to_axis_angle(q, tol: float = 1e-9) -> list[Solution]:
     s = float(np.linalg.norm(v))
     theta = 2.0 * math.atan2(s, w)
     if s < tol:
-        return [Solution(np.array([0.0, 0.0, 1.0, 0.0]), label="θ = 0",
-                         family="θ = 0 (identity): every axis k gives it; k = z shown", free=(0, 1, 2))]
+        return [Solution(np.array([0.0, 0.0, 1.0, 0.0]), label=note("axis_angle.identity"),
+                         family=note("quaternion.identity_family"), free=(0, 1, 2))]
     k = v / s
-    return [Solution(np.concatenate((k, [theta])), label="k, θ"),
-            Solution(np.concatenate((-k, [-theta])), label="−k, −θ")]
+    return [Solution(np.concatenate((k, [theta])), label=note("axis_angle.branch")),
+            Solution(np.concatenate((-k, [-theta])), label=note("axis_angle.branch_negative"))]
 
 
 def to_matrix(q) -> np.ndarray:

@@ -2,9 +2,11 @@
 
 An inverse never returns a single silently chosen answer: it returns a list of
 :class:`Solution`, one per branch, and marks a degenerate case (gimbal lock, θ = 0 or 180°,
-a wrist singularity) with ``family`` — a sentence saying which combination of values is
+a wrist singularity) with ``family`` — a note saying which combination of values is
 determined — and ``free``, the indices of the values that may be chosen freely. The values
 of such a solution are one representative member of the family (the free ones set to 0).
+Labels and families are :class:`~robocalc.core.notes.Note` (a code and fields, rendered by
+:mod:`robocalc.messages`); ``str(label)`` is the English text.
 """
 
 from __future__ import annotations
@@ -13,12 +15,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from robocalc.core.notes import Note
+
 
 @dataclass(frozen=True)
 class Solution:
     values: np.ndarray                 # angles in radians, lengths in the input's unit
-    label: str = ""                    # e.g. "θ ∈ (0°, 180°)", "elbow up", "k, θ"
-    family: str | None = None          # set when only a combination is determined
+    label: Note | str = ""             # e.g. note("euler.branch_proper_positive", mid="θ"): "θ ∈ (0°, 180°)"
+    family: Note | str | None = None   # set when only a combination is determined
     free: tuple[int, ...] = ()         # indices that are arbitrary within the family
     meta: dict = field(default_factory=dict, compare=False)
 

@@ -191,11 +191,28 @@ def _planar(ops) -> Any:
     return sympy.Matrix([[c, -s, 0, px], [s, c, 0, py], [0, 0, 1, pz], [0, 0, 0, 1]])
 
 
-def _rotx(alpha):
+def rot3_symbolic(axis: str, theta):
+    """R(x|y|z|n|o|a, θ) (2.44)–(2.46) as a sympy 3x3: the symbolic twin of
+    :func:`robocalc.core.transforms.rot3` (same axes, same signs); θ a symbol or an exact angle."""
     import sympy
 
-    c, s = sympy.cos(alpha), sympy.sin(alpha)
-    return sympy.Matrix([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+    from robocalc.core.transforms import _axis_index
+
+    i = _axis_index(axis)
+    c, s = sympy.cos(theta), sympy.sin(theta)
+    j, k = (i + 1) % 3, (i + 2) % 3
+    R = sympy.eye(3)
+    R[j, j], R[j, k], R[k, j], R[k, k] = c, -s, s, c
+    return R
+
+
+def _rotx(alpha):
+    """Rot(x, α) as a 4x4 (a D-H link's twist)."""
+    import sympy
+
+    T = sympy.eye(4)
+    T[:3, :3] = rot3_symbolic("x", alpha)
+    return T
 
 
 def _blocks_modified(rows) -> list:

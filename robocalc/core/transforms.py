@@ -10,6 +10,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from robocalc.core.notes import note
 from robocalc.errors import InputError, InvalidValueError, NotARotationError
 
 #: axis name -> index; n, o, a are the moving frame's x, y, z (same matrices, other frame)
@@ -29,7 +30,7 @@ def _axis_index(axis: str) -> int:
     try:
         return AXES[axis.strip().lower()]
     except (KeyError, AttributeError):
-        raise InputError(f"unknown axis {axis!r}: use x, y, z, n, o or a") from None
+        raise InputError(note("transform.unknown_axis", axis=axis)) from None
 
 
 def homogeneous(R=None, p=None) -> np.ndarray:
@@ -71,10 +72,10 @@ def unit_axis(k) -> tuple[np.ndarray, float]:
     """The unit vector of ``k`` and its original length (the book normalises l first)."""
     k = np.asarray(k, dtype=float).ravel()
     if k.shape != (3,):
-        raise InputError(f"an axis needs 3 components, got {k.size}")
+        raise InputError(note("transform.axis_components", n=k.size))
     n = float(np.linalg.norm(k))
     if not np.isfinite(n) or n < 1e-12:
-        raise InvalidValueError("the rotation axis is the zero vector")
+        raise InvalidValueError(note("transform.zero_axis"))
     return k / n, n
 
 
@@ -103,7 +104,7 @@ def rot_about_axis(k, theta: float, point=None) -> np.ndarray:
         return T
     p0 = np.asarray(point, dtype=float).ravel()
     if p0.shape != (3,):
-        raise InputError(f"a point needs 3 coordinates, got {p0.size}")
+        raise InputError(note("transform.point_coordinates", n=p0.size))
     return trans(*p0) @ T @ trans(*(-p0))
 
 
@@ -113,7 +114,7 @@ class Step:
 
     relative_to: str            # "fixed" | "moving"
     matrix: np.ndarray
-    label: str = ""
+    label: str = ""             # book notation, e.g. "R(y,180°)" (a formula, not a sentence)
 
 
 def compose(steps: Iterable[Step | tuple], start=None) -> tuple[np.ndarray, list[np.ndarray]]:
@@ -127,7 +128,7 @@ def compose(steps: Iterable[Step | tuple], start=None) -> tuple[np.ndarray, list
         rel, M = (st.relative_to, st.matrix) if isinstance(st, Step) else (st[0], st[1])
         M = np.asarray(M, dtype=float)
         if rel not in ("fixed", "moving"):
-            raise InputError(f"a step is relative to 'fixed' or 'moving', not {rel!r}")
+            raise InputError(note("transform.step_relative", rel=rel))
         with np.errstate(over="ignore", invalid="ignore"):   # a 1e308 overflow shows as ∞, for the caller
             T = M @ T if rel == "fixed" else T @ M
         partial.append(T.copy())
@@ -171,40 +172,40 @@ def nearest_rotation(R) -> np.ndarray:
 def check_rotation(R, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarray, str | None]:
     """Validate a rotation matrix (RᵀR = I, det = +1) (2.80), (2.108)–(2.109).
 
-    Returns (R, None) when valid; with ``force`` returns (nearest rotation, warning);
+    Returns (R, None) when valid; with ``force`` returns (nearest rotation, warning: a Note);
     otherwise raises :class:`NotARotationError` naming the error and det.
     """
     R = np.asarray(R, dtype=float)
     if R.shape != (3, 3):
-        raise InputError(f"a rotation matrix is 3x3, got {R.shape[0]}x{R.shape[1] if R.ndim > 1 else 1}")
+        raise InputError(note("rotation.not_3x3", shape=f"{R.shape[0]}x{R.shape[1] if R.ndim > 1 else 1}"))
     if not np.all(np.isfinite(R)):
-        raise InvalidValueError("the matrix has non-finite entries")
+        raise InvalidValueError(note("rotation.non_finite"))
     err, det = rotation_error(R)
     if err <= tol and det > 0:
         return R, None
-    msg = (f"not a rotation matrix: orthonormality error ‖RᵀR−I‖ = {err:.3g}, det = {det:.6g}"
-           f" (tolerance {tol:g}")
     if not force:
-        raise NotARotationError(msg + "; --force goes on with the nearest rotation)", err, det)
+        raise NotARotationError(note("rotation.not_rotation_at", err=err, det=det, tol=tol), err, det)
     if abs(det) < 1e-9:
-        raise NotARotationError(msg + "; singular, cannot be repaired)", err, det)
+        raise NotARotationError(note("rotation.not_rotation_singular_at", err=err, det=det, tol=tol), err, det)
     Rn = nearest_rotation(R)
-    return Rn, msg + "); using the nearest rotation (SVD)" + (
-        ", which is far from the input: det < 0 (a reflection)" if det < 0 else "")
+    if det < 0:
+        return Rn, note("rotation.nearest_reflection", err=err, det=det, tol=tol)
+    return Rn, note("rotation.nearest", err=err, det=det, tol=tol)
 
 
 def check_transform(T, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarray, str | None]:
     """Validate a rigid homogeneous transform (2.17): rotation part and last row [0 0 0 1]."""
     T = np.asarray(T, dtype=float)
     if T.shape != (4, 4):
-        raise InputError(f"a homogeneous transform is 4x4, got {'x'.join(map(str, T.shape))}")
+        raise InputError(note("transform.not_4x4", shape="x".join(map(str, T.shape))))
     bottom = float(np.max(np.abs(T[3] - [0, 0, 0, 1])))
     if bottom > tol and not force:
-        raise InvalidValueError(f"not a homogeneous transform: last row is {T[3].tolist()}, not [0 0 0 1]")
+        raise InvalidValueError(note("transform.last_row_is", row=T[3].tolist()))
     R, warning = check_rotation(T[:3, :3], tol, force)
     out = homogeneous(R, T[:3, 3])
     if bottom > tol:
-        warning = ((warning + "; ") if warning else "") + "last row replaced by [0 0 0 1]"
+        replaced = note("transform.last_row_replaced")
+        warning = warning + replaced if warning else replaced
     return out, warning
 
 
@@ -217,7 +218,7 @@ def homogeneous_inverse(T) -> np.ndarray:
     if T.shape[-2:] == (3, 3):
         return np.swapaxes(T, -1, -2).copy()
     if T.shape[-2:] != (4, 4):
-        raise InputError(f"a homogeneous transform is 4x4, got {'x'.join(map(str, T.shape))}")
+        raise InputError(note("transform.not_4x4", shape="x".join(map(str, T.shape))))
     Rt = np.swapaxes(T[..., :3, :3], -1, -2)
     out = np.zeros(T.shape)
     out[..., :3, :3] = Rt
@@ -243,14 +244,14 @@ def apply(T, p, w: float = 1.0) -> np.ndarray:
     if T.shape == (3, 3):
         T = homogeneous(T)
     if T.shape != (4, 4):
-        raise InputError(f"apply needs a 3x3 or 4x4 matrix, got {'x'.join(map(str, T.shape))}")
+        raise InputError(note("transform.apply_shape", shape="x".join(map(str, T.shape))))
     if p.shape[-1] == 4:
         h = p
     elif p.shape[-1] == 3:
         # a direction (w = 0) keeps its components, (2.5); a point stores w·p, (2.6)
         h = np.concatenate([(w if w != 0 else 1.0) * p, np.full(p.shape[:-1] + (1,), float(w))], axis=-1)
     else:
-        raise InputError(f"a point has 3 coordinates (or 4 homogeneous), got {p.shape[-1]}")
+        raise InputError(note("transform.point_shape", n=p.shape[-1]))
     return h @ T.T
 
 

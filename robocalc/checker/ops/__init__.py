@@ -110,7 +110,7 @@ def branch_labels(name: str, args: dict) -> list[str] | None:
     if not o.solutions:
         return None
     out = o.func(**_arguments(o, args))
-    labels = [s.label for s in out if isinstance(s, Solution)]
+    labels = [str(s.label) for s in out if isinstance(s, Solution)]   # English, as the bank writes them
     if args.get("branch") is not None:
         return [labels[int(args["branch"])]]
     return labels or None

@@ -83,27 +83,18 @@ def _pose_orientation_angles(T, system, seq, axes="moving", force=False):
 @op("symbolic.euler_matrix", seq="str", names="strings")
 def _symbolic_euler(seq, names):
     """R = R1(φ)·R2(θ)·R3(ψ) about moving axes, symbolic (2.110, 2.115, 2.123, 2.135), as rows of
-    text in calculator syntax. The elementary matrices are those of (2.44)–(2.46); sympy is
-    imported here only."""
+    text in calculator syntax. The elementary matrices are core.symbolic.rot3_symbolic, (2.44)–(2.46);
+    sympy is imported here only."""
     import sympy
 
-    from robocalc.core.euler import _check_seq
+    from robocalc.core.euler import check_sequence
+    from robocalc.core.symbolic import rot3_symbolic
 
-    seq = _check_seq(seq, "moving")
+    seq = check_sequence(seq, "moving")
     if len(names) != 3:
         raise InputError("three angle names are needed")
-
-    # the core has a numeric Rot(axis, θ) only (core.transforms.rot3); this is its symbolic twin
-    def R(axis, t):
-        c, s = sympy.cos(t), sympy.sin(t)
-        i = "xyz".index(axis)
-        M = sympy.eye(3)
-        j, k = (i + 1) % 3, (i + 2) % 3
-        M[j, j], M[j, k], M[k, j], M[k, k] = c, -s, s, c
-        return M
-
     syms = [sympy.Symbol(n, real=True) for n in names]
-    M = R(seq[0], syms[0]) * R(seq[1], syms[1]) * R(seq[2], syms[2])
+    M = rot3_symbolic(seq[0], syms[0]) * rot3_symbolic(seq[1], syms[1]) * rot3_symbolic(seq[2], syms[2])
     return [[str(sympy.expand(M[i, k])) for k in range(3)] for i in range(3)]
 
 
