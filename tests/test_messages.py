@@ -16,7 +16,9 @@ CORE = PKG / "core"
 #: the modules whose messages are notes: the core, the parser, and the CLI modules converted so far
 NOTE_SOURCES = [*sorted(CORE.rglob("*.py")), *sorted((PKG / "parsing").rglob("*.py")), PKG / "errors.py",
                 PKG / "cli" / "__init__.py", PKG / "cli" / "read.py", PKG / "cli" / "output.py",
-                PKG / "robots.py"]
+                PKG / "robots.py",
+                *(PKG / "cli" / f"{m}.py" for m in ("rotation", "quaternion", "coords", "frame", "transform",
+                                                    "exercise", "ik", "robot"))]
 
 
 def _emitted_codes() -> tuple[set[str], list[str]]:
@@ -91,9 +93,9 @@ def test_the_walk_sees_the_parser_and_the_command_line():
             "rotation.not_rotation"} <= codes
 
 
-def test_no_regex_translation_outside_the_core_and_ik():
-    """No (English pattern, Macedonian template) tables remain (issue 7 item 2); the core's and
-    cli/ik.py's are another share of the work."""
+def test_no_regex_translation_anywhere():
+    """No (English pattern, Macedonian template) tables remain anywhere in robocalc (issue 7 item 2);
+    the core has no Macedonian at all (tests/test_cli_mk_ik.py checks the IK core's sources too)."""
     import re
 
     from robocalc import i18n
@@ -103,7 +105,8 @@ def test_no_regex_translation_outside_the_core_and_ik():
     found = []
     for path in sorted(PKG.rglob("*.py")):
         rel = path.relative_to(PKG).as_posix()
-        if rel.startswith("core/") or rel == "cli/ik.py":
+        if rel.startswith("core/"):
+            assert not cyrillic.search(path.read_text(encoding="utf-8")), f"{rel}: the core speaks in codes"
             continue
         for n in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if isinstance(n, ast.Tuple) and len(n.elts) == 2 and all(
