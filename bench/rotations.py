@@ -31,18 +31,18 @@ def _plain_numpy_rpy(R):
 
 
 def bench(n: int = N) -> dict[str, float]:
-    from robocalc.core.euler import angles_to_matrix, matrices_to_angles, rpy_batch
+    from robocalc.core.euler import matrix_from_angles, angles_from_matrices, rpy_from_matrices
 
     rng = np.random.default_rng(0)
     A = rng.uniform(-np.pi, np.pi, (n, 3))
-    R = angles_to_matrix(A, "zyx", "moving")
+    R = matrix_from_angles(A, "zyx", "moving")
     out = {
-        "robocalc rpy_batch (both branches + gimbal mask)": _best(lambda: rpy_batch(R)),
-        "robocalc matrices_to_angles zyz": _best(lambda: matrices_to_angles(R, "zyz")),
+        "robocalc rpy_from_matrices (both branches + gimbal mask)": _best(lambda: rpy_from_matrices(R)),
+        "robocalc angles_from_matrices zyz": _best(lambda: angles_from_matrices(R, "zyz")),
         "plain numpy arctan2, branch 1 only": _best(lambda: _plain_numpy_rpy(R)),
-        "robocalc angles_to_matrix zyx (reverse)": _best(lambda: angles_to_matrix(A, "zyx")),
+        "robocalc matrix_from_angles zyx (reverse)": _best(lambda: matrix_from_angles(A, "zyx")),
     }
-    assert np.allclose(rpy_batch(R).first, _plain_numpy_rpy(R))
+    assert np.allclose(rpy_from_matrices(R).first, _plain_numpy_rpy(R))
     try:
         from scipy.spatial.transform import Rotation
     except ImportError:
@@ -55,7 +55,7 @@ def bench(n: int = N) -> dict[str, float]:
             print(f"  {name:50s}  skipped (not installed)")
         else:
             print(f"  {name:50s} {ms:8.2f} ms")
-    ms = out["robocalc rpy_batch (both branches + gimbal mask)"]
+    ms = out["robocalc rpy_from_matrices (both branches + gimbal mask)"]
     print(f"  goal <= {GOAL_MS:g} ms: {'met' if ms <= GOAL_MS else 'NOT met'}")
     return out
 

@@ -11,7 +11,7 @@ from robocalc.checker.bank import Part
 from robocalc.checker.compare import compare
 from robocalc.checker.feedback import RULE_CODES
 from robocalc.core.transforms import inverse_transform
-from robocalc.core.euler import angles_to_matrix, matrix_to_angles
+from robocalc.core.euler import matrix_from_angles, angles_from_matrix
 
 
 def P(kind, **options):
@@ -23,7 +23,7 @@ def verdict(kind, s, t, raw=None, alternatives=None, **opts):
     return compare(kind, s, t, kinds.Ctx(P(kind, **opts), raw, alternatives or {}))
 
 
-R = angles_to_matrix(np.radians([30, 45, 60]), "zyz", "moving")
+R = matrix_from_angles(np.radians([30, 45, 60]), "zyz", "moving")
 T = np.eye(4)
 T[:3, :3], T[:3, 3] = R, [1, 2, 3]
 
@@ -79,7 +79,7 @@ def test_transform_rotation_block_transposed():
 
 def test_reversed_multiplication_order_from_bank_alternatives():
     A = np.eye(4)
-    A[:3, :3] = angles_to_matrix(np.radians([90, 0, 0]), "zyz", "moving")
+    A[:3, :3] = matrix_from_angles(np.radians([90, 0, 0]), "zyz", "moving")
     B = np.eye(4)
     B[:3, 3] = [5, 0, 0]
     key, wrong = A @ B, B @ A
@@ -118,7 +118,7 @@ def test_angle_sign():
 
 def test_wrong_euler_convention():
     t = np.radians([30, 45, 60])
-    s = matrix_to_angles(angles_to_matrix(t, "zyx", "moving"), "zyz", "moving")[0].values
+    s = angles_from_matrix(matrix_from_angles(t, "zyx", "moving"), "zyz", "moving")[0].values
     check(verdict("angles", s, t, raw="[..]", convention="rpy"), "angles.convention",
           "these are ZYZ (moving axes) angles; the exercise asks for ZYX (moving axes)")
 

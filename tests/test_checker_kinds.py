@@ -16,7 +16,7 @@ from robocalc.checker.kinds.base import precision_of
 from robocalc.checker.kinds.sets import max_matching
 from robocalc.checker.bank import Part
 from robocalc.checker.verdict import STATUSES, Verdict
-from robocalc.core.euler import angles_to_matrix, matrix_to_angles
+from robocalc.core.euler import matrix_from_angles, angles_from_matrix
 
 
 def P(kind, *, tolerance=None, labels=None, **options):
@@ -29,7 +29,7 @@ def grade(kind, raw, key, **opts) -> Verdict:
 
 
 def Rz(deg):
-    return angles_to_matrix(np.radians([deg, 0, 0]), "zyz", "moving")
+    return matrix_from_angles(np.radians([deg, 0, 0]), "zyz", "moving")
 
 
 def T_of(R, p):
@@ -162,16 +162,16 @@ def test_transform_parts_and_3x4():
 
 def test_angles_both_branches_through_the_rotation():
     t = np.radians([30, 45, 60])
-    R = angles_to_matrix(t, "zyz", "moving")
-    for sol in matrix_to_angles(R, "zyz", "moving"):
+    R = matrix_from_angles(t, "zyz", "moving")
+    for sol in angles_from_matrix(R, "zyz", "moving"):
         raw = "[" + ", ".join(f"{x:.6f}" for x in np.degrees(sol.values)) + "]"
         assert grade("angles", raw, t, convention="zyz").ok
 
 
 def test_angles_gimbal_family_any_member():
     t = np.radians([10, 90, 20])      # RPY pitch 90°: only φ − η... is determined
-    R = angles_to_matrix(t, "zyx", "moving")
-    sol = matrix_to_angles(R, "zyx", "moving")[0]
+    R = matrix_from_angles(t, "zyx", "moving")
+    sol = angles_from_matrix(R, "zyx", "moving")[0]
     raw = "[" + ", ".join(f"{x:.6f}" for x in np.degrees(sol.values)) + "]"
     assert grade("angles", raw, t, convention="rpy").ok
     shifted = np.degrees(t) + np.array([25, 0, 25])    # φ and η moved together
@@ -180,8 +180,8 @@ def test_angles_gimbal_family_any_member():
 
 def test_angles_other_convention_is_named():
     t = np.radians([30, 45, 60])
-    R = angles_to_matrix(t, "zyz", "moving")
-    s = np.degrees(matrix_to_angles(R, "zyx", "moving")[0].values)
+    R = matrix_from_angles(t, "zyz", "moving")
+    s = np.degrees(angles_from_matrix(R, "zyx", "moving")[0].values)
     v = grade("angles", "[" + ", ".join(f"{x:.6f}" for x in s) + "]", t, convention="zyz")
     assert v.status == "incorrect" and v.code == "angles.convention" and "ZYX" in v.hint
 
@@ -359,8 +359,8 @@ angles3 = st.tuples(*[st.floats(-179, 179, allow_nan=False)] * 3)
 @given(angles3, st.sampled_from(["zyz", "zyx", "zxz", "zxy", "xyz"]), st.sampled_from(["moving", "fixed"]))
 def test_every_branch_of_any_rotation_is_accepted(a, seq, axes):
     t = np.radians(a)
-    R = angles_to_matrix(t, seq, axes)
-    for sol in matrix_to_angles(R, seq, axes):
+    R = matrix_from_angles(t, seq, axes)
+    for sol in angles_from_matrix(R, seq, axes):
         raw = "[" + ", ".join(repr(float(x)) for x in np.degrees(sol.values)) + "]"
         assert grade("angles", raw, t, convention=seq, axes=axes).ok
 

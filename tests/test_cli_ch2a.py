@@ -157,8 +157,8 @@ def test_one_argument_with_several_steps(cli):
 def test_vector_axis_and_point_steps(cli):
     k = np.array([1, 1, 0]) / np.sqrt(2)
     r = ok(cli("chain 'rot([1,1,0],30)' --json"))
-    from robocalc.core.transforms import rot_axis3
-    assert np.allclose(np.array(r["value"])[:3, :3], rot_axis3(k, 30 * D))
+    from robocalc.core.transforms import matrix_from_axis_angle
+    assert np.allclose(np.array(r["value"])[:3, :3], matrix_from_axis_angle(k, 30 * D))
     r = ok(cli("rot z 90 --point 1,0,0 --json"))
     assert np.allclose(r["value"], Tr(1, 0, 0) @ Rz(90 * D) @ Tr(-1, 0, 0))
     r = cli("rot 1,1,1 120")

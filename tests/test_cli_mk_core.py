@@ -92,14 +92,14 @@ def test_the_samples_cover_every_label_family():
 def _core_solutions():
     from robocalc.core import axis_angle, coordinates, euler, pose, quaternion, transforms
 
-    yield from euler.matrix_to_angles(np.eye(3), "zyz")
-    yield from euler.matrix_to_angles(transforms.rot3("x", 0.3), "zxy", "fixed")
+    yield from euler.angles_from_matrix(np.eye(3), "zyz")
+    yield from euler.angles_from_matrix(transforms.rot3("x", 0.3), "zxy", "fixed")
     yield from euler.rpy_from_matrix(transforms.rot3("y", math.pi / 2))
     yield from axis_angle.axis_angle_from_matrix(np.eye(3))
     yield from axis_angle.axis_angle_from_matrix(transforms.rot3("x", math.pi))
     yield from axis_angle.axis_angle_from_matrix(transforms.rot3("x", 0.5))
-    yield from quaternion.to_axis_angle([1, 0, 0, 0])
-    yield from quaternion.to_axis_angle([0.8, 0.6, 0, 0])
+    yield from quaternion.axis_angle_from_quaternion([1, 0, 0, 0])
+    yield from quaternion.axis_angle_from_quaternion([0.8, 0.6, 0, 0])
     for p in ([4, 8, 5], [0, 0, 5], [0, 0, 0]):
         yield from coordinates.cylindrical_inverse(p, allow_negative_r=True)
         yield from coordinates.spherical_inverse(p)

@@ -110,7 +110,7 @@ def test_degenerate_families_and_reach():
        angles)
 def test_pose_decomposition_reproduces_pose(system, x, y, z, k, th):
     params = {"cartesian": (x, y, z), "cylindrical": (x, y, z), "spherical": (x, z, y)}[system]
-    R = tf.rot_axis3(k, th)
+    R = tf.matrix_from_axis_angle(k, th)
     T = pose_from(system, params, R)
     sols = decompose_pose(T, system)
     assert sols

@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given, strategies as st
 
 from robocalc.core import euler
-from robocalc.core.euler import (AXES, PROPER, SEQUENCES, TAIT_BRYAN, angles_to_matrix, matrices_to_angles,
-                                 matrix_to_angles)
+from robocalc.core.euler import (AXES, PROPER, SEQUENCES, TAIT_BRYAN, matrix_from_angles, angles_from_matrices,
+                                 angles_from_matrix)
 from robocalc.core.solutions import wrap_angle
 from reference import Rx, Ry, Rz
 
@@ -40,13 +40,13 @@ def test_twelve_sequences():
 @pytest.mark.parametrize("seq,axes", COMBOS)
 @given(a=triples)
 def test_forward_equals_explicit_products(seq, axes, a):
-    np.testing.assert_allclose(angles_to_matrix(a, seq, axes), explicit(a, seq, axes), atol=1e-14)
+    np.testing.assert_allclose(matrix_from_angles(a, seq, axes), explicit(a, seq, axes), atol=1e-14)
 
 
 @pytest.mark.parametrize("seq", SEQUENCES)
 def test_fixed_is_moving_reversed(seq):
     a = np.array([0.3, -1.1, 2.0])
-    np.testing.assert_allclose(angles_to_matrix(a, seq, "fixed"), angles_to_matrix(a[::-1], seq[::-1], "moving"))
+    np.testing.assert_allclose(matrix_from_angles(a, seq, "fixed"), matrix_from_angles(a[::-1], seq[::-1], "moving"))
 
 
 def test_book_matrices_symbolic():
@@ -70,10 +70,10 @@ def test_book_matrices_symbolic():
     vals = {f: 0.4, t: -1.3, p: 2.2}
     for M, seq in ((zyz, "zyz"), (zxz, "zxz"), (rpy, "zyx"), (zxy, "zxy")):
         num = np.array(M.subs(vals).evalf(), dtype=float)
-        np.testing.assert_allclose(angles_to_matrix([0.4, -1.3, 2.2], seq), num, atol=1e-14)
+        np.testing.assert_allclose(matrix_from_angles([0.4, -1.3, 2.2], seq), num, atol=1e-14)
     # the book's printed (2,1) of (2.115) differs: SφSψ + CφCθSψ
     printed = (S(f) * S(p) + C(f) * C(t) * S(p)).subs(vals)
-    assert abs(float(printed) - angles_to_matrix([0.4, -1.3, 2.2], "zxz")[1, 0]) > 0.1
+    assert abs(float(printed) - matrix_from_angles([0.4, -1.3, 2.2], "zxz")[1, 0]) > 0.1
 
 
 def test_named_wrappers():
@@ -90,7 +90,7 @@ def _check_all_branches(R, seq, axes, sols):
     for s in sols:
         # a gimbal-lock answer is exact at the lock and within GIMBAL_TOL-sized error next to it
         atol = 1e-9 if not s.family else 1e-9 + 2 * euler.GIMBAL_TOL
-        np.testing.assert_allclose(angles_to_matrix(s.values, seq, axes), R, atol=atol)
+        np.testing.assert_allclose(matrix_from_angles(s.values, seq, axes), R, atol=atol)
         assert np.all(np.abs(s.values) <= math.pi + 1e-12)
 
 
@@ -98,7 +98,7 @@ def _check_all_branches(R, seq, axes, sols):
 @given(a=triples)
 def test_round_trip_every_branch(seq, axes, a):
     R = explicit(a, seq, axes)
-    sols = matrix_to_angles(R, seq, axes)
+    sols = angles_from_matrix(R, seq, axes)
     _check_all_branches(R, seq, axes, sols)
     if len(sols) == 2:
         # the two branches differ, and the middle angles mirror each other
@@ -116,7 +116,7 @@ def test_near_and_at_gimbal_lock(seq, axes, a, near, sign, high):
     lock = (math.pi if high else 0.0) if seq[0] == seq[2] else sign * math.pi / 2
     a[1] = lock - sign * near if seq[0] != seq[2] else (lock - near if high else near)
     R = explicit(a, seq, axes)
-    sols = matrix_to_angles(R, seq, axes)
+    sols = angles_from_matrix(R, seq, axes)
     _check_all_branches(R, seq, axes, sols)
     if near == 0.0:
         assert len(sols) == 1
@@ -132,14 +132,14 @@ def test_near_and_at_gimbal_lock(seq, axes, a, near, sign, high):
             v = s.values.copy()
             v[0] += shift
             v[other] -= shift * coef[0] / coef[other]
-            np.testing.assert_allclose(angles_to_matrix(v, seq, axes), R, atol=1e-9)
+            np.testing.assert_allclose(matrix_from_angles(v, seq, axes), R, atol=1e-9)
 
 
 def test_gimbal_family_wording():
-    R = angles_to_matrix(np.radians([10, 0, 30]), "zyz")
+    R = matrix_from_angles(np.radians([10, 0, 30]), "zyz")
     (s,) = euler.euler_zyz_from_matrix(R)
     assert str(s.family).startswith("φ + ψ = 40°: only the sum is determined")
-    R = angles_to_matrix(np.radians([10, 180, 30]), "zyz")
+    R = matrix_from_angles(np.radians([10, 180, 30]), "zyz")
     (s,) = euler.euler_zyz_from_matrix(R)
     assert str(s.family).startswith("φ − ψ = −20°: only the difference")
     R = euler.rpy(*np.radians([20, 90, 30]))
@@ -159,33 +159,33 @@ def test_batch_equals_scalar(seq, axes):
     A = rng.uniform(-math.pi, math.pi, (300, 3))
     A[::10, 1] = math.pi / 2 if seq[0] != seq[2] else 0.0      # some rows at gimbal lock
     A[5::10, 1] = -math.pi / 2 if seq[0] != seq[2] else math.pi
-    R = angles_to_matrix(A, seq, axes)
-    batch = matrices_to_angles(R, seq, axes)
+    R = matrix_from_angles(A, seq, axes)
+    batch = angles_from_matrices(R, seq, axes)
     for n in range(len(A)):
-        sols = matrix_to_angles(R[n], seq, axes)
+        sols = angles_from_matrix(R[n], seq, axes)
         np.testing.assert_allclose(batch.first[n], sols[0].values, atol=1e-12)
         np.testing.assert_allclose(batch.second[n], sols[-1].values, atol=1e-12)
         assert bool(batch.gimbal[n]) == (len(sols) == 1)
     assert batch.gimbal[::10].all()
     for arr in (batch.first, batch.second):
-        np.testing.assert_allclose(angles_to_matrix(arr, seq, axes), R, atol=1e-9)
+        np.testing.assert_allclose(matrix_from_angles(arr, seq, axes), R, atol=1e-9)
 
 
 def test_rpy_batch_book_order():
     R = euler.rpy(*np.radians([20, 30, 40]))[None]
-    np.testing.assert_allclose(np.degrees(euler.rpy_batch(R).first[0]), [20, 30, 40])
+    np.testing.assert_allclose(np.degrees(euler.rpy_from_matrices(R).first[0]), [20, 30, 40])
 
 
 def test_accepts_homogeneous_and_rejects_bad_shape():
     T = np.eye(4)
     T[:3, :3] = Rz(0.5) @ Ry(0.3) @ Rz(0.2)
     T[:3, 3] = [4, 8, 5]
-    sols = matrix_to_angles(T, "zyz")
+    sols = angles_from_matrix(T, "zyz")
     np.testing.assert_allclose(sols[0].values, [0.5, 0.3, 0.2])
     with pytest.raises(Exception):
-        matrix_to_angles(np.eye(2), "zyz")
+        angles_from_matrix(np.eye(2), "zyz")
     with pytest.raises(Exception):
-        matrix_to_angles(np.eye(3), "zzy")
+        angles_from_matrix(np.eye(3), "zzy")
 
 
 def test_example_2_17_branches_core():
@@ -208,4 +208,4 @@ def test_all_sequences_against_sympy_products(seq, axes):
     P = M[0] * M[1] * M[2] if axes == "moving" else M[2] * M[1] * M[0]
     vals = (0.7, -0.4, 2.5)
     num = np.array(P.subs(dict(zip((a, b, c), vals))).evalf(), dtype=float)
-    np.testing.assert_allclose(angles_to_matrix(vals, seq, axes), num, atol=1e-14)
+    np.testing.assert_allclose(matrix_from_angles(vals, seq, axes), num, atol=1e-14)

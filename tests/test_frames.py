@@ -59,7 +59,7 @@ def test_example_2_3_left_handed_on_request():
 @given(st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)).filter(lambda v: np.linalg.norm(v) > .1),
        st.floats(-3, 3), st.sets(st.integers(0, 8), min_size=1, max_size=3))
 def test_completion_recovers_hidden_entries(k, theta, hidden):
-    R = tf.rot_axis3(k, theta)
+    R = tf.matrix_from_axis_angle(k, theta)
     T = tf.homogeneous(R, [1, 2, 3])
     P = T.copy()
     for h in hidden:
@@ -108,7 +108,7 @@ rigid = st.tuples(st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)
 
 @given(st.lists(rigid, min_size=2, max_size=5), st.integers(0, 4), st.integers(1, 3))
 def test_solve_chain_recovers_any_factor(mats, pos, n_rhs):
-    Ts = [tf.homogeneous(tf.rot_axis3(k, th), p) for k, th, p in mats]
+    Ts = [tf.homogeneous(tf.matrix_from_axis_angle(k, th), p) for k, th, p in mats]
     pos = pos % len(Ts)
     prod = lambda ms: reduce(np.matmul, ms, np.eye(4))
     lhs_prod = prod(Ts)

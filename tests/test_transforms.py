@@ -36,7 +36,7 @@ def test_trans_and_example_2_4():
 
 @given(unit_axes, angles)
 def test_closed_form_2_59_equals_five_factor_decomposition_2_50(k, theta):
-    R = tf.rot_axis3(k, theta)
+    R = tf.matrix_from_axis_angle(k, theta)
     a, b = tf.axis_decomposition(k)
     R5 = tf.rot3("z", a) @ tf.rot3("y", b) @ tf.rot3("z", theta) @ tf.rot3("y", -b) @ tf.rot3("z", -a)
     assert np.allclose(R, R5, atol=1e-12)
@@ -81,7 +81,7 @@ def test_2_73_is_not_a_matrix_identity_but_a_reversed_motion_list():
 
 @given(unit_axes, angles, st.tuples(coords, coords, coords))
 def test_inverse_times_t_is_identity(k, theta, p):
-    T = tf.homogeneous(tf.rot_axis3(k, theta), p)
+    T = tf.homogeneous(tf.matrix_from_axis_angle(k, theta), p)
     Ti = tf.inverse_transform(T)
     assert np.allclose(Ti @ T, np.eye(4), atol=1e-9) and np.allclose(T @ Ti, np.eye(4), atol=1e-9)
 
@@ -165,9 +165,6 @@ def test_rot3_is_vectorised_and_matches_the_scalar_form():
             np.testing.assert_array_equal(R[idx], tf.rot3(axis, float(t[idx])))
     np.testing.assert_allclose(tf.rot3("y", 0.4), [[np.cos(0.4), 0, np.sin(0.4)], [0, 1, 0],
                                                    [-np.sin(0.4), 0, np.cos(0.4)]], atol=1e-16)
-    from robocalc.core.euler import elementary
-
-    np.testing.assert_array_equal(elementary("x", t), tf.rot3("x", t))
 
 
 @given(st.lists(angles, min_size=3, max_size=3), st.lists(coords, min_size=3, max_size=3))
@@ -210,13 +207,13 @@ def test_rotation_vector_agrees_with_axis_angle():
     k = rng.normal(size=(200, 3))
     k /= np.linalg.norm(k, axis=1, keepdims=True)
     th = np.concatenate([rng.uniform(0, np.pi, 194), [0.0, 1e-12, 1e-7, np.pi / 2, np.pi - 1e-9, np.pi]])
-    R = np.array([tf.rot_axis3(ki, ti) for ki, ti in zip(k, th)])
+    R = np.array([tf.matrix_from_axis_angle(ki, ti) for ki, ti in zip(k, th)])
     w = rotation_vector(R)
     assert w.shape == (200, 3)
     for Ri, wi, ti in zip(R, w, th):
         assert np.linalg.norm(wi) == pytest.approx(ti, abs=1e-12)
         if ti > 1e-9:
             s = axis_angle_from_matrix(Ri)[0].values
-            np.testing.assert_allclose(tf.rot_axis3(wi, np.linalg.norm(wi)), Ri, atol=1e-12)
+            np.testing.assert_allclose(tf.matrix_from_axis_angle(wi, np.linalg.norm(wi)), Ri, atol=1e-12)
             assert np.allclose(wi, s[:3] * s[3], atol=1e-10) or np.allclose(wi, -s[:3] * s[3], atol=1e-10)
     np.testing.assert_array_equal(rotation_vector(np.eye(3)), [0, 0, 0])

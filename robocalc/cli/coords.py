@@ -335,9 +335,9 @@ def cmd_pose(
                 rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
                 out.value.append(rec)
                 continue
-            from robocalc.core.euler import matrix_to_angles
+            from robocalc.core.euler import angles_from_matrix
 
-            for o in matrix_to_angles(Ro, seq_key, axes, names=names):   # T was checked above
+            for o in angles_from_matrix(Ro, seq_key, axes, names=names):   # T was checked above
                 rec = branch_result(system, s, title=f"{render(s.label)}; {render(o.label)}" if s.label
                                     else render(o.label))
                 rec.value["orientation"] = Result("rotation", Ro, title=t("po.orient"))
@@ -373,9 +373,9 @@ def cmd_pose(
     if orient is not None and seq_key is not None:
         raise InputError(note("pose.orientation_once"))
     if seq_key is not None:
-        from robocalc.core.euler import angles_to_matrix
+        from robocalc.core.euler import matrix_from_angles
 
-        R = angles_to_matrix(parsing().parse_angles(read(angles), rad=options.current.rad, n=3), seq_key, axes)
+        R = matrix_from_angles(parsing().parse_angles(read(angles), rad=options.current.rad, n=3), seq_key, axes)
     if orient is not None:
         Rm = read_matrix(orient)
         R = require_rotation(Rm[:3, :3] if Rm.shape == (4, 4) else Rm, notes)

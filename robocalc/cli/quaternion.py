@@ -168,7 +168,7 @@ def q_from_matrix(matrix: str = typer.Argument(..., help="Rotation matrix 3x3 or
 
     notes: list[str] = []
     R, _raw = read_rotation(matrix, notes)
-    q = Q.from_matrix(R)
+    q = Q.quaternion_from_matrix(R)
     res = _qres(q, i18n.t("q.from_matrix"), notes=notes + [i18n.t("q.sign_rule")])
     tr = float(np.trace(R))
     res.step(i18n.t("q.trace"), "scalar", tr)
@@ -185,7 +185,7 @@ def q_to_matrix(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'.")) -> N
 
     notes: list[str] = []
     qn = _unit(_read_q(q), notes)
-    emit(Result("rotation", Q.to_matrix(qn), title=i18n.t("q.to_matrix"), notes=notes))
+    emit(Result("rotation", Q.matrix_from_quaternion(qn), title=i18n.t("q.to_matrix"), notes=notes))
 
 
 @_cmd("from-axis-angle")
@@ -199,7 +199,7 @@ def q_from_axis_angle(k: str = typer.Argument(..., help="Axis: x, y, z or a vect
 
     axis = read_axis(k)
     th = float(parsing().parse_angle(theta, rad=options.current.rad))
-    q = Q.from_axis_angle(axis, th)
+    q = Q.quaternion_from_axis_angle(axis, th)
     res = _qres(q, i18n.t("q.axis_angle"))
     if options.current.exact:
         res.exact = _exact_axis_quat(axis, th)
@@ -228,7 +228,7 @@ def q_to_axis_angle(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'.")) 
     notes: list[str] = []
     qn = _unit(_read_q(q), notes)
     subs = []
-    for s in Q.to_axis_angle(qn):
+    for s in Q.axis_angle_from_quaternion(qn):
         sub = Result("axis_angle", (s.values[:3], float(s.values[3])), title=render(s.label))
         if s.family:
             sub.notes.append(render(s.family))
@@ -250,7 +250,7 @@ def q_from_euler(angles: str = typer.Argument(..., help="Three angles '30,45,60'
 
     axes_n = axes.strip().lower()
     s = read_seq(seq, axes_n)
-    emit(_qres(Q.from_euler(read_angles(angles), s, axes_n), i18n.t("q.from_euler")))
+    emit(_qres(Q.quaternion_from_angles(read_angles(angles), s, axes_n), i18n.t("q.from_euler")))
 
 
 @_cmd("to-euler")
@@ -267,7 +267,7 @@ def q_to_euler(q: str = typer.Argument(..., help="Quaternion 'w,x,y,z'."),
     s = read_seq(seq, axes_n)
     notes: list[str] = []
     qn = _unit(_read_q(q), notes)
-    emit(angles_result(Q.to_matrix(qn), s, axes_n, rpy=(s == "zyx" and axes_n == "moving"), notes=notes))
+    emit(angles_result(Q.matrix_from_quaternion(qn), s, axes_n, rpy=(s == "zyx" and axes_n == "moving"), notes=notes))
 
 
 def register(app: typer.Typer) -> None:

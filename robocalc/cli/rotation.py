@@ -118,7 +118,7 @@ def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, note
     from robocalc.core import euler
 
     names = angle_names(seq)
-    sols = euler.matrix_to_angles(R, seq, axes, names=names)
+    sols = euler.angles_from_matrix(R, seq, axes, names=names)
     labels = angle_labels(seq, axes, rpy)
     out = Result("solutions", [], title=_title(seq, axes, rpy), notes=list(notes or []),
                  meta={"sequence": seq, "axes": axes, "names": list(names)})
@@ -195,7 +195,7 @@ def _exact_angles(raw: str, seq: str, axes: str, count: int, notes: list[str]):
         M = p.parse_matrix_exact(raw)
     except Exception:  # noqa: BLE001 - exact form is best effort
         return None
-    res = euler.matrix_to_angles_exact(M, seq, axes)
+    res = euler.angles_from_matrix_exact(M, seq, axes)
     if res is None or len(res) != count:
         notes.append(i18n.t("rot.exact_none"))
         return None
@@ -353,27 +353,27 @@ def cmd_convert(
     if fk == "matrix":
         R, raw = read_rotation(value, notes)
     elif fk == "quat":
-        R = Q.to_matrix(read_quaternion(value, notes))
+        R = Q.matrix_from_quaternion(read_quaternion(value, notes))
     elif fk == "axis-angle":
         p = parsing()
         if angle is None:
             k, th = p.parse_axis_angle(p.read_input(value), rad=options.current.rad)
         else:
             k, th = read_axis(value), p.parse_angle(angle, rad=options.current.rad)
-        R = Q.to_matrix(Q.from_axis_angle(k, th))
+        R = Q.matrix_from_quaternion(Q.quaternion_from_axis_angle(k, th))
         if options.current.exact:
             exact_R = _exact_axis_angle_matrix(k, th)
     else:
         s, a = _kind_seq(fk, seq, axes_n)
         ang = read_angles(value)
-        R = euler.angles_to_matrix(ang, s, a)
+        R = euler.matrix_from_angles(ang, s, a)
         if options.current.exact:
             exact_R = _exact_euler_matrix(ang, s, a)
 
     if tk == "matrix":
         res = Result("rotation", R, title=i18n.t("rot.matrix"), notes=notes, exact=exact_R)
     elif tk == "quat":
-        q = Q.from_matrix(R)
+        q = Q.quaternion_from_matrix(R)
         res = Result("quaternion", q, title=i18n.t("rot.quat"), labels=["w", "x", "y", "z"], notes=notes)
     elif tk == "axis-angle":
         from robocalc.core.axis_angle import axis_angle_from_matrix

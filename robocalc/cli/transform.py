@@ -184,12 +184,12 @@ def cmd_rot(
         title = f"R(k, {fmt_angle(th)}), k = [{fmt_vec(ku)}]"
         exact_axis = k
         a, b = tf.axis_decomposition(k)
-        r.step(t("tf.decomp", a=fmt_angle(a), b=fmt_angle(b)), "rotation", tf.rot_axis3(k, th))
+        r.step(t("tf.decomp", a=fmt_angle(a), b=fmt_angle(b)), "rotation", tf.matrix_from_axis_angle(k, th))
     if p0 is not None:
         notes.append(t("tf.through", p=fmt_vec(p0)))
         M = tf.rot_about_axis(k, th, p0)
     else:
-        M = tf.rot3(axl, th) if axl in tf.AXES else tf.rot_axis3(k, th)
+        M = tf.rot3(axl, th) if axl in tf.AXES else tf.matrix_from_axis_angle(k, th)
         if not three:
             M = tf.homogeneous(M)
     r.value, r.kind, r.title = M, _kind(M), title

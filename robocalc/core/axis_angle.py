@@ -11,15 +11,11 @@ import numpy as np
 
 from robocalc.core.notes import note
 from robocalc.core.solutions import Solution
-from robocalc.core.transforms import check_rotation, rot_axis3
+# R(k, θ) (2.59) lives with the other rotation builders; it is the forward map of this module
+from robocalc.core.transforms import check_rotation, matrix_from_axis_angle  # noqa: F401
 
 #: below this sin θ (and 1 − cos θ) the axis comes from R + Rᵀ, not from the skew part (2.62)
 _EPS = 1e-9
-
-
-def matrix_from_axis_angle(k, theta) -> np.ndarray:
-    """R(k, θ) (2.59) (Rodrigues); k need not be unit. Vectorised over θ."""
-    return rot_axis3(k, theta)
 
 
 def skew_vector(R) -> np.ndarray:

@@ -72,12 +72,7 @@ def _parity(i: int, j: int) -> int:
 
 # ---------------------------------------------------------------- forward
 
-def elementary(axis: str, angle):
-    """Rot(x|y|z, t) (2.168), right-handed and active; ``angle`` may be an array → (..., 3, 3)."""
-    return rot3(axis, angle)
-
-
-def angles_to_matrix(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarray:
+def matrix_from_angles(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarray:
     """Rotation matrix of three angles (radians) about ``seq`` (2.110, 2.115, 2.123, 2.135).
 
     ``angles`` is (3,) or (..., 3); moving axes post-multiply, fixed axes pre-multiply.
@@ -88,7 +83,7 @@ def angles_to_matrix(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarr
         from robocalc.errors import InputError
 
         raise InputError(note("euler.three_angles", shape=a.shape))
-    R1, R2, R3 = (elementary(seq[n], a[..., n]) for n in range(3))
+    R1, R2, R3 = (rot3(seq[n], a[..., n]) for n in range(3))
     if axes == "moving":
         return R1 @ R2 @ R3
     return R3 @ R2 @ R1
@@ -146,7 +141,7 @@ def _rotation_angle_about(M: np.ndarray, axis: int) -> float:
     return math.atan2(float(M[k, j]), float(M[j, j]))
 
 
-def matrix_to_angles(R, seq: str = "zyz", axes: str = "moving", *, names=None,
+def angles_from_matrix(R, seq: str = "zyz", axes: str = "moving", *, names=None,
                      gimbal_tol: float = GIMBAL_TOL) -> list[Solution]:
     """All angle triples (radians) of rotation ``R`` for ``seq``/``axes`` (2.112, 2.120–2.122, 2.128, 2.138).
 
@@ -183,7 +178,7 @@ def matrix_to_angles(R, seq: str = "zyz", axes: str = "moving", *, names=None,
             sb = 1 if _parity(i, j) * R[i, k] > 0 else -1
             locked = sb * math.pi / 2
             s = _parity(i, j) * sb                   # R = Ri(a + s·c)·Rj(±π/2)
-        M = R @ elementary(mseq[1], locked).T
+        M = R @ rot3(mseq[1], locked).T
         t = wrap_angle(_rotation_angle_about(M, i))
         # the free angle is the user's first one: moving index 0 (moving) or 2 (fixed)
         free_m = order[0]
@@ -225,22 +220,22 @@ def matrix_to_angles(R, seq: str = "zyz", axes: str = "moving", *, names=None,
 
 def euler_zyz(phi, theta, psi) -> np.ndarray:
     """The book's Euler angles (2.110): R = Rot(a,φ)·Rot(o,θ)·Rot(a,ψ) = Rz(φ)·Ry(θ)·Rz(ψ)."""
-    return angles_to_matrix(np.stack(np.broadcast_arrays(phi, theta, psi), -1), "zyz", "moving")
+    return matrix_from_angles(np.stack(np.broadcast_arrays(phi, theta, psi), -1), "zyz", "moving")
 
 
 def euler_zyz_from_matrix(R, **kw) -> list[Solution]:
     """(φ, θ, ψ) of (2.112), both branches: θ ∈ (0, π) and (−π, 0)."""
-    return matrix_to_angles(R, "zyz", "moving", names=("φ", "θ", "ψ"), **kw)
+    return angles_from_matrix(R, "zyz", "moving", names=("φ", "θ", "ψ"), **kw)
 
 
 def euler_zxz(phi, theta, psi) -> np.ndarray:
     """ZXZ Euler angles (2.115, with the (2,1) element corrected): Rz(φ)·Rx(θ)·Rz(ψ)."""
-    return angles_to_matrix(np.stack(np.broadcast_arrays(phi, theta, psi), -1), "zxz", "moving")
+    return matrix_from_angles(np.stack(np.broadcast_arrays(phi, theta, psi), -1), "zxz", "moving")
 
 
 def euler_zxz_from_matrix(R, **kw) -> list[Solution]:
     """(φ, θ, ψ) of (2.120)–(2.122) and the mirrored branch; θ = 0 and θ = π are both singular."""
-    return matrix_to_angles(R, "zxz", "moving", names=("φ", "θ", "ψ"), **kw)
+    return angles_from_matrix(R, "zxz", "moving", names=("φ", "θ", "ψ"), **kw)
 
 
 RPY_NAMES = ("φ", "ϑ", "η")   # yaw about a, pitch about o, roll about n (the book's §2.7.2.2)
@@ -251,12 +246,12 @@ def rpy(phi_a, phi_o, phi_n) -> np.ndarray:
 
     Arguments in the book's order (yaw φ=φa, pitch ϑ=φo, roll η=φn), not roll first as in many libraries.
     """
-    return angles_to_matrix(np.stack(np.broadcast_arrays(phi_a, phi_o, phi_n), -1), "zyx", "moving")
+    return matrix_from_angles(np.stack(np.broadcast_arrays(phi_a, phi_o, phi_n), -1), "zyx", "moving")
 
 
 def rpy_from_matrix(R, **kw) -> list[Solution]:
     """(φ, ϑ, η) of (2.128), both branches: ϑ ∈ (−90°, 90°) and (φ+π, π−ϑ, η+π)."""
-    return matrix_to_angles(R, "zyx", "moving", names=RPY_NAMES, **kw)
+    return angles_from_matrix(R, "zyx", "moving", names=RPY_NAMES, **kw)
 
 
 def tait_bryan(angles, seq: str = "zxy", axes: str = "moving") -> np.ndarray:
@@ -265,7 +260,7 @@ def tait_bryan(angles, seq: str = "zxy", axes: str = "moving") -> np.ndarray:
         from robocalc.errors import InputError
 
         raise InputError(note("euler.proper_not_tait_bryan", seq=seq))
-    return angles_to_matrix(angles, seq, axes)
+    return matrix_from_angles(angles, seq, axes)
 
 
 def tait_bryan_from_matrix(R, seq: str = "zxy", axes: str = "moving", **kw) -> list[Solution]:
@@ -274,7 +269,7 @@ def tait_bryan_from_matrix(R, seq: str = "zxy", axes: str = "moving", **kw) -> l
         from robocalc.errors import InputError
 
         raise InputError(note("euler.proper_not_tait_bryan", seq=seq))
-    return matrix_to_angles(R, seq, axes, names=("θ1", "θ2", "θ3"), **kw)
+    return angles_from_matrix(R, seq, axes, names=("θ1", "θ2", "θ3"), **kw)
 
 
 # ---------------------------------------------------------------- vectorised
@@ -289,9 +284,9 @@ def _plus_pi(a: np.ndarray) -> np.ndarray:
     return np.where(a > 0, a - np.pi, a + np.pi)
 
 
-def matrices_to_angles(R, seq: str = "zyz", axes: str = "moving",
+def angles_from_matrices(R, seq: str = "zyz", axes: str = "moving",
                        gimbal_tol: float = GIMBAL_TOL) -> AnglesBatch:
-    """Vectorised :func:`matrix_to_angles` for (N, 3, 3) matrices: both branches and a gimbal mask.
+    """Vectorised :func:`angles_from_matrix` for (N, 3, 3) matrices: both branches and a gimbal mask.
 
     Pure numpy (arctan2 on slices); same values as the scalar path, gimbal rows included.
     """
@@ -333,7 +328,7 @@ def matrices_to_angles(R, seq: str = "zyz", axes: str = "moving",
 
 
 def _gimbal_rows(Rg: np.ndarray, mseq: str, proper: bool, axes: str) -> np.ndarray:
-    """Vectorised gimbal-lock representatives (same values as :func:`matrix_to_angles`), user order."""
+    """Vectorised gimbal-lock representatives (same values as :func:`angles_from_matrix`), user order."""
     i, j = _IDX[mseq[0]], _IDX[mseq[1]]
     e = _parity(i, j)
     if proper:
@@ -345,7 +340,7 @@ def _gimbal_rows(Rg: np.ndarray, mseq: str, proper: bool, axes: str) -> np.ndarr
         sb = np.where(e * Rg[:, i, k] > 0, 1.0, -1.0)
         locked = sb * (np.pi / 2)
         s = e * sb
-    M = Rg @ np.swapaxes(elementary(mseq[1], locked), -1, -2)
+    M = Rg @ np.swapaxes(rot3(mseq[1], locked), -1, -2)
     j1, k1 = (i + 1) % 3, (i + 2) % 3
     t = wrap_angle(np.arctan2(M[:, k1, j1], M[:, j1, j1]))
     zero = np.zeros_like(t)
@@ -356,9 +351,9 @@ def _gimbal_rows(Rg: np.ndarray, mseq: str, proper: bool, axes: str) -> np.ndarr
     return np.atleast_2d(wrap_angle(vals))
 
 
-def rpy_batch(R) -> AnglesBatch:
+def rpy_from_matrices(R) -> AnglesBatch:
     """Vectorised (2.128) for (N, 3, 3) → (N, 3) [φ yaw, ϑ pitch, η roll]."""
-    return matrices_to_angles(R, "zyx", "moving")
+    return angles_from_matrices(R, "zyx", "moving")
 
 
 # ---------------------------------------------------------------- the book's own formulas (for --steps)
@@ -401,9 +396,9 @@ def book_atan2_arguments(R, seq: str, values) -> list[tuple[float, float, str, s
 
 # ---------------------------------------------------------------- exact (sympy, only on request)
 
-def matrix_to_angles_exact(M, seq: str, axes: str = "moving"):
+def angles_from_matrix_exact(M, seq: str, axes: str = "moving"):
     """Exact angle triples (sympy) for an exactly orthonormal sympy matrix, in the order of
-    :func:`matrix_to_angles`'s branches; ``None`` when M is not exactly a rotation. Imports sympy."""
+    :func:`angles_from_matrix`'s branches; ``None`` when M is not exactly a rotation. Imports sympy."""
     import sympy as sp
 
     seq = check_sequence(seq, axes)

@@ -112,7 +112,7 @@ def rotate(q, v) -> np.ndarray:
     return multiply(multiply(q, pv), inverse(q))[..., 1:]
 
 
-def about_axis(axis: str, angle) -> np.ndarray:
+def quaternion_about_axis(axis: str, angle) -> np.ndarray:
     """Elementary quaternions q_x, q_y, q_z (2.171)–(2.173): cos(t/2) + (i|j|k) sin(t/2)."""
     t = np.asarray(angle, dtype=float)
     q = np.zeros(t.shape + (4,))
@@ -121,7 +121,7 @@ def about_axis(axis: str, angle) -> np.ndarray:
     return q
 
 
-def from_axis_angle(k, theta) -> np.ndarray:
+def quaternion_from_axis_angle(k, theta) -> np.ndarray:
     """q = cos(θ/2) + u·sin(θ/2) with u = k/‖k‖ (2.182)."""
     k = np.asarray(k, dtype=float)
     n = np.linalg.norm(k, axis=-1)
@@ -134,7 +134,7 @@ def from_axis_angle(k, theta) -> np.ndarray:
     return np.concatenate((np.cos(t / 2)[..., None], u * np.sin(t / 2)[..., None]), axis=-1)
 
 
-def to_axis_angle(q, tol: float = 1e-9) -> list[Solution]:
+def axis_angle_from_quaternion(q, tol: float = 1e-9) -> list[Solution]:
     """(k, θ) of a quaternion (inverse of (2.182), not in the book): values [kx, ky, kz, θ].
 
     θ = 2·atan2(‖v‖, w) ∈ [0, 2π) for q as given, then (−k, −θ), the same quaternion — the pair that
@@ -153,7 +153,7 @@ def to_axis_angle(q, tol: float = 1e-9) -> list[Solution]:
             Solution(np.concatenate((-k, [-theta])), label=note("axis_angle.branch_negative"))]
 
 
-def to_matrix(q) -> np.ndarray:
+def matrix_from_quaternion(q) -> np.ndarray:
     """R(q) (2.160) = (2.185) of the versor q/‖q‖; columns are n, o, a of the rotated frame."""
     a, b, c, d = np.moveaxis(normalise(q), -1, 0)
     R = np.empty(a.shape + (3, 3))
@@ -169,7 +169,7 @@ def to_matrix(q) -> np.ndarray:
     return R
 
 
-def from_matrix(R) -> np.ndarray:
+def quaternion_from_matrix(R) -> np.ndarray:
     """Unit quaternion of rotation R, returned with w ≥ 0 ((2.163)–(2.167) plus a sign rule).
 
     The book gives only |w|, |x|, |y|, |z|; the signs follow from the off-diagonal differences, and the
@@ -204,15 +204,15 @@ def from_matrix(R) -> np.ndarray:
     return q.reshape(R.shape[:-2] + (4,))
 
 
-def from_euler(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarray:
+def quaternion_from_angles(angles, seq: str = "zyz", axes: str = "moving") -> np.ndarray:
     """Quaternion of Euler/RPY/Tait-Bryan angles (radians), via the matrix; w ≥ 0 ((2.174)–(2.175))."""
-    from robocalc.core.euler import angles_to_matrix
+    from robocalc.core.euler import matrix_from_angles
 
-    return from_matrix(angles_to_matrix(angles, seq, axes))
+    return quaternion_from_matrix(matrix_from_angles(angles, seq, axes))
 
 
-def to_euler(q, seq: str = "zyz", axes: str = "moving", **kw) -> list[Solution]:
+def angles_from_quaternion(q, seq: str = "zyz", axes: str = "moving", **kw) -> list[Solution]:
     """All angle branches of a quaternion (via R(q)); (2.176) is the fixed-axes ``xyz`` case."""
-    from robocalc.core.euler import matrix_to_angles
+    from robocalc.core.euler import angles_from_matrix
 
-    return matrix_to_angles(to_matrix(q), seq, axes, **kw)
+    return angles_from_matrix(matrix_from_quaternion(q), seq, axes, **kw)

@@ -79,8 +79,8 @@ def unit_axis(k) -> tuple[np.ndarray, float]:
     return k / n, n
 
 
-def rot_axis3(k, theta) -> np.ndarray:
-    """R(k, θ) about a unit axis k, closed form (2.59); k is normalised. Vectorised over θ."""
+def matrix_from_axis_angle(k, theta) -> np.ndarray:
+    """R(k, θ) about the axis k, closed form (2.59) (Rodrigues); k need not be unit. Vectorised over θ."""
     l, _ = unit_axis(k)
     th = np.asarray(theta, dtype=float)
     c, s = np.cos(th)[..., None, None], np.sin(th)[..., None, None]
@@ -99,7 +99,7 @@ def axis_decomposition(k) -> tuple[float, float]:
 
 def rot_about_axis(k, theta: float, point=None) -> np.ndarray:
     """4x4 rotation about axis k; through P0: Trans(P0)·R(k,θ)·Trans(−P0) (2.49)."""
-    T = homogeneous(rot_axis3(k, theta))
+    T = homogeneous(matrix_from_axis_angle(k, theta))
     if point is None:
         return T
     p0 = np.asarray(point, dtype=float).ravel()

@@ -164,8 +164,8 @@ def convention(ctx: Ctx) -> tuple[str, str] | None:
 
 
 def angles_matrix(a: np.ndarray, seq: str, axes: str) -> np.ndarray:
-    from robocalc.core.euler import angles_to_matrix
-    return np.asarray(angles_to_matrix(np.asarray(a, float), seq, axes), float)
+    from robocalc.core.euler import matrix_from_angles
+    return np.asarray(matrix_from_angles(np.asarray(a, float), seq, axes), float)
 
 
 def cmp_angles(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:

@@ -52,7 +52,7 @@ def _euler_from_matrix(R, seq, axes="moving", force=False, names=None):
     the branch labels (e.g. φ, ϑ, η for RPY)."""
     from robocalc.core import euler
 
-    return euler.matrix_to_angles(_rotation_part(R, force), seq, axes, names=names)
+    return euler.angles_from_matrix(_rotation_part(R, force), seq, axes, names=names)
 
 
 @op("euler.to_matrix", angles="angles", seq="str", axes="str?")
@@ -60,7 +60,7 @@ def _euler_to_matrix(angles, seq, axes="moving"):
     """R of an angle triple (2.110, 2.115, 2.127, 2.135)."""
     from robocalc.core import euler
 
-    return euler.angles_to_matrix(angles, seq, axes)
+    return euler.matrix_from_angles(angles, seq, axes)
 
 
 @op("pose.orientation_angles", solutions=True, T="matrix", system="str", seq="str", axes="str?",
@@ -76,7 +76,7 @@ def _pose_orientation_angles(T, system, seq, axes="moving", force=False):
     out = []
     for s in coordinates.inverse(system, T[:3, 3]):
         Rp = coordinates.orientation_part(system, s.values)
-        out.extend(euler.matrix_to_angles(Rp.T @ R, seq, axes))
+        out.extend(euler.angles_from_matrix(Rp.T @ R, seq, axes))
     return out
 
 
@@ -105,7 +105,7 @@ def _quat_axis_angle(k, angle):
     """q = cos(θ/2) + u·sin(θ/2) (2.182), scalar first."""
     from robocalc.core import quaternion
 
-    return quaternion.from_axis_angle(k, angle)
+    return quaternion.quaternion_from_axis_angle(k, angle)
 
 
 @op("quaternion.rotate", q="vector", p="vector")
