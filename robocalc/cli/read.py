@@ -57,24 +57,8 @@ def read(text: str) -> str:
 
 
 def split_top(text: str, seps: str = ",") -> list[str]:
-    """Split at ``seps`` outside brackets/parentheses (a tiny splitter, no evaluation)."""
-    out, depth, cur = [], 0, []
-    for ch in text:
-        if ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-            if depth < 0:
-                raise InputError(note("read.unbalanced_paren", text=text))
-        if depth == 0 and ch in seps:
-            out.append("".join(cur))
-            cur = []
-        else:
-            cur.append(ch)
-    if depth != 0:
-        raise InputError(note("read.unbalanced", text=text))
-    out.append("".join(cur))
-    return [s.strip() for s in out if s.strip()]
+    """Split at ``seps`` outside brackets/parentheses (unbalanced brackets are an error)."""
+    return parsing().split_top_level(text, seps)
 
 
 def values_from(args: list[str], n: int, what) -> list[str]:

@@ -20,7 +20,8 @@ from robocalc.parsing.limits import LIMITS, Limits
 from robocalc.parsing.nodes import (Add, Call, Const, ListVal, Mul, Neg, Node, Num, Pow, Sym,
                                     Unit)
 from robocalc.parsing.values import (parse_angle, parse_angles, parse_axis_angle, parse_matrix,
-                                     parse_matrix_exact, parse_scalar, parse_vector, read_input)
+                                     parse_matrix_exact, parse_scalar, parse_vector, read_input,
+                                     split_top_level)
 
 
 def parse_expression(text: str, *, symbols=None, shorthand: bool = False) -> Node:
@@ -39,7 +40,7 @@ def parse_expression(text: str, *, symbols=None, shorthand: bool = False) -> Nod
 
 __all__ = [
     "parse_scalar", "parse_angle", "parse_angles", "parse_vector", "parse_matrix",
-    "parse_matrix_exact", "parse_axis_angle", "read_input", "parse_expression", "evaluate",
+    "parse_matrix_exact", "parse_axis_angle", "read_input", "split_top_level", "parse_expression", "evaluate",
     "to_sympy", "free_symbols", "DomainError", "LIMITS", "Limits",
     "Node", "Num", "Const", "Sym", "Neg", "Add", "Mul", "Pow", "Call", "Unit", "ListVal",
     "FUNCTIONS", "FUNCTION_ALIASES", "CONSTANTS", "UNITS",

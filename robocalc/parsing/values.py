@@ -443,3 +443,26 @@ def parse_axis_angle(text: str, *, rad: bool = False) -> tuple[np.ndarray, float
         angle = _angle(items[1], rad, False)
     _check_n(len(axis), 3)
     return axis, float(angle)
+
+
+def split_top_level(text: str, seps: str = ",", *, strict: bool = True) -> list[str]:
+    """``text`` split at ``seps`` outside brackets and parentheses, pieces stripped, empty ones
+    dropped (a splitter, no evaluation). ``strict``: unbalanced brackets are an InputError;
+    otherwise the parser that reads the pieces reports them."""
+    out, depth, cur = [], 0, []
+    for ch in text:
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth -= 1
+            if depth < 0 and strict:
+                raise InputError(note("read.unbalanced_paren", text=text))
+        if depth == 0 and ch in seps:
+            out.append("".join(cur))
+            cur = []
+        else:
+            cur.append(ch)
+    if depth != 0 and strict:
+        raise InputError(note("read.unbalanced", text=text))
+    out.append("".join(cur))
+    return [x.strip() for x in out if x.strip()]

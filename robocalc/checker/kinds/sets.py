@@ -10,7 +10,7 @@ import numpy as np
 
 from robocalc import i18n
 from robocalc.checker.kinds.arrays import cmp_joints, convention
-from robocalc.checker.kinds.base import (MAX_ELEMENTS, MAX_TEXT, AnswerError, Ctx, Kind, wrap_angle)
+from robocalc.checker.kinds.base import (MAX_ELEMENTS, MAX_TEXT, AnswerError, Ctx, Kind, _parsing, wrap_angle)
 from robocalc.checker.verdict import Verdict, invalid
 from robocalc.errors import InputError
 
@@ -44,19 +44,8 @@ def split_solutions(text: str) -> list[str]:
 
 
 def _depth_zero_split(text: str, seps: str) -> list[str]:
-    out, depth, cur = [], 0, []
-    for ch in text:
-        if ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-        if depth == 0 and ch in seps:
-            out.append("".join(cur))
-            cur = []
-        else:
-            cur.append(ch)
-    out.append("".join(cur))
-    return [x for x in out if x.strip()]
+    # not strict: an unbalanced answer is reported by the parser that reads its pieces
+    return _parsing().split_top_level(text, seps, strict=False)
 
 
 def _parse_set(raw: Any, ctx: Ctx) -> list:
