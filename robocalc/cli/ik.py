@@ -12,6 +12,7 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt_joint, fmt_sig
 from robocalc.cli.read import read_batch_text, read_robot
+from robocalc.core.notes import note
 from robocalc.errors import InputError
 from robocalc.messages import render
 
@@ -67,7 +68,7 @@ def _target(text: str | None, xy: str | None, xyz: str | None):
     if M.ndim == 2 and M.shape[1] == 1 and M.shape[0] in (2, 3):
         return M[:, 0]
     if M.shape not in ((4, 4), (3, 4)):
-        raise InputError(f"an IK target is a 4x4 transform, got {M.shape[0]}x{M.shape[1]}")
+        raise InputError(note("ik.cli.target_shape", rows=M.shape[0], cols=M.shape[1]))
     return M
 
 
@@ -83,7 +84,7 @@ def _batch_poses(text: str) -> list:
 
     s = text.strip()
     if not s:
-        raise InputError("batch input is empty")
+        raise InputError(note("batch.empty"))
     if s[0] in "[{":
         try:
             data = json.loads(s)
@@ -96,30 +97,30 @@ def _batch_poses(text: str) -> list:
                     try:
                         items.append(json.loads(line))
                     except json.JSONDecodeError as e:
-                        raise InputError(f"batch line {k}: not JSON ({e.msg})") from None
+                        raise InputError(note("batch.json_line", k=k, reason=e.msg)) from None
         out = []
         for k, it in enumerate(items, 1):
             T = it.get("T", it.get("value")) if isinstance(it, dict) else it
             try:
                 M = np.asarray(T, dtype=float)
             except (TypeError, ValueError):
-                raise InputError(f"batch pose {k}: a 4x4 list of numbers, or {{\"T\": 4x4}}") from None
+                raise InputError(note("ik.cli.batch_pose_numbers", k=k)) from None
             if M.shape not in ((4, 4), (3, 4)):
-                raise InputError(f"batch pose {k}: a 4x4 transform, got shape {M.shape}")
+                raise InputError(note("ik.cli.batch_pose_shape", k=k, shape=M.shape))
             out.append(M)
         return out
     rows = [r for r in csv.reader(io.StringIO(s)) if r and any(c.strip() for c in r)]
     head = [c.strip().lower() for c in rows[0]]
     cols = [f"{c}{ax}" for c in "noap" for ax in "xyz"]
     if not all(c in head for c in cols):
-        raise InputError("CSV batch: a header with the columns nx, ny, nz, ox, …, pz (as fk --batch writes)")
+        raise InputError(note("ik.cli.batch_csv_header"))
     idx = [head.index(c) for c in cols]
     out = []
     for k, r in enumerate(rows[1:], 2):
         try:
             v = [float(r[i]) for i in idx]
         except (IndexError, ValueError):
-            raise InputError(f"CSV batch line {k}: 12 numbers nx … pz expected") from None
+            raise InputError(note("ik.cli.batch_csv_line", k=k)) from None
         M = np.eye(4)
         M[:3, :] = np.array(v).reshape(4, 3).T
         out.append(M)
@@ -137,9 +138,9 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
 
     poses = _batch_poses(read_batch_text(source))
     if not poses:
-        raise InputError("batch input has no poses")
+        raise InputError(note("ik.cli.batch_no_poses"))
     if len(poses) > MAX_BATCH_POSES:
-        raise LimitError(f"at most {MAX_BATCH_POSES} poses in one batch")
+        raise LimitError(note("ik.cli.batch_max", n=MAX_BATCH_POSES))
     opts = options.current
     digits = opts.precision if opts.precision_given else None
     scale = [1.0 if (opts.rad or not j.revolute) else 180 / math.pi for j in rb.joints]
@@ -166,7 +167,7 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
         sys.stdout.write(json.dumps(line, ensure_ascii=False) + "\n")
     if failed:
         # the exit code of the first pose that failed: 4 (no solution), 3 (not rigid), 2 (bad entries)
-        sys.stderr.write(f"robocalc: {failed} of {len(poses)} poses have no solution or are invalid\n")
+        sys.stderr.write(f"robocalc: {render(note('ik.cli.batch_failed', failed=failed, n=len(poses)))}\n")
         return first
     return 0
 
@@ -187,8 +188,11 @@ def _entry(robot, sol) -> Result:
 
 
 def _step(item) -> Result:
+    """One trace entry of the core (title, kind, value[, labels]): a title or label is a Note or a
+    formula string; both are rendered here, in text and in JSON alike."""
     title, kind, value = item[:3]
-    labels = item[3] if len(item) > 3 else None
+    title = render(title)
+    labels = [render(x) for x in item[3]] if len(item) > 3 and item[3] is not None else None
     if kind == "angle":
         kind, value, labels = "angles", np.array([value]), labels or [""]
         return Result("angles", value, title=title, labels=None if labels == [""] else labels)
@@ -225,12 +229,12 @@ def cmd_ik(
     opts = options.current
     if dh is not None:
         if target is not None:
-            raise InputError("with --dh give only the target")
+            raise InputError(note("ik.cli.dh_target_only"))
         robot, target = None, robot
     rb = read_robot(robot, dh, convention, param)
     if batch is not None:
         if target is not None or xy is not None or xyz is not None or phi is not None:
-            raise InputError("with --batch the poses come from the file: give no target on the line")
+            raise InputError(note("ik.cli.batch_no_target"))
         code = _batch(rb, batch, method, seeds, seed)
         if code:
             raise typer.Exit(code)

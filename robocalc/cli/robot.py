@@ -21,6 +21,7 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_joint
 from robocalc.cli.read import read_batch_text, read_params, read_robot
+from robocalc.core.notes import note
 from robocalc.errors import InputError, LimitError
 
 t = i18n.t
@@ -95,8 +96,8 @@ def _joint_values(text: str, robot) -> np.ndarray:
         angles = p.parse_angles(s, rad=rad)
         out = np.where(np.array([c == "R" for c in types]), angles, lengths) if len(angles) == robot.n else angles
     if len(out) != robot.n:
-        raise InputError(f"{robot.name} has {robot.n} joints ({', '.join(robot.joint_names)}); "
-                         f"got {len(out)} value{'s' if len(out) != 1 else ''}")
+        fields = {"robot": robot.name, "n": robot.n, "names": ", ".join(robot.joint_names), "got": len(out)}
+        raise InputError(note("fk.n_values_1", **fields) if len(out) == 1 else note("fk.n_values", **fields))
     return out
 
 
@@ -298,11 +299,11 @@ def _fk_symbolic(robot, given_names: set[str]) -> None:
 
 # ---------------------------------------------------------------- batch
 
-def _number(x, revolute: bool, where: str) -> float:
+def _number(x, revolute: bool, where) -> float:
     """One batch entry: a plain number fast, anything else through the safe parser."""
     rad = options.current.rad
     if isinstance(x, bool):
-        raise InputError(f"{where}: expected a number, got {x!r}")
+        raise InputError(note("fk.batch_not_number", where=where, value=x))
     if isinstance(x, (int, float)):
         v = float(x)
     else:
@@ -314,9 +315,9 @@ def _number(x, revolute: bool, where: str) -> float:
             try:
                 return float(p.parse_angle(s, rad=rad)) if revolute else float(p.parse_scalar(s))
             except InputError as e:
-                raise InputError(f"{where}: {e}") from None
+                raise InputError(note("fk.batch_entry", where=where, error=e.note or str(e))) from None
     if not math.isfinite(v):
-        raise InputError(f"{where}: not a finite number")
+        raise InputError(note("fk.batch_not_finite", where=where))
     return v * (math.pi / 180 if revolute and not rad else 1.0)
 
 
@@ -324,7 +325,7 @@ def _batch_rows(text: str, n: int) -> tuple[list[list], str]:
     """Configurations from CSV (optional header), a JSON array, or JSON lines; and the input format."""
     s = text.strip()
     if not s:
-        raise InputError("batch input is empty")
+        raise InputError(note("batch.empty"))
     if s[0] in "[{":
         try:
             data = json.loads(s)
@@ -340,11 +341,11 @@ def _batch_rows(text: str, n: int) -> tuple[list[list], str]:
                 try:
                     item = json.loads(line)
                 except json.JSONDecodeError as e:
-                    raise InputError(f"batch line {k}: not JSON ({e.msg})") from None
+                    raise InputError(note("batch.json_line", k=k, reason=e.msg)) from None
                 rows.append(item.get("q") if isinstance(item, dict) else item)
             fmt_in = "jsonl"
         if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
-            raise InputError("JSON batch: a list of joint-value lists, or lines like {\"q\": [...]}")
+            raise InputError(note("fk.batch_json_form"))
         return rows, fmt_in
     rows = []
     reader = csv.reader(io.StringIO(s))
@@ -363,16 +364,16 @@ def _fk_batch(robot, source: str, out_format: str | None) -> None:
     text = read_batch_text(source)
     rows, fmt_in = _batch_rows(text, robot.n)
     if len(rows) > MAX_BATCH_ROWS:
-        raise LimitError(f"at most {MAX_BATCH_ROWS} configurations in one batch")
+        raise LimitError(note("fk.batch_max", n=MAX_BATCH_ROWS))
     if not rows:
-        raise InputError("batch input has no configurations")
+        raise InputError(note("fk.batch_no_rows"))
     Q = np.empty((len(rows), robot.n))
     rev = [j.revolute for j in robot.joints]
     for k, rec in enumerate(rows):
         if len(rec) != robot.n:
-            raise InputError(f"batch row {k + 1}: {robot.name} needs {robot.n} values, got {len(rec)}")
+            raise InputError(note("fk.batch_row_size", k=k + 1, robot=robot.name, n=robot.n, got=len(rec)))
         for i, x in enumerate(rec):
-            Q[k, i] = _number(x, rev[i], f"batch row {k + 1}, value {i + 1}")
+            Q[k, i] = _number(x, rev[i], note("fk.batch_where", k=k + 1, i=i + 1))
     T = robot.fk(Q)
     out_format = (out_format or ("csv" if fmt_in == "csv" and not options.current.json else "jsonl")).lower()
     digits = options.current.precision if options.current.precision_given else None
@@ -399,7 +400,7 @@ def _fk_batch(robot, source: str, out_format: str | None) -> None:
         for k in range(len(Q)):
             w.write(json.dumps({"q": Ql[k].tolist(), "T": Tl[k].tolist()}) + "\n")
     else:
-        raise InputError(f"--format must be csv or jsonl, not {out_format!r}")
+        raise InputError(note("fk.format", format=out_format))
 
 
 def cmd_fk(
@@ -418,24 +419,23 @@ def cmd_fk(
     if dh is not None and qtext is None:
         name, qtext = None, robot
     elif dh is not None:
-        raise InputError("with --dh give only the joint values")
+        raise InputError(note("fk.dh_values_only"))
     r = read_robot(name, dh, convention, param)
     if symbolic_:
         if qtext is not None or batch is not None:
-            raise InputError("--symbolic shows 0T_n in symbols: give no joint values")
+            raise InputError(note("fk.symbolic_no_values"))
         _fk_symbolic(r, set(read_params(param)))
         return
     if batch is not None:
         if qtext is not None:
-            raise InputError("with --batch the joint values come from the file: give none on the line")
+            raise InputError(note("fk.batch_no_values"))
         _fk_batch(r, batch, out_format)
         return
     if qtext is None:
-        raise InputError(f"give the joint values of {r.name}: {','.join(r.joint_names)} "
-                         f"(or --symbolic for 0T{r.n} in symbols)")
+        raise InputError(note("fk.give_values", robot=r.name, names=",".join(r.joint_names), n=r.n))
     missing = r.missing_params()
     if missing:
-        raise InputError(f"{r.name}: no value for {', '.join(missing)}; give --param {missing[0]}=...")
+        raise InputError(note("fk.no_value", robot=r.name, names=", ".join(missing), first=missing[0]))
     _fk_numeric(r, qtext)
 
 

@@ -60,6 +60,8 @@ class IKReport:
     method: str
     solver: str | None = None
     notes: list[Note] = field(default_factory=list)
+    # --steps: (title, kind, value[, labels]); a title or label is a Note, or a formula string
+    # with an equation number (language neutral); the CLI renders both
     trace: list = field(default_factory=list)
     mode: str = "pose"
 

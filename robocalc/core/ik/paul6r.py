@@ -93,10 +93,11 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         Q, ok, labels, up = batch(robot, Tb, override)
         fam_notes.append((note("ik.family.theta234_free"), ()))
     if trace is not None:
-        trace.append(("θ1 = atan2(p_y, p_x), θ1 + 180° (from p_x·S1 − p_y·C1 = 0)", "angles", t1, ["θ1", "θ1 + 180°"]))
+        trace.append((note("ik.step.theta1_pair"), "angles", t1, ["θ1", "θ1 + 180°"]))
         t234 = Q[0, [0, 2, 4, 6], 1] + Q[0, [0, 2, 4, 6], 2] + Q[0, [0, 2, 4, 6], 3]
-        trace.append(("θ234 = atan2(a_z, C1·a_x + S1·a_y), + 180° (2.230) for each θ1",
-                      "angles", wrap_angle(t234), ["front", "front + 180°", "back", "back + 180°"]))
+        front, back = note("ik.step.front"), note("ik.step.back")
+        names = [front, note("ik.step.plus_180", side=front), back, note("ik.step.plus_180", side=back)]
+        trace.append((note("ik.step.theta234"), "angles", wrap_angle(t234), names))
         C1, S1 = np.cos(t1), np.sin(t1)
         c3 = []
         for i in range(2):
@@ -105,9 +106,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
                 U = p[0] * C1[i] + p[1] * S1[i] - math.cos(tt) * a4
                 V = p[2] - d1 - math.sin(tt) * a4
                 c3.append((U * U + V * V - a2 * a2 - a3 * a3) / (2 * a2 * a3))
-        trace.append(("C3 (2.228) for each (θ1, θ234); |C3| > 1 is unreachable", "vector",
-                      np.array(c3)))
-        names = ["front", "front + 180°", "back", "back + 180°"]
+        trace.append((note("ik.step.c3"), "vector", np.array(c3)))
 
         trace.append(("θ5 = atan2(S5, C5), S5 = C234(C1·a_x + S1·a_y) + S234·a_z, C5 = S1·a_x − C1·a_y (2.233)",
                       "angles", wrap_angle(Q[0, [0, 2, 4, 6], 4]), names))
@@ -115,7 +114,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
                       "angles", wrap_angle(Q[0, [0, 2, 4, 6], 5]), names))
         reach = [k for k in range(8) if ok[0, k]]
         if reach:
-            labs = [f"{names[k // 2]}, {'+' if k % 2 == 0 else '−'}acos" for k in reach]
+            labs = [note("ik.label.pair", a=names[k // 2], b="+acos" if k % 2 == 0 else "−acos") for k in reach]
             trace.append(("θ3 = ±acos C3 (2.228)", "angles", wrap_angle(Q[0, reach, 2]), labs))
             trace.append(("θ2 = atan2((C3·a3 + a2)(p_z − S234·a4) − S3·a3(p_x·C1 + p_y·S1 − C234·a4), "
                           "(C3·a3 + a2)(p_x·C1 + p_y·S1 − C234·a4) + S3·a3(p_z − S234·a4)) (2.231)",

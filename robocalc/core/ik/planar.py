@@ -88,7 +88,7 @@ def solve_3r(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None
     x, y = float(T[0, 3]) - l3 * math.cos(ph), float(T[1, 3]) - l3 * math.sin(ph)
     if trace is not None:
         trace.append(("φ = θ1 + θ2 + θ3", "angle", ph))
-        trace.append(("wrist point (x − l3·Cφ, y − l3·Sφ)", "point", np.array([x, y])))
+        trace.append((note("ik.step.wrist_point"), "point", np.array([x, y])))
     out = []
     for a, b, lab in _elbows(x, y, l1, l2, trace, "wrist_point"):
         out.append(Cand(np.array([a, b, ph - a - b]), lab))

@@ -73,8 +73,9 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     wc = wrist_centre(Tb, tab)
     t1, t2, t3, up, ok, (X, Y, Z, w, u2, a2, L3) = _arm(wc, tab)
     if trace is not None:
-        trace.append(("wrist centre p_c = p − d6·a (2.213)", "vector", wc[0].copy()))
-        trace.append(("θ1 (right, left arm)", "angles", t1[0], ["right", "left"]))
+        trace.append((note("ik.step.wc_formula"), "vector", wc[0].copy()))
+        trace.append((note("ik.step.arms", joint="θ1"), "angles", t1[0],
+                      [note("ik.step.arm_right"), note("ik.step.arm_left")]))
     if u2[0] < -DOMAIN_TOL:
         raise NoSolutionError(note("ik.reach_offset_wc", dist=math.hypot(X[0], Y[0]), offset=abs(float(w))))
     if not ok.any():
@@ -82,8 +83,8 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
         raise NoSolutionError(reach_message(dist, abs(a2 - L3), a2 + L3, "wrist_centre"))
     Q, okm, labels, code, upm = batch(robot, Tb)
     if trace is not None:
-        trace.append(("θ2 (right arm: two elbows)", "angles", t2[0, 0], ["+acos", "−acos"]))
-        trace.append(("θ3 (right arm: two elbows)", "angles", t3[0, 0], ["+acos", "−acos"]))
+        trace.append((note("ik.step.right_arm_elbows", joint="θ2"), "angles", t2[0, 0], ["+acos", "−acos"]))
+        trace.append((note("ik.step.right_arm_elbows", joint="θ3"), "angles", t3[0, 0], ["+acos", "−acos"]))
     out = []
     for k in range(8):
         if not okm[0, k]:

@@ -95,7 +95,7 @@ def solve_cylindrical(robot, T: np.ndarray, mode: str = "pose", trace: list | No
     x, y, z = (float(v) for v in T[:3, 3])
     d2 = (z - c[2]) / w2[2]
     if trace is not None:
-        trace.append(("d2 (height) from z", "scalar", d2))
+        trace.append((note("ik.step.height"), "scalar", d2))
     sols = _rot_slide(c + d2 * w2, w3, x, y, None, tab[0, 0])
     if not sols:
         raise NoSolutionError(note("ik.reach_radial"))

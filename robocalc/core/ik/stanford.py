@@ -80,7 +80,7 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     px, py, pz = wc[0]
     r = float(np.hypot(px, py))
     if trace is not None:
-        trace.append(("p_x, p_y, p_z (wrist centre, (2.213))" if n == 6 else "p_x, p_y, p_z",
+        trace.append((note("ik.step.wc_p") if n == 6 else "p_x, p_y, p_z",
                       "vector", wc[0].copy()))
         trace.append(("r = √(p_x² + p_y²)", "scalar", r))
     if r < abs(d2) - 1e-12:
@@ -117,9 +117,10 @@ def solve(robot, T: np.ndarray, mode: str = "pose", trace: list | None = None) -
     t3 = np.full_like(t1, tab[2, 0])
     a, b, c, code, R36 = decoupled_wrist(Tb, [t1, t2, t3], tab, s)
     if trace is not None:
-        trace.append(("0R3 (shoulder right)", "rotation", chain_rot([t1[0, 0], t2[0, 0], t3[0, 0]],
+        right = note("ik.step.shoulder_right")
+        trace.append((note("ik.step.r03", branch=right), "rotation", chain_rot([t1[0, 0], t2[0, 0], t3[0, 0]],
                                                                     tab[:3, 3])))
-        trace.append(("3R6 = (0R3)⁻¹·0R6 (2.219), shoulder right", "rotation", R36[0, 0]))
+        trace.append((note("ik.step.r36", branch=right), "rotation", R36[0, 0]))
         trace.append(("S5 > 0: θ4 = atan2(r23, r13), θ5 = atan2(√(1 − r33²), r33), "
                       "θ6 = atan2(r32, −r31) (2.220)–(2.222)", "angles",
                       np.array([a[0, 0, 0], b[0, 0, 0], c[0, 0, 0]]), ["θ4", "θ5", "θ6"]))
