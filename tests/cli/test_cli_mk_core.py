@@ -22,9 +22,9 @@ import pytest
 from robocalc import messages
 from robocalc.core.notes import Note
 
-DATA = json.loads((Path(__file__).resolve().parent / "data" / "cli_mk_core.json").read_text(encoding="utf-8"))
+DATA = json.loads((Path(__file__).resolve().parents[1] / "data" / "cli_mk_core.json").read_text(encoding="utf-8"))
 ROWS = DATA["rows"]
-PKG = Path(__file__).resolve().parents[1] / "robocalc"
+PKG = Path(__file__).resolve().parents[2] / "robocalc"
 
 
 def _cyrillic(text: str) -> list[str]:

@@ -8,7 +8,7 @@ import pytest
 
 from robocalc.checker.gradebook import grade_path
 
-HOSTILE = Path(__file__).parent / "data" / "hostile"
+HOSTILE = Path(__file__).parents[1] / "data" / "hostile"
 FILES = sorted(p for p in HOSTILE.iterdir() if p.suffix in (".toml", ".json"))
 MARKER = Path("/tmp/robocalc-pwned")
 
@@ -57,7 +57,7 @@ def test_stdin_is_bounded(cli):
 
 
 def test_batch_goes_on_after_hostile_and_corrupt_files(cli, tmp_path):
-    key = Path(__file__).resolve().parents[1] / "answers" / "key.toml"
+    key = Path(__file__).resolve().parents[2] / "answers" / "key.toml"
     d = tmp_path / "batch"
     d.mkdir()
     for i in range(3):

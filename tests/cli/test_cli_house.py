@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-CLI = Path(__file__).resolve().parents[1] / "robocalc" / "cli"
+CLI = Path(__file__).resolve().parents[2] / "robocalc" / "cli"
 
 OVERFLOW_LINES = [
     "chain 'trans(1e308,0,0)' 'trans(1e308,0,0)'",

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 DOCS = ["README.md", "docs/errata.md", *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "docs/commands").glob("*.md"))]
 
 # commands whose documented purpose is a non-zero exit (a result, not a failure)

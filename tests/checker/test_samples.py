@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-SAMPLES = Path(__file__).resolve().parents[1] / "answers" / "samples"
+SAMPLES = Path(__file__).resolve().parents[2] / "answers" / "samples"
 FILES = sorted(SAMPLES.glob("*.toml")) + sorted(SAMPLES.glob("*.json"))
 EXPECT = re.compile(r"^#\s*expect:\s*(\S+)\.([^.\s]+)\s*=\s*(\w+)")
 EXIT = re.compile(r"^#\s*expect-exit:\s*(\d+)")

@@ -386,7 +386,7 @@ def test_empty_answers_are_missing():
     from robocalc.checker.bank import load_bank
     from robocalc.checker.grading import grade_submission
 
-    bank = load_bank(__import__("pathlib").Path(__file__).parent / "data" / "checker" / "bank")
+    bank = load_bank(__import__("pathlib").Path(__file__).parents[1] / "data" / "checker" / "bank")
     sub = build_submission({"answers": {"ex-9.1": {"a": "", "d": []}}}, "x.toml", bank)
     res = grade_submission(sub, bank, answered_only=True)
     assert {p.part: p.verdict.status for p in res.parts} == {"a": "missing", "b": "missing", "c": "missing",
@@ -402,7 +402,7 @@ def test_toml_arrays_of_strings_and_numbers():
 
 # ---------------------------------------------------------------- the registry (issue 7)
 
-JOINTS_BANK = Path(__file__).parent / "data" / "checker" / "joints"
+JOINTS_BANK = Path(__file__).parents[1] / "data" / "checker" / "joints"
 
 
 def test_joints_prismatic_entry_is_a_length():
@@ -454,7 +454,7 @@ def test_bank_accepts_exactly_the_registered_kinds():
 
 
 def test_docs_table_lists_exactly_the_registered_kinds():
-    text = (Path(__file__).parents[1] / "docs" / "exercise-format.md").read_text(encoding="utf-8")
+    text = (Path(__file__).parents[2] / "docs" / "exercise-format.md").read_text(encoding="utf-8")
     start = text.index("| kind | key value (Python)")
     table = text[start:text.index("\n\n", start)]
     assert [row.split("|")[1].strip() for row in table.splitlines()[2:]] == list(kinds.KINDS)

@@ -16,7 +16,7 @@ from robocalc.checker.grading import grade_submission
 
 from reference import key_differences
 
-BANK = Path(__file__).parent / "data" / "checker" / "bank"
+BANK = Path(__file__).parents[1] / "data" / "checker" / "bank"
 T_KEY = "[0 -1 0 5; -1 0 0 0; 0 0 -1 -5; 0 0 0 1]"
 D_KEY = ["[-26.568, 52.236, 99.230]", "[153.432, -52.236, -80.770]"]
 
@@ -174,7 +174,7 @@ def test_the_real_bank_key_grades_100_percent(cli, tmp_path):
 
 def test_repo_key_file_is_current(cli):
     # compared by value: the key's last digits may differ on another CPU (numpy's trigonometry)
-    repo = Path(__file__).resolve().parents[1] / "answers" / "key.toml"
+    repo = Path(__file__).resolve().parents[2] / "answers" / "key.toml"
     r = cli("key")
     assert r.code == 0
     assert repo.exists(), "run: robocalc key --out answers/key.toml"
@@ -183,7 +183,7 @@ def test_repo_key_file_is_current(cli):
 
 
 def test_key_freshness_check_sees_one_edited_value(cli):
-    repo = (Path(__file__).resolve().parents[1] / "answers" / "key.toml").read_text(encoding="utf-8")
+    repo = (Path(__file__).resolve().parents[2] / "answers" / "key.toml").read_text(encoding="utf-8")
     fresh = cli("key").out
     # last-bit noise is tolerated ...
     noisy = re.sub(r"4\.29289321881\b", "4.29289321882", repo, count=1)

@@ -11,7 +11,7 @@ import pytest
 from robocalc.checker.answers import dump_answer_file
 from robocalc.checker.gradebook import collect, csv_text, report_names
 
-BANK = Path(__file__).parent / "data" / "checker" / "bank"
+BANK = Path(__file__).parents[1] / "data" / "checker" / "bank"
 T_KEY = "[0 -1 0 5; -1 0 0 0; 0 0 -1 -5; 0 0 0 1]"
 D_KEY = ["[-26.568, 52.236, 99.230]", "[153.432, -52.236, -80.770]"]
 

@@ -336,7 +336,7 @@ def test_frame_check_report(cli):
 def _doc_commands(path):
     import pathlib
     import re
-    text = (pathlib.Path(__file__).resolve().parent.parent / path).read_text(encoding="utf-8")
+    text = (pathlib.Path(__file__).resolve().parents[2] / path).read_text(encoding="utf-8")
     return [c[len("robocalc "):] for c in re.findall(r"`(robocalc [^`]*)`", text) if "..." not in c]
 
 

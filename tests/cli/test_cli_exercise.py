@@ -7,7 +7,7 @@ import tomllib
 from pathlib import Path
 
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_list_all_and_filters(cli):

@@ -20,7 +20,7 @@ from robocalc.checker.bank import (compute_accepted, compute_alternatives,
 from robocalc.errors import InputError
 from reference import Rx, Ry, Rz
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)])
 

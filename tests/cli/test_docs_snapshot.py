@@ -17,7 +17,7 @@ import pytest
 
 from test_docs import CASES, _run_pipeline
 
-SNAPSHOT = Path(__file__).resolve().parent / "data" / "docs_json.json"
+SNAPSHOT = Path(__file__).resolve().parents[1] / "data" / "docs_json.json"
 RECORD = bool(os.environ.get("ROBOCALC_RECORD"))
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
