@@ -41,6 +41,12 @@ def run_cli(line: str | list[str], stdin: str = "") -> CliResult:
         code = main(argv)
     finally:
         sys.stdin, sys.stdout, sys.stderr = old
+        # a real run ends with its process: its --lang and shared options must not reach the next test
+        from robocalc import i18n
+        from robocalc.cli import options
+
+        i18n.set_lang(None)
+        options.current = options.Options()
     return CliResult(code, out.getvalue(), err.getvalue())
 
 

@@ -114,3 +114,20 @@ def key_differences(a_text: str, b_text: str, *, rel: float = 1e-9, abs_: float 
 
     walk(a, b, "")
     return out
+
+
+# ---------------------------------------------------------------- D-H product
+
+def dh_A(th, d, a, al):
+    """A_i of (2.189), written out independently of robocalc.core.dh."""
+    ct, st, ca, sa = math.cos(th), math.sin(th), math.cos(al), math.sin(al)
+    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
+                     [0, sa, ca, d], [0, 0, 0, 1.0]])
+
+
+def dh_fk(rows):
+    """A_1·A_2·…·A_n of rows (θ, d, a, α) in radians and lengths."""
+    T = np.eye(4)
+    for r in rows:
+        T = T @ dh_A(*r)
+    return T

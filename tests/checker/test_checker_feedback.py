@@ -12,6 +12,7 @@ from robocalc.checker.compare import compare
 from robocalc.checker.feedback import RULE_CODES
 from robocalc.core.transforms import inverse_transform
 from robocalc.core.euler import matrix_from_angles, angles_from_matrix
+from answer_check import _check
 
 
 def P(kind, **options):
@@ -167,3 +168,66 @@ def test_every_rule_has_a_fixture():
     # runs last in this file: the fixtures above covered every built-in rule code
     missing = set(RULE_CODES) - seen
     assert not missing, missing
+
+
+# ---------------------------------------------------------------- regressions from grading realistic student answers (through the CLI)
+
+def test_symbolic_mistakes_named_degrees_in_a_dh_table_and_swapped_atan2(cli, tmp_path):
+    """α = 90 in a D-H table that asks for radians, and atan2(x, y), got only a generic hint."""
+    _, parts = _check(cli, tmp_path, {
+        "ex-2.7": {"b": [["th1", "l1", "0", "90"], ["th2", "0", "l2", "0"], ["th3", "0", "l3", "0"]]},
+        "example-2.26": {"a": "atan2(x, y)"}, "ex-2.6": {"a": "atan2(nx, ny)"}})
+    b = parts[("ex-2.7", "b")]
+    assert b["status"] == "incorrect" and b["code"] == "unit.degrees" and "(1,4)" in b["message"]
+    assert "degrees" in b["hint"] and "pi/2" in b["hint"]
+    for k in [("example-2.26", "a"), ("ex-2.6", "a")]:
+        assert parts[k]["status"] == "incorrect" and "swapped" in parts[k]["hint"], parts[k]
+    _, parts = _check(cli, tmp_path, {"ex-2.7": {"b": [["th1", "l1", "0", "90deg"], ["th2", "0", "l2", "0"],
+                                                       ["th3", "0", "l3", "0"]]}})
+    assert parts[("ex-2.7", "b")]["status"] == "correct"
+
+
+
+def test_exercise_1_9_typical_mistakes_are_named(cli, tmp_path):
+    _, parts = _check(cli, tmp_path, {"1.9": {"a": "no", "b": "[0, 83]", "c": "-6"}})
+    assert parts[("ex-1.9", "b")]["status"] == "incorrect" and "|44 − 39|" in parts[("ex-1.9", "b")]["hint"]
+    assert parts[("ex-1.9", "c")]["status"] == "incorrect" and "top of the back" in parts[("ex-1.9", "c")]["hint"]
+    _, parts = _check(cli, tmp_path, {"1.9": {"a": "no", "b": "[5, 83]", "c": "-4.0"}})
+    assert all(p["status"] == "correct" for p in parts.values())
+
+
+
+def test_example_2_1_direction_not_normalised_is_named(cli, tmp_path):
+    _, parts = _check(cli, tmp_path, {"example-2.1": {"b": "[4, 6, 7, 0]"}})
+    b = parts[("example-2.1", "b")]
+    assert b["status"] == "incorrect" and "not yet a unit vector" in b["hint"]
+
+
+
+def test_missing_branches_and_answer_kinds_named_in_macedonian(cli, tmp_path):
+    """--lang mk named the missing IK branches in English ("back, elbow up") and showed the
+    answer kind as its id ("вид на одговор: vector")."""
+    _, parts = _check(cli, tmp_path, {"example-2.27": {"a": ["[30, 20, 50]", "[30, 62.38, -50]", "[-150, 160, -50]"]},
+                                      "example-2.28": {"a": ["[30, 60, 0.8, 40, 50, 20]"]}}, "--lang mk")
+    assert parts[("example-2.27", "a")]["hint"] == "недостасува: назад, лактот горе"
+    assert "рамото лево (−√), S5 > 0" in parts[("example-2.28", "a")]["hint"]
+    _, parts = _check(cli, tmp_path, {"example-2.27": {"a": ["[30, 20, 50]"]}})
+    assert "back, elbow up" in parts[("example-2.27", "a")]["hint"]
+    r = cli("exercise show 2.4 --lang mk")
+    assert "вид на одговор: вектор" in r.out and "множество решенија" in r.out and "vector" not in r.out
+    r = cli("exercise show 2.4 --lang mk --json")
+    assert r.json["value"]["parts"]["value"]["a"]["value"]["kind"] == "vector"
+    r = cli("exercise template example-2.29 --lang mk")
+    assert "рамото напред, θ234 (2.230), лактот долу, θ5 > 0" in r.out
+
+
+
+def test_counts_of_solutions_agree_in_number(cli, tmp_path):
+    """"1 дадени решенија не одговараат" / "листа од 2 решение(ија)": the counts now agree."""
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35, 50, 0]", "[1, 2, 3]"]}}, "--lang mk")
+    assert "1 дадено решение не одговара на ниедна гранка" in parts[("ex-2.4", "b")]["hint"]
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35, 50, 0]", "[1, 2, 3]", "[3, 2, 1]"]}})
+    assert "2 given solutions match no branch" in parts[("ex-2.4", "b")]["hint"]
+    r = cli("exercise template 2.4 example-2.26 --lang mk")
+    assert "листа од 2 решенија, секое" in r.out and "листа од едно решение," in r.out and "(ија)" not in r.out
+

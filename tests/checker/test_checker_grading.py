@@ -14,6 +14,7 @@ from robocalc.checker.answers import build_submission, dump_answer_file
 from robocalc.checker.bank import load_bank
 from robocalc.checker.grading import grade_submission
 
+from answer_check import _check
 from reference import key_differences
 
 BANK = Path(__file__).parents[1] / "data" / "checker" / "bank"
@@ -213,3 +214,66 @@ def test_ik_tuple_verified_by_forward_kinematics(bank):
     assert v["ex-9.4.a"].ok, v["ex-9.4.a"]
     v, _ = grade(bank, {"ex-9.4": {"a": ["[30, 20, 50]", "[-150, 150, -50]"]}})
     assert v["ex-9.4.a"].status == "partial" and "elbow up" in v["ex-9.4.a"].hint
+
+
+# ---------------------------------------------------------------- regressions from grading realistic submissions
+
+def test_check_of_a_file_with_nothing_to_grade_says_so(cli, tmp_path):
+    """An empty file said "0 of 0 parts not correct"; an answer to an exercise graded by hand
+    (1.7) was silently dropped."""
+    f = tmp_path / "empty.toml"
+    f.write_text("", encoding="utf-8")
+    r = cli(f"check {f}")
+    assert r.code == 1 and "no answers to exercises of the bank" in r.err and "0 of 0" not in r.err
+    g = tmp_path / "sketch.toml"
+    g.write_text('[answers."1.7"]\na = "a circle"\n[answers."2.4"]\na = "[4, 6, 9]"\n', encoding="utf-8")
+    r = cli(f"check {g}")
+    assert r.code == 1 and "ex-1.7 is not graded automatically" in r.err and "1 of 2 parts" in r.err
+    r = cli(f"check {g} --exercise 1.7 --lang mk")
+    assert r.code == 1 and "не се оценува автоматски" in r.err and "нема одговори" in r.err
+
+
+
+def test_part_names_and_choices_as_students_write_them(cli, tmp_path):
+    """The Macedonian statement numbers parts (а), (б): a Cyrillic "а" or "(б)" was an unknown
+    part (answer ignored, no suggestion); a choice written as its text ("6", "бесконечно многу")
+    was invalid."""
+    f = tmp_path / "a.toml"
+    f.write_text('[answers."1.3"]\n"а" = "не"\n"(б)" = "да"\n[answers."1.1"]\nf = "бесконечно многу"\n'
+                 '[answers."1.4"]\nA = "yes"\nb = "infinitely many (redundant arm)"\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    parts = {(p["exercise"], p["part"]): p for p in r.json["value"]}
+    assert r.code == 0 and "warning" not in r.err, r.err
+    assert {k: p["status"] for k, p in parts.items()} == {
+        ("ex-1.1", "f"): "correct", ("ex-1.3", "a"): "correct", ("ex-1.3", "b"): "correct",
+        ("ex-1.4", "a"): "correct", ("ex-1.4", "b"): "correct"}
+    _, parts = _check(cli, tmp_path, {"1.1": {"f": "6"}})
+    assert parts[("ex-1.1", "f")]["status"] == "incorrect"
+
+
+
+def test_cyrillic_part_letters_follow_the_macedonian_alphabet():
+    from robocalc.checker.answers import part_alias
+    assert [part_alias(x) for x in ("а", "б", "в", "г", "д", "ѓ", "(Б)", "е", "с")] == \
+        ["a", "b", "c", "d", "e", "f", "b", "e", "c"]
+
+
+
+def test_named_mistakes_cut_by_a_time_bound_are_not_cached(monkeypatch):
+    """The bank's typical mistakes are computed lazily inside an answer's time bound; a timeout
+    was cached as "no named mistakes" for every later student of that process."""
+    from robocalc.checker import bank as bank_mod
+    from robocalc.checker import grading
+    from robocalc.errors import LimitError
+
+    bank = bank_mod.load_bank()
+    ex = bank["example-2.7"]
+    part = ex.parts[0]
+    grading._NAMED.clear()
+    real = bank_mod.compute_alternatives
+    monkeypatch.setattr(bank_mod, "compute_alternatives", lambda e, p: (_ for _ in ()).throw(LimitError("time")))
+    assert grading._alternatives(bank_mod, ex, part) == {}
+    monkeypatch.setattr(bank_mod, "compute_alternatives", real)
+    assert grading._alternatives(bank_mod, ex, part)          # computed now, not the cached {}
+    grading._NAMED.clear()
+

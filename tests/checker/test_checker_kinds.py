@@ -17,6 +17,7 @@ from robocalc.checker.kinds.sets import max_matching
 from robocalc.checker.bank import Part
 from robocalc.checker.verdict import STATUSES, Verdict
 from robocalc.core.euler import matrix_from_angles, angles_from_matrix
+from answer_check import _check
 
 
 def P(kind, *, tolerance=None, labels=None, **options):
@@ -468,3 +469,172 @@ def test_how_to_write_comes_from_the_kind():
     assert how_to_write(P("joints", joint_types="RP")).startswith("joint values [R, P]")
     assert how_to_write(P("angle", unit="rad")) == "an angle in radians, e.g. 1.107"
     assert kinds.title("axis_angle") == "axis and angle"
+
+
+# ---------------------------------------------------------------- regressions from grading realistic student answers
+
+_ROUNDED = {          # every number to 3 significant figures, as a student rounds
+    ("ex-2.2", "b"): ["[42.0, 33.7]", "[-42.0, 214]"],
+    ("example-2.16", "b"): ["[60.8, 63.4]", "[-60.8, 243]"],
+    ("example-2.19", "b"): ["[97.8, 20.7, 40.9]", "[-82.2, 159, -139]"],
+    ("example-2.26", "c"): ["[127, 5.00]"],
+    ("example-2.27", "a"): ["[30.0, 20.0, 50.0]", "[30.0, 62.4, -50.0]", "[-150, 160, -50.0]", "[-150, 118, 50.0]"],
+    ("example-2.28", "a"): ["[30.0, 60.0, 0.800, 40.0, 50.0, 20.0]", "[30.0, 60.0, 0.800, -140, -50.0, -160]",
+                            "[-118, -60.0, 0.800, 177, 40.8, 57.3]", "[-118, -60.0, 0.800, -3.19, -40.8, -123]"],
+    ("example-2.6", "a"): "[0.333, -0.667, -0.667], 73.7deg",
+}
+
+
+
+def test_answers_correctly_rounded_to_three_significant_figures_are_right(cli, tmp_path):
+    """213.69° written 214 (3 s.f.) is correctly rounded: in an angle triple compared through its
+    rotation, a joint tuple, an IK solution set; the axis-angle of example 2.6 to 3 s.f. too."""
+    answers: dict = {}
+    for (eid, pid), v in _ROUNDED.items():
+        answers.setdefault(eid, {})[pid] = v
+    _, parts = _check(cli, tmp_path, answers)
+    for k in _ROUNDED:
+        assert parts[k]["status"] == "correct", parts[k]
+
+
+
+def test_angles_rounded_too_coarsely_or_clearly_wrong_still_fail(cli, tmp_path):
+    # two significant figures are not enough; one degree off is wrong, however it is written
+    _, parts = _check(cli, tmp_path, {"example-2.15": {"b": "63"}, "example-2.16": {"b": ["[61, 63]", "[-61, 243]"]},
+                                      "example-2.26": {"c": ["[128, 5]"]}})
+    assert parts[("example-2.15", "b")]["status"] == "incorrect"
+    assert parts[("example-2.15", "b")]["code"] == "precision"
+    assert parts[("example-2.16", "b")]["status"] != "correct"
+    assert parts[("example-2.26", "c")]["status"] == "incorrect"
+    _, parts = _check(cli, tmp_path, {"example-2.15": {"b": "243"}})
+    assert parts[("example-2.15", "b")]["status"] == "incorrect"
+
+
+
+def test_rounding_allowance_is_per_angle_not_a_looser_rotation_tolerance(cli, tmp_path):
+    """Three integer angles may each be off by 0.5°, but one angle 1° off is wrong (a tolerance
+    on the rotation of the sum of the roundings accepted 216 for 215.0)."""
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35.0, 50.0, 0]", "[216, 130, 180]"]},
+                                      "2.5": {"b": ["[35.0, 50.0, 0]", "[215, -50.0, 181]"]}})
+    assert parts[("ex-2.4", "b")]["status"] == "partial"
+    assert parts[("ex-2.5", "b")]["status"] == "partial"
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35.0, 50.0, 0]", "[215, 130, 180]"]}})
+    assert parts[("ex-2.4", "b")]["status"] == "correct"
+
+
+
+def test_all_branches_in_one_string_are_read_as_a_solution_set(cli, tmp_path):
+    """b = "[35, 50, 0], [215, 130, 180]" (every branch in one string) was invalid ("expected a
+    vector, got a 2×3 matrix"); a single matrix answer is still one solution."""
+    _, parts = _check(cli, tmp_path, {
+        "ex-2.4": {"b": "[[35, 50, 0], [215, 130, 180]]"},
+        "ex-2.5": {"b": "[35, 50, 0], [215, -50, 180]"},
+        "example-2.17": {"b": "[30 45 60; 210 -45 240]"},
+        "example-2.16": {"b": "[60.8deg, 63.4deg], [-60.8, 243]"},
+        "example-2.3": {"a": "[0.866 0 0.5 7; 0.5 0 -0.866 4; 0 1 0 9; 0 0 0 1]"},
+        "example-2.27": {"a": "[30, 20, 50], [30, 62.4, -50"},
+    })
+    for k in [("ex-2.4", "b"), ("ex-2.5", "b"), ("example-2.17", "b"), ("example-2.16", "b")]:
+        assert parts[k]["status"] == "correct", parts[k]
+    assert parts[("example-2.3", "a")]["status"] == "partial"          # one of the two frames
+    assert parts[("example-2.27", "a")]["status"] == "invalid"
+    assert "solution 2" in parts[("example-2.27", "a")]["message"]
+
+
+
+def test_a_triple_given_twice_is_not_both_euler_or_rpy_branches(cli, tmp_path):
+    """Both RPY (or ZYZ) branches describe one rotation, and a triple is compared through its
+    rotation: [35, 50, 0] written twice (or as [35, 50, 360]) matched both branches and scored
+    full marks; one triple of the second branch was told the second branch was missing."""
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[35, 50, 0]", "[35, 50, 360]"]},
+                                      "2.5": {"b": ["[35, 50, 0]", "[35, 50, 0]"]},
+                                      "example-2.17": {"b": ["[210, -45, 240]"]}})
+    for k in [("ex-2.4", "b"), ("ex-2.5", "b")]:
+        assert parts[k]["status"] == "partial" and parts[k]["score"] == 0.5, parts[k]
+        assert "solution 2 repeats a branch already given" in parts[k]["hint"]
+    assert parts[("ex-2.4", "b")]["hint"].startswith("missing: |ϑ| > 90°")
+    assert parts[("example-2.17", "b")]["hint"] == "missing: θ ∈ (0°, 180°)"
+    _, parts = _check(cli, tmp_path, {"2.4": {"b": ["[215, 130, 180]"]},
+                                      "2.5": {"b": ["[215, -50, 180]", "[35, 50, 0]"]}})
+    assert parts[("ex-2.4", "b")]["hint"] == "missing: ϑ ∈ (−90°, 90°)"
+    assert parts[("ex-2.5", "b")]["status"] == "correct"
+
+
+
+def test_verified_ik_solutions_do_not_count_a_listed_branch_again():
+    """With verify = "fk", a tuple that repeats a listed branch with θ + 360° reaches the target
+    too, and was counted as a further, unlisted solution (full marks with one branch)."""
+    import math
+
+    import numpy as np
+
+    from robocalc.checker import kinds
+    from robocalc.checker.compare import compare
+    from robocalc.checker.bank import Part
+
+    part = Part(id="a", kind="solution_set", prompt={}, key_spec={"value": 0}, labels=["up", "down"],
+                options={"element": "angles"})
+    key = [np.radians([30.0, 20.0]), np.radians([30.0, -20.0])]
+    reach = lambda q: any(np.allclose(np.cos(q - k), 1) for k in key)      # "FK reaches the target"
+    raw = ["[30, 20]", "[390, 20]"]
+    ctx = kinds.Ctx(part, raw, verify=reach)
+    v = compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
+    assert v.status == "partial" and v.details["matched"] == 1 and "repeats" in v.hint
+    assert math.isclose(v.score, 0.5)
+
+
+
+def test_two_slightly_different_copies_of_one_triple_are_still_one_branch():
+    """Near θ = 0 a ZYZ triple may trade φ for ψ and stay within the rotation tolerance while
+    each angle moves more than the angle tolerance: two such copies are one branch, not both."""
+    import numpy as np
+
+    from robocalc.checker import kinds
+    from robocalc.checker.compare import compare
+    from robocalc.checker.bank import Part
+
+    part = Part(id="b", kind="solution_set", prompt={}, key_spec={"value": 0}, labels=["θ > 0", "θ < 0"],
+                tolerance={"rot": 0.25, "deg": 0.1}, options={"element": "angles", "convention": "zyz"})
+    key = [np.radians([30.0, 10.0, 60.0]), np.radians([210.0, -10.0, 240.0])]
+    raw = ["[30.5, 10, 59.5]", "[29.5, 10, 60.5]"]
+    ctx = kinds.Ctx(part, raw)
+    v = compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx)
+    assert v.status == "partial" and v.details["matched"] == 1 and "repeats" in v.hint
+    raw = ["[30.5, 10, 59.5]", "[209.5, -10, 240.5]"]
+    ctx = kinds.Ctx(part, raw)
+    assert compare("solution_set", kinds.parse("solution_set", raw, ctx), key, ctx).ok
+
+
+
+def test_yes_no_in_latin_transliteration(cli, tmp_path):
+    """Macedonian students type да / не in Latin letters too ("Ne" was invalid)."""
+    _, parts = _check(cli, tmp_path, {"ex-1.9": {"a": "Ne"}, "ex-1.2": {"a": "da", "b": "ne."}})
+    assert all(p["status"] == "correct" for p in parts.values() if p["status"] != "missing")
+    assert parts[("ex-1.9", "a")]["status"] == "correct"
+
+
+
+def test_axis_angle_forms_and_the_format_message(cli, tmp_path):
+    """The format message showed doubled braces ("{{ axis = ... }}"); k/θ names and a pair
+    [axis, angle] are read too."""
+    _, parts = _check(cli, tmp_path, {"example-2.6": {"a": {"x": "1"}}})
+    msg = parts[("example-2.6", "a")]["message"]
+    assert parts[("example-2.6", "a")]["status"] == "invalid" and "{ axis" in msg and "{{" not in msg
+    for a in (["[1/3, -2/3, -2/3]", "73.74"], {"k": "[1/3, -2/3, -2/3]", "theta": "73.74"},
+              {"l": [0.333, -0.667, -0.667], "angle": 73.7}):
+        _, parts = _check(cli, tmp_path, {"example-2.6": {"a": a}})
+        assert parts[("example-2.6", "a")]["status"] == "correct", (a, parts)
+    _, parts = _check(cli, tmp_path, {"example-2.6": {"a": {"k": "[1/3, -2/3, -2/3]", "theta": "1.287"}}})
+    assert parts[("example-2.6", "a")]["code"] == "unit.radians"
+
+
+
+def test_greek_letters_name_the_variables_spelled_out(cli, tmp_path):
+    """Example 2.18's variables are phi, theta, psi: cos(φ)·cos(ψ) − … was invalid ("'φ' is not a
+    variable of this exercise") although θ1 is read as theta1."""
+    a = [["cos(φ)*cos(ψ) - sin(φ)*sin(ψ)*cos(θ)", "-cos(φ)*sin(ψ) - sin(φ)*cos(ψ)*cos(θ)", "sin(φ)*sin(θ)"],
+         ["sin(φ)*cos(ψ) + cos(φ)*sin(ψ)*cos(θ)", "-sin(φ)*sin(ψ) + cos(φ)*cos(ψ)*cos(θ)", "-cos(φ)*sin(θ)"],
+         ["sin(ψ)*sin(θ)", "cos(ψ)*sin(θ)", "cos(θ)"]]
+    _, parts = _check(cli, tmp_path, {"example-2.18": {"a": a}})
+    assert parts[("example-2.18", "a")]["status"] == "correct", parts[("example-2.18", "a")]
+

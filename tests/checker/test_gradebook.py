@@ -199,3 +199,52 @@ def test_default_assignment_is_what_the_batch_answered(cli, tmp_path):
     assert header.split(",")[4:-4] == ["ex-2.4.a", "ex-2.4.b", "example-2.17.a", "example-2.17.b"]
     r = cli(f"grade answers/samples/01-all-right.toml --out {out} --exercises all --jobs 1")
     assert r.code == 1 and "ex-2.7.b" in out.read_text(encoding="utf-8").splitlines()[0]
+
+
+# ---------------------------------------------------------------- regressions from grading instructor batches
+
+def _write(d, name, text):
+    (d / name).parent.mkdir(parents=True, exist_ok=True)
+    (d / name).write_text(text, encoding="utf-8")
+
+
+
+def test_grade_reports_never_overwrite_each_other(cli, tmp_path):
+    """s00-2.toml, s00.toml and sub/s00.toml: the second s00 report was named s00-2.md, the name
+    of s00-2.toml's report, so one student's feedback was lost."""
+    d = tmp_path / "subs"
+    for name, sid in [("s00-2.toml", "a"), ("s00.toml", "b"), ("sub/s00.toml", "c"), ("S00.json", "d")]:
+        ans = '{"student": {"id": "%s"}, "answers": {"ex-2.4": {"a": "[4, 6, 9]"}}}' % sid
+        _write(d, name, ans if name.endswith(".json") else dump_answer_file(
+            {"ex-2.4": {"a": "[4, 6, 9]"}}, {"id": sid}))
+    rep = tmp_path / "rep"
+    r = cli(f"grade {d} --out {tmp_path / 'g.csv'} --reports {rep} --jobs 1")
+    assert r.code == 1
+    reports = sorted(p.name for p in rep.iterdir())
+    assert len(reports) == 4 and len({n.lower() for n in reports}) == 4
+    ids = sorted(p.read_text(encoding="utf-8").splitlines()[0].split(": ")[1] for p in rep.iterdir())
+    assert ids == ["a", "b", "c", "d"]
+
+
+
+def test_gradebook_csv_cells_cannot_be_spreadsheet_formulas(cli, tmp_path):
+    d = tmp_path / "subs"
+    _write(d, "evil.toml", dump_answer_file({"ex-2.4": {"a": "[4, 6, 9]"}},
+                                            {"id": '=HYPERLINK("http://x")', "name": "+cmd|' /C calc'!A0"}))
+    r = cli(f"grade {d} --jobs 1")
+    assert r.code == 1
+    row = r.out.splitlines()[1]
+    assert row.startswith("\"'=HYPERLINK(") and ",'+cmd|" in row
+
+
+
+def test_an_output_that_cannot_be_written_is_exit_2_not_an_internal_error(cli, tmp_path):
+    f = tmp_path / "a.toml"
+    f.write_text('[answers."2.4"]\na = "[4, 6, 9]"\n', encoding="utf-8")
+    (tmp_path / "dir").mkdir()
+    for line in (f"grade {f} --out {tmp_path / 'dir'}", f"grade {f} --out {tmp_path / 'g.csv'} --reports {f}",
+                 f"key --out {tmp_path / 'dir'}"):
+        r = cli(line)
+        assert r.code == 2 and "cannot write" in r.err and "internal error" not in r.err, (line, r.err)
+    assert not [p for p in tmp_path.rglob(".*.tmp")]
+

@@ -74,3 +74,42 @@ def test_batch_goes_on_after_hostile_and_corrupt_files(cli, tmp_path):
     assert all(by_file[f"good{i}.toml"] == "correct" for i in range(3))
     assert by_file["corrupt.toml"] == "invalid"
     assert not MARKER.exists()
+
+
+# ---------------------------------------------------------------- one unusable value, control characters
+
+def test_one_unusable_value_makes_its_part_invalid_not_the_whole_file(cli, tmp_path):
+    """A TOML date or a JSON NaN in one answer made the whole submission invalid (score 0 for
+    every answer the student got right); now only that part is invalid, with the reason."""
+    f = tmp_path / "dates.toml"
+    f.write_text('[answers."ex-2.4"]\na = 1979-05-27\nb = ["[35, 50, 0]", "[215, 130, 180]"]\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    parts = {p["part"]: p for p in r.json["value"]}
+    assert r.code == 1 and parts["a"]["status"] == "invalid" and "date" in parts["a"]["message"]
+    assert parts["b"]["status"] == "correct"
+    g = tmp_path / "nan.json"
+    g.write_text('{"answers": {"ex-2.4": {"a": [NaN, 6, 9], "b": ["[35, 50, 0]", "[215, 130, 180]"]}}}')
+    r = cli(f"grade {g} --jobs 1")
+    row = list(csv_rows(r.out))[0]
+    assert row["status"] == "partial" and row["ex-2.4.a"] == "0" and row["ex-2.4.b"] == "1"
+    r = cli(f"check {g}")
+    assert r.code == 1 and "NaN" in r.out
+
+
+
+def csv_rows(text):
+    import csv
+    import io
+    return csv.DictReader(io.StringIO(text))
+
+
+
+def test_control_characters_in_the_student_table_never_reach_the_terminal(cli, tmp_path):
+    f = tmp_path / "esc.toml"
+    f.write_text('[student]\nid = "\\u001b[2J\\u001b[31mRED"\nname = "A\\u0007na"\n[answers."2.4"]\na = "[4, 6, 9]"\n',
+                 encoding="utf-8")
+    r = cli(f"check {f}")
+    assert r.code == 1 and "\x1b" not in r.out and "[31mRED" in r.out
+    r = cli(f"grade {f} --jobs 1")
+    assert "\x1b" not in r.out and "\x07" not in r.out and "Ana" in r.out
+

@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+import reference as ref
 
 from robocalc.core.euler import AXES, SEQUENCES
 
@@ -353,3 +354,91 @@ def test_exact_angles_agree_with_numbers(cli, seq):
     first = res.json["value"][0]
     assert "exact" in first
     np.testing.assert_allclose(first["value"], [30, 45, 60], atol=1e-9)
+
+
+# ---------------------------------------------------------------- regressions: orientation commands as a student or a script types them
+
+# the 3×3 rotations of these take radians: tests/reference.py's, not this file's (degrees)
+D = math.pi / 180
+
+
+def ok(r):
+    assert r.code == 0, r.err
+    return r.json
+
+
+
+def test_macedonian_identity_note_and_step_table_headers(cli):
+    out = cli("quat to-axis-angle 1,0,0,0 --lang mk").out
+    assert "every axis" not in out and "секоја оска" in out
+    out = cli("convert quat axis-angle 1,0,0,0 --lang mk").out
+    assert "every axis" not in out and "секоја оска" in out
+    out = cli("rpy '[0 -1 0; 1 0 0; 0 0 1]' --steps --lang mk").out
+    assert "агол" in out and "формула" in out and "вредност" in out and "formula" not in out
+    r = ok(cli("rpy '[0 -1 0; 1 0 0; 0 0 1]' --steps --lang mk --json"))
+    assert r["steps"][0]["meta"]["columns"] == ["angle", "formula", "y", "x", "value"]   # JSON keys stay
+
+
+
+def test_a_single_solution_pipes_into_the_next_command(cli):
+    # gimbal lock: one ZYZ answer, (0, 0, 90°) for R(z,90°)
+    js = cli("euler '[0 -1 0; 1 0 0; 0 0 1]' --json").out
+    assert np.allclose(ok(cli("convert euler matrix - --json", stdin=js))["value"], ref.Rz(math.pi / 2))
+    js = cli("coords cylindrical --inverse 4,8,5 --json").out   # a record: still not one value
+    assert cli("coords cylindrical -", stdin=js).code == 2
+    js = cli("euler '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]' --json").out
+    r = cli("convert euler matrix -", stdin=js)
+    assert r.code == 2 and "2 solutions" in r.err
+
+
+
+def test_orientation_commands_take_motion_steps_like_every_transform_argument(cli):
+    # 'rot(z,30) rot(y,45)' in time order about fixed axes is Ry(45°)·Rz(30°): ZYZ (0, 45°, 30°)
+    R = ref.Ry(45 * D) @ ref.Rz(30 * D)
+    sols = ok(cli("euler 'rot(z,30) rot(y,45)' --json"))
+    assert not sols["notes"]                                   # no "p = [0, 0, 0]" note for steps
+    for s in sols["value"]:
+        f, t, p = np.radians(s["value"])
+        assert np.allclose(ref.Rz(f) @ ref.Ry(t) @ ref.Rz(p), R)
+    sols = ok(cli("euler 'rot(z,30)·rot(y,45)·rot(z,60)' --json"))["value"]
+    assert np.allclose(sols[0]["value"], [30, 45, 60])
+    q = ok(cli("quat from-matrix 'rot(z,90)' --json"))["value"]
+    assert np.allclose(q, [2 ** -0.5, 0, 0, 2 ** -0.5])
+    assert "p = [1, 2, 3]" in " ".join(ok(cli("rpy 'trans(1,2,3)' --json"))["notes"])
+
+
+
+def test_pose_decompose_steps_show_the_position_then_the_angles(cli):
+    # Ex. 2.20: α = atan2(2.65, 4.24), then θ1, θ2, θ3 of R_orient = Rz(α)ᵀ·R
+    T = "[0.233 0.255 0.939 4.24; 0.113 0.951 -0.287 2.65; -0.966 0.173 0.192 6; 0 0 0 1]"
+    r = ok(cli(f"pose cylindrical --decompose '{T}' --seq zxy --steps --json"))
+    steps = r["steps"]
+    assert math.isclose(steps[0]["value"], math.degrees(math.atan2(2.65, 4.24)))
+    tables = [s for s in steps if s["kind"] == "table"]
+    assert len(tables) == 2
+    R = np.array([[0.233, 0.255, 0.939], [0.113, 0.951, -0.287], [-0.966, 0.173, 0.192]])
+    Ro = ref.Rz(math.atan2(2.65, 4.24)).T @ R
+    th2 = math.degrees(math.atan2(Ro[2, 1], math.hypot(Ro[2, 0], Ro[2, 2])))
+    assert math.isclose(tables[0]["value"][1]["value"], th2, abs_tol=1e-9)          # 9.96°, not 10°
+    assert "формула" in cli(f"pose cylindrical --decompose '{T}' --seq zxy --steps --lang mk").out
+
+
+
+def test_pose_decompose_gimbal_note_in_macedonian(cli):
+    T = "[1 0 0 0; 0 1 0 0; 0 0 1 5; 0 0 0 1]"
+    out = cli(f"pose spherical --decompose '{T}' --seq zyz --lang mk").out
+    assert "only the" not in out and "сингуларитет на координатите" in out and "подвижни оски" in out
+    r = ok(cli(f"pose spherical --decompose '{T}' --seq zyz --json"))
+    assert "only the sum" in r["value"][0]["value"]["angles"]["notes"][0]
+
+
+
+def test_convert_takes_angles_written_apart_like_trans(cli):
+    R = ref.Rz(-30 * D) @ ref.Ry(45 * D) @ ref.Rz(-60 * D)
+    assert np.allclose(ok(cli("convert euler matrix -30 45 -60 --json"))["value"], R)
+    assert np.allclose(ok(cli("convert euler matrix −30 45 −60 --json"))["value"], R)
+    assert np.allclose(ok(cli("convert quat matrix 0 0 0 1 --json"))["value"], ref.Rz(math.pi))
+    assert np.allclose(ok(cli("convert axis-angle matrix z 90 --json"))["value"], ref.Rz(math.pi / 2))
+    assert cli("convert euler matrix 30 45").code == 2
+    assert cli("convert euler matrix 30,45,60 90").code == 2
+

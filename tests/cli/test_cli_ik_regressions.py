@@ -1,7 +1,8 @@
-"""QA of robots / dh / fk / ik as a student and a script author use them (§2.8–2.9).
+"""IK through the command line: regressions found by using `robocalc ik` as a student and a script
+author do (§2.8–2.9; folded in from the QA round of robots / dh / fk / ik).
 
-Every expected value is computed here from the book's formulas (own D-H product, law of
-cosines), never copied from robocalc's output.
+Every expected value is computed here from the book's formulas (the D-H product of tests/reference.py,
+the law of cosines), never copied from robocalc's output.
 """
 
 from __future__ import annotations
@@ -11,26 +12,14 @@ import math
 
 import numpy as np
 import pytest
+from reference import dh_fk as _fk
 
 D = math.radians
 
 
-def _A(th, d, a, al):
-    """(2.189), written out independently of robocalc.core.dh."""
-    ct, st, ca, sa = math.cos(th), math.sin(th), math.cos(al), math.sin(al)
-    return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
-                     [0, sa, ca, d], [0, 0, 0, 1.0]])
-
-
-def _fk(rows):
-    T = np.eye(4)
-    for r in rows:
-        T = T @ _A(*r)
-    return T
-
-
 def spatial3r(q, l1=1.0, l2=0.8, l3=0.6):
     return _fk([(q[0], l1, 0, D(90)), (q[1], 0, l2, 0), (q[2], 0, l3, 0)])
+
 
 
 def simple6r(q, a2=1.0, a3=0.8, a4=0.3):
@@ -39,8 +28,10 @@ def simple6r(q, a2=1.0, a3=0.8, a4=0.3):
     return _fk([(q[i], 0, a[i], D(al[i])) for i in range(6)])
 
 
+
 def rrr(q, L2=1.0):
     return _fk([(q[0], 0, 0, D(-90)), (q[1], 0, L2, D(-90)), (q[2], 0, 0, 0)])
+
 
 
 def rows(out):
@@ -54,17 +45,21 @@ def rows(out):
     return res
 
 
+
 def same_angles(a, b, tol=1e-6):
     return all(abs(math.remainder(x - y, 360.0)) <= tol for x, y in zip(a, b))
+
 
 
 def mat(T):
     return json.dumps(np.asarray(T).tolist())
 
 
+
 def printed(T, decimals=4):
     """A matrix as the book (and `robocalc fk`) prints it: rounded entries."""
     return "[" + "; ".join(" ".join(f"{v:.{decimals}f}" for v in r) for r in np.asarray(T)) + "]"
+
 
 
 # ---------------------------------------------------------------- workspace boundary
@@ -79,6 +74,7 @@ def test_stretched_spatial_3r_is_one_branch_per_side_not_two_elbows(cli):
     assert all("stretched" in e["title"] for e in r.json["value"])
 
 
+
 def test_stretched_6r_of_example_2_29_has_no_twin_elbows(cli):
     q = [D(30), D(40), 0.0, D(20), D(60), D(10)]
     r = cli(f"ik simple-6r '{mat(simple6r(q))}' --json")
@@ -90,12 +86,14 @@ def test_stretched_6r_of_example_2_29_has_no_twin_elbows(cli):
     assert any(same_angles(v, [30, 40, 0, 20, 60, 10]) for v in got)
 
 
+
 def test_folded_planar_2r_is_labelled_folded(cli):
     r = cli("ik planar-2r --xy 0.1,0 --param l1=1,l2=0.9 --json")
     assert r.code == 0, r.err
     got = rows(r.json)
     assert len(got) == 1 and same_angles(got[0], [0, 180], 1e-9)
     assert "folded" in r.json["value"][0]["title"]
+
 
 
 # ---------------------------------------------------------------- target on the base axis
@@ -114,6 +112,7 @@ def test_spatial_3r_on_the_axis_has_two_families_not_four(cli):
         assert "θ1 = 0" in e["meta"]["family"]
 
 
+
 def test_spherical_arm_on_the_axis_and_at_the_shoulder(cli):
     r = cli("ik spherical --xyz 0,0,0.5 --json")
     assert r.code == 0, r.err
@@ -124,11 +123,13 @@ def test_spherical_arm_on_the_axis_and_at_the_shoulder(cli):
     assert r.json["value"][0]["meta"]["free"] == ["θ1", "θ2"]
 
 
+
 def test_family_on_the_axis_shows_the_joint_value_it_names(cli):
     # planar-rp has θ offset 90°: "shown with θ = 0" must show θ1 = 0, not −90°
     r = cli("ik planar-rp --xy 0,0 --json")
     assert r.code == 0, r.err
     assert rows(r.json) == [[0.0, 0.0]]
+
 
 
 def test_stanford_with_d2_0_wrist_centre_on_the_axis(cli):
@@ -148,6 +149,7 @@ def test_stanford_with_d2_0_wrist_centre_on_the_axis(cli):
         assert np.allclose(rb.fk(qv), rb.fk(q), atol=1e-9)
 
 
+
 # ---------------------------------------------------------------- numeric IK
 
 def test_numeric_rrr_point_target_free_joint_not_sixteen_solutions(cli):
@@ -164,9 +166,11 @@ def test_numeric_rrr_point_target_free_joint_not_sixteen_solutions(cli):
         assert np.allclose(rrr(q)[:3, 3], [0.5, 0.5, -math.sqrt(2) / 2], atol=1e-9)
 
 
+
 # ---------------------------------------------------------------- rounded (printed) targets
 
 EX_2_6 = "[-0.2924 -0.9563 0 0.6978; 0.9563 -0.2924 0 0.8172; 0 0 1 0; 0 0 0 1]"
+
 
 
 def test_exercise_2_6_the_books_matrix_as_printed(cli):
@@ -180,9 +184,11 @@ def test_exercise_2_6_the_books_matrix_as_printed(cli):
     assert any("rounded" in n for n in r.json["notes"])
 
 
+
 def test_exercise_2_6_with_the_stated_30_cm_is_still_no_solution(cli):
     r = cli(f"ik planar-2r '{EX_2_6}' --param l1=30,l2=30")
     assert r.code == 4
+
 
 
 @pytest.mark.parametrize("name,fk,q", [
@@ -198,11 +204,13 @@ def test_printed_pose_of_an_arm_with_few_joints(cli, name, fk, q):
     assert all(e["meta"]["residual"] < 1e-3 for e in r.json["value"])
 
 
+
 def test_rounded_target_does_not_rescue_a_wrong_pose(cli):
     # the printed 2.6 point with heading 90° (not 107°), rounded: reachable point, impossible pose
     bad = "[0.0001 -1.0 0 0.6978; 1.0 0.0 0 0.8172; 0 0 1 0; 0 0 0 1]"
     r = cli(f"ik planar-2r '{bad}'")
     assert r.code == 4
+
 
 
 # ---------------------------------------------------------------- fk and ik take the same options
@@ -212,6 +220,7 @@ def test_ik_param_takes_the_comma_form_like_fk(cli):
     b = cli("ik planar-2r --xy 1.2,0.5 --param l1=1 --param l2=0.9 --json")
     assert a.code == 0 and b.code == 0, a.err + b.err
     assert rows(a.json) == rows(b.json) and len(rows(a.json)) == 2
+
 
 
 def test_ik_inline_dh_table_like_fk(cli):
@@ -224,6 +233,7 @@ def test_ik_inline_dh_table_like_fk(cli):
     assert r.code == 2 and "l1" in r.err
 
 
+
 def test_ik_reads_a_line_of_fk_batch_jsonl(cli):
     line = cli("fk stanford --batch - --format jsonl", stdin="30,60,0.8,40,50,20\n").out
     r = cli("ik stanford - --json", stdin=line)
@@ -232,24 +242,13 @@ def test_ik_reads_a_line_of_fk_batch_jsonl(cli):
                for g in rows(r.json))
 
 
-# ---------------------------------------------------------------- symbolic A_i in the book's notation
 
-def test_dh_in_general_symbols_is_2_189_as_printed(cli):
-    # (2.189): [[Cθ, −SθCα, SθSα, aCθ], [Sθ, CθCα, −CθSα, aSθ], [0, Sα, Cα, d]]; never "acos(θ)"
-    r = cli("dh θ d a α --json")
-    assert r.code == 0, r.err
-    assert r.json["value"][:3] == [["Cθ", "-SθCα", "SθSα", "aCθ"], ["Sθ", "CθCα", "-CθSα", "aSθ"],
-                                   ["0", "Sα", "Cα", "d"]]
-    r = cli("dh θ2 0 a2 alpha --json")
-    assert r.code == 0, r.err
-    row = r.json["value"][0]
-    assert row[1] == "-S2·cos(alpha)" and row[3] == "a2C2"
-    assert not any("acos" in e or "asin" in e for rw in r.json["value"] for e in rw)
-
+# ---------------------------------------------------------------- numeric options and every branch
 
 def test_ik_seed_must_be_a_valid_seed(cli):
     r = cli("ik rrr '[0.5 -0.866 0 0.6; 0.866 0.5 0 0.8; 0 0 1 0; 0 0 0 1]' --seed -5")
     assert r.code == 2 and "--seed" in r.err
+
 
 
 def test_numeric_finds_every_branch_of_a_6r_pose_by_default(cli):
@@ -264,6 +263,7 @@ def test_numeric_finds_every_branch_of_a_6r_pose_by_default(cli):
         assert np.allclose(simple6r(np.radians(v)), T, atol=1e-9)
         assert any(same_angles(v, w, 1e-5) for w in rows(num))
     assert len(num["value"]) == 8
+
 
 
 # ---------------------------------------------------------------- --lang mk
@@ -287,6 +287,7 @@ def test_ik_notes_families_and_errors_in_macedonian(cli):
     assert "надвор од дофатот" in r.err and "beyond the reach" not in r.err
 
 
+
 def test_redundant_arm_shows_a_few_points_of_its_continuum(cli):
     r = cli("ik --dh 'q 0 1 0; q 0 1 0; q 0 1 0' --xy 1.5,0.5 --json")
     assert r.code == 0, r.err
@@ -296,6 +297,7 @@ def test_redundant_arm_shows_a_few_points_of_its_continuum(cli):
         T = _fk([(D(a), 0, 1, 0) for a in v])
         assert np.allclose(T[:2, 3], [1.5, 0.5], atol=1e-9)
     assert any("continuum" in n for n in r.json["notes"])
+
 
 
 def test_exercise_2_6_as_point_and_heading(cli):
@@ -309,40 +311,8 @@ def test_exercise_2_6_as_point_and_heading(cli):
     assert r.code == 4 and "heading" in r.err
 
 
-# ---------------------------------------------------------------- fk --exact
 
-@pytest.mark.parametrize("qtext", ["0.5rad,45,60", "'180^0,45°,pi/3'", "30deg,0.25*pi,60"])
-def test_fk_exact_reads_each_joint_value_with_its_unit(cli, qtext):
-    import sympy
-
-    r = cli(f"fk rrr {qtext} --exact --json")
-    assert r.code == 0, r.err
-    num = np.array(r.json["value"])
-    ex = np.array([[float(sympy.sympify(e.replace("√", "sqrt"))) for e in row] for row in r.json["exact"]])
-    assert np.allclose(ex, num, atol=1e-12), (ex, num)
-
-
-def test_dh_name_with_sign_or_offset(cli):
-    # Rot(z, θ1 + 90°)·Rot(x, 90°): cos(θ1 + 90°) = −S1, sin(θ1 + 90°) = C1
-    r = cli("dh 'θ1+90' 0 0 90 --json")
-    assert r.code == 0, r.err
-    assert r.json["value"][:3] == [["-S1", "0", "C1", "0"], ["C1", "0", "S1", "0"], ["0", "1", "0", "0"]]
-    r = cli("dh θ2 -d4 a2 0 --json")
-    assert r.code == 0, r.err
-    assert r.json["value"][2][3] == "-d4"
-    assert cli("dh 'θ1+x' 0 0 0").code == 2
-
-
-def test_symbolic_fk_says_it_includes_the_tool(cli, tmp_path):
-    f = tmp_path / "arm.toml"
-    f.write_text('name = "arm"\ntool = [["roty", 90]]\njoints = [{ type = "R", d = 0, a = "l1", alpha = 0 }]\n',
-                 encoding="utf-8")
-    r = cli(f"fk {f} --symbolic --json")
-    assert r.code == 0, r.err
-    assert any("tool" in n for n in r.json["notes"])
-    # A1·Rot(y,90°): its first column is Rot(z,θ1)·(0, 0, −1) = (0, 0, −1)
-    assert [row[0] for row in r.json["value"]["0T1"]["value"][:3]] == ["0", "0", "-1"]
-
+# ---------------------------------------------------------------- --steps
 
 def test_example_2_29_steps_show_every_formula_of_pauls_method(cli):
     q = np.radians([30, 40, -50, 20, 60, 10])
@@ -353,6 +323,7 @@ def test_example_2_29_steps_show_every_formula_of_pauls_method(cli):
         assert eq in titles
     th5 = [s for s in r.json["steps"] if "(2.233)" in s["title"]][0]
     assert abs(th5["value"][0] - 60.0) < 1e-9     # front, θ234 of (2.230): the original θ5
+
 
 
 # ---------------------------------------------------------------- ik --batch
@@ -373,6 +344,7 @@ def test_fk_batch_pipes_into_ik_batch(cli):
             assert any(same_angles(q[:2] + q[3:], c[:2] + c[3:]) and abs(q[2] - c[2]) < 1e-9 for q in qs)
 
 
+
 def test_ik_batch_reports_an_unreachable_pose_and_exits_4(cli):
     good = np.eye(4)
     good[:3, 3] = [0.5, 0.4, 0.3]      # r = 0.64 > d2 = 0.2
@@ -386,11 +358,13 @@ def test_ik_batch_reports_an_unreachable_pose_and_exits_4(cli):
     assert cli("ik stanford '[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]' --batch -", stdin="").code == 2
 
 
+
 def test_ik_batch_exit_code_is_that_of_the_first_failing_pose(cli):
     not_rigid = np.diag([2.0, 1, 1, 1])
     r = cli("ik stanford --batch -", stdin=json.dumps([not_rigid.tolist()]))
     assert r.code == 3
     assert json.loads(r.out)["code"] == 3
+
 
 
 def test_scara_elbows_are_left_and_right_seen_from_above(cli):
@@ -402,29 +376,8 @@ def test_scara_elbows_are_left_and_right_seen_from_above(cli):
         assert ("elbow right" in e["title"]) == (th2 > 0) and ("elbow left" in e["title"]) == (th2 < 0)
 
 
-# ---------------------------------------------------------------- a named twist angle
 
-@pytest.mark.parametrize("value", ["90", "pi/2", "90deg"])
-def test_named_alpha_takes_degrees_like_every_angle_of_a_table(cli, value):
-    # α = 90° was used as 90 rad (cos 90 = −0.448)
-    want = _fk([(0.0, 0, 1, D(90)), (0.0, 0, 1, 0)])
-    r = cli(f"fk --dh 'q 0 1 al; q 0 1 0' 0,0 --param 'al={value}' --json")
-    assert r.code == 0, r.err
-    assert np.allclose(r.json["value"], want, atol=1e-12)
-
-
-def test_named_alpha_in_a_robot_file_numeric_and_symbolic(cli, tmp_path):
-    f = tmp_path / "arm.toml"
-    f.write_text('name = "arm"\njoints = [{ type = "R", d = 0, a = 1, alpha = "al" }, '
-                 '{ type = "R", d = 0, a = 1, alpha = 0 }]\n[params]\nal = 90\n', encoding="utf-8")
-    r = cli(f"fk {f} 30,40 --json")
-    assert r.code == 0, r.err
-    assert np.allclose(r.json["value"], _fk([(D(30), 0, 1, D(90)), (D(40), 0, 1, 0)]), atol=1e-12)
-    r = cli(f"fk {f} --symbolic --param al=90 --json")
-    assert r.code == 0, r.err
-    # Rot(x, 90°) in A1: its third row is (0, 1, 0, 0)
-    assert r.json["value"]["A1"]["value"][2] == ["0", "1", "0", "0"]
-
+# ---------------------------------------------------------------- robot files; printed poses at the workspace's edges
 
 def test_misspelt_ik_solver_in_a_robot_file_is_said(cli, tmp_path):
     f = tmp_path / "arm.toml"
@@ -434,6 +387,7 @@ def test_misspelt_ik_solver_in_a_robot_file_is_said(cli, tmp_path):
     assert r.code == 0, r.err
     assert r.json["meta"]["method"] == "numeric"
     assert any("planar_2rr" in n and "does not exist" in n for n in r.json["notes"])
+
 
 
 @pytest.mark.parametrize("name,fk,q", [
@@ -446,6 +400,7 @@ def test_printed_pose_at_the_edge_of_the_workspace(cli, name, fk, q):
     assert any(same_angles(g, q, 0.01) for g in rows(r.json)), rows(r.json)
 
 
+
 def test_printed_stretched_2r_pose_just_outside_the_reach_is_its_closest_fit(cli):
     T = _fk([(D(30), 0, 1, 0), (0.0, 0, 1, 0)])          # 0.866·2 = 1.7321 → |p| = 2.00004 > 2
     r = cli(f"ik planar-2r '{printed(T)}' --json")
@@ -455,6 +410,7 @@ def test_printed_stretched_2r_pose_just_outside_the_reach_is_its_closest_fit(cli
     # really out of reach stays out of reach, with the closed form's reason
     r = cli("ik planar-2r '[1 0 0 2.5; 0 0.9999 0 0; 0 0 1 0; 0 0 0 1]'")
     assert r.code == 4 and "beyond the reach 2" in r.err
+
 
 
 def test_printed_pose_next_to_the_6r_wrist_singularity_is_not_64_solutions(cli):
