@@ -1,12 +1,19 @@
-"""Every `robocalc ...` command shown in the README and the docs runs as written."""
+"""Every `robocalc ...` command shown in the README and the docs runs as written, and each README
+example gives the right value (checked here independently of the recorded snapshot)."""
 
 from __future__ import annotations
 
+import csv
+import json
+import math
 import re
 import shlex
+import tomllib
 from pathlib import Path
 
+import numpy as np
 import pytest
+from reference import Rx, Ry, Rz, key_differences, robot_rows, rotx, rotz, trans
 
 ROOT = Path(__file__).resolve().parents[2]
 DOCS = ["README.md", "docs/errata.md", *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "docs/commands").glob("*.md"))]
@@ -81,3 +88,399 @@ def test_readme_lists_every_command():
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     missing = [c for c in COMMAND_INDEX if f"`{c}" not in text]
     assert not missing, missing
+
+
+# ---------------------------------------------------------------- one value of each README example
+#
+# test_docs_snapshot.py compares every example's whole output with a recording; the checks below
+# are independent of it: each tests one value of a README example against a computation of its
+# own (tests/reference.py, numpy) or a fact stated in the document, numbers with a tolerance.
+
+D = math.radians
+ROBOTS = ROOT / "robocalc" / "data" / "robots"
+SAMPLES = ROOT / "answers" / "samples"
+
+
+def _with_json(line: str) -> str:
+    """The example with --json on its last stage (commands that only write files keep theirs)."""
+    *head, last = line.split(" | ")
+    if "--json" not in last and " --out " not in last:
+        last += " --json"
+    return " | ".join([*head, last])
+
+
+def _parsed(text: str):
+    """One JSON document, JSON lines, or the text itself."""
+    try:
+        return json.loads(text)
+    except ValueError:
+        try:
+            return [json.loads(x) for x in text.splitlines() if x.strip()]
+        except ValueError:
+            return text
+
+
+def _fk(robot: str, q) -> np.ndarray:
+    """0T_n of a shipped robot straight from its TOML file (2.189); q in degrees / lengths."""
+    T = np.eye(4)
+    for (kind, th, d, a, al), qi in zip(robot_rows(ROBOTS / f"{robot}.toml"), q):
+        th, d = (th + D(qi), d) if kind == "R" else (th, d + qi)
+        T = T @ rotz(th) @ trans(0, 0, d) @ trans(a, 0, 0) @ rotx(al)
+    return T
+
+
+def _dh(rows, q) -> np.ndarray:
+    """0T_n of revolute rows (d, a, α°) with joint angles q in degrees (2.189)."""
+    T = np.eye(4)
+    for (d, a, al), qi in zip(rows, q):
+        T = T @ rotz(D(qi)) @ trans(0, 0, d) @ trans(a, 0, 0) @ rotx(D(al))
+    return T
+
+
+def _close(a, b, tol=1e-9) -> bool:
+    return np.allclose(np.asarray(a, dtype=float), np.asarray(b, dtype=float), atol=tol, rtol=0)
+
+
+def _same_angles(a, b, tol=1e-6) -> bool:
+    return all(abs(math.remainder(x - y, 360.0)) <= tol for x, y in zip(a, b))
+
+
+def _joints(solution) -> list[float]:
+    """Joint values of one `ik --json` branch (angles, or a record of angles and lengths)."""
+    v = solution["value"]
+    return [float(x) for x in v] if isinstance(v, list) else [float(x["value"]) for x in v.values()]
+
+
+def _matrix(text: str) -> np.ndarray:
+    """A matrix as the README prints it: '[a b c; d e f; ...]' of plain numbers."""
+    return np.array([[float(x) for x in row.split()] for row in text.strip("[]").split(";")])
+
+
+def _h(R) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = R
+    return T
+
+
+def _quat_of_rz(deg) -> list[float]:
+    return [math.cos(D(deg) / 2), 0.0, 0.0, math.sin(D(deg) / 2)]
+
+
+def _expectations(path: Path) -> dict[str, str]:
+    """The `# expect: example-2.2.a = incorrect (...)` lines of an answers/samples file."""
+    lines = re.findall(r"^# expect: (\S+) = (\w+)", path.read_text(encoding="utf-8"), re.M)
+    return dict(lines)
+
+
+def _check_puma_round_trip(out, tmp):
+    # the README's point: ik recovers the configuration fk was given
+    assert any(_same_angles(_joints(s), [10, 20, 30, 40, 50, 60], 1e-6) for s in out["value"])
+
+
+def _check_gimbal_to_quat(out, tmp):
+    # R(z, 90°): q = cos 45° + k sin 45° (2.182), up to the sign of q
+    q = np.asarray(out["value"])
+    assert _close(q, _quat_of_rz(90)) or _close(-q, _quat_of_rz(90))
+
+
+def _check_point_w(out, tmp):
+    assert _close(out["value"], [12, 18, 21, 3])           # (2.6): (w·p, w)
+
+
+def _check_trans(out, tmp):
+    assert _close(np.asarray(out["value"])[:, 3], [5, 7, 4, 1])
+    assert _close(out["value"], trans(5, 7, 4))
+
+
+def _check_rot_111(out, tmp):
+    # the book's cyclic permutation: 120° about (1, 1, 1) takes x to y, y to z, z to x
+    R = np.asarray(out["value"])
+    assert _close(R @ [1, 0, 0], [0, 1, 0], 1e-12) and _close(R @ [0, 1, 0], [0, 0, 1], 1e-12)
+
+
+def _check_chain_apply(out, tmp):
+    T = trans(4, -3, 7) @ _h(Ry(D(90))) @ _h(Rz(D(90)))     # fixed-frame steps pre-multiply
+    assert _close(out["value"], (T @ [7, 3, 2, 1])[:3], 1e-12)
+
+
+def _check_apply(out, tmp):
+    assert _close(out["value"], Ry(D(90)) @ [3, 1, 5], 1e-12)           # (5, 1, −3)
+
+
+def _check_inverse(out, tmp):
+    T = _matrix("[1 0 0 4; 0 0.707 -0.707 5; 0 0.707 0.707 7; 0 0 0 1]")
+    R, p = T[:3, :3], T[:3, 3]
+    want = np.eye(4)
+    want[:3, :3], want[:3, 3] = R.T, -R.T @ p                          # [Rᵀ, −Rᵀp] of the book
+    assert _close(out["value"], want, 1e-12)
+
+
+def _check_axis_angle(out, tmp):
+    R = _matrix("[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]")
+    first = out["value"][0]["value"]
+    assert math.isclose(math.cos(D(first["angle"])), (np.trace(R) - 1) / 2, abs_tol=1e-12)   # 7/25
+    k = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    assert _close(first["axis"], k / np.linalg.norm(k), 1e-12)         # (1/3, −2/3, −2/3)
+
+
+def _check_frame_check(out, tmp):
+    R = _matrix("[0 0 -1 5; 1 0 0 3; 0 -1 0 6; 0 0 0 1]")[:3, :3]
+    assert out["meta"]["valid"] is True
+    assert math.isclose(out["value"]["det"]["value"], np.linalg.det(R), abs_tol=1e-12)
+
+
+def _check_frame_complete(out, tmp):
+    assert len(out["value"]) == 2
+    for s in out["value"]:
+        T = np.asarray(s["value"])
+        R = T[:3, :3]
+        assert _close(R.T @ R, np.eye(3), 1e-12) and math.isclose(np.linalg.det(R), 1, abs_tol=1e-12)
+        assert _close(T[:3, 3], [7, 4, 9]) and T[0, 1] == 0 and T[1, 0] == 0.5 and T[2, 1] == 1
+
+
+def _check_coords_cartesian(out, tmp):
+    assert _close(out["value"], trans(4, 8, 5))                         # (2.97)
+
+
+def _check_cylindrical_inverse(out, tmp):
+    v = out["value"][0]["value"]
+    assert math.isclose(v["r"]["value"], math.hypot(4, 8), rel_tol=1e-12)
+    assert math.isclose(v["alpha"]["value"], math.degrees(math.atan2(8, 4)), rel_tol=1e-12)
+    assert math.isclose(v["l"]["value"], 5)
+
+
+def _check_spherical_inverse(out, tmp):
+    v = out["value"][0]["value"]
+    assert math.isclose(v["r"]["value"], math.sqrt(16 + 64 + 25), rel_tol=1e-12)
+    assert math.isclose(v["beta"]["value"], math.degrees(math.atan2(math.hypot(4, 8), 5)), rel_tol=1e-12)
+    assert math.isclose(v["gamma"]["value"], math.degrees(math.atan2(8, 4)), rel_tol=1e-12)
+
+
+def _check_anthropomorphic(out, tmp):
+    # the D-H rows of the example's title: (θ1, d1, 0, 90°), (θ2, 0, a2, 0), (θ3, 0, a3, 0)
+    assert _close(out["value"], _dh([(0, 0, 90), (0, 2, 0), (0, 1.5, 0)], [30, 45, -60]), 1e-12)
+
+
+def _check_pose_decompose(out, tmp):
+    v = out["value"][0]["value"]
+    assert math.isclose(v["r"]["value"], math.hypot(4.24, 2.65), rel_tol=1e-12)
+    assert math.isclose(v["alpha"]["value"], math.degrees(math.atan2(2.65, 4.24)), rel_tol=1e-12)
+    assert math.isclose(v["l"]["value"], 6)
+
+
+def _reproduces(out, text, product, tol):
+    R = _matrix(text)[:3, :3]
+    assert len(out["value"]) == 2
+    for s in out["value"]:
+        assert _close(product(*(D(x) for x in s["value"])), R, tol), s
+
+
+def _check_euler(out, tmp):
+    _reproduces(out, "[-0.1268 -0.78 0.6124; 0.9268 0.1268 0.3535; -0.3535 0.6124 0.7071]",
+                lambda f, t, p: Rz(f) @ Ry(t) @ Rz(p), 1e-3)           # printed to 4 decimals
+
+
+def _check_rpy(out, tmp):
+    _reproduces(out, "[-0.1268 -0.78 0.6124 4; 0.9268 0.1268 0.3535 8; -0.3535 0.6124 0.7071 5; 0 0 0 1]",
+                lambda f, t, e: Rz(f) @ Ry(t) @ Rx(e), 1e-3)
+
+
+def _check_angles_zxy(out, tmp):
+    _reproduces(out, "[0.233 0.255 0.939; 0.113 0.951 -0.287; -0.966 0.173 0.192]",
+                lambda a, b, c: Rz(a) @ Rx(b) @ Ry(c), 2e-3)           # printed to 3 decimals
+
+
+def _check_convert_euler(out, tmp):
+    assert _close(out["value"], Rz(D(30)) @ Ry(D(45)) @ Rz(D(60)), 1e-12)
+
+
+def _check_quat_mul(out, tmp):
+    assert _close(out["value"], [0, 0, 0, 1])                          # i·j = k
+
+
+def _check_quat_inv(out, tmp):
+    assert _close(out["value"], [0.5, -0.5, 0, 0], 1e-12)             # q*/‖q‖² (2.149)
+
+
+def _check_quat_rotate(out, tmp):
+    assert _close(out["value"], Rz(D(90)) @ [1, 0, 0], 1e-7)          # q of R(z, 90°) to 8 digits
+
+
+def _check_quat_from_matrix(out, tmp):
+    assert _close(out["value"], _quat_of_rz(90), 1e-12)                # w ≥ 0 chosen
+
+
+def _check_quat_from_axis_angle(out, tmp):
+    assert _close(out["value"], _quat_of_rz(90), 1e-12)
+
+
+def _check_quat_to_euler(out, tmp):
+    # 0.9239 + 0.3827j is R(y, θ) with θ = 2·atan2(0.3827, 0.9239) ≈ 45°
+    th = math.degrees(2 * math.atan2(0.3827, 0.9239))
+    assert _same_angles(out["value"][0]["value"], [0, th, 0], 1e-9)
+
+
+def _check_robots_stanford(out, tmp):
+    rows = robot_rows(ROBOTS / "stanford.toml")
+    assert [r["type"] for r in out["value"]] == [r[0] for r in rows] == list("RRPRRR")
+    assert _close([r["alpha"] for r in out["value"]], [math.degrees(r[4]) for r in rows])
+
+
+def _check_dh_symbolic(out, tmp):
+    # (2.189) with d = 0, α = −90°: Cα = 0, Sα = −1
+    assert out["value"][0] == ["C2", "0", "-S2", "L2C2"] and out["value"][2] == ["0", "-1", "0", "0"]
+
+
+def _check_fk_rrr(out, tmp):
+    assert _close(out["value"], _fk("rrr", [30, 45, 60]), 1e-12)
+
+
+def _check_fk_stanford_symbolic(out, tmp):
+    # A1 of (2.189) with d = a = 0, α = −90°
+    assert out["value"]["A1"]["value"] == [["C1", "0", "-S1", "0"], ["S1", "0", "C1", "0"],
+                                           ["0", "-1", "0", "0"], ["0", "0", "0", "1"]]
+
+
+def _check_fk_inline_dh(out, tmp):
+    assert _close(out["value"], _dh([(0, 0, -90), (0, 1, -90), (0, 0, 0)], [30, 45, 60]), 1e-12)
+
+
+def _check_fk_batch(out, tmp):
+    with (ROOT / "tests/data/stanford-configs.csv").open(encoding="utf-8") as fh:
+        configs = [[float(x) for x in row] for row in list(csv.reader(fh))[1:] if row]     # after the header
+    assert len(out) == len(configs) > 0
+    for line, q in zip(out, configs):
+        assert _close(line["q"], q) and _close(line["T"], _fk("stanford", q), 1e-12)
+
+
+def _check_ik_stanford(out, tmp):
+    target = _matrix("[0 0 1 0.5; 0 -1 0 0.4; 1 0 0 0.3; 0 0 0 1]")
+    assert out["value"]
+    for s in out["value"]:
+        assert _close(_fk("stanford", _joints(s)), target, 1e-9), s["title"]
+
+
+def _check_ik_planar_2r(out, tmp):
+    assert len(out["value"]) == 2
+    for s in out["value"]:
+        assert _close(_fk("planar-2r", _joints(s))[:2, 3], [1.2, 0.5], 1e-9)
+
+
+def _check_ik_rrr_numeric(out, tmp):
+    target = _matrix("[0.5 -0.866 0 0.6; 0.866 0.5 0 0.8; 0 0 1 0; 0 0 0 1]")
+    for s in out["value"]:
+        assert _close(_fk("rrr", _joints(s)), target, 1e-3)           # the target's entries are rounded
+
+
+def _check_ik_inline_dh(out, tmp):
+    assert len(out["value"]) == 2
+    for s in out["value"]:
+        assert _close(_dh([(0, 1, 0), (0, 1, 0)], _joints(s))[:2, 3], [1.2, 0.5], 1e-9)
+
+
+def _check_exercise_list(out, tmp):
+    ids = [e["id"] for e in out["value"]]
+    assert "ex-2.4" in ids and all(re.fullmatch(r"(ex|example)-2\.\d+", i) for i in ids), ids
+
+
+def _check_exercise_show_mk(out, tmp):
+    assert out["value"]["statement"].startswith("Задача 2.4")
+    given = out["value"]["given"]["value"]["T"]
+    assert _close(_matrix(given)[:, 3], [4, 6, 9, 1])                  # the position of exercise 2.4
+
+
+def _check_exercise_template(out, tmp):
+    answers = tomllib.loads(out["value"])["answers"]
+    assert set(answers) == {"ex-2.4", "example-2.17"} and set(answers["ex-2.4"]) == {"a", "b"}
+
+
+def _check_sample(out, tmp):
+    got = {f"{p['exercise']}.{p['part']}": p["status"] for p in out["value"]}
+    want = _expectations(SAMPLES / "02-transposed-and-units.toml")
+    assert want and {k: got.get(k) for k in want} == want
+
+
+def _check_grade(out, tmp):
+    files = sorted(p for p in SAMPLES.iterdir() if p.suffix in (".toml", ".json"))
+    rows = list(csv.DictReader((tmp / "gradebook.csv").open(encoding="utf-8")))
+    assert len(rows) == len(files) and len(list((tmp / "reports").iterdir())) == len(files)
+    by_file = {Path(r["file"]).name: r for r in rows}
+    for f in files:                       # each sample's own `# expect:` lines, as scores
+        for part, status in _expectations(f).items():
+            if status in ("correct", "incorrect", "invalid", "missing") and part in by_file[f.name]:
+                assert by_file[f.name][part] == ("1" if status == "correct" else "0"), (f.name, part)
+
+
+def _check_key(out, tmp):
+    written = (tmp / "key.toml").read_text(encoding="utf-8")
+    assert not key_differences(written, (ROOT / "answers" / "key.toml").read_text(encoding="utf-8"))
+
+
+README_CHECKS = {
+    "robocalc fk puma560 10,20,30,40,50,60 --json | robocalc ik puma560 -": _check_puma_round_trip,
+    "robocalc euler '[0 -1 0; 1 0 0; 0 0 1]' --json | robocalc convert euler quat -#1": _check_gimbal_to_quat,
+    "robocalc point 4,6,7 --w 3": _check_point_w,
+    "robocalc trans 5 7 4": _check_trans,
+    "robocalc rot 1,1,1 120 --3x3": _check_rot_111,
+    "robocalc chain 'rot(z,90)' 'rot(y,90)' 'trans(4,-3,7)' --apply 7,3,2 --steps": _check_chain_apply,
+    "robocalc apply 'rot(y,90)' 3,1,5": _check_apply,
+    "robocalc inverse '[1 0 0 4; 0 0.707 -0.707 5; 0 0.707 0.707 7; 0 0 0 1]' --steps": _check_inverse,
+    "robocalc axis-angle '[0.36 0.48 -0.8; -0.8 0.6 0; 0.48 0.64 0.6]'": _check_axis_angle,
+    "robocalc frame check '[0 0 -1 5; 1 0 0 3; 0 -1 0 6; 0 0 0 1]'": _check_frame_check,
+    "robocalc frame complete '[? 0 ? 7; 1/2 ? ? 4; ? 1 0 9; 0 0 0 1]'": _check_frame_complete,
+    "robocalc coords cartesian 4 8 5": _check_coords_cartesian,
+    "robocalc coords cylindrical --inverse 4,8,5 --steps": _check_cylindrical_inverse,
+    "robocalc coords spherical --inverse 4,8,5": _check_spherical_inverse,
+    "robocalc coords anthropomorphic 30 45 -60 --a2 2 --a3 1.5": _check_anthropomorphic,
+    "robocalc pose cylindrical --decompose '[0.233 0.255 0.939 4.24; 0.113 0.951 -0.287 2.65; "
+    "-0.966 0.173 0.192 6; 0 0 0 1]' --seq zxy": _check_pose_decompose,
+    "robocalc euler '[-0.1268 -0.78 0.6124; 0.9268 0.1268 0.3535; -0.3535 0.6124 0.7071]' --steps": _check_euler,
+    "robocalc rpy '[-0.1268 -0.78 0.6124 4; 0.9268 0.1268 0.3535 8; -0.3535 0.6124 0.7071 5; 0 0 0 1]'":
+        _check_rpy,
+    "robocalc angles '[0.233 0.255 0.939; 0.113 0.951 -0.287; -0.966 0.173 0.192]' --seq zxy": _check_angles_zxy,
+    "robocalc convert euler matrix 30,45,60": _check_convert_euler,
+    "robocalc quat mul 0,1,0,0 0,0,1,0": _check_quat_mul,
+    "robocalc quat inv 1,1,0,0": _check_quat_inv,
+    "robocalc quat rotate 0.70710678,0,0,0.70710678 1,0,0": _check_quat_rotate,
+    "robocalc quat from-matrix '[0 -1 0; 1 0 0; 0 0 1]'": _check_quat_from_matrix,
+    "robocalc quat from-axis-angle z 90": _check_quat_from_axis_angle,
+    "robocalc quat to-euler 0.9239,0,0.3827,0 --seq zyx": _check_quat_to_euler,
+    "robocalc robots stanford": _check_robots_stanford,
+    "robocalc dh θ2 0 L2 -90": _check_dh_symbolic,
+    "robocalc fk rrr 30,45,60 --steps": _check_fk_rrr,
+    "robocalc fk stanford --symbolic": _check_fk_stanford_symbolic,
+    "robocalc fk --dh 'θ1* 0 0 -90; θ2* 0 L2 -90; θ3* 0 0 0' 30,45,60 --param L2=1": _check_fk_inline_dh,
+    "robocalc fk stanford --batch @tests/data/stanford-configs.csv": _check_fk_batch,
+    "robocalc ik stanford '[0 0 1 0.5; 0 -1 0 0.4; 1 0 0 0.3; 0 0 0 1]'": _check_ik_stanford,
+    "robocalc ik planar-2r --xy 1.2,0.5": _check_ik_planar_2r,
+    "robocalc ik rrr '[0.5 -0.866 0 0.6; 0.866 0.5 0 0.8; 0 0 1 0; 0 0 0 1]' --method numeric":
+        _check_ik_rrr_numeric,
+    "robocalc ik --dh 'θ1* 0 1 0; θ2* 0 1 0' --xy 1.2,0.5": _check_ik_inline_dh,
+    "robocalc exercise list --chapter 2": _check_exercise_list,
+    "robocalc exercise show 2.4 --lang mk": _check_exercise_show_mk,
+    "robocalc exercise template 2.4 example-2.17": _check_exercise_template,
+    "robocalc check answers/samples/02-transposed-and-units.toml": _check_sample,
+    "robocalc grade answers/samples --out /tmp/gradebook.csv --reports /tmp/reports": _check_grade,
+    "robocalc key --out /tmp/key.toml": _check_key,
+}
+
+# README examples whose value is checked by the snapshot only, each with the reason
+SNAPSHOT_ONLY: dict[str, str] = {}
+
+README = [c for d, c in CASES if d == "README.md"]
+
+
+@pytest.mark.parametrize("line", list(README_CHECKS), ids=[c[9:40] for c in README_CHECKS])
+def test_readme_example_has_the_right_value(cli, tmp_path, line):
+    r = _run_pipeline(cli, _with_json(line), tmp_path)
+    assert r.code in EXPECTED.get(line.split(" | ")[-1].split()[1], (0,)), (line, r.err)
+    README_CHECKS[line](_parsed(r.out), tmp_path)
+
+
+def test_every_readme_example_has_a_value_check_or_a_reason():
+    unchecked = [c for c in README if c not in README_CHECKS and c not in SNAPSHOT_ONLY]
+    assert not unchecked, f"add a check to README_CHECKS or a reason to SNAPSHOT_ONLY: {unchecked}"
+    stale = [c for c in [*README_CHECKS, *SNAPSHOT_ONLY] if c not in README]
+    assert not stale, f"no longer in README.md: {stale}"
+    assert not set(README_CHECKS) & set(SNAPSHOT_ONLY)
+    assert all(reason.strip() for reason in SNAPSHOT_ONLY.values())
