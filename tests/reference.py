@@ -131,3 +131,12 @@ def dh_fk(rows):
     for r in rows:
         T = T @ dh_A(*r)
     return T
+
+
+def random_q(robot, rng):
+    """Random joint values: revolute in (−π, π), prismatic in (0.05, 1.2)."""
+    q = rng.uniform(-math.pi, math.pi, robot.n)
+    for i, j in enumerate(robot.joints):
+        if not j.revolute:
+            q[i] = rng.uniform(0.05, 1.2)
+    return q

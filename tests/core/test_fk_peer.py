@@ -18,7 +18,7 @@ import pytest
 mr = pytest.importorskip("modern_robotics", reason="peer check needs the test extra: pip install modern_robotics")
 
 from robocalc.robots import DATA_DIR, list_robots, load_robot  # noqa: E402
-from reference import robot_rows  # noqa: E402
+from reference import random_q as _random_q, robot_rows  # noqa: E402
 
 
 def _exp(w, v, t):
@@ -62,14 +62,6 @@ def peer_poe_fk(name, q):
         screws.append(np.r_[w, -np.cross(w, p)] if kind == "R" else np.r_[0, 0, 0, w])
         T = T @ rz(th) @ tz(d) @ tx(a) @ rx(al)
     return mr.FKinSpace(T, np.array(screws).T, np.asarray(q, dtype=float))
-
-
-def _random_q(robot, rng):
-    q = rng.uniform(-math.pi, math.pi, robot.n)
-    for i, j in enumerate(robot.joints):
-        if not j.revolute:
-            q[i] = rng.uniform(0.05, 1.2)
-    return q
 
 
 @pytest.mark.parametrize("name", list_robots())

@@ -10,15 +10,7 @@ import pytest
 
 from robocalc.core.jacobian import fk_jacobian, jacobian
 from robocalc.robots import DATA_DIR, list_robots, load_robot, robot_from_table
-from reference import robot_rows
-
-
-def _random_q(robot, rng):
-    q = rng.uniform(-math.pi, math.pi, robot.n)
-    for i, j in enumerate(robot.joints):
-        if not j.revolute:
-            q[i] = rng.uniform(0.05, 1.2)
-    return q
+from reference import random_q as _random_q, robot_rows
 
 
 def _fd_jacobian(robot, q, h=1e-6):

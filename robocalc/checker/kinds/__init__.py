@@ -84,7 +84,7 @@ def title(kind: str) -> str:
 
 
 def docs_table() -> str:
-    """The table of kinds in docs/exercise-format.md (tests/test_checker_kinds.py keeps it current)."""
+    """The table of kinds in docs/exercise-format.md (tests/checker/test_checker_kinds.py keeps it current)."""
     rows = ["| kind | key value (Python) | options | student writes |", "|---|---|---|---|"]
     rows += [f"| {k.name} | {k.doc[0]} | {k.doc[1]} | {k.doc[2]} |" for k in REGISTRY.values()]
     return "\n".join(rows)

@@ -178,7 +178,7 @@ def _ik_solve(robot, target, phi=None, min_d=None):
     T = target if isinstance(target, np.ndarray) else matrix(target)
     if T.ndim == 2 and T.shape[0] == 1:          # a point written as a row "[x, y]"
         T = T.ravel()
-    # the bank's labels are the core's labels in English (tests/test_bank.py compares them)
+    # the bank's labels are the core's labels in English (tests/checker/test_bank.py compares them)
     sols = [replace(s, label=str(s.label)) for s in ik.solve_ik(robot, T, phi=phi, method="analytic")]
     if min_d is not None:
         pris = [i for i, j in enumerate(robot.joints) if not j.revolute]

@@ -22,8 +22,8 @@ from robocalc.core.notes import Note
 
 from test_cli_mk_ik import _expand, _same, _words
 
-DATA = Path(__file__).resolve().parent / "data" / "steps_mk_outputs.json"
-CORE = Path(__file__).resolve().parents[1] / "robocalc" / "core"
+DATA = Path(__file__).resolve().parents[1] / "data" / "steps_mk_outputs.json"
+CORE = Path(__file__).resolve().parents[2] / "robocalc" / "core"
 
 # {fk:ROBOT:q1,...[:N]} is the pose FK gives (angles in degrees), rounded to N decimals if given;
 # {tmp} the directory holding FILES

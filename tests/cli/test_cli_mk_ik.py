@@ -20,8 +20,8 @@ import pytest
 from robocalc import messages
 from robocalc.core.notes import note
 
-DATA = Path(__file__).resolve().parent / "data" / "ik_mk_outputs.json"
-PKG = Path(__file__).resolve().parents[1] / "robocalc"
+DATA = Path(__file__).resolve().parents[1] / "data" / "ik_mk_outputs.json"
+PKG = Path(__file__).resolve().parents[2] / "robocalc"
 
 # {fk:ROBOT:q1,q2,...[:N]} is the pose FK gives (angles in degrees), rounded to N decimals if given;
 # {tmp} the directory holding FILES
