@@ -169,12 +169,27 @@ def _words(text: str) -> list[str]:
     return re.findall(r"[\u0400-\u04ff]+", text)
 
 
-@pytest.fixture(scope="module")
-def files(tmp_path_factory):
-    d = tmp_path_factory.mktemp("ik")
-    for name, text in FILES.items():
+def write_files(d: Path, files: dict[str, str]) -> Path:
+    for name, text in files.items():
         (d / name).write_text(text, encoding="utf-8")
     return d
+
+
+def check_recorded(cli, files: Path, line: str, rec: dict) -> None:
+    """``line`` prints what was recorded: English as main printed it, Macedonian as recorded now,
+    and every Macedonian word main printed is still there (shared by the other mk tests)."""
+    for lang, want in (("en", rec["en"]), ("mk", rec["mk"] or rec["mk_main"])):
+        r = cli(f"{_expand(line, files)} --lang {lang}")
+        got = [r.code, r.out.replace(str(files), "{tmp}"), r.err.replace(str(files), "{tmp}")]
+        assert [got[0], _same(got[1]), _same(got[2])] == [want[0], _same(want[1]), _same(want[2])], lang
+    now = " ".join((rec["mk"] or rec["mk_main"])[1:])
+    missing = [w for w in _words(" ".join(rec["mk_main"][1:])) if w not in _words(now)]
+    assert not missing, missing          # nothing main said in Macedonian went back to English
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    return write_files(tmp_path_factory.mktemp("ik"), FILES)
 
 
 def test_every_line_was_recorded():
@@ -183,14 +198,7 @@ def test_every_line_was_recorded():
 
 @pytest.mark.parametrize("line", LINES, ids=[ln[:50] for ln in LINES])
 def test_outputs_in_both_languages(cli, files, line):
-    rec = RECORDED[line]
-    for lang, want in (("en", rec["en"]), ("mk", rec["mk"] or rec["mk_main"])):
-        r = cli(f"{_expand(line, files)} --lang {lang}")
-        got = [r.code, r.out.replace(str(files), "{tmp}"), r.err.replace(str(files), "{tmp}")]
-        assert [got[0], _same(got[1]), _same(got[2])] == [want[0], _same(want[1]), _same(want[2])], lang
-    now = " ".join((rec["mk"] or rec["mk_main"])[1:])
-    missing = [w for w in _words(" ".join(rec["mk_main"][1:])) if w not in _words(now)]
-    assert not missing, missing          # nothing main said in Macedonian went back to English
+    check_recorded(cli, files, line, RECORDED[line])
 
 
 def test_what_main_left_in_english_is_macedonian_now():

@@ -20,7 +20,7 @@ import pytest
 from robocalc import messages
 from robocalc.core.notes import Note
 
-from test_cli_mk_ik import _expand, _same, _words
+from test_cli_mk_ik import _same, _words, check_recorded, write_files
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "steps_mk_outputs.json"
 CORE = Path(__file__).resolve().parents[2] / "robocalc" / "core"
@@ -103,10 +103,7 @@ RECORDED = {r["line"]: r for r in json.loads(DATA.read_text(encoding="utf-8"))}
 
 @pytest.fixture(scope="module")
 def files(tmp_path_factory):
-    d = tmp_path_factory.mktemp("steps")
-    for name, text in FILES.items():
-        (d / name).write_text(text, encoding="utf-8")
-    return d
+    return write_files(tmp_path_factory.mktemp("steps"), FILES)
 
 
 def test_every_line_was_recorded():
@@ -115,14 +112,7 @@ def test_every_line_was_recorded():
 
 @pytest.mark.parametrize("line", LINES, ids=[ln[:50] for ln in LINES])
 def test_outputs_in_both_languages(cli, files, line):
-    rec = RECORDED[line]
-    for lang, want in (("en", rec["en"]), ("mk", rec["mk"] or rec["mk_main"])):
-        r = cli(f"{_expand(line, files)} --lang {lang}")
-        got = [r.code, r.out.replace(str(files), "{tmp}"), r.err.replace(str(files), "{tmp}")]
-        assert [got[0], _same(got[1]), _same(got[2])] == [want[0], _same(want[1]), _same(want[2])], lang
-    now = " ".join((rec["mk"] or rec["mk_main"])[1:])
-    missing = [w for w in _words(" ".join(rec["mk_main"][1:])) if w not in _words(now)]
-    assert not missing, missing          # nothing main said in Macedonian went back to English
+    check_recorded(cli, files, line, RECORDED[line])
 
 
 @pytest.mark.parametrize("line,gone,now", [
