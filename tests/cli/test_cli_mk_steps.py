@@ -20,7 +20,7 @@ import pytest
 from robocalc import messages
 from robocalc.core.notes import Note
 
-from test_cli_mk_ik import _same, _words, check_recorded, write_files
+from test_cli_mk_ik import check_recorded, write_files
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "steps_mk_outputs.json"
 CORE = Path(__file__).resolve().parents[2] / "robocalc" / "core"
