@@ -140,3 +140,30 @@ def random_q(robot, rng):
         if not j.revolute:
             q[i] = rng.uniform(0.05, 1.2)
     return q
+
+
+# ---------------------------------------------------------------- printed output compared by value
+
+_PRINTED = re.compile(r"[-+−]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+−]?\d+)?")
+
+
+def _printed_close(u: str, v: str) -> bool:
+    """Two printed numbers agree as another CPU may print them: within one unit of the last digit
+    shown, and any two rounding-level numbers (|x| < 1e-9, residuals like 2e-16) agree."""
+    x, y = (float(w.replace("−", "-")) for w in (u, v))
+    if abs(x) < 1e-9 and abs(y) < 1e-9:
+        return True
+    digits = min(len(w.split(".")[1].split("e")[0].split("E")[0]) if "." in w else 0 for w in (u, v))
+    if "e" in (u + v).lower():
+        return math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-12)
+    if digits == 0:
+        return x == y
+    return math.isclose(x, y, rel_tol=1e-9, abs_tol=1.01 * 10.0 ** -digits)
+
+
+def same_output(a: str, b: str) -> bool:
+    """Two outputs are the same but for the last bits of their numbers: the text between the
+    numbers equal to the letter, the numbers by :func:`_printed_close`."""
+    na, nb = _PRINTED.findall(a), _PRINTED.findall(b)
+    return (_PRINTED.sub("#", a) == _PRINTED.sub("#", b) and len(na) == len(nb)
+            and all(_printed_close(u, v) for u, v in zip(na, nb)))

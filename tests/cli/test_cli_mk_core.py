@@ -19,6 +19,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from reference import same_output
+
 from robocalc import messages
 from robocalc.core.notes import Note
 
@@ -34,11 +36,13 @@ def _cyrillic(text: str) -> list[str]:
 @pytest.mark.parametrize("row", ROWS, ids=[r["line"][:50] for r in ROWS])
 def test_outputs_in_both_languages(cli, row):
     argv = shlex.split(row["line"])
+    # numbers by value: full-precision JSON (6.123233995736766e-17) differs in the last bits by CPU
     r = cli(argv + ["--lang", "en"])
-    assert (r.code, [r.out, r.err]) == (row["code"], row["en"])          # English: byte-identical to main
+    assert r.code == row["code"]
+    assert all(same_output(g, w) for g, w in zip([r.out, r.err], row["en"])), "English changed"
     r = cli(argv + ["--lang", "mk"])
     assert r.code == row["code"]
-    assert [r.out, r.err] == row.get("mk_now", row["mk_main"])
+    assert all(same_output(g, w) for g, w in zip([r.out, r.err], row.get("mk_now", row["mk_main"])))
     lost = [w for w in _cyrillic("".join(row["mk_main"])) if w not in _cyrillic(r.out + r.err)]
     assert not lost, lost                                                # nothing Macedonian went back
 

@@ -17,6 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from reference import same_output
+
 from robocalc import messages
 from robocalc.core.notes import note
 
@@ -161,7 +163,6 @@ def _same(text: str) -> str:
     """Text with rounding-level numbers (residuals: 2e-16, -3.250e-11) and table padding evened
     out: another CPU differs in the last bits."""
     text = re.sub(r"-?\d(?:\.\d+)?e[-+]\d+", "ε", text)
-    text = re.sub(r"\d\.\d{9,}", lambda m: m.group(0)[:9], text)
     return re.sub(r"[ ─━]+", " ", text)
 
 
@@ -181,7 +182,8 @@ def check_recorded(cli, files: Path, line: str, rec: dict) -> None:
     for lang, want in (("en", rec["en"]), ("mk", rec["mk"] or rec["mk_main"])):
         r = cli(f"{_expand(line, files)} --lang {lang}")
         got = [r.code, r.out.replace(str(files), "{tmp}"), r.err.replace(str(files), "{tmp}")]
-        assert [got[0], _same(got[1]), _same(got[2])] == [want[0], _same(want[1]), _same(want[2])], lang
+        assert got[0] == want[0], lang
+        assert same_output(_same(got[1]), _same(want[1])) and same_output(_same(got[2]), _same(want[2])), lang
     now = " ".join((rec["mk"] or rec["mk_main"])[1:])
     missing = [w for w in _words(" ".join(rec["mk_main"][1:])) if w not in _words(now)]
     assert not missing, missing          # nothing main said in Macedonian went back to English

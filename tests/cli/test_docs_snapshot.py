@@ -10,16 +10,15 @@ from __future__ import annotations
 import json
 import math
 import os
-import re
 from pathlib import Path
 
 import pytest
 
+from reference import same_output
 from test_docs import CASES, _run_pipeline
 
 SNAPSHOT = Path(__file__).resolve().parents[1] / "data" / "docs_json.json"
 RECORD = bool(os.environ.get("ROBOCALC_RECORD"))
-_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
 def _as_json(line: str) -> str:
@@ -52,17 +51,6 @@ def _capture(cli, line: str, tmp) -> dict:
     return {"code": r.code, "out": value, "text": text.out.replace(str(tmp), "<tmp>")}
 
 
-def _printed_close(u: str, v: str) -> bool:
-    """Two printed numbers agree to within one unit of their last printed digit (a rounding
-    boundary may fall the other way on another CPU)."""
-    digits = min(len(w.split(".")[1].split("e")[0].split("E")[0]) if "." in w else 0 for w in (u, v))
-    if "e" in u.lower() or "e" in v.lower():
-        return math.isclose(float(u), float(v), rel_tol=1e-6, abs_tol=1e-9)
-    if digits == 0:
-        return float(u) == float(v)   # counts, indices, whole degrees
-    return math.isclose(float(u), float(v), rel_tol=1e-6, abs_tol=1.01 * 10.0 ** -digits)
-
-
 def _differences(a, b, path="") -> list[str]:
     if isinstance(a, dict) and isinstance(b, dict):
         diffs = [f"{path}.{k}: missing" for k in set(a) ^ set(b)]
@@ -76,11 +64,7 @@ def _differences(a, b, path="") -> list[str]:
     if isinstance(a, str) and isinstance(b, str):
         # runs of white space are one: a table centred around a temporary path shifts with its length
         a, b = " ".join(a.split()), " ".join(b.split())
-        na, nb = _NUMBER.findall(a), _NUMBER.findall(b)
-        if _NUMBER.sub("#", a) != _NUMBER.sub("#", b) or len(na) != len(nb) or not all(
-                _printed_close(u, v) for u, v in zip(na, nb)):
-            return [f"{path}: {a[:200]!r} vs {b[:200]!r}"]
-        return []
+        return [] if same_output(a, b) else [f"{path}: {a[:200]!r} vs {b[:200]!r}"]
     if isinstance(a, float) or isinstance(b, float):
         ok = (isinstance(a, (int, float)) and isinstance(b, (int, float))
               and math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-6))
