@@ -28,6 +28,8 @@ echo "== Grading the bundled answer files (answers/samples/) =="
 status=$?
 # exit 1 means "not every student got everything right", which is what a batch looks like
 if [ "$status" -gt 1 ]; then exit "$status"; fi
+# the line above ("N of 6 files not correct") is the expected outcome, not a failure of the demo
+echo "(as expected: the samples contain deliberate mistakes, one kind per file, to show the feedback)"
 echo
 echo "gradebook ($OUT/gradebook.csv), totals:"
 python3 - "$OUT/gradebook.csv" <<'PY'
