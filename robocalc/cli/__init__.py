@@ -294,6 +294,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     args = options.hoist_global_flags(args)
     _early_lang(args)
+    # --json is known before click parses, so that a usage error is JSON too
+    as_json = "--json" in (args[:args.index("--")] if "--" in args else args)
     debug = bool(os.environ.get("ROBOCALC_DEBUG"))
     if not debug:
         # overflow and the like are checked and reported as one-line errors; numpy's own
@@ -312,14 +314,15 @@ def main(argv: list[str] | None = None) -> int:
             sys.stdout.write(e.ctx.get_help() + "\n")
         return errors.EXIT_BAD_INPUT
     except ClickException as e:
-        error_line(usage_note(e))
+        error_line(usage_note(e), errors.EXIT_BAD_INPUT, as_json=as_json or None)
         return errors.EXIT_BAD_INPUT
     except Abort:
         return 130
     except errors.RobocalcError as e:
         if debug:
             raise
-        error_line(e.note if e.note is not None else str(e))
+        error_line(e.note if e.note is not None else str(e), e.exit_code, as_json=as_json or None,
+                   column=getattr(e, "column", None), line=getattr(e, "line", None))
         return e.exit_code
     except BrokenPipeError:
         # e.g. `robocalc ... | head`: the reader left, which is not our error
@@ -333,10 +336,11 @@ def main(argv: list[str] | None = None) -> int:
             raise
         from robocalc.core.notes import note
 
-        error_line(note("limit.input_depth"))
+        error_line(note("limit.input_depth"), errors.EXIT_LIMIT, as_json=as_json or None)
         return errors.EXIT_LIMIT
     except Exception as e:  # a bug: one line, not a traceback
         if debug:
             raise
-        error_line(i18n.t("internal", msg=f"{type(e).__name__}: {e}"))
+        error_line(i18n.t("internal", msg=f"{type(e).__name__}: {e}"), errors.EXIT_INTERNAL,
+                   as_json=as_json or None)
         return errors.EXIT_INTERNAL

@@ -461,10 +461,44 @@ def console():
     return _console
 
 
-def error_line(message) -> None:
-    """One line on stderr: ``robocalc: error: ...``; a Note is rendered in the current language."""
+# notes that only wrap another one (its position, a hint, the --help pointer): the JSON error's
+# "code" is the note they wrap, which says what went wrong
+_WRAPPERS = {"parse.at_column", "parse.at_line_column", "parse.hinted", "cli.see_help"}
+
+
+def error_code(message) -> str | None:
+    """The catalogue code of an error (a Note), past the notes that only wrap it; None for text."""
+    from robocalc.core.notes import Note
+
+    while isinstance(message, Note) and message.code in _WRAPPERS and isinstance(message.fields.get("what"), Note):
+        message = message.fields["what"]
+    return message.code if isinstance(message, Note) else None
+
+
+def error_json(message, exit_code: int, column: int | None = None, line: int | None = None) -> dict[str, Any]:
+    """The JSON error object: ``{"error": text, "code": note code or null, "exit": n,
+    "column"?: c, "line"?: l}`` (text in the current language)."""
     from robocalc.messages import render
 
+    obj: dict[str, Any] = {"error": render(message), "code": error_code(message), "exit": int(exit_code)}
+    if column is not None:
+        obj["column"] = int(column)
+        if line is not None and line != 1:
+            obj["line"] = int(line)
+    return obj
+
+
+def error_line(message, exit_code: int = 2, *, column: int | None = None, line: int | None = None,
+               as_json: bool | None = None) -> None:
+    """One line on stderr: ``robocalc: error: ...``; a Note is rendered in the current language.
+
+    With ``--json`` (``as_json``, default the parsed option) the line is one JSON object
+    (:func:`error_json`), so that a script reads the error as it reads a result."""
+    from robocalc.messages import render
+
+    if options.current.json if as_json is None else as_json:
+        sys.stderr.write(json.dumps(error_json(message, exit_code, column, line), ensure_ascii=False) + "\n")
+        return
     sys.stderr.write(f"robocalc: {i18n.t('error')}: {render(message)}\n")
 
 

@@ -93,3 +93,38 @@ def eval_matrix(text):
     from robocalc.parsing import parse_matrix
 
     return parse_matrix(text)
+
+
+# ---- issue 8 item 14: with --json an error is one JSON object on stderr
+
+def _json_error(r):
+    import json
+
+    assert r.out == "" and r.err.count("\n") == 1, r.err
+    return json.loads(r.err)
+
+
+def test_json_parse_error_is_an_object_with_its_column(cli):
+    r = cli("rpy '1+)' --json")
+    assert r.code == 2
+    assert _json_error(r) == {"error": "unexpected ')' at column 3", "code": "parse.unexpected",
+                              "exit": 2, "column": 3}
+
+
+def test_json_usage_error_is_an_object(cli):
+    r = cli("--json no-such-command")
+    obj = _json_error(r)
+    assert r.code == 2 and obj["exit"] == 2 and obj["code"] == "cli.no_such_command"
+    assert "no-such-command" in obj["error"] and "column" not in obj
+
+
+def test_json_no_solution_error_is_in_the_current_language(cli):
+    r = cli("ik planar-2r --xy 5,5 --json --lang mk")
+    obj = _json_error(r)
+    assert r.code == 4 and obj["exit"] == 4 and obj["code"] == "ik.reach_beyond"
+    assert obj["error"].startswith("целта е надвор од дофатот")
+
+
+def test_text_errors_stay_text_without_json(cli):
+    r = cli("rpy '1+)'")
+    assert r.err == "robocalc: error: unexpected ')' at column 3\n"
