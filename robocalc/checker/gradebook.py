@@ -113,6 +113,42 @@ def _grade_isolated(path: str, root: str | None, lang: str) -> dict[str, Any]:
         return SubmissionResult(path, Path(path).stem, error=i18n.t("gb.crashed")).to_dict()
 
 
+# ---------------------------------------------------------------- one submission per student
+
+def _mtime(path: str) -> float:
+    try:
+        return os.stat(path).st_mtime
+    except OSError:
+        return float("-inf")
+
+
+def newest_per_student(results: list[dict[str, Any]]) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """Policy (docs/commands/checker.md): when several files carry the same student id, the
+    newest submission counts — the latest file modification time, ties by the file name (the
+    last in sorted order) — and the others are superseded. Returns (kept rows in their order,
+    ``[{"student", "kept", "superseded": [files]}]``). Rows without an id (``-``) are all kept."""
+    groups: dict[str, list[int]] = {}
+    for i, r in enumerate(results):
+        if r["student"] not in ("", "-"):
+            groups.setdefault(r["student"], []).append(i)
+    dropped: set[int] = set()
+    dups = []
+    for sid, idx in groups.items():
+        if len(idx) < 2:
+            continue
+        keep = max(idx, key=lambda i: (_mtime(results[i]["file"]), results[i]["file"]))
+        others = [i for i in idx if i != keep]
+        dropped.update(others)
+        dups.append({"student": sid, "kept": results[keep]["file"],
+                     "superseded": sorted(results[i]["file"] for i in others)})
+    kept = [r for i, r in enumerate(results) if i not in dropped]
+    for r in kept:
+        d = next((d for d in dups if d["kept"] == r["file"] and d["student"] == r["student"]), None)
+        if d is not None:
+            r["superseded"] = d["superseded"]
+    return kept, dups
+
+
 # ---------------------------------------------------------------- the assignment
 
 def assignment(results: list[dict[str, Any]]) -> list[str]:
@@ -221,6 +257,8 @@ def report_markdown(r: dict[str, Any]) -> str:
         lines.append(f"- {status_label('invalid')}: {r['error']}")
     for w in r.get("warnings", []):
         lines.append(f"- {i18n.t('warning')}: {w}")
+    if r.get("superseded"):
+        lines.append(f"- {i18n.t('gb.superseded', files=', '.join(r['superseded']))}")
     current = None
     for p in r["parts"]:
         if p["exercise"] != current:
@@ -278,4 +316,10 @@ i18n.register({
     "gb.report": {"en": "Feedback", "mk": "Повратна информација"},
     "gb.file": {"en": "file", "mk": "датотека"},
     "gb.total": {"en": "total", "mk": "вкупно"},
+    "gb.superseded": {"en": "this is the newest of the files of this student; not counted: {files}",
+                      "mk": "ова е најновата од датотеките на овој студент; не се бројат: {files}"},
+    "gb.duplicate": {"en": "student {student}: {n} files; the newest counts ({kept}), not counted: {files}",
+                     "mk": "студент {student}: {n} датотеки; се брои најновата ({kept}), не се бројат: {files}"},
+    "gb.duplicates": {"en": "{n} student(s) with more than one file: only the newest of each is counted",
+                      "mk": "{n} студент(и) со повеќе од една датотека: се брои само најновата"},
 })

@@ -143,7 +143,9 @@ def cmd_grade(
 
     robocalc grade answers/samples --out gradebook.csv --jsonl gradebook.jsonl
     """
-    from robocalc.checker.gradebook import assignment, collect, grade_files, restrict, write_outputs
+    from robocalc.checker.gradebook import (assignment, collect, grade_files, newest_per_student,
+                                            restrict, write_outputs)
+    from robocalc.cli.output import warn
 
     files = collect(paths)
     if not files:
@@ -162,6 +164,10 @@ def cmd_grade(
     finally:
         if bar:
             bar.stop()
+    results, dups = newest_per_student(results)     # one row per student: the newest file
+    for d in dups:
+        warn(t("gb.duplicate", student=d["student"], n=1 + len(d["superseded"]), kept=d["kept"],
+               files=", ".join(d["superseded"])))
     if exercises is None:
         chosen = assignment(results)
     elif exercises.strip().lower() == "all":
@@ -179,10 +185,13 @@ def cmd_grade(
         if options.current.json:
             import json
             sys.stdout.write(json.dumps({"kind": "record", "title": "grade", "value": {
-                "files": len(results), "all_correct": ok, "invalid": bad, "out": out}, "notes": [],
+                "files": len(results), "all_correct": ok, "invalid": bad, "out": out,
+                "duplicates": dups}, "notes": [t("gb.duplicates", n=len(dups))] if dups else [],
                 "meta": {}}, ensure_ascii=False) + "\n")
         else:
             sys.stderr.write(t("ck.graded", n=len(results), ok=ok, bad=bad, out=out) + "\n")
+            if dups:
+                sys.stderr.write(t("gb.duplicates", n=len(dups)) + "\n")
     n_bad = sum(1 for r in results if r["status"] != "correct")
     _finish(n_bad == 0, n_bad, len(results), "ck.files")
 

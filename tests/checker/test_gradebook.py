@@ -248,3 +248,38 @@ def test_an_output_that_cannot_be_written_is_exit_2_not_an_internal_error(cli, t
         assert r.code == 2 and "cannot write" in r.err and "internal error" not in r.err, (line, r.err)
     assert not [p for p in tmp_path.rglob(".*.tmp")]
 
+
+
+# ---- issue 8 item 15: two files of one student: the newest counts, the others are listed
+
+def test_two_files_of_one_student_the_newest_counts(cli, folder, tmp_path):
+    import os
+
+    sub = folder / "ana" / "ana-resubmitted.toml"
+    sub.parent.mkdir()
+    sub.write_text(dump_answer_file({"ex-9.2": {"a": "3"}}, {"id": "201234", "name": "Ana Petrovska"}),
+                   encoding="utf-8")
+    first = folder / "ana.toml"
+    os.utime(first, (1_000_000, 1_000_000))
+    os.utime(sub, (2_000_000, 2_000_000))                # the resubmission is newer
+    out = tmp_path / "gb.csv"
+    r = cli(f"grade {folder} --out {out} --jsonl {tmp_path}/gb.jsonl --reports {tmp_path}/rep --jobs 1")
+    assert r.code == 1
+    rows = list(csv.DictReader(out.open(encoding="utf-8")))
+    ana = [row for row in rows if row["student"] == "201234"]
+    assert len(ana) == 1 and ana[0]["file"] == str(sub) and ana[0]["ex-9.1.a"] == "0"
+    assert f"student 201234: 2 files; the newest counts ({sub}), not counted: {first}" in r.err
+    assert "1 student(s) with more than one file" in r.err
+    line = next(json.loads(x) for x in (tmp_path / "gb.jsonl").read_text(encoding="utf-8").splitlines()
+                if json.loads(x)["student"] == "201234")
+    assert line["superseded"] == [str(first)]
+    assert str(first) in (tmp_path / "rep" / "ana-resubmitted.md").read_text(encoding="utf-8")
+    # the same modification time: the later file name counts
+    os.utime(first, (2_000_000, 2_000_000))
+    r = cli(f"grade {folder} --out {out} --jobs 1 --json")
+    rows = list(csv.DictReader(out.open(encoding="utf-8")))
+    kept = max(str(first), str(sub))
+    assert [row["file"] for row in rows if row["student"] == "201234"] == [kept]
+    rec = json.loads(r.out)
+    assert rec["value"]["duplicates"] == [{"student": "201234", "kept": kept,
+                                            "superseded": [min(str(first), str(sub))]}]
