@@ -194,6 +194,14 @@ def _score(x: float) -> str:
     return "0" if s in ("", "-0") else s
 
 
+PERCENT_DIGITS = 1     # the gradebook's percent: one decimal (15.7895 -> 15.8), documented
+
+
+def _percent(x: float) -> str:
+    s = f"{round(x, PERCENT_DIGITS):.{PERCENT_DIGITS}f}".rstrip("0").rstrip(".")
+    return "0" if s in ("", "-0") else s
+
+
 def _cell(s: Any) -> str:
     """A text cell a spreadsheet will not run: a leading = + - @ (a formula, e.g. a student id
     ``=HYPERLINK(...)``) gets a ' in front (OWASP CSV injection); ``-`` alone stays."""
@@ -204,17 +212,23 @@ def _cell(s: Any) -> str:
 
 
 def csv_text(results: list[dict[str, Any]], columns: list[str]) -> str:
-    """One row per submission: student, name, file, status, a score per exercise.part, totals."""
+    """One row per submission: student, name, file, status, a score per exercise.part, then a
+    status per exercise.part (``<part>:status``: a 0 may be incorrect, invalid, missing or
+    undecided), totals; the percent to :data:`PERCENT_DIGITS` decimals."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["student", "name", "file", "status", *columns, "total", "max", "percent", "error"])
+    w.writerow(["student", "name", "file", "status", *columns, *[f"{c}:status" for c in columns],
+                "total", "max", "percent", "error"])
     for r in results:
         scores = {f"{p['exercise']}.{p['part']}": p["score"] for p in r["parts"]}
+        statuses = {f"{p['exercise']}.{p['part']}": p["status"] for p in r["parts"]}
         maxs = sum(p["points"] for p in r["parts"]) if r["parts"] else 0.0
         pct = 100.0 * r["score"] / maxs if maxs else 0.0
+        missing = "invalid" if r.get("error") else "missing"
         w.writerow([_cell(r["student"]), _cell(r["name"]), _cell(r["file"]), r["status"],
                     *[_score(scores.get(c, 0.0)) for c in columns],
-                    _score(r["score"]), _score(r["max"]), _score(pct), _cell(r.get("error", ""))])
+                    *[statuses.get(c, missing) for c in columns],
+                    _score(r["score"]), _score(r["max"]), _percent(pct), _cell(r.get("error", ""))])
     return buf.getvalue()
 
 
@@ -225,7 +239,7 @@ def summary_text(results: list[dict[str, Any]], columns: list[str]) -> str:
 
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["part", "answered", "mean_score", *STATUSES, "mistakes"])
+    w.writerow(["part", "answered", "mean_score", *STATUSES, "mistakes", "mistake_names"])
     stats: dict[str, dict[str, Any]] = {c: {"n": 0, "sum": 0.0, "st": {}, "codes": {}} for c in columns}
     for r in results:
         for p in r["parts"]:
@@ -239,9 +253,22 @@ def summary_text(results: list[dict[str, Any]], columns: list[str]) -> str:
                 c["codes"][code] = c["codes"].get(code, 0) + 1
     for col, c in stats.items():
         codes = "; ".join(f"{k}: {v}" for k, v in sorted(c["codes"].items(), key=lambda kv: (-kv[1], kv[0])))
+        names = "; ".join(f"{mistake_name(k)}: {v}"
+                          for k, v in sorted(c["codes"].items(), key=lambda kv: (-kv[1], kv[0])))
         w.writerow([col, c["n"], _score(c["sum"] / c["n"]) if c["n"] else "",
-                    *[c["st"].get(s, 0) for s in STATUSES], codes])
+                    *[c["st"].get(s, 0) for s in STATUSES], codes, _cell(names)])
     return buf.getvalue()
+
+
+def mistake_name(code: str) -> str:
+    """A mistake's answer-note code as a teacher reads it, in the current language
+    (``R.transposed`` -> "transposed matrix"); a typical mistake of the bank (``alt.<slug>``)
+    by its name; an unknown code as it is."""
+    if code.startswith("alt."):
+        return i18n.t("gb.m.alt", name=code[4:].replace("_", " "))
+    key = f"gb.m.{code}"
+    text = i18n.t(key)
+    return code if text == key else text
 
 
 def jsonl_text(results: list[dict[str, Any]]) -> str:
@@ -294,13 +321,16 @@ def report_names(results: list[dict[str, Any]]) -> list[str]:
 
 def write_outputs(results: list[dict[str, Any]], columns: list[str], *, out: str | None,
                   jsonl: str | None = None, reports: str | None = None,
-                  summary: str | None = None) -> str | None:
-    """Write the gradebook files (atomically); returns the CSV text if ``out`` is None."""
-    text = csv_text(results, columns)
+                  summary: str | None = None, excel: bool = False) -> str | None:
+    """Write the gradebook files (atomically); returns the CSV text if ``out`` is None.
+    ``excel``: the CSV files start with a UTF-8 BOM, by which Excel knows them as UTF-8 (else
+    it shows Cyrillic names as mojibake)."""
+    bom = "\ufeff" if excel else ""
+    text = bom + csv_text(results, columns)
     if out:
         write_atomic(out, text)
     if summary:
-        write_atomic(summary, summary_text(results, columns))
+        write_atomic(summary, bom + summary_text(results, columns))
     if jsonl:
         write_atomic(jsonl, jsonl_text(results))
     if reports:
@@ -316,6 +346,42 @@ i18n.register({
     "gb.report": {"en": "Feedback", "mk": "Повратна информација"},
     "gb.file": {"en": "file", "mk": "датотека"},
     "gb.total": {"en": "total", "mk": "вкупно"},
+    # readable names of the answer-note codes (summary.csv's mistake_names)
+    "gb.m.K.opposite": {"en": 'the opposite axis (−k)', "mk": 'спротивна оска (−k)'},
+    "gb.m.K.zero": {"en": 'a zero axis', "mk": 'нулта оска'},
+    "gb.m.M.inverse": {"en": 'the inverse matrix', "mk": 'инверзна матрица'},
+    "gb.m.M.transposed": {"en": 'the transposed matrix', "mk": 'транспонирана матрица'},
+    "gb.m.Q.conjugate": {"en": 'the conjugate quaternion', "mk": 'конјугиран кватернион'},
+    "gb.m.Q.scalar_last": {"en": 'the scalar written last', "mk": 'скаларот напишан последен'},
+    "gb.m.Q.zero": {"en": 'a zero quaternion', "mk": 'нулти кватернион'},
+    "gb.m.R.left_handed": {"en": 'a left-handed frame (det = −1)', "mk": 'лева координатна рамка (det = −1)'},
+    "gb.m.R.not_orthonormal": {"en": 'not a rotation (not orthonormal)', "mk": 'не е ротација (не е ортонормирана)'},
+    "gb.m.R.transposed": {"en": 'the transposed rotation', "mk": 'транспонирана ротација'},
+    "gb.m.T.3x4": {"en": 'a 3×4 matrix (no last row)', "mk": 'матрица 3×4 (без последна редица)'},
+    "gb.m.T.inverse": {"en": 'the inverse transform', "mk": 'инверзна трансформација'},
+    "gb.m.T.last_row": {"en": 'a wrong last row', "mk": 'погрешна последна редица'},
+    "gb.m.T.rot_transposed": {"en": 'the rotation part transposed', "mk": 'транспониран ротациски дел'},
+    "gb.m.angle.atan": {"en": 'atan instead of atan2', "mk": 'atan наместо atan2'},
+    "gb.m.angles.convention": {"en": 'another angle convention', "mk": 'друга конвенција на агли'},
+    "gb.m.angles.order": {"en": 'the angles in another order', "mk": 'аглите по друг редослед'},
+    "gb.m.decimal_point": {"en": 'a decimal comma or misplaced point', "mk": 'децимална запирка или поместена точка'},
+    "gb.m.poly.order": {"en": 'the coefficients in reverse order', "mk": 'коефициентите по обратен редослед'},
+    "gb.m.sign.all": {"en": 'every sign wrong', "mk": 'сите знаци погрешни'},
+    "gb.m.sign.angle": {"en": "the angle's sign wrong", "mk": 'погрешен знак на аголот'},
+    "gb.m.sign.entry": {"en": 'a sign wrong', "mk": 'погрешен знак'},
+    "gb.m.sign.value": {"en": 'the sign wrong', "mk": 'погрешен знак на вредноста'},
+    "gb.m.unit.degrees": {"en": 'degrees where radians are asked', "mk": 'степени наместо радијани'},
+    "gb.m.unit.radians": {"en": 'radians where degrees are asked', "mk": 'радијани наместо степени'},
+    "gb.m.set.missing_branch": {"en": 'a solution branch missing', "mk": 'недостасува гранка на решението'},
+    "gb.m.shape": {"en": 'the wrong shape', "mk": 'погрешна форма'},
+    "gb.m.choice": {"en": 'another choice', "mk": 'друг избор'},
+    "gb.m.error": {"en": 'the answer cannot be evaluated', "mk": 'одговорот не може да се пресмета'},
+    "gb.m.key": {"en": 'the key cannot be computed', "mk": 'клучот не може да се пресмета'},
+    "gb.m.limit": {"en": 'beyond a size or time bound', "mk": 'над ограничување на големина или време'},
+    "gb.m.sym.domain": {"en": 'undefined at some points', "mk": 'недефиниран во некои точки'},
+    "gb.m.sym.points": {"en": 'another expression', "mk": 'друг израз'},
+    "gb.m.ecf": {"en": 'carried forward from a wrong earlier part', "mk": 'пренесено од погрешен претходен дел'},
+    "gb.m.alt": {"en": "typical mistake: {name}", "mk": "типична грешка: {name}"},
     "gb.superseded": {"en": "this is the newest of the files of this student; not counted: {files}",
                       "mk": "ова е најновата од датотеките на овој студент; не се бројат: {files}"},
     "gb.duplicate": {"en": "student {student}: {n} files; the newest counts ({kept}), not counted: {files}",

@@ -138,6 +138,7 @@ def cmd_grade(
         None, "--exercises", "-e",
         help="The assignment: exercise ids (2.4,example-2.17,...) or 'all' "
              "(default: every exercise answered in at least one file)."),
+    excel: bool = typer.Option(False, "--excel", help="Write the CSV files with a UTF-8 BOM, so that Excel shows Cyrillic names."),
 ) -> None:
     """Grade many answer files into a gradebook (a row per student, a column per exercise.part).
 
@@ -176,7 +177,7 @@ def cmd_grade(
         chosen = [bank.resolve(e.strip()) for e in exercises.split(",") if e.strip()]
     results = restrict(results, chosen)
     cols = [f"{e}.{p.id}" for e in chosen if bank[e].auto_gradable for p in bank[e].parts]
-    text = write_outputs(results, cols, out=out, jsonl=jsonl, reports=reports, summary=summary)
+    text = write_outputs(results, cols, out=out, jsonl=jsonl, reports=reports, summary=summary, excel=excel)
     if text is not None:
         sys.stdout.write(text)
     else:

@@ -196,7 +196,8 @@ def test_default_assignment_is_what_the_batch_answered(cli, tmp_path):
     r = cli(f"grade answers/samples/01-all-right.toml --out {out} --exercises 2.4,example-2.17 --jobs 1")
     assert r.code == 0
     header = out.read_text(encoding="utf-8").splitlines()[0]
-    assert header.split(",")[4:-4] == ["ex-2.4.a", "ex-2.4.b", "example-2.17.a", "example-2.17.b"]
+    assert header.split(",")[4:8] == ["ex-2.4.a", "ex-2.4.b", "example-2.17.a", "example-2.17.b"]
+    assert header.split(",")[8:-4] == [f"{c}:status" for c in header.split(",")[4:8]]   # issue 8 item 16
     r = cli(f"grade answers/samples/01-all-right.toml --out {out} --exercises all --jobs 1")
     assert r.code == 1 and "ex-2.7.b" in out.read_text(encoding="utf-8").splitlines()[0]
 
@@ -283,3 +284,43 @@ def test_two_files_of_one_student_the_newest_counts(cli, folder, tmp_path):
     rec = json.loads(r.out)
     assert rec["value"]["duplicates"] == [{"student": "201234", "kept": kept,
                                             "superseded": [min(str(first), str(sub))]}]
+
+
+# ---- issue 8 item 16: percent to 0.1, a status per part, readable mistakes, --excel
+
+def test_gradebook_percent_statuses_mistake_names_and_excel_bom(cli, folder, tmp_path):
+    out, summ = tmp_path / "gb.csv", tmp_path / "sum.csv"
+    r = cli(f"grade {folder} --out {out} --summary {summ} --jobs 1")
+    assert r.code == 1
+    rows = {row["student"]: row for row in csv.DictReader(out.open(encoding="utf-8"))}
+    boris, broken, cvete = rows["201235"], rows["broken"], rows["201236"]
+    # 1.5 of 7 = 21.428571...% -> one decimal
+    assert boris["total"] == "1.5" and boris["percent"] == "21.4"
+    assert boris["ex-9.1.a:status"] == "incorrect" and boris["ex-9.1.d:status"] == "partial"
+    assert boris["ex-9.1.b:status"] == "correct" and boris["ex-9.2.a:status"] == "missing"
+    assert cvete["ex-9.2.b:status"] == "incorrect" and broken["ex-9.1.a:status"] == "invalid"
+    assert out.read_bytes()[:3] != b"\xef\xbb\xbf"
+    summary = {row["part"]: row for row in csv.DictReader(summ.open(encoding="utf-8"))}
+    assert "radians where degrees are asked: 1" in summary["ex-9.1.c"]["mistake_names"]
+    r = cli(f"grade {folder} --out {out} --summary {summ} --jobs 1 --lang mk --excel")
+    assert r.code == 1
+    for f in (out, summ):
+        assert f.read_bytes()[:3] == b"\xef\xbb\xbf"
+    summary = {row["part"]: row for row in csv.DictReader(summ.open(encoding="utf-8-sig"))}
+    assert "радијани наместо степени: 1" in summary["ex-9.1.c"]["mistake_names"]
+    rows = list(csv.DictReader(out.open(encoding="utf-8-sig")))
+    assert rows[1]["name"] == "Борис"
+
+
+def test_every_answer_note_code_has_a_readable_name_in_en_and_mk():
+    from robocalc import i18n
+    from robocalc.checker.feedback import RULE_CODES
+    from robocalc.checker.gradebook import mistake_name
+
+    for lang in ("en", "mk"):
+        i18n.set_lang(lang)
+        try:
+            for code in RULE_CODES:
+                assert mistake_name(code) != code, (lang, code)
+        finally:
+            i18n.set_lang(None)
