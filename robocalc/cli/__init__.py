@@ -26,7 +26,9 @@ app = typer.Typer(
     help="Calculator and exercise checker for «Вовед во роботиката» (Lazarevska, 2021).\n\n"
          "Angles are degrees unless written with a unit (0.5rad) or --rad is given.",
     no_args_is_help=True,
-    add_completion=False,
+    # --install-completion / --show-completion: typer imports their module anyway; building the
+    # two options costs ~0.3 ms of start-up (measured with bench/run.py, issue 8 item 18)
+    add_completion=True,
     pretty_exceptions_enable=False,
     context_settings={"help_option_names": ["-h", "--help"]},
 )
@@ -309,6 +311,10 @@ def main(argv: list[str] | None = None) -> int:
         return rv if isinstance(rv, int) else 0
     except Exit as e:
         return e.exit_code
+    except SystemExit as e:
+        # typer's --install-completion / --show-completion and click's completion mode end with
+        # sys.exit: main returns the code like any other command
+        return e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
     except NoArgsIsHelpError as e:  # bare group: help text, usage exit code
         if e.ctx is not None:
             sys.stdout.write(e.ctx.get_help() + "\n")

@@ -128,3 +128,20 @@ def test_json_no_solution_error_is_in_the_current_language(cli):
 def test_text_errors_stay_text_without_json(cli):
     r = cli("rpy '1+)'")
     assert r.err == "robocalc: error: unexpected ')' at column 3\n"
+
+
+# ---- issue 8 item 18: shell completion is offered
+
+def test_shell_completion_is_offered(cli):
+    r = cli("--help")
+    assert "--install-completion" in r.out and "--show-completion" in r.out
+    r = cli("--show-completion bash")
+    assert r.code == 0 and "_ROBOCALC_COMPLETE" in r.out and "complete " in r.out
+
+
+def test_shell_completion_completes_commands(cli, monkeypatch):
+    monkeypatch.setenv("_ROBOCALC_COMPLETE", "complete_bash")
+    monkeypatch.setenv("COMP_WORDS", "robocalc rp")
+    monkeypatch.setenv("COMP_CWORD", "1")
+    r = cli([])
+    assert r.code == 0 and "rpy" in r.out.split()
