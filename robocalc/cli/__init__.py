@@ -26,7 +26,9 @@ app = typer.Typer(
     help="Calculator and exercise checker for «Вовед во роботиката» (Lazarevska, 2021).\n\n"
          "Angles are degrees unless written with a unit (0.5rad) or --rad is given.",
     no_args_is_help=True,
-    add_completion=False,
+    # --install-completion / --show-completion: typer imports their module anyway; building the
+    # two options costs ~0.3 ms of start-up (measured with bench/run.py, issue 8 item 18)
+    add_completion=True,
     pretty_exceptions_enable=False,
     context_settings={"help_option_names": ["-h", "--help"]},
 )
@@ -294,6 +296,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     args = options.hoist_global_flags(args)
     _early_lang(args)
+    # --json is known before click parses, so that a usage error is JSON too
+    as_json = "--json" in (args[:args.index("--")] if "--" in args else args)
     debug = bool(os.environ.get("ROBOCALC_DEBUG"))
     if not debug:
         # overflow and the like are checked and reported as one-line errors; numpy's own
@@ -307,19 +311,24 @@ def main(argv: list[str] | None = None) -> int:
         return rv if isinstance(rv, int) else 0
     except Exit as e:
         return e.exit_code
+    except SystemExit as e:
+        # typer's --install-completion / --show-completion and click's completion mode end with
+        # sys.exit: main returns the code like any other command
+        return e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
     except NoArgsIsHelpError as e:  # bare group: help text, usage exit code
         if e.ctx is not None:
             sys.stdout.write(e.ctx.get_help() + "\n")
         return errors.EXIT_BAD_INPUT
     except ClickException as e:
-        error_line(usage_note(e))
+        error_line(usage_note(e), errors.EXIT_BAD_INPUT, as_json=as_json or None)
         return errors.EXIT_BAD_INPUT
     except Abort:
         return 130
     except errors.RobocalcError as e:
         if debug:
             raise
-        error_line(e.note if e.note is not None else str(e))
+        error_line(e.note if e.note is not None else str(e), e.exit_code, as_json=as_json or None,
+                   column=getattr(e, "column", None), line=getattr(e, "line", None))
         return e.exit_code
     except BrokenPipeError:
         # e.g. `robocalc ... | head`: the reader left, which is not our error
@@ -333,10 +342,11 @@ def main(argv: list[str] | None = None) -> int:
             raise
         from robocalc.core.notes import note
 
-        error_line(note("limit.input_depth"))
+        error_line(note("limit.input_depth"), errors.EXIT_LIMIT, as_json=as_json or None)
         return errors.EXIT_LIMIT
     except Exception as e:  # a bug: one line, not a traceback
         if debug:
             raise
-        error_line(i18n.t("internal", msg=f"{type(e).__name__}: {e}"))
+        error_line(i18n.t("internal", msg=f"{type(e).__name__}: {e}"), errors.EXIT_INTERNAL,
+                   as_json=as_json or None)
         return errors.EXIT_INTERNAL
