@@ -41,7 +41,8 @@ for r in rows:
 PY
 echo
 echo "one student's feedback (robocalc check answers/samples/03-missing-branch-and-sign.toml):"
-"$RC" check answers/samples/03-missing-branch-and-sign.toml
+"$RC" check answers/samples/03-missing-branch-and-sign.toml || true
+echo "(as expected: this sample leaves out a branch and flips a sign on purpose)"
 echo
 echo "reports: $OUT/reports/   item analysis: $OUT/summary.csv   JSON lines: $OUT/gradebook.jsonl"
 exit 0
