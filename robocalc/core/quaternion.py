@@ -8,7 +8,8 @@ Conventions spelled out:
   (2.160) maps local (moving-frame) coordinates to reference ones, v_ref = R(q)·v_local (the book's
   (2.183) states the opposite; see docs/errata/ch2b.md).
 * q and −q are the same rotation. Matrix → quaternion returns the one with **w ≥ 0** (and, when
-  w = 0, the first non-zero of x, y, z positive), so the answer is unique.
+  w = 0, the first non-zero of x, y, z positive), so the answer is unique. A component within
+  rounding of 0 (|c| ≤ 1e-15, e.g. w of a 180° rotation) is returned as exactly +0, so the rule holds.
 
 Every function takes (4,) or (..., 4) arrays.
 """
@@ -23,6 +24,8 @@ from robocalc.core.notes import note
 from robocalc.core.solutions import Solution
 
 _ZERO_TOL = 1e-12
+#: a component of a unit quaternion computed from a float matrix below this is rounding, read as +0
+_ROUNDING = 1e-15
 
 
 def _q(q) -> np.ndarray:
@@ -91,13 +94,17 @@ normalize = normalise
 
 
 def canonical(q) -> np.ndarray:
-    """The same rotation with w ≥ 0 (and the first non-zero of x, y, z positive when w = 0)."""
+    """The same rotation with w ≥ 0 (and the first non-zero of x, y, z positive when w = 0).
+
+    Components with |c| ≤ 1e-15 count as zero for the rule; −0.0 comes back as +0.0.
+    """
     q = np.array(_q(q), dtype=float)
     flat = q.reshape(-1, 4)
     for row in flat:
-        nz = np.flatnonzero(np.abs(row) > 1e-15)
+        nz = np.flatnonzero(np.abs(row) > _ROUNDING)
         if nz.size and row[nz[0]] < 0:
             row *= -1.0
+    flat += 0.0   # −0.0 + 0.0 is +0.0
     return flat.reshape(q.shape)
 
 
@@ -200,6 +207,9 @@ def quaternion_from_matrix(R) -> np.ndarray:
         if np.any(m):
             q[m] = val[m] / (2 * s[m])[:, None]
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    # at 180° w = (r32 − r23)/(2s) is rounding (−8.5e-17): make it +0 so that the w = 0 sign rule
+    # (first non-zero of x, y, z positive) applies exactly, not to a w of the wrong sign
+    q[np.abs(q) <= _ROUNDING] = 0.0
     q = canonical(q)
     return q.reshape(R.shape[:-2] + (4,))
 
