@@ -285,11 +285,15 @@ def test_puma560_table_is_robotics_toolbox_standard_dh():
     # roboticstoolbox models.DH.Puma560 (anchors-libs.md §2.1): d, a in metres, α in degrees
     r = load_robot("puma560")
     tab = r.numeric_table()
-    np.testing.assert_allclose(tab[:, 1], [0.6718, 0, 0.15005, 0.4318, 0, 0])
+    # d1 = base = 26.45 inch in the toolbox (issue 8 item 3: it was rounded to 0.6718 here)
+    np.testing.assert_allclose(tab[:, 1], [26.45 * 0.0254, 0, 0.15005, 0.4318, 0, 0], rtol=0, atol=1e-12)
     np.testing.assert_allclose(tab[:, 2], [0, 0.4318, 0.0203, 0, 0, 0])
     np.testing.assert_allclose(np.degrees(tab[:, 3]), [90, 0, -90, 90, -90, 0])
     np.testing.assert_allclose(tab[:, 0], 0)
     assert r.convention == "standard" and r.base is None and r.tool is None
+    # the toolbox's qlim (degrees), joint by joint
+    np.testing.assert_allclose([np.degrees(j.limits) for j in r.joints],
+        [[-160, 160], [-110, 110], [-135, 135], [-266, 266], [-100, 100], [-266, 266]], atol=1e-9)
 
 
 @pytest.mark.parametrize("name, q", [("puma560", [30, 45, 60, 90, 15, 30]), ("stanford", [30, 60, "4/5", 45, 90, 0]),
