@@ -865,6 +865,13 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "exercise.type": {"en": "--type is exercise or example, not {type!r}",
                       "mk": "--type е exercise (задача) или example (пример), а не {type!r}"},
     "exercise.cannot_write": {"en": "cannot write {path}: {reason}", "mk": "не може да се запише {path}: {reason}"},
+
+    # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
+    "euler.near_gimbal": {
+        "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "
+              "{combo} = {value:deg}, where only the {kind:term} is determined",
+        "mk": "близу сингуларитет на координатите ({mid} ≈ {locked:deg}): двете гранки ја даваат R и се "
+              "приближуваат кон фамилијата {combo} = {value:deg}, каде е определен само {kind:term}"},
 }
 
 

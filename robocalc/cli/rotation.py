@@ -146,6 +146,8 @@ def angles_result(R: np.ndarray, seq: str, axes: str, *, rpy: bool = False, note
             if s.meta.get("middle_measure", 1.0) < NEAR_GIMBAL:
                 measure = f"|sin {names[1]}|" if seq[0] == seq[2] else f"|cos {names[1]}|"
                 sub_notes.append(i18n.t("rot.near_gimbal", measure=measure, value=fmt_sig(s.meta['middle_measure'])))
+            if s.meta.get("near_gimbal") is not None:   # the family these branches approach (issue 8)
+                sub_notes.append(render(s.meta["near_gimbal"]))
             _steps_for_branch(out, R, seq, axes, s, names)
         sub = Result("angles", s.values, title=title, labels=labels, notes=sub_notes, meta=meta)
         if exact is not None and _agrees(exact[n], s.values):

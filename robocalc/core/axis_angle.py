@@ -16,6 +16,10 @@ from robocalc.core.transforms import check_rotation, matrix_from_axis_angle  # n
 
 #: below this sin θ (and 1 − cos θ) the axis comes from R + Rᵀ, not from the skew part (2.62)
 _EPS = 1e-9
+#: θ (or π − θ) below this is the identity (a family) or exactly a half turn: those rebuild R to about
+#: this much, as well as (k, θ) could. Above it (k, θ) is returned, which rebuilds R to ~1e-16
+#: (a 5e-9 rad rotation is not the identity: issue 8)
+_SNAP = 1e-13
 
 
 def skew_vector(R) -> np.ndarray:
@@ -91,15 +95,15 @@ def axis_angle_from_matrix(R, tol: float = 1e-6, force: bool = False) -> list[So
     theta = angle_from_trace(R)
     v = skew_vector(R)
     s = np.linalg.norm(v) / 2.0
-    if theta < _EPS * 10:
+    if theta < _SNAP:
         return [Solution(np.array([0.0, 0.0, 1.0, 0.0]), label=note("axis_angle.identity"),
                          family=note("axis_angle.identity_family"), free=(0, 1, 2), meta=meta)]
     if np.cos(theta) < 0:
         # (2.62) divides by 2 sin θ, which vanishes at 180°: take k from the symmetric part
-        k = _axis_from_symmetric(R, theta, hint=v if s > _EPS else None)
+        k = _axis_from_symmetric(R, theta, hint=v if s > _SNAP else None)
     else:
         k = v / (2.0 * s)
-    if s <= _EPS:
+    if s <= _SNAP:
         theta = np.pi
         return [Solution(np.array([*k, np.pi]), label=note("axis_angle.half_turn"), meta=meta),
                 Solution(np.array([*(-k), np.pi]), label=note("axis_angle.half_turn_negative"), meta=meta)]

@@ -17,6 +17,11 @@ Tait-Bryan θ = ±π/2) one :class:`~robocalc.core.solutions.Solution` is return
 says which sum or difference is determined; the first angle (in the order the user wrote it) is
 set to 0 and listed in ``free``. All angles are wrapped to (−π, π].
 
+Near gimbal lock (measure below :data:`REFINE_BELOW`) the atan2 branches are refined by Newton steps
+so that each rebuilds R to ~1e-15; the family is reported only where the measure is below
+:data:`GIMBAL_TOL` = 1e-13, where the family's representative rebuilds R as well as branches could.
+Branches below :data:`NEAR_GIMBAL_TOL` carry ``meta["near_gimbal"]``, the family they approach (issue 8).
+
 The inverse is one closed form for all 12 sequences (a table of index triples and a parity sign, as in
 Shuster & Markley's general Euler formula); tests check it against explicit products for all 24
 sequence/axes combinations.
@@ -38,8 +43,14 @@ TAIT_BRYAN = ("xyz", "yzx", "zxy", "xzy", "zyx", "yxz")
 SEQUENCES = PROPER + TAIT_BRYAN
 AXES = ("moving", "fixed")
 
-#: |sin θ| (proper) or |cos θ| (Tait-Bryan) below this is treated as gimbal lock.
-GIMBAL_TOL = 1e-6
+#: |sin θ| (proper) or |cos θ| (Tait-Bryan) below this is treated as gimbal lock: the family's
+#: representative then rebuilds R to about this much, as well as branches could (issue 8). Above it
+#: the two branches are returned, refined so that each rebuilds R to ~1e-15.
+GIMBAL_TOL = 1e-13
+#: below this measure the atan2 branches lose digits (their error is ~ε/measure): refine them
+REFINE_BELOW = 1e-3
+#: branches with a measure below this (the old gimbal tolerance) also carry the family they approach
+NEAR_GIMBAL_TOL = 1e-6
 
 _IDX = {"x": 0, "y": 1, "z": 2}
 _LETTER = "xyz"
@@ -135,6 +146,35 @@ def _second_branch_args(args, proper: bool):
     return [(-y0, -x0, _neg(yt0), _neg(xt0)), mid, (-y2, -x2, _neg(yt2), _neg(xt2))]
 
 
+def _refine(R: np.ndarray, v: np.ndarray, mseq: str, steps: int = 6) -> np.ndarray:
+    """Newton steps on moving-axes angles ``v`` (N, 3) so that R1(a)·R2(b)·R3(c) rebuilds ``R`` (N, 3, 3).
+
+    Near gimbal lock the atan2 formulas give a and c each with an error ~ε/|sin θ| (or /|cos θ|), so
+    the determined combination a ± c, and with it the rebuilt matrix, is off by that much. The residual
+    rotation Rc(v)ᵀ·R is computed to ε; its rotation vector ω = J·δ with J's columns (R2R3)ᵀe1, R3ᵀe2,
+    e3 (body rates), and δ = J⁻¹ω moves v onto R. J is near-singular only along the undetermined
+    combination, whose error does not show in the rebuilt matrix.
+    """
+    v = np.array(v, dtype=float)
+    e = np.eye(3)
+    ax = [_IDX[ch] for ch in mseq]
+    for _ in range(steps):
+        R1, R2, R3 = (rot3(mseq[n], v[:, n]) for n in range(3))
+        Rc = R1 @ R2 @ R3
+        E = np.swapaxes(Rc, -1, -2) @ R
+        w = 0.5 * np.stack((E[:, 2, 1] - E[:, 1, 2], E[:, 0, 2] - E[:, 2, 0], E[:, 1, 0] - E[:, 0, 1]), -1)
+        if not np.any(np.abs(w) > 1e-17):
+            break
+        R23t = np.swapaxes(R2 @ R3, -1, -2)
+        J = np.stack((R23t @ e[ax[0]], np.swapaxes(R3, -1, -2) @ e[ax[1]],
+                      np.broadcast_to(e[ax[2]], w.shape)), axis=-1)
+        with np.errstate(all="ignore"):
+            d = np.linalg.solve(J, w[..., None])[..., 0]
+        ok = np.all(np.isfinite(d), axis=-1) & np.all(np.abs(d) < 1.0, axis=-1)
+        v[ok] += d[ok]
+    return v
+
+
 def _rotation_angle_about(M: np.ndarray, axis: int) -> float:
     """t such that M = Rot(axis, t) (M must be such a rotation)."""
     j, k = (axis + 1) % 3, (axis + 2) % 3
@@ -169,15 +209,8 @@ def angles_from_matrix(R, seq: str = "zyz", axes: str = "moving", *, names=None,
     mid_name = mnames[1]
     sols: list[Solution] = []
     if middle < gimbal_tol:
-        i, j = _IDX[mseq[0]], _IDX[mseq[1]]
-        if proper:
-            locked = 0.0 if R[i, i] > 0 else math.pi
-            s = 1 if locked == 0.0 else -1          # θ = 0: R = Ri(a + c); θ = π: R = Ri(a − c)·Rj(π)
-        else:
-            k = _IDX[mseq[2]]
-            sb = 1 if _parity(i, j) * R[i, k] > 0 else -1
-            locked = sb * math.pi / 2
-            s = _parity(i, j) * sb                   # R = Ri(a + s·c)·Rj(±π/2)
+        i = _IDX[mseq[0]]
+        locked, s = _lock(R, mseq, proper)
         M = R @ rot3(mseq[1], locked).T
         t = wrap_angle(_rotation_angle_about(M, i))
         # the free angle is the user's first one: moving index 0 (moving) or 2 (fixed)
@@ -200,6 +233,11 @@ def angles_from_matrix(R, seq: str = "zyz", axes: str = "moving", *, names=None,
                              family=family, free=(0,), meta=meta))
         return sols
 
+    near = None
+    if middle < REFINE_BELOW:
+        v1 = wrap_angle(_refine(R[None], v1[None], mseq)[0])
+        if middle < NEAR_GIMBAL_TOL:
+            near = _near_family(R, mseq, order, mnames, user_names, proper)
     v2 = wrap_angle(np.array([v1[0] + math.pi, -v1[1] if proper else math.pi - v1[1], v1[2] + math.pi]))
     args2 = _second_branch_args(args, proper)
     if proper:
@@ -210,10 +248,33 @@ def angles_from_matrix(R, seq: str = "zyz", axes: str = "moving", *, names=None,
                   note("euler.branch_tait_bryan_outer", mid=mid_name))
     for vals_m, a, lab, b in ((v1, args, labels[0], 1), (v2, args2, labels[1], 2)):
         user_args = [a[m] for m in order]
-        sols.append(Solution(wrap_angle(np.asarray(vals_m)[order]), label=lab,
-                             meta={"atan2": user_args, "branch": b, "middle_measure": middle,
-                                   "sequence": seq, "axes": axes}))
+        meta = {"atan2": user_args, "branch": b, "middle_measure": middle, "sequence": seq, "axes": axes}
+        if near is not None:
+            meta["near_gimbal"] = near
+        sols.append(Solution(wrap_angle(np.asarray(vals_m)[order]), label=lab, meta=meta))
     return sols
+
+
+def _lock(R: np.ndarray, mseq: str, proper: bool) -> tuple[float, int]:
+    """The locked middle angle nearest R's and the sign s of the determined combination a + s·c."""
+    i, j = _IDX[mseq[0]], _IDX[mseq[1]]
+    if proper:
+        locked = 0.0 if R[i, i] > 0 else math.pi
+        return locked, (1 if locked == 0.0 else -1)    # θ = 0: R = Ri(a + c); θ = π: R = Ri(a − c)·Rj(π)
+    k = _IDX[mseq[2]]
+    sb = 1 if _parity(i, j) * R[i, k] > 0 else -1
+    return sb * math.pi / 2, _parity(i, j) * sb       # R = Ri(a + s·c)·Rj(±π/2)
+
+
+def _near_family(R, mseq, order, mnames, user_names, proper):
+    """The note for branches near gimbal lock: the middle angle's distance from the lock and the
+    combination a ± c (the family the branches approach), both as numbers."""
+    locked, s = _lock(R, mseq, proper)
+    M = R @ rot3(mseq[1], locked).T
+    t = wrap_angle(_rotation_angle_about(M, _IDX[mseq[0]]))
+    combo = f"{mnames[0]} {'+' if s > 0 else '−'} {mnames[2]}"
+    return note("euler.near_gimbal", mid=mnames[1], locked=locked, combo=combo, value=t,
+                kind="sum" if s > 0 else "difference")
 
 
 # ---------------------------------------------------------------- the book's named sets
@@ -316,6 +377,10 @@ def angles_from_matrices(R, seq: str = "zyz", axes: str = "moving",
         middle = cb
     gimbal = middle < gimbal_tol
     first = np.stack((a, b, c), axis=-1)
+    near = (middle < REFINE_BELOW) & ~gimbal
+    if np.any(near):     # as the scalar path: Newton steps so that the branch rebuilds R
+        first[near] = wrap_angle(_refine(R[near], first[near], mseq))
+        a, b, c = first[..., 0], first[..., 1], first[..., 2]
     second = np.stack((_plus_pi(a), -b if proper else np.where(b > 0, np.pi - b, -np.pi - b),
                        _plus_pi(c)), axis=-1)
     if axes == "fixed":
