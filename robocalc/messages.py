@@ -430,6 +430,21 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "fk.format": {"en": "--format must be csv or jsonl, not {format!r}",
                   "mk": "--format мора да биде csv или jsonl, а не {format!r}"},
 
+    # ---- calculator hints (issue 8)
+    "calc.reflection": {
+        "en": "a reflection, not a rotation: the columns are orthonormal (‖RᵀR−I‖ = {err:.3g}) but det = {det:.6g}, "
+              "a left-handed frame (is one axis reversed?); --force cannot repair it",
+        "mk": "рефлексија, а не ротација: колоните се ортонормирани (‖RᵀR−I‖ = {err:.3g}), но det = {det:.6g}, "
+              "лев координатен систем (дали е свртена една оска?); --force не може да ја поправи"},
+
+    "calc.misprint": {"en": "{entry} = {given:.6g} — a rotation needs {value:.4g} there; a misprint?",
+                      "mk": "{entry} = {given:.6g} — за ротација таму треба {value:.4g}; печатна грешка?"},
+    "calc.forced_distance": {
+        "en": "the rotation used differs from the matrix given by up to {d:.3g} in an entry "
+              "({entry}: {given:.6g} → {used:.4g})",
+        "mk": "употребената ротација се разликува од дадената матрица до {d:.3g} во еден елемент "
+              "({entry}: {given:.6g} → {used:.4g})"},
+
     # ---- parser: positions and hints (robocalc/parsing, errors.ParseError)
     "parse.at_column": {"en": "{what} at column {col}", "mk": "{what} во колона {col}"},
     "parse.at_line_column": {"en": "{what} at line {line}, column {col}",

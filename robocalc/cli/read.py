@@ -99,13 +99,19 @@ def require_rotation(R, notes: list[str]) -> np.ndarray:
     try:
         Rn, warning = tf.check_rotation(R, tol=ROUNDED_TOL, force=options.current.force)
     except NotARotationError as e:
+        if e.note is not None and e.note.code == "calc.reflection":
+            raise
         # the core refused it at the rounded-rotation limit; --force refuses only a singular one
         fields = dict(err=e.orthonormality_error, det=e.det, tol=ROUNDED_TOL)
         why = (note("rotation.not_rotation_singular", **fields) if options.current.force
                else note("rotation.not_rotation", **fields))
-        raise NotARotationError(why, e.orthonormality_error, e.det) from None
+        hint = tf.misprint_note(R)
+        raise NotARotationError(why + hint if hint else why, e.orthonormality_error, e.det) from None
     if warning:
-        notes.append(render(note("read.forced", what=warning)))
+        # one line: what was wrong, the entry that explains it (if one does), how far the repair went
+        hint = tf.misprint_note(R)
+        what = warning + hint if hint else warning
+        notes.append(render(note("read.forced", what=what + tf.forced_distance_note(R, Rn))))
         return Rn
     err, det = tf.rotation_error(Rn)
     if err > EXACT_TOL:

@@ -162,6 +162,51 @@ def classify_rotation(R, exact_tol: float = EXACT_ROTATION_TOL) -> tuple[str, fl
     return "invalid", err, det
 
 
+#: the book's names of the entries of R = [n o a]: column n/o/a, row x/y/z (2.17)
+ENTRY_NAMES = [[f"{c}_{r}" for c in "noa"] for r in "xyz"]
+
+
+def misprinted_entry(R) -> tuple[int, int, float] | None:
+    """(row, column, value) of the one entry whose replacement makes R a rotation (a misprint,
+    Exercise 2.4's o_y = 0.189 for 0.819); None if no single entry, or more than one, does.
+
+    A rotation equals its cofactor matrix (R = det R · R⁻ᵀ, det R = 1), and the cofactor of an
+    entry is made of the other rows and columns only: it is the value the rest of R asks for
+    (the cross product of the other two columns). Accepted within ROUNDED_ROTATION_TOL."""
+    R = np.asarray(R, dtype=float)
+    if R.shape != (3, 3) or not np.all(np.isfinite(R)) or classify_rotation(R)[0] != "invalid":
+        return None
+    found = []
+    for i in range(3):
+        for j in range(3):
+            rows, cols = [r for r in range(3) if r != i], [c for c in range(3) if c != j]
+            minor = R[np.ix_(rows, cols)]
+            value = (-1) ** (i + j) * float(minor[0, 0] * minor[1, 1] - minor[0, 1] * minor[1, 0])
+            fixed = R.copy()
+            fixed[i, j] = value
+            if classify_rotation(fixed)[0] != "invalid":
+                found.append((i, j, value))
+    return found[0] if len(found) == 1 else None
+
+
+def misprint_note(R):
+    """The note naming the misprinted entry of R (see misprinted_entry), or None."""
+    found = misprinted_entry(R)
+    if found is None:
+        return None
+    i, j, value = found
+    return note("calc.misprint", entry=ENTRY_NAMES[i][j], given=float(np.asarray(R, float)[i, j]),
+                value=value + 0.0)     # + 0.0: no "−0"
+
+
+def forced_distance_note(given, used):
+    """How far the rotation --force used is from the matrix given: the largest entry change."""
+    given, used = np.asarray(given, float), np.asarray(used, float)
+    i, j = np.unravel_index(int(np.argmax(np.abs(used - given))), given.shape)
+    return note("calc.forced_distance", d=float(abs(used[i, j] - given[i, j])), entry=ENTRY_NAMES[i][j],
+                given=float(given[i, j]), used=float(used[i, j]) + 0.0)
+
+
 def nearest_rotation(R) -> np.ndarray:
     """The rotation closest to R in the Frobenius norm (polar factor via SVD, det +1)."""
     U, _, Vt = np.linalg.svd(np.asarray(R, dtype=float))
@@ -183,8 +228,12 @@ def check_rotation(R, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarra
     err, det = rotation_error(R)
     if err <= tol and det > 0:
         return R, None
+    if det < 0 and err <= max(tol, ROUNDED_ROTATION_TOL):
+        # orthonormal but left-handed: no rotation is near it, so --force does not repair it
+        raise NotARotationError(note("calc.reflection", err=err, det=det), err, det)
     if not force:
-        raise NotARotationError(note("rotation.not_rotation_at", err=err, det=det, tol=tol), err, det)
+        why, hint = note("rotation.not_rotation_at", err=err, det=det, tol=tol), misprint_note(R)
+        raise NotARotationError(why + hint if hint else why, err, det)
     if abs(det) < 1e-9:
         raise NotARotationError(note("rotation.not_rotation_singular_at", err=err, det=det, tol=tol), err, det)
     Rn = nearest_rotation(R)

@@ -1,0 +1,77 @@
+"""Issue 8, items 10–13: the calculator's messages (reflections, misprinted entries, mixed chains,
+misleading parser hints), each through the CLI as a user meets it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from robocalc.core import transforms as tf
+from robocalc.errors import NotARotationError
+
+REFLECTION = "'[1 0 0; 0 1 0; 0 0 -1]'"
+
+
+# ---- item 12: a reflection is not a rotation, even with --force
+
+@pytest.mark.parametrize("cmd", ["rpy", "euler", "axis-angle", "quat from-matrix"])
+def test_reflection_refused_even_with_force(cli, cmd):
+    for extra in ("", " --force"):
+        res = cli(f"{cmd} {REFLECTION}{extra}")
+        assert res.code == 3, (cmd, extra, res.out)
+        assert "a reflection, not a rotation" in res.err and "nearest rotation" not in res.err
+    res = cli(f"{cmd} {REFLECTION} --force --lang mk")
+    assert res.code == 3 and "рефлексија, а не ротација" in res.err
+
+
+def test_reflection_in_a_transform_refused_with_force(cli):
+    res = cli("inverse '[1 0 0 1; 0 1 0 0; 0 0 -1 0; 0 0 0 1]' --force")
+    assert res.code == 3 and "a reflection, not a rotation" in res.err
+
+
+def test_core_refuses_a_rounded_reflection_with_force():
+    R = np.round(np.diag([1.0, 1.0, -1.0]) @ tf.rot3("z", 0.5), 3)
+    with pytest.raises(NotARotationError) as e:
+        tf.check_rotation(R, tol=tf.ROUNDED_ROTATION_TOL, force=True)
+    assert e.value.note.code == "calc.reflection" and e.value.det == pytest.approx(-1, abs=1e-2)
+
+
+# ---- item 10: one entry explains the failure (exercise 2.4 typed from the book, o_y = 0.189)
+
+EX_2_4 = "[0.527 -0.574 0.628; 0.369 0.189 0.439; -0.766 0 0.643]"
+EX_2_4_T = "[0.527 -0.574 0.628 4; 0.369 0.189 0.439 6; -0.766 0 0.643 9; 0 0 0 1]"
+
+
+@pytest.mark.parametrize("cmd, arg", [("rpy", EX_2_4), ("euler", EX_2_4), ("axis-angle", EX_2_4),
+                                      ("quat from-matrix", EX_2_4), ("angles --seq zyx", EX_2_4),
+                                      ("inverse", EX_2_4_T), ("ik puma560", EX_2_4_T)])
+def test_misprinted_entry_named(cli, cmd, arg):
+    res = cli(f"{cmd} '{arg}'")
+    assert res.code == 3, (cmd, res.out)
+    assert "o_y = 0.189 — a rotation needs 0.8199 there; a misprint?" in res.err, res.err
+    assert "o_y = 0.189 — за ротација таму треба 0.8199" in cli(f"{cmd} '{arg}' --lang mk").err
+
+
+def test_force_says_how_far_the_used_rotation_is(cli):
+    res = cli(f"rpy '{EX_2_4}' --force --json")
+    assert res.code == 0
+    notes = res.json["notes"]
+    assert any("o_y = 0.189 — a rotation needs 0.8199" in n for n in notes), notes
+    assert any("the rotation used differs from the matrix given by up to 0.471 in an entry (o_y: 0.189 → 0.6603)"
+               in n for n in notes), notes
+    # a matrix with no single culprit: no misprint hint, still the distance
+    res = cli("rpy '[0.71 -0.71 0; 0.71 0.71 0; 0 0 1]' --force --json")
+    assert res.code == 0 and not any("misprint" in n for n in res.json["notes"])
+    assert any("differs from the matrix given" in n for n in res.json["notes"])
+
+
+def test_misprinted_entry_core():
+    assert tf.misprinted_entry(np.round(tf.rot3("x", np.pi / 4), 2)) is None       # rounding, not one entry
+    assert tf.misprinted_entry(tf.rot3("z", 0.3)) is None                           # already a rotation
+    R = tf.rot3("z", 0.3) @ tf.rot3("y", 0.7)
+    for i in range(3):
+        for j in range(3):
+            bad = R.copy()
+            bad[i, j] += 0.4
+            found = tf.misprinted_entry(bad)
+            assert found is not None and found[:2] == (i, j) and found[2] == pytest.approx(R[i, j])
