@@ -445,6 +445,14 @@ CATALOGUE: dict[str, dict[str, str]] = {
         "mk": "употребената ротација се разликува од дадената матрица до {d:.3g} во еден елемент "
               "({entry}: {given:.6g} → {used:.4g})"},
 
+    "calc.chain_mixed": {
+        "en": "{steps} has no prefix and is read in the reference frame (pre-multiplied), among moving-frame "
+              "steps {moving}: if it is along n, o, a write moving:{steps} or --frame moving",
+        "mk": "{steps} нема префикс и се чита во референтниот систем (множи одлево), меѓу чекорите во "
+              "подвижниот систем {moving}: ако е по n, o, a, напишете moving:{steps} или --frame moving"},
+    "calc.frame_option": {"en": "--frame is moving or fixed, not {frame!r}",
+                          "mk": "--frame е moving (подвижен) или fixed (референтен), а не {frame!r}"},
+
     # ---- parser: positions and hints (robocalc/parsing, errors.ParseError)
     "parse.at_column": {"en": "{what} at column {col}", "mk": "{what} во колона {col}"},
     "parse.at_line_column": {"en": "{what} at line {line}, column {col}",

@@ -142,6 +142,7 @@ class ParsedStep:
     matrix: np.ndarray
     label: str          # book notation, e.g. "R(y,180°)", "Trans(5,0,0)"
     exact: object = None
+    source: str = "default"   # what decided the frame: "prefix", "axis" (x/y/z, n/o/a), "default"
 
 
 _PREFIX = {"fixed": "fixed", "f": "fixed", "moving": "moving", "m": "moving"}
@@ -149,8 +150,9 @@ _ROT_NAMES = {"rot", "r"}
 _TRANS_NAMES = {"trans", "t", "tr"}
 
 
-def parse_step(text: str, default: str = "fixed") -> ParsedStep:
-    """``[fixed:|moving:]rot(axis, angle)`` / ``trans(dx,dy,dz)`` / a matrix; n,o,a imply moving."""
+def parse_step(text: str, default: str = "fixed", whole: bool = False) -> ParsedStep:
+    """``[fixed:|moving:]rot(axis, angle)`` / ``trans(dx,dy,dz)`` / a matrix; n,o,a imply moving.
+    ``whole`` (chain --frame moving): an unprefixed x/y/z rotation is about the moving frame too."""
     s = text.strip()
     rel = None
     head, sep, tail = s.partition(":")
@@ -160,7 +162,7 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
     if s[:1] in "[{" or s.lower() in ("i", "eye"):
         M = np.eye(4) if s.lower() in ("i", "eye") else np.asarray(parsing().parse_matrix(s), float)
         M = require_transform(M, [])
-        return ParsedStep(rel or default, M, "T", exact_of(M) if exact else None)
+        return ParsedStep(rel or default, M, "T", exact_of(M) if exact else None, "prefix" if rel else "default")
     i = s.find("(")
     if i <= 0 or not s.endswith(")"):
         raise InputError(note("read.step", text=text))
@@ -175,7 +177,8 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
         ex = None
         if exact:
             ex = exact_trans([scalar(a, exact=True) for a in args])
-        return ParsedStep(rel or default, tf.trans(*d), f"Trans({','.join(fmt(x) for x in d)})", ex)
+        return ParsedStep(rel or default, tf.trans(*d), f"Trans({','.join(fmt(x) for x in d)})", ex,
+                          "prefix" if rel else "default")
     if name in _ROT_NAMES:
         if len(args) not in (2, 3):
             raise InputError(note("read.step_rot", n=len(args), text=text))
@@ -184,7 +187,9 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
         point = vector(args[2], 3) if len(args) == 3 else None
         axl = ax.strip().lower()
         if axl in tf.AXES:
-            implied = "moving" if axl in tf.MOVING_AXES else "fixed"
+            implied = "moving" if axl in tf.MOVING_AXES or (whole and default == "moving" and rel is None) \
+                else "fixed"
+            source = "prefix" if rel is not None else "axis"
             if rel is not None and rel != implied:
                 other = "xyz"["noa".index(axl)] if axl in "noa" else "noa"["xyz".index(axl)]
                 raise InputError(note("read.step_axis_moving", axis=axl, rel=rel, other=other)
@@ -199,11 +204,12 @@ def parse_step(text: str, default: str = "fixed") -> ParsedStep:
             M = tf.rot_about_axis(k, th, point)
             label = f"R([{fmt_vec(tf.unit_axis(k)[0])}],{fmt_angle(th)})"
             ex = exact_rot(k, angle(th_text, exact=True), point) if exact else None
-        return ParsedStep(rel or default, M, label, ex)
+            source = "prefix" if rel is not None else "default"
+        return ParsedStep(rel or default, M, label, ex, source)
     raise InputError(note("read.step_unknown", name=name, text=text))
 
 
-def parse_product(text: str, default: str = "fixed") -> ParsedStep:
+def parse_product(text: str, default: str = "fixed", whole: bool = False) -> ParsedStep:
     """``A·B·C`` (or ``A*B*C``): the matrix product in the order written, as the book prints it
     (``Trans(5,0,0)·R(y,180°)·R(a,−90°)·Trans(0,0,5)``, Ex. 2.10), one step of the sequence."""
     s = text.strip()
@@ -214,7 +220,7 @@ def parse_product(text: str, default: str = "fixed") -> ParsedStep:
     factors = split_top(s, "·*")
     if any(len(split_top(f, " \t\n;")) != 1 for f in factors):
         raise InputError(note("read.step_mixed", text=text.strip()))
-    parsed = [parse_step(f, default) for f in factors]
+    parsed = [parse_step(f, default, whole) for f in factors]
     M = np.eye(4)
     for p in parsed:
         M = M @ p.matrix
@@ -225,19 +231,19 @@ def parse_product(text: str, default: str = "fixed") -> ParsedStep:
         ex = sp.eye(4)
         for p in parsed:
             ex = ex * p.exact
-    return ParsedStep(rel or default, M, "·".join(p.label for p in parsed), ex)
+    return ParsedStep(rel or default, M, "·".join(p.label for p in parsed), ex, "prefix" if rel else "product")
 
 
-def parse_steps(args: list[str], default: str = "fixed") -> list[ParsedStep]:
+def parse_steps(args: list[str], default: str = "fixed", whole: bool = False) -> list[ParsedStep]:
     """Steps in time order (separated by spaces, newlines or ';'); a product ``A·B`` is one step."""
     steps: list[ParsedStep] = []
     for a in args:
         text = read(a)
         if len(split_top(text, "·*")) > 1:
-            steps.append(parse_product(text, default))
+            steps.append(parse_product(text, default, whole))
             continue
         for piece in split_top(text, " \t\n;"):
-            steps.append(parse_step(piece, default))
+            steps.append(parse_step(piece, default, whole))
     if not steps:
         raise InputError(note("read.no_steps"))
     return steps

@@ -20,8 +20,8 @@ from robocalc.cli.read import (CTX, angle, book_product, exact_input, exact_of, 
                                require_transform, scalar, split_top, values_from, vector)
 from robocalc.core import transforms as tf
 from robocalc.core.notes import note
-from robocalc.errors import InputError
 from robocalc.messages import render
+from robocalc.errors import InputError
 
 t = i18n.t
 
@@ -199,6 +199,18 @@ def cmd_rot(
     emit(r)
 
 
+def _mixed_frames(parsed) -> list[str]:
+    """The note for a chain of moving-axis rotations (n/o/a) with an unprefixed trans or matrix
+    read in the reference frame (Example 2.9 typed literally); a chain that names an x/y/z axis
+    mixes the frames on purpose (Example 2.10) and gets none."""
+    axes = [p for p in parsed if p.source == "axis"]
+    fixed = [p for p in parsed if p.source == "default" and p.relative_to == "fixed"]
+    if not axes or not fixed or any(p.relative_to == "fixed" for p in axes):
+        return []
+    return [render(note("calc.chain_mixed", steps=", ".join(p.label for p in fixed),
+                        moving=", ".join(p.label for p in axes)))]
+
+
 def cmd_chain(
     steps: List[str] = typer.Argument(..., metavar="STEP...",
                                       help="Motions in time order: rot(z,90) trans(4,-3,7) rot([1,1,0],30) "
@@ -210,6 +222,9 @@ def cmd_chain(
     default: str = typer.Option("fixed", "--default", help="Frame of trans(...)/vector-axis steps "
                                                             "without a prefix: fixed or moving."),
     inverse: bool = typer.Option(False, "--inverse", help="Print the inverse of the product (2.83)."),
+    frame: Optional[str] = typer.Option(None, "--frame", help="The whole chain's frame for steps without a "
+                                                             "prefix: moving (x/y/z rotations too, as "
+                                                             "n/o/a) or fixed (the default)."),
 ) -> None:
     """Compose motions (2.67)–(2.69), §2.5; Examples 2.7–2.10.
 
@@ -224,9 +239,16 @@ def cmd_chain(
     default = default.strip().lower()
     if default not in ("fixed", "moving"):
         raise InputError(note("transform.default_frame"))
+    if frame is not None:
+        frame = frame.strip().lower()
+        if frame not in ("fixed", "moving"):
+            raise InputError(note("calc.frame_option", frame=frame))
+        default = frame
     opts = options.current
     notes: list[str] = []
-    parsed = parse_steps(steps, default)
+    parsed = parse_steps(steps, default, whole=frame == "moving")
+    if frame is None:
+        notes += _mixed_frames(parsed)
     T0 = read_transform(start, notes) if start is not None else None
     start_label = "T₀" if start is not None else None
     T, partial = tf.compose([(p.relative_to, p.matrix) for p in parsed], start=T0)

@@ -75,3 +75,35 @@ def test_misprinted_entry_core():
             bad[i, j] += 0.4
             found = tf.misprinted_entry(bad)
             assert found is not None and found[:2] == (i, j) and found[2] == pytest.approx(R[i, j])
+
+
+# ---- item 11: chain mixing moving-frame rotations with an unprefixed (fixed-frame) trans
+
+EX_2_9 = "'rot(o,90)' 'rot(n,180)' 'trans(-4,-2,0)' --apply 4,2,6"
+
+
+def test_chain_warns_when_an_unprefixed_trans_is_read_fixed_among_noa_steps(cli):
+    res = cli(f"chain {EX_2_9} --json")
+    assert res.code == 0 and np.allclose(res.json["value"], [-10, -4, -4])      # today's reading, kept
+    assert any("Trans(-4,-2,0) has no prefix and is read in the reference frame" in n
+               and "--frame moving" in n for n in res.json["notes"]), res.json["notes"]
+    assert "нема префикс и се чита во референтниот систем" in cli(f"chain {EX_2_9} --lang mk").out
+
+
+def test_chain_frame_moving_reads_example_2_9_as_the_book(cli):
+    res = cli(f"chain {EX_2_9} --frame moving --json")
+    assert res.code == 0 and np.allclose(res.json["value"], [-6, 0, 0], atol=1e-12) and not res.json["notes"]
+    # the whole chain: x/y/z rotations without a prefix are about the moving axes too
+    res = cli("chain 'rot(y,90)' 'rot(x,180)' 'trans(-4,-2,0)' --apply 4,2,6 --frame moving --json")
+    assert np.allclose(res.json["value"], [-6, 0, 0], atol=1e-12)
+    res = cli(f"chain {EX_2_9} --frame fixed --json")
+    assert np.allclose(res.json["value"], [-10, -4, -4]) and not res.json["notes"]
+    assert cli(f"chain {EX_2_9} --frame sideways").code == 2
+
+
+def test_chain_that_names_a_fixed_axis_gets_no_warning(cli):
+    # Example 2.10 mixes on purpose: rot(y) is about the reference frame, trans(5,0,0) too
+    res = cli("chain 'rot(y,pi)' 'rot(a,-pi/2)' 'trans(5,0,0)' 'moving:trans(0,0,5)' --apply -3,5,-5 --json")
+    assert res.code == 0 and not res.json["notes"]
+    res = cli("chain 'rot(o,90)' 'rot(n,180)' 'moving:trans(-4,-2,0)' --json")
+    assert not res.json["notes"]
