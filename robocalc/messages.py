@@ -453,6 +453,24 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "calc.frame_option": {"en": "--frame is moving or fixed, not {frame!r}",
                           "mk": "--frame е moving (подвижен) или fixed (референтен), а не {frame!r}"},
 
+    "calc.unknown_unit": {"en": "unknown unit '{unit}' after {number}: the units are {units} (degrees without one)",
+                          "mk": "непозната единица '{unit}' по {number}: единиците се {units} (без единица: степени)"},
+    "calc.length_unit": {"en": "lengths take no unit: write {number} (in the unit of the exercise), not {number} {unit}",
+                         "mk": "должините немаат единица: напишете {number} (во единицата на задачата), а не "
+                               "{number} {unit}"},
+    "calc.unit_vector": {"en": "'{name}' is not a name here: write a vector by its components, e.g. {vector} "
+                               "for {number}{name}",
+                         "mk": "'{name}' не е име овде: векторот напишете го со компонентите, на пр. {vector} "
+                               "за {number}{name}"},
+
+    "calc.check_dir": {"en": "{path} is a folder: 'check' reads one answer file; grade a folder with "
+                             "'robocalc grade {path}'",
+                       "mk": "{path} е папка: 'check' чита една датотека со одговори; папка се оценува со "
+                             "'robocalc grade {path}'"},
+
+    "calc.axis_hint": {"en": "an axis is x, y, z, n, o, a or a vector such as [1,1,0]",
+                       "mk": "оската е x, y, z, n, o, a или вектор, на пр. [1,1,0]"},
+
     # ---- parser: positions and hints (robocalc/parsing, errors.ParseError)
     "parse.at_column": {"en": "{what} at column {col}", "mk": "{what} во колона {col}"},
     "parse.at_line_column": {"en": "{what} at line {line}, column {col}",

@@ -6,6 +6,7 @@ missing, undecided); 2 bad usage or an unreadable answer file (``check``).
 
 from __future__ import annotations
 
+import os
 import sys
 from typing import List, Optional
 
@@ -86,6 +87,11 @@ def cmd_check(
     from robocalc.checker.verdict import status_label
     from robocalc.cli.output import Result, emit, warn
 
+    if file != "-" and os.path.isdir(os.path.expanduser(file)):
+        # a folder of answer files is graded by 'grade', not 'check' (which reads one file)
+        from robocalc.core.notes import note
+
+        raise errors.InputError(note("calc.check_dir", path=file))
     bank = _bank()
     sub = read_answer_file(file, bank)          # InputError -> exit 2
     res = grade_submission(sub, bank, exercise=exercise, answered_only=not all_parts)

@@ -87,6 +87,17 @@ def angle(text: str, exact: bool = False):
     return parsing().parse_angle(text, rad=options.current.rad, exact=exact)
 
 
+def axis_vector(text: str) -> np.ndarray:
+    """The vector of an axis argument; ``rot q 30`` (a word that is no axis) lists the axes too."""
+    try:
+        return vector(text, 3)
+    except InputError as e:
+        w = text.strip()
+        if w.isalpha() and w.isascii() and e.note is not None:
+            raise InputError(note("parse.hinted", what=e.note, hint=note("calc.axis_hint"))) from None
+        raise
+
+
 def vector(text: str, n: int | None = None) -> np.ndarray:
     return np.asarray(parsing().parse_vector(read(text), n=n), dtype=float)
 
@@ -406,8 +417,7 @@ def read_axis(text: str) -> np.ndarray:
     s = text.strip().lower()
     if s in ("x", "y", "z", "n", "o", "a"):
         return np.eye(3)["xyzxyz".index(s) % 3 if s in "xyz" else "noa".index(s)]
-    p = parsing()
-    return np.asarray(p.parse_vector(p.read_input(text), n=3), dtype=float)
+    return axis_vector(text)
 
 
 def read_seq(seq: str | None, axes: str) -> str:

@@ -16,8 +16,8 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_sig, fmt_vec
 from robocalc.cli.read import (CTX, angle, book_product, exact_input, exact_of, exact_product, exact_rot, exact_trans,
-                               looks_like_steps, parse_steps, read, read_matrix, read_transform, require_rotation,
-                               require_transform, scalar, split_top, values_from, vector)
+                               looks_like_steps, axis_vector, parse_steps, read, read_matrix, read_transform,
+                               require_rotation, require_transform, scalar, split_top, values_from, vector)
 from robocalc.core import transforms as tf
 from robocalc.core.notes import note
 from robocalc.messages import render
@@ -177,7 +177,7 @@ def cmd_rot(
         title = f"R({axl}, {fmt_angle(th)})"
         exact_axis = axl
     else:
-        k = vector(axis, 3)
+        k = axis_vector(axis)
         ku, n = tf.unit_axis(k)
         if abs(n - 1) > 1e-12:
             notes.append(t("tf.normalised", k=fmt_vec(ku), n=fmt(n)))

@@ -24,6 +24,9 @@ CONSTANTS = {"pi": "pi", "π": "pi", "e": "e", "E": "e"}
 UNITS = {"deg": "deg", "degree": "deg", "degrees": "deg",
          "rad": "rad", "radian": "rad", "radians": "rad"}
 
+#: lengths carry no unit in robocalc (a number in the exercise's unit); these get that hint
+LENGTH_UNITS = frozenset({"m", "cm", "mm", "dm", "km", "in", "inch", "inches", "ft"})
+
 _ADD, _MUL, _UNARY, _POW = 10, 20, 25, 30
 _CLOSERS = (")", "]", ",", ";")
 _CLOSE = {"[": "]", "(": ")"}
@@ -187,6 +190,31 @@ class Parser:
                 return "deg", 2
         return None
 
+    def _number_name(self, prev: Token, t: Token) -> Note | None:
+        """What a number followed by a name that means nothing here is (30grad, 4 cm, 0.7071k):
+        a unit robocalc does not know, a length unit, a unit vector; None when the name is known
+        (2pi, 2x in a symbolic answer): then it is an implicit product."""
+        if prev.kind != "num" or t.kind != "name":
+            return None
+        word = t.text
+        if word in CONSTANTS or _func_name(word) or _const_name(word):
+            return None
+        try:
+            self.resolve(t)
+            return None
+        except ParseError:
+            pass
+        low = word.lower()
+        if low in LENGTH_UNITS:
+            return note("calc.length_unit", number=prev.text, unit=word)
+        if len(word) == 1 and low not in "ijk":
+            return None            # 2x: a product with an unknown name, said as before
+        if low in ("i", "j", "k"):
+            parts = ["0", "0", "0"]
+            parts["ijk".index(low)] = prev.text
+            return note("calc.unit_vector", number=prev.text, name=word, vector="[" + ", ".join(parts) + "]")
+        return note("calc.unknown_unit", number=prev.text, unit=word, units="deg, °, rad")
+
     # ------------------------------------------------------------ expressions
     def expr(self, min_bp: int = 0) -> Node:
         self._enter(self.cur)
@@ -249,6 +277,9 @@ class Parser:
                 prev = self.toks[self.i - 1]
                 if self._unit_at(self.i - 1) is not None:
                     raise self.unexpected(t)
+                hint = self._number_name(prev, t)
+                if hint is not None:
+                    raise perr(hint, t.line, t.col)
                 raise perr(note("parse.implicit_product", left=prev.text, right=t.text), t.line, t.col)
             else:
                 break

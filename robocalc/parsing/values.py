@@ -170,6 +170,25 @@ def _check_ragged(grid: list[list]) -> None:
                              else note("shape.row", row=k, n=len(r), want=len(grid[0])))
 
 
+_DECIMAL_COMMA = re.compile(r"(?<![\w.,])(\d+),(\d+)(?![\w.,])")
+
+
+def _decimal_comma_hint(err: InputError, text: str) -> InputError:
+    """A ragged matrix written with decimal commas ([0,5 0 0; ...]): the decimal-point hint of
+    the scalars, not only "row 2 has 3 entries"."""
+    n = err.note
+    if n is None or n.code not in ("shape.row", "shape.row_1"):
+        return err
+    # only rows whose entries are apart by spaces: '[1,0,0; 0,1; 0,0,1]' is a ragged comma matrix
+    rows = [r.strip(" \t[]") for r in re.split(r"[;\n]", text)]
+    found = [_DECIMAL_COMMA.search(r) for r in rows if re.search(r"\S\s+\S", r)]
+    m = next((f for f in found if f), None)
+    if m is None:
+        return err
+    return InputError(note("parse.hinted", what=n,
+                           hint=note("parse.hint_decimal_point", whole=m.group(1), fraction=m.group(2))))
+
+
 def _grid(rows: list[list]) -> list[list[Node]]:
     """A 2-D grid of expression nodes from parsed rows (MATLAB rows or nested JSON lists)."""
     if not rows:
@@ -388,7 +407,11 @@ def parse_matrix(text: str, *, shape=None) -> np.ndarray:
         if obj is not None:
             grid = _jgrid(obj["value"])
         else:
-            grid = [[evaluate(x) for x in row] for row in _grid(parse_rows(s))]
+            try:
+                rows = _grid(parse_rows(s))
+            except InputError as e:
+                raise _decimal_comma_hint(e, s) from None
+            grid = [[evaluate(x) for x in row] for row in rows]
     _check_size(grid)
     m = np.array(grid, dtype=float)
     _check_shape(m.shape[0], m.shape[1], shape)

@@ -107,3 +107,33 @@ def test_chain_that_names_a_fixed_axis_gets_no_warning(cli):
     assert res.code == 0 and not res.json["notes"]
     res = cli("chain 'rot(o,90)' 'rot(n,180)' 'moving:trans(-4,-2,0)' --json")
     assert not res.json["notes"]
+
+
+# ---- item 13: messages that misled
+
+@pytest.mark.parametrize("line, en, mk", [
+    ("rot z 30grad", "unknown unit 'grad' after 30: the units are deg, °, rad", "непозната единица 'grad'"),
+    ("trans 30grad 0 0", "unknown unit 'grad' after 30", "непозната единица 'grad'"),
+    ("trans '-4 cm' 0 0", "lengths take no unit: write 4 (in the unit of the exercise), not 4 cm",
+     "должините немаат единица"),
+    ("apply I '[0.7071k, 0, 0]'", "'k' is not a name here: write a vector by its components, e.g. [0, 0, 0.7071]",
+     "'k' не е име овде"),
+    ("rpy '[0,5 0 0; 0 1 0; 0 0 1]'", "row 2 has 3 entries, expected 4 (use a decimal point: 0.5)",
+     "користете децимална точка: 0.5"),
+    ("rot q 30", "(an axis is x, y, z, n, o, a or a vector such as [1,1,0])", "(оската е x, y, z, n, o, a или"),
+    ("convert axis-angle matrix q 90", "(an axis is x, y, z, n, o, a or a vector", "(оската е x, y, z"),
+    ("check answers/samples", "answers/samples is a folder: 'check' reads one answer file; grade a folder with "
+                              "'robocalc grade answers/samples'", "е папка"),
+])
+def test_misleading_messages_now_say_what_is_wrong(cli, line, en, mk):
+    res = cli(line)
+    assert res.code == 2 and en in res.err, res.err
+    assert "implicit multiplication" not in res.err
+    assert mk in cli(f"{line} --lang mk").err
+
+
+def test_known_names_keep_the_implicit_product_hint(cli):
+    assert "write 2*pi" in cli("trans 2pi 0 0").err
+    # a ragged matrix of comma-separated entries is not a decimal-comma matrix
+    res = cli("rpy '[1,0,0; 0,1; 0,0,1]'")
+    assert res.code == 2 and "decimal point" not in res.err
