@@ -430,6 +430,47 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "fk.format": {"en": "--format must be csv or jsonl, not {format!r}",
                   "mk": "--format мора да биде csv или jsonl, а не {format!r}"},
 
+    # ---- calculator hints (issue 8)
+    "calc.reflection": {
+        "en": "a reflection, not a rotation: the columns are orthonormal (‖RᵀR−I‖ = {err:.3g}) but det = {det:.6g}, "
+              "a left-handed frame (is one axis reversed?); --force cannot repair it",
+        "mk": "рефлексија, а не ротација: колоните се ортонормирани (‖RᵀR−I‖ = {err:.3g}), но det = {det:.6g}, "
+              "лев координатен систем (дали е свртена една оска?); --force не може да ја поправи"},
+
+    "calc.misprint": {"en": "{entry} = {given:.6g} — a rotation needs {value:.4g} there; a misprint?",
+                      "mk": "{entry} = {given:.6g} — за ротација таму треба {value:.4g}; печатна грешка?"},
+    "calc.forced_distance": {
+        "en": "the rotation used differs from the matrix given by up to {d:.3g} in an entry "
+              "({entry}: {given:.6g} → {used:.4g})",
+        "mk": "употребената ротација се разликува од дадената матрица до {d:.3g} во еден елемент "
+              "({entry}: {given:.6g} → {used:.4g})"},
+
+    "calc.chain_mixed": {
+        "en": "{steps} has no prefix and is read in the reference frame (pre-multiplied), among moving-frame "
+              "steps {moving}: if it is along n, o, a write moving:{steps} or --frame moving",
+        "mk": "{steps} нема префикс и се чита во референтниот систем (множи одлево), меѓу чекорите во "
+              "подвижниот систем {moving}: ако е по n, o, a, напишете moving:{steps} или --frame moving"},
+    "calc.frame_option": {"en": "--frame is moving or fixed, not {frame!r}",
+                          "mk": "--frame е moving (подвижен) или fixed (референтен), а не {frame!r}"},
+
+    "calc.unknown_unit": {"en": "unknown unit '{unit}' after {number}: the units are {units} (degrees without one)",
+                          "mk": "непозната единица '{unit}' по {number}: единиците се {units} (без единица: степени)"},
+    "calc.length_unit": {"en": "lengths take no unit: write {number} (in the unit of the exercise), not {number} {unit}",
+                         "mk": "должините немаат единица: напишете {number} (во единицата на задачата), а не "
+                               "{number} {unit}"},
+    "calc.unit_vector": {"en": "'{name}' is not a name here: write a vector by its components, e.g. {vector} "
+                               "for {number}{name}",
+                         "mk": "'{name}' не е име овде: векторот напишете го со компонентите, на пр. {vector} "
+                               "за {number}{name}"},
+
+    "calc.check_dir": {"en": "{path} is a folder: 'check' reads one answer file; grade a folder with "
+                             "'robocalc grade {path}'",
+                       "mk": "{path} е папка: 'check' чита една датотека со одговори; папка се оценува со "
+                             "'robocalc grade {path}'"},
+
+    "calc.axis_hint": {"en": "an axis is x, y, z, n, o, a or a vector such as [1,1,0]",
+                       "mk": "оската е x, y, z, n, o, a или вектор, на пр. [1,1,0]"},
+
     # ---- parser: positions and hints (robocalc/parsing, errors.ParseError)
     "parse.at_column": {"en": "{what} at column {col}", "mk": "{what} во колона {col}"},
     "parse.at_line_column": {"en": "{what} at line {line}, column {col}",
