@@ -632,6 +632,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "cli.no_such_option_possible": {"en": "No such option: {name} (Possible options: {options})",
                                     "mk": "нема опција {name} (можни опции: {options})"},
     "cli.extra_arguments": {"en": "Got unexpected extra argument(s) ({args})", "mk": "вишок аргументи ({args})"},
+    "cli.unknown_option_suggest": {"en": "unknown option {name} (did you mean {suggestion}?)",
+                                   "mk": "непозната опција {name} (дали мислевте на {suggestion}?)"},
     "cli.invalid_value": {"en": "Invalid value: {reason}", "mk": "неважечка вредност: {reason}"},
     "cli.invalid_value_for": {"en": "Invalid value for {name}: {reason}", "mk": "неважечка вредност за {name}: {reason}"},
     "cli.option_needs_value": {"en": "Option {name!r} requires an argument.", "mk": "опцијата {name!r} бара вредност"},

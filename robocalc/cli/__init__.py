@@ -189,11 +189,36 @@ class _UsageCommand(typer.core.TyperCommand):
             from robocalc.core.notes import note
 
             exceptions, escape = _click_module()
+            typo = _misspelt_option(self, rest)
+            if typo is not None:
+                # the commands read negative numbers as values (ignore_unknown_options), so a
+                # misspelt option lands here: say which option was meant, not "extra argument"
+                n = note("cli.unknown_option_suggest", name=typo[0], suggestion=typo[1])
+                err = exceptions.UsageError(str(n), ctx)
+                err.robocalc_note = n
+                raise err
             extra = " ".join(escape(str(a)) for a in rest)
             err = exceptions.UsageError(f"Got unexpected extra argument(s) ({extra})", ctx)
             err.robocalc_note = note("cli.extra_arguments", args=extra)
             raise err
         return rest
+
+
+def _misspelt_option(command, rest) -> tuple[str, str] | None:
+    """(``--seqq``, ``--seq``): the first left-over word that looks like an option and is close to
+    one of the command's own or the shared options (issue 8 item 13)."""
+    import difflib
+
+    known = {o for p in command.params for o in (*p.opts, *p.secondary_opts) if o.startswith("--")}
+    known |= set(options.GLOBAL_FLAGS)
+    for word in rest:
+        word = str(word)
+        if word.startswith("--") and len(word) > 2:
+            name = word.split("=", 1)[0]
+            close = difflib.get_close_matches(name, sorted(known), n=1, cutoff=0.6)
+            if close:
+                return name, close[0]
+    return None
 
 
 def _use_usage_classes(typer_app) -> None:

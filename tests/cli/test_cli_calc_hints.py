@@ -3,6 +3,8 @@ misleading parser hints), each through the CLI as a user meets it."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -137,3 +139,16 @@ def test_known_names_keep_the_implicit_product_hint(cli):
     # a ragged matrix of comma-separated entries is not a decimal-comma matrix
     res = cli("rpy '[1,0,0; 0,1; 0,0,1]'")
     assert res.code == 2 and "decimal point" not in res.err
+
+
+def test_a_misspelt_option_is_named_with_the_one_meant(cli):
+    # issue 8 item 13: "--seqq" was "unexpected extra argument"; the commands read negative
+    # numbers as values, so an unknown option reached the extra-argument error
+    r = cli("angles '[0 -1 0; 1 0 0; 0 0 1]' --seqq zxy")
+    assert r.code == 2 and "unknown option --seqq (did you mean --seq?)" in r.err
+    assert r.err.count("\n") == 1
+    r = cli("fk rrr 30,45,60 --stepz --lang mk")         # a shared option is meant
+    assert r.code == 2 and "непозната опција --stepz" in r.err and "--steps" in r.err
+    r = cli("fk rrr 30,45,60 --stepz --json")
+    assert r.code == 2 and json.loads(r.err)["code"] == "cli.unknown_option_suggest"
+    assert cli("trans -4 -3 5").code == 0                 # negative numbers are still values
