@@ -152,3 +152,21 @@ def test_a_misspelt_option_is_named_with_the_one_meant(cli):
     r = cli("fk rrr 30,45,60 --stepz --json")
     assert r.code == 2 and json.loads(r.err)["code"] == "cli.unknown_option_suggest"
     assert cli("trans -4 -3 5").code == 0                 # negative numbers are still values
+
+
+@pytest.mark.parametrize("written", ["infinitely many", "Infinitely many.", "infinitely  many",
+                                     "бесконечно многу.", "(infinite)"])
+def test_a_choice_answered_by_its_text_as_students_write_it(cli, tmp_path, written):
+    # issue 8 item 13: the docs promise a choice may be written as its text; a closing full stop or
+    # a doubled space made it 'not a choice'
+    f = tmp_path / "a.toml"
+    f.write_text(f'[answers."ex-1.1"]\nf = "{written}"\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    assert r.code == 0 and r.json["value"][0]["status"] == "correct"
+
+
+def test_a_wrong_choice_by_its_text_is_still_wrong(cli, tmp_path):
+    f = tmp_path / "a.toml"
+    f.write_text('[answers."ex-1.1"]\nf = "Six."\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    assert r.code == 1 and r.json["value"][0]["status"] == "incorrect"

@@ -13,10 +13,16 @@ from robocalc.errors import InputError
 
 # ---------------------------------------------------------------- choice
 
+def _norm_choice(text: Any) -> str:
+    """A choice as written, compared loosely: case, brackets, runs of spaces and a closing full
+    stop do not matter ("Infinitely  many." is "infinitely many")."""
+    return " ".join(str(text).strip().strip("()").strip().rstrip(".!;,").split()).casefold()
+
+
 def parse_choice(raw: Any, ctx: Ctx) -> str:
     if not isinstance(raw, (str, int)) or isinstance(raw, bool):
         raise AnswerError(i18n.t("chk.bad_type", got=type(raw).__name__))
-    return str(raw).strip().strip("()").strip().casefold()
+    return _norm_choice(raw)
 
 
 def cmp_choice(s: str, t: str, ctx: Ctx) -> Verdict:
@@ -26,7 +32,7 @@ def cmp_choice(s: str, t: str, ctx: Ctx) -> Verdict:
         # a choice may be written as its text in either language ("6", "бесконечно многу")
         for cid, text in opts.items():
             texts = text.values() if isinstance(text, dict) else [text]
-            if any(str(x).strip().strip("()").strip().casefold() == s for x in texts):
+            if any(_norm_choice(x) == s for x in texts):
                 s = str(cid).strip().casefold()
                 break
     if choices and s not in choices:
