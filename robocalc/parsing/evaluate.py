@@ -35,11 +35,16 @@ _NP = {
     "abs": np.abs, "sign": np.sign, "sinh": np.sinh, "cosh": np.cosh, "tanh": np.tanh,
     "cot": lambda x: np.cos(x) / np.sin(x), "sec": lambda x: 1.0 / np.cos(x),
     "csc": lambda x: 1.0 / np.sin(x),
+    "sind": lambda x: np.sin(np.radians(x)), "cosd": lambda x: np.cos(np.radians(x)),
+    "tand": lambda x: np.tan(np.radians(x)), "asind": lambda x: np.degrees(np.arcsin(x)),
+    "acosd": lambda x: np.degrees(np.arccos(x)), "atand": lambda x: np.degrees(np.arctan(x)),
+    "atan2d": lambda y, x: np.degrees(np.arctan2(y, x)),
 }
 _OVERFLOWING = {"exp", "sinh", "cosh"}
 _DOMAIN_NOTE = {   # function -> what its domain error says
     "sqrt": note("domain.sqrt"), "log": note("domain.log"),
     "asin": note("domain.asin"), "acos": note("domain.acos"),
+    "asind": note("domain.asin"), "acosd": note("domain.acos"),
 }
 
 
@@ -221,6 +226,10 @@ def to_sympy(node: Node):
         "exp": sympy.exp, "log": sympy.log, "abs": sympy.Abs, "sign": sympy.sign,
         "sinh": sympy.sinh, "cosh": sympy.cosh, "tanh": sympy.tanh, "cot": sympy.cot,
         "sec": sympy.sec, "csc": sympy.csc,
+        "sind": lambda x: sympy.sin(x * sympy.pi / 180), "cosd": lambda x: sympy.cos(x * sympy.pi / 180),
+        "tand": lambda x: sympy.tan(x * sympy.pi / 180), "asind": lambda x: sympy.asin(x) * 180 / sympy.pi,
+        "acosd": lambda x: sympy.acos(x) * 180 / sympy.pi, "atand": lambda x: sympy.atan(x) * 180 / sympy.pi,
+        "atan2d": lambda y, x: sympy.atan2(y, x) * 180 / sympy.pi,
     }
 
     def big(line, col):

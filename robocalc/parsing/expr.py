@@ -15,6 +15,9 @@ FUNCTIONS = {  # canonical name -> number of arguments
     "sin": 1, "cos": 1, "tan": 1, "asin": 1, "acos": 1, "atan": 1, "atan2": 2,
     "sqrt": 1, "exp": 1, "log": 1, "abs": 1, "sign": 1,
     "sinh": 1, "cosh": 1, "tanh": 1, "cot": 1, "sec": 1, "csc": 1,
+    # MATLAB's degree functions (the course's figures come from the MATLAB toolbox): sind takes
+    # degrees, asind returns degrees
+    "sind": 1, "cosd": 1, "tand": 1, "asind": 1, "acosd": 1, "atand": 1, "atan2d": 2,
 }
 FUNCTION_ALIASES = {
     "tg": "tan", "ln": "log", "ctg": "cot", "cotg": "cot", "cosec": "csc",

@@ -170,3 +170,16 @@ def test_a_wrong_choice_by_its_text_is_still_wrong(cli, tmp_path):
     f.write_text('[answers."ex-1.1"]\nf = "Six."\n', encoding="utf-8")
     r = cli(f"check {f} --json")
     assert r.code == 1 and r.json["value"][0]["status"] == "incorrect"
+
+
+def test_matlab_degree_functions_in_a_matrix_and_in_an_answer(cli, tmp_path):
+    # issue 8 item 7: MATLAB users write cosd(30); it was refused with "did you mean 'cos'?"
+    r = cli("rpy '[cosd(30) -sind(30) 0; sind(30) cosd(30) 0; 0 0 1]' --json")
+    branch = r.json["value"][0]
+    assert r.code == 0 and branch["unit"] == "deg" and np.allclose(branch["value"], [30, 0, 0], atol=1e-9)
+    # example 2.2 (a): Rot(z, 30°) then Trans(6, 8, 4), written the MATLAB way
+    f = tmp_path / "a.toml"
+    f.write_text('[answers."example-2.2"]\n'
+                 'a = "[cosd(30) -sind(30) 0 6; sind(30) cosd(30) 0 8; 0 0 1 4; 0 0 0 1]"\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    assert r.code == 0 and r.json["value"][0]["status"] == "correct"

@@ -505,3 +505,31 @@ def test_random_points_shorthand_consistency():
 def test_variable_list_in_book_spelling_is_canonicalised():
     node = parse_expression("q1 + L1*c1", symbols=["θ1", "L1"], shorthand=True)
     assert free_symbols(node) == {"theta1", "l1"}
+
+
+# ---- MATLAB's degree functions (issue 8 item 7: `cosd(30)` was refused with "did you mean 'cos'?")
+
+@pytest.mark.parametrize("text,value", [
+    ("sind(30)", 0.5), ("cosd(60)", 0.5), ("tand(45)", 1.0), ("asind(0.5)", 30.0),
+    ("acosd(0.5)", 60.0), ("atand(1)", 45.0), ("atan2d(1, -1)", 135.0), ("cosd(30) - sqrt(3)/2", 0.0),
+])
+def test_matlab_degree_functions(text, value):
+    assert math.isclose(parse_scalar(text), value, rel_tol=1e-12, abs_tol=1e-12)
+
+
+def test_matlab_degree_functions_are_exact_with_exact():
+    import sympy
+
+    assert parse_scalar("sind(30)", exact=True) == sympy.Rational(1, 2)
+    assert parse_scalar("atan2d(1, 1)", exact=True) == 45
+    assert parse_scalar("cosd(30)", exact=True) == sympy.sqrt(3) / 2
+
+
+def test_an_angle_from_a_degree_function_is_degrees():
+    assert math.isclose(parse_angle("atand(1)"), math.pi / 4, rel_tol=1e-12)
+    assert math.isclose(parse_angle("asind(1)"), math.pi / 2, rel_tol=1e-12)
+
+
+def test_a_degree_function_outside_its_domain_is_a_domain_error():
+    with pytest.raises(InputError, match="asin"):
+        parse_scalar("asind(2)")
