@@ -21,8 +21,7 @@ import string
 from typing import Any, Iterable
 
 from robocalc.core.notes import Note
-
-LANGUAGES = ("en", "mk")
+from robocalc.i18n import LANGUAGES
 
 CATALOGUE: dict[str, dict[str, str]] = {
     # ---- terms used inside other messages ({what:term})

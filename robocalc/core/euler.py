@@ -34,6 +34,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from robocalc.core.axis_angle import skew_vector
 from robocalc.core.notes import note
 from robocalc.core.solutions import Solution, wrap_angle
 from robocalc.core.transforms import rot3
@@ -161,8 +162,7 @@ def _refine(R: np.ndarray, v: np.ndarray, mseq: str, steps: int = 6) -> np.ndarr
     for _ in range(steps):
         R1, R2, R3 = (rot3(mseq[n], v[:, n]) for n in range(3))
         Rc = R1 @ R2 @ R3
-        E = np.swapaxes(Rc, -1, -2) @ R
-        w = 0.5 * np.stack((E[:, 2, 1] - E[:, 1, 2], E[:, 0, 2] - E[:, 2, 0], E[:, 1, 0] - E[:, 0, 1]), -1)
+        w = 0.5 * skew_vector(np.swapaxes(Rc, -1, -2) @ R)
         if not np.any(np.abs(w) > 1e-17):
             break
         R23t = np.swapaxes(R2 @ R3, -1, -2)
@@ -209,10 +209,7 @@ def angles_from_matrix(R, seq: str = "zyz", axes: str = "moving", *, names=None,
     mid_name = mnames[1]
     sols: list[Solution] = []
     if middle < gimbal_tol:
-        i = _IDX[mseq[0]]
-        locked, s = _lock(R, mseq, proper)
-        M = R @ rot3(mseq[1], locked).T
-        t = wrap_angle(_rotation_angle_about(M, i))
+        locked, s, t = _locked_combination(R, mseq, proper)
         # the free angle is the user's first one: moving index 0 (moving) or 2 (fixed)
         free_m = order[0]
         vals_m = np.array([0.0, locked, s * t]) if free_m == 0 else np.array([t, locked, 0.0])
@@ -237,7 +234,7 @@ def angles_from_matrix(R, seq: str = "zyz", axes: str = "moving", *, names=None,
     if middle < REFINE_BELOW:
         v1 = wrap_angle(_refine(R[None], v1[None], mseq)[0])
         if middle < NEAR_GIMBAL_TOL:
-            near = _near_family(R, mseq, order, mnames, user_names, proper)
+            near = _near_family(R, mseq, mnames, proper)
     v2 = wrap_angle(np.array([v1[0] + math.pi, -v1[1] if proper else math.pi - v1[1], v1[2] + math.pi]))
     args2 = _second_branch_args(args, proper)
     if proper:
@@ -266,12 +263,18 @@ def _lock(R: np.ndarray, mseq: str, proper: bool) -> tuple[float, int]:
     return sb * math.pi / 2, _parity(i, j) * sb       # R = Ri(a + s·c)·Rj(±π/2)
 
 
-def _near_family(R, mseq, order, mnames, user_names, proper):
-    """The note for branches near gimbal lock: the middle angle's distance from the lock and the
-    combination a ± c (the family the branches approach), both as numbers."""
+def _locked_combination(R: np.ndarray, mseq: str, proper: bool) -> tuple[float, int, float]:
+    """At (or near) gimbal lock: the locked middle angle, the sign s, and the value t of the
+    determined combination a + s·c (R·Rj(locked)ᵀ is a rotation by t about the first axis)."""
     locked, s = _lock(R, mseq, proper)
     M = R @ rot3(mseq[1], locked).T
-    t = wrap_angle(_rotation_angle_about(M, _IDX[mseq[0]]))
+    return locked, s, wrap_angle(_rotation_angle_about(M, _IDX[mseq[0]]))
+
+
+def _near_family(R, mseq, mnames, proper):
+    """The note for branches near gimbal lock: the middle angle's distance from the lock and the
+    combination a ± c (the family the branches approach), both as numbers."""
+    locked, s, t = _locked_combination(R, mseq, proper)
     combo = f"{mnames[0]} {'+' if s > 0 else '−'} {mnames[2]}"
     return note("euler.near_gimbal", mid=mnames[1], locked=locked, combo=combo, value=t,
                 kind="sum" if s > 0 else "difference")
