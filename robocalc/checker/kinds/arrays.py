@@ -136,12 +136,18 @@ def cmp_polynomial(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
                           [f"x^{n - 1 - i}" for i in range(n)])
 
 
-@rule("poly.order")
-def r_poly_reversed(s, t, same, ctx):
-    t = np.asarray(t, float)
-    if not np.allclose(t, t[::-1]) and same(t[::-1]):
-        return Finding("poly.order", i18n.t("fb.poly_order"))
-    return None
+def _reversed_rule(code: str, text_key: str):
+    """The rule "the entries are in reverse order" (coefficients, angle triples) naming ``code``."""
+    @rule(code)
+    def r_reversed(s, t, same, ctx):
+        t = np.asarray(t, float)
+        if not np.allclose(t, t[::-1]) and same(t[::-1]):
+            return Finding(code, i18n.t(text_key))
+        return None
+    return r_reversed
+
+
+r_poly_reversed = _reversed_rule("poly.order", "fb.poly_order")
 
 
 # ---------------------------------------------------------------- angles
@@ -265,12 +271,7 @@ def r_angles_sign(s, t, same, ctx):
     return Finding("sign.angle", i18n.t("fb.sign_angle", i=i)) if i else None
 
 
-@rule("angles.order")
-def r_angles_reversed(s, t, same, ctx):
-    t = np.asarray(t, float)
-    if not np.allclose(t, t[::-1]) and same(t[::-1]):
-        return Finding("angles.order", i18n.t("fb.reversed_angles"))
-    return None
+r_angles_reversed = _reversed_rule("angles.order", "fb.reversed_angles")
 
 
 # ---------------------------------------------------------------- joints
