@@ -853,6 +853,10 @@ CATALOGUE: dict[str, dict[str, str]] = {
                                    "rot({axis},...) without the prefix",
                              "mk": "{axis} е оска на референтниот систем; напишете {rel}:rot({other},...) или "
                                    "rot({axis},...) без префиксот"},
+    "read.step_axis_unknown": {"en": "unknown axis {axis!r} in {text!r}: an axis is x, y, z, n, o, a or a vector "
+                                     "such as [1,1,0]",
+                               "mk": "непозната оска {axis!r} во {text!r}: оска е x, y, z, n, o, a или вектор "
+                                     "како [1,1,0]"},
     "read.step_unknown": {"en": "unknown step {name!r} in {text!r}: use rot(...) or trans(...)",
                           "mk": "непознат чекор {name!r} во {text!r}: користете rot(...) или trans(...)"},
     "read.step_mixed": {"en": "{text!r} mixes a product (·, *) with a list of steps: write either the product in "

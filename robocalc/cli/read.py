@@ -119,10 +119,7 @@ def require_rotation(R, notes: list[str]) -> np.ndarray:
         hint = tf.misprint_note(R)
         raise NotARotationError(why + hint if hint else why, e.orthonormality_error, e.det) from None
     if warning:
-        # one line: what was wrong, the entry that explains it (if one does), how far the repair went
-        hint = tf.misprint_note(R)
-        what = warning + hint if hint else warning
-        notes.append(render(note("read.forced", what=what + tf.forced_distance_note(R, Rn))))
+        notes.append(render(note("read.forced", what=warning)))
         return Rn
     err, det = tf.rotation_error(Rn)
     if err > EXACT_TOL:
@@ -211,6 +208,8 @@ def parse_step(text: str, default: str = "fixed", whole: bool = False) -> Parsed
             label = f"R({axl},{fmt_angle(th)})"
             ex = exact_rot(axl, angle(th_text, exact=True), point) if exact else None
         else:
+            if axl.isalpha() and axl.isascii():
+                raise InputError(note("read.step_axis_unknown", axis=ax.strip(), text=text))
             k = vector(ax, 3)
             M = tf.rot_about_axis(k, th, point)
             label = f"R([{fmt_vec(tf.unit_axis(k)[0])}],{fmt_angle(th)})"

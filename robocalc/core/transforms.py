@@ -237,9 +237,11 @@ def check_rotation(R, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarra
     if abs(det) < 1e-9:
         raise NotARotationError(note("rotation.not_rotation_singular_at", err=err, det=det, tol=tol), err, det)
     Rn = nearest_rotation(R)
-    if det < 0:
-        return Rn, note("rotation.nearest_reflection", err=err, det=det, tol=tol)
-    return Rn, note("rotation.nearest", err=err, det=det, tol=tol)
+    warning = (note("rotation.nearest_reflection", err=err, det=det, tol=tol) if det < 0
+               else note("rotation.nearest", err=err, det=det, tol=tol))
+    # one line for every command: what was wrong, the entry that explains it, how far the repair went
+    hint = misprint_note(R)
+    return Rn, (warning + hint if hint else warning) + forced_distance_note(R, Rn)
 
 
 def check_transform(T, tol: float = 1e-6, force: bool = False) -> tuple[np.ndarray, str | None]:

@@ -183,3 +183,42 @@ def test_matlab_degree_functions_in_a_matrix_and_in_an_answer(cli, tmp_path):
                  'a = "[cosd(30) -sind(30) 0 6; sind(30) cosd(30) 0 8; 0 0 1 4; 0 0 0 1]"\n', encoding="utf-8")
     r = cli(f"check {f} --json")
     assert r.code == 0 and r.json["value"][0]["status"] == "correct"
+
+
+def test_a_word_that_is_no_axis_inside_a_chain_step_lists_the_axes(cli):
+    # issue 8 item 13: 'rot(q,90)' said "unknown name 'q' at column 1", the column of q alone
+    r = cli("chain 'rot(x,90); rot(q,90)'")
+    assert r.code == 2
+    assert "unknown axis 'q' in 'rot(q,90)': an axis is x, y, z, n, o, a or a vector" in r.err
+    assert "непозната оска 'q'" in cli("chain 'rot(q,90)' --lang mk").err
+    assert cli("chain 'rot([1,1,0],90)'").code == 0          # a vector axis is still read
+
+
+@pytest.mark.parametrize("written, status", [
+    ("[1 0 0 0; 0 0 0 0; 0 0 0 0; 0 0 0 1]", "incorrect"),    # 4×4 but not the key's rotation
+    ("[0 0 1 0; 0 1 0 0; -1 0 0 0; 0 0 0 1]", "correct"),     # R(y,90°) written homogeneous
+    ("[0 0 1; 0 1 0; -1 0 0]", "correct"),
+])
+def test_a_rotation_written_as_a_4x4_with_nothing_else_is_its_rotation(cli, tmp_path, written, status):
+    # issue 8 item 13: the book writes Rot(y, 90°) as a 4×4 (2.44)–(2.46); it was 'invalid (shape)'
+    f = tmp_path / "a.toml"
+    f.write_text(f'[answers."example-2.5"]\na = "{written}"\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    assert r.json["value"][0]["status"] == status, r.out
+
+
+def test_a_4x4_with_a_translation_is_no_rotation_answer(cli, tmp_path):
+    f = tmp_path / "a.toml"
+    f.write_text('[answers."example-2.5"]\na = "[0 0 1 5; 0 1 0 0; -1 0 0 0; 0 0 0 1]"\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    assert r.json["value"][0]["status"] == "invalid" and "3×3" in r.json["value"][0]["message"]
+
+
+def test_ik_force_names_the_entry_and_the_distance_too(cli):
+    # issue 8 item 10: every command that reads rotations; ik --force said only "nearest rotation"
+    res = cli("ik puma560 '[0.527 -0.574 0.628 0.4; 0.369 0.189 0.439 0.2; -0.766 0 0.643 0.3; 0 0 0 1]' "
+              "--force --json")
+    assert res.code == 0
+    text = " ".join(res.json["notes"])
+    assert "o_y = 0.189 — a rotation needs 0.8199 there" in text
+    assert "differs from the matrix given by up to 0.471 in an entry (o_y: 0.189 → 0.6603)" in text

@@ -130,17 +130,19 @@ def test_rotation_warnings_are_notes():
     from robocalc.core import transforms
 
     R, w = transforms.check_rotation(np.diag([1.0, 1.0, 2.0]), force=True)
-    assert isinstance(w, Note) and str(w).endswith("using the nearest rotation (SVD)")
-    assert messages.render(w, "mk").endswith("се користи најблиската ротација (SVD)")
+    # the warning names the entry that explains it and how far the repair went (issue 8 item 10)
+    assert isinstance(w, Note) and "using the nearest rotation (SVD); a_z = 2" in str(w)
+    assert str(w).endswith("differs from the matrix given by up to 1 in an entry (a_z: 2 → 1)")
+    assert "се користи најблиската ротација (SVD)" in messages.render(w, "mk")
     _, w = transforms.check_rotation(np.diag([1.0, 1.0, -2.0]), force=True)
-    assert str(w).endswith("det < 0 (a reflection)") and messages.render(w, "mk").endswith("(рефлексија)")
+    assert "det < 0 (a reflection)" in str(w) and "(рефлексија)" in messages.render(w, "mk")
     T = np.eye(4)
     T[3, 0] = 1.0
     _, w = transforms.check_transform(T, force=True)
     assert str(w) == "last row replaced by [0 0 0 1]"
     T[0, 0] = 2.0
     _, w = transforms.check_transform(T, force=True)
-    assert str(w).endswith("(SVD); last row replaced by [0 0 0 1]")
+    assert str(w).endswith("(n_x: 2 → 1); last row replaced by [0 0 0 1]")
     assert messages.render(w, "mk").endswith("; последниот ред е заменет со [0 0 0 1]")
 
 

@@ -46,6 +46,16 @@ def _rotation_check(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
     return numeric(ang <= thr * (1 + 1e-12), "∠(R, R_key)", ang, thr, fmt=deg)
 
 
+def _parse_rotation(raw: Any, ctx: Ctx) -> np.ndarray:
+    """A 3×3 rotation; a 4×4 with a zero position and last row [0 0 0 1] (the book often writes a
+    rotation as a homogeneous transform, (2.44)–(2.46)) is read as its rotation part."""
+    m = _parse_matrix(raw, ctx)
+    if m.shape == (4, 4) and np.allclose(m[3], [0, 0, 0, 1], rtol=0, atol=1e-9) \
+            and np.allclose(m[:3, 3], 0, rtol=0, atol=1e-9):
+        return m[:3, :3].copy()
+    return m
+
+
 def cmp_rotation(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
     s = np.asarray(s, float)
     if s.shape != (3, 3):
@@ -240,7 +250,7 @@ def r_axis_angle_units(s, t, same, ctx):
 
 
 KINDS = (
-    Kind("rotation", _parse_matrix, cmp_rotation, lambda v, o: values.matrix(v), _matrix_text,
+    Kind("rotation", _parse_rotation, cmp_rotation, lambda v, o: values.matrix(v), _matrix_text,
          fixed_text("kind.fmt.matrix"), {"en": "rotation matrix", "mk": "матрица на ротација"},
          ("ndarray (3,3)", "", "matrix syntax"), rules=(r_rot_transposed, r_left_handed, r_sign_entry)),
     Kind("transform", _parse_matrix, cmp_transform, lambda v, o: values.matrix(v), _matrix_text,
