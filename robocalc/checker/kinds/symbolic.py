@@ -35,14 +35,13 @@ def _sym_domains(ctx: Ctx) -> dict[str, Any]:
     hit = _DOMAINS.get(id(ctx.part))
     if hit is not None and hit[0] is ctx.part:
         return hit[1]
-    out = _sym_domains_uncached(ctx)
+    out = _names_table(ctx.opt("variables", None), bool(ctx.opt("shorthand", True)))
     _DOMAINS[id(ctx.part)] = (ctx.part, out)
     return out
 
 
-def _sym_domains_uncached(ctx: Ctx) -> dict[str, Any]:
-    shorthand = bool(ctx.opt("shorthand", True))
-    v = ctx.opt("variables", None)
+def _names_table(v: Any, shorthand: bool) -> dict[str, Any]:
+    """{canonical name: value} of a ``variables``/``parametrise``/``parameters`` table."""
     out: dict[str, Any] = {}
     if isinstance(v, dict):
         items = v.items()
@@ -55,6 +54,97 @@ def _sym_domains_uncached(ctx: Ctx) -> dict[str, Any]:
         if c:
             out[c] = dom
     return out
+
+
+# ---------------------------------------------------------------- constrained domains (issue 8 item 4)
+# The symbols a student writes are not always independent: n = (C12, S12) of ex. 2.6 is a unit
+# vector, and an answer right only on the unit circle (2·atan(ny/(1 + nx))) is right. A part may
+# give such symbols as expressions of hidden parameters, ``parametrise = { nx = "cos(u)", ny =
+# "sin(u)" }`` with ``parameters = { u = "angle" }``; the sampler draws the parameters and
+# evaluates the expressions (robocalc's own parser, never sympify).
+
+_KNOWN_DOMAINS = ("angle", "length", "mass", "positive")
+_PARAM_OPTION = "parametrise"
+_MISSPELT = ("parametrize", "parameterise", "parameterize", "parametrisation", "parametrization",
+             "parameter", "params")
+
+
+def _plan_problems(part) -> tuple[dict[str, Any], dict[str, Any], list[str]]:
+    """({parametrised name: node}, {parameter: domain}, [problem]) of a part's options."""
+    from robocalc.checker.kinds.base import opt
+
+    shorthand = bool(opt(part, "shorthand", True))
+    doms = _names_table(opt(part, "variables", None), shorthand)
+    raw_par = opt(part, _PARAM_OPTION, None)
+    raw_prm = opt(part, "parameters", None)
+    problems: list[str] = []
+    derived: dict[str, Any] = {}
+    if raw_par is None and raw_prm is None:
+        return derived, {}, problems
+    if raw_par is not None and not isinstance(raw_par, dict):
+        problems.append(f"{_PARAM_OPTION} must be a table {{name = \"expression\"}}")
+        raw_par = {}
+    if raw_prm is not None and not isinstance(raw_prm, dict):
+        problems.append("parameters must be a table {name = domain}")
+        raw_prm = {}
+    params = _names_table(raw_prm or {}, shorthand)
+    for name in params:
+        if name in doms:
+            problems.append(f"parameter {name!r} is also a variable: a parameter is hidden from the "
+                            f"student, so give it another name")
+    free = sorted((set(doms) - set(_names_table(raw_par or {}, shorthand))) | set(params))
+    p = _parsing()
+    for raw_name, text in (raw_par or {}).items():
+        name = _canon(str(raw_name), shorthand)
+        if name not in doms:
+            problems.append(f"{_PARAM_OPTION} names {raw_name!r}, which is not in variables "
+                            f"({', '.join(sorted(doms)) or 'none'})")
+            continue
+        if not isinstance(text, str):
+            problems.append(f"{_PARAM_OPTION}.{raw_name} must be an expression (a string), "
+                            f"not {type(text).__name__}")
+            continue
+        try:
+            derived[name] = p.parse_expression(text, symbols=free, shorthand=shorthand)
+        except InputError as e:
+            problems.append(f"{_PARAM_OPTION}.{raw_name} = {text!r}: {e} (it may use the parameters "
+                            f"and the variables that are not parametrised: {', '.join(free) or 'none'})")
+    if raw_par and not params:
+        problems.append(f"{_PARAM_OPTION} needs parameters = {{name = domain}} (e.g. u = \"angle\")")
+    used = set().union(*[p.free_symbols(n) for n in derived.values()]) if derived else set()
+    for name in params:
+        if name not in used:
+            problems.append(f"parameter {name!r} is used by no {_PARAM_OPTION} expression")
+    return derived, params, problems
+
+
+_PLANS: dict[int, tuple[Any, dict[str, Any], dict[str, Any]]] = {}
+
+
+def _plan(ctx: Ctx) -> tuple[dict[str, Any], dict[str, Any]]:
+    """({parametrised name: node}, {parameter: domain}) of the part (cached per part)."""
+    hit = _PLANS.get(id(ctx.part))
+    if hit is not None and hit[0] is ctx.part:
+        return hit[1], hit[2]
+    derived, params, problems = _plan_problems(ctx.part)
+    if problems:       # the bank's validation says so first; an unchecked file is not graded
+        raise ValueError(f"{_PARAM_OPTION}: {problems[0]}")
+    _PLANS[id(ctx.part)] = (ctx.part, derived, params)
+    return derived, params
+
+
+def _domain_problem(name: str, dom: Any) -> str | None:
+    if dom is None or (isinstance(dom, str) and dom.lower() in _KNOWN_DOMAINS):
+        return None
+    if isinstance(dom, (list, tuple)) and len(dom) == 2:
+        try:
+            lo, hi = float(dom[0]), float(dom[1])
+        except (TypeError, ValueError):
+            lo = hi = math.nan
+        if lo < hi:
+            return None
+    return (f"domain of {name!r} is {dom!r}: write [lo, hi] with lo < hi or one of "
+            f"{', '.join(repr(k) for k in _KNOWN_DOMAINS)}")
 
 
 def _sym_resolver(ctx: Ctx):
@@ -140,6 +230,22 @@ def _points(names: list[str], doms: dict[str, Any], n: int, seed: int, round_: i
     return env
 
 
+def _sample(names: list[str], doms: dict[str, Any], derived: dict[str, Any], params: dict[str, Any],
+            n: int, seed: int, round_: int) -> dict[str, np.ndarray]:
+    """Values of ``names`` at ``n`` seeded points; a parametrised name is its expression at drawn
+    parameters, so the points lie on the declared domain (the unit circle of ex. 2.6)."""
+    used = [nm for nm in names if nm in derived]
+    if not used:
+        return _points(names, doms, n, seed, round_)
+    p = _parsing()
+    inputs = set(params).union(*[p.free_symbols(derived[nm]) for nm in derived])
+    drawn = sorted((set(names) - set(derived)) | inputs)
+    env = _points(drawn, {**doms, **params}, n, seed, round_)
+    for nm in used:
+        env[nm] = _eval(derived[nm], env, n)
+    return env
+
+
 def _seed(ctx: Ctx) -> int:
     import zlib
     pid = f"{getattr(ctx.part, 'id', '')}:{getattr(ctx.part, 'kind', '')}"
@@ -157,6 +263,7 @@ def _sym_compare_values(pairs: list[tuple[Any, Any]], ctx: Ctx):
     p = _parsing()
     names = sorted(set().union(*[p.free_symbols(a) | p.free_symbols(b) for a, b in pairs]) if pairs else set())
     doms = _sym_domains(ctx)
+    derived, params = _plan(ctx)
     rtol = ctx.tol("sym", 1e-8)
     need = int(ctx.opt("samples", SYM_POINTS))
     results = []
@@ -164,7 +271,7 @@ def _sym_compare_values(pairs: list[tuple[Any, Any]], ctx: Ctx):
         results.append({"ok": 0, "bad": None, "mismatch": None})
     done = [False] * len(pairs)
     for rnd in range(10):
-        env = _points(names, doms, need, _seed(ctx), rnd)
+        env = _sample(names, doms, derived, params, need, _seed(ctx), rnd)
         for k, (a, b) in enumerate(pairs):
             if done[k]:
                 continue
@@ -227,7 +334,7 @@ def _key_node(t: Any, ctx: Ctx):
     return t
 
 
-def _prove(a, b, seconds: float) -> bool | None:
+def _prove(a, b, seconds: float, subs: dict[str, Any] | None = None) -> bool | None:
     """Optional sympy proof of a − b = 0 within ``seconds`` (None = could not decide)."""
     from robocalc.checker.answers import deadline
     from robocalc.errors import LimitError
@@ -235,7 +342,10 @@ def _prove(a, b, seconds: float) -> bool | None:
         with deadline(seconds):
             import sympy
             p = _parsing()
-            d = sympy.simplify(sympy.trigsimp(sympy.expand_trig(p.to_sympy(a) - p.to_sympy(b))))
+            d = p.to_sympy(a) - p.to_sympy(b)
+            if subs:       # on the declared domain: nx -> cos(u), ...
+                d = d.subs({sympy.Symbol(k): p.to_sympy(v) for k, v in subs.items()}, simultaneous=True)
+            d = sympy.simplify(sympy.trigsimp(sympy.expand_trig(d)))
             return bool(d == 0) or None
     except (LimitError, RecursionError, TypeError, ValueError, InputError):
         return None
@@ -246,7 +356,7 @@ def _symbolic(s, t, ctx):
     res, need = _sym_compare_values([(s, tn)], ctx)
     v = _sym_verdict(res[0], need, ctx)
     if v.ok and ctx.opt("prove", False):
-        if _prove(s, tn, float(ctx.opt("prove_seconds", 2.0))):
+        if _prove(s, tn, float(ctx.opt("prove_seconds", 2.0)), _plan(ctx)[0]):
             v.message = i18n.t("chk.sym_proved")
     return v
 
@@ -286,9 +396,43 @@ def _how(part) -> str:
 
 
 def _validate(part) -> list[str]:
-    if not isinstance(part.options.get("variables"), dict):
+    """The bank's check of ``variables``, ``parametrise`` and ``parameters``."""
+    o = part.options or {}
+    if not isinstance(o.get("variables"), dict):
         return [f"{part.kind} needs variables = {{name = domain}}"]
-    return []
+    problems = [f"unknown option {k!r}: did you mean {_PARAM_OPTION!r}?" for k in o if k in _MISSPELT]
+    for table in ("variables", "parameters"):
+        if isinstance(o.get(table), dict):
+            problems += [msg for name, dom in o[table].items() if (msg := _domain_problem(str(name), dom))]
+    derived, params, plan_problems = _plan_problems(part)
+    problems += plan_problems
+    if derived and not plan_problems:
+        problems += _range_problems(part, derived, params)
+    return problems
+
+
+def _range_problems(part, derived: dict[str, Any], params: dict[str, Any]) -> list[str]:
+    """A parametrisation must be defined at the drawn points and stay inside the ``[lo, hi]`` the
+    part declares for the name (ex. 2.6: cos u, sin u in [−1, 1])."""
+    doms = _names_table(part.options.get("variables"), bool(part.options.get("shorthand", True)))
+    names = sorted(doms)
+    out = []
+    for rnd in range(2):
+        env = _sample(names, doms, derived, params, SYM_POINTS, _seed(Ctx(part, None)), rnd)
+        for nm in sorted(derived):
+            v = env[nm]
+            dom = doms.get(nm)
+            if not np.all(np.isfinite(v)):
+                out.append(f"{_PARAM_OPTION}.{nm} is undefined at some drawn points")
+            elif isinstance(dom, (list, tuple)) and len(dom) == 2:
+                lo, hi = float(dom[0]), float(dom[1])
+                slack = 1e-9 * (1 + abs(lo) + abs(hi))
+                if v.min() < lo - slack or v.max() > hi + slack:
+                    out.append(f"{_PARAM_OPTION}.{nm} leaves its declared domain {list(dom)} "
+                               f"(drawn values from {num(v.min())} to {num(v.max())})")
+        if out:
+            break
+    return sorted(set(out))
 
 
 KINDS = (
@@ -296,7 +440,9 @@ KINDS = (
          {"en": "expression", "mk": "израз"},
          ("str in calculator syntax",
           "`variables = { x = [lo, hi] }` (sampling domains; `\"angle\"` = [−π, π], `\"length\"` = [0.2, 2]); "
-          "`shorthand = true` (C1, S23, C234 allowed)", "`\"atan2(y, x)\"`"),
+          "`shorthand = true` (C1, S23, C234 allowed); `parametrise = { nx = \"cos(u)\", ny = \"sin(u)\" }` "
+          "with `parameters = { u = \"angle\" }` (symbols that are not independent, e.g. a unit "
+          "vector: the points lie on that domain)", "`\"atan2(y, x)\"`"),
          element=False, validate=_validate),
     Kind("symbolic_matrix", parse_symbolic_matrix, _symbolic_matrix, lambda v, o: [[str(x) for x in row] for row in v],
          lambda v, ctx: [[str(x) for x in row] for row in v], _how,

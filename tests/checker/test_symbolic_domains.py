@@ -1,0 +1,200 @@
+"""Symbolic parts whose symbols are not independent (issue 8 item 4): ex. 2.6's n = (C12, S12) is a
+unit vector, so answers equal on the unit circle are right, and the sampler draws points there."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from robocalc.checker import kinds
+from robocalc.checker.bank import Part, exercise_from_dict, load_bank, validate_exercise
+from robocalc.checker.compare import grade_value
+from robocalc.checker.kinds import symbolic
+from answer_check import _check
+
+SYMBOLIC = ("symbolic", "symbolic_matrix")
+
+#: the audit: why the symbols of each symbolic part of the bank are (or are not) independent.
+#: A new symbolic part must be added here, with its domain declared if its symbols are related.
+AUDIT = {
+    ("ex-2.6", "a"): "n = (C12, S12) is a unit vector: parametrised on the unit circle",
+    ("ex-2.7", "b"): "joint angles and link lengths of the D-H table: independent",
+    ("ex-2.7", "c"): "joint angles and link lengths: independent",
+    ("example-2.18", "a"): "three Euler angles: independent",
+    ("example-2.22", "a"): "θ1: one variable",
+    ("example-2.22", "b"): "θ2 and L2: independent",
+    ("example-2.22", "c"): "θ3: one variable",
+    ("example-2.22", "d"): "joint angles and L2: independent",
+    ("example-2.23", "a"): "joint angles and link lengths: independent",
+    ("example-2.24", "a"): "joint angles and link lengths: independent",
+    ("example-2.25", "a"): "joint angles, d2 and the prismatic d3: independent",
+    ("example-2.26", "a"): "the tip (x, y) is any point of the plane (d > 0, any θ): independent",
+    ("example-2.26", "b"): "the tip (x, y) is any point of the plane: independent",
+    ("example-2.28", "b"): "θ4, θ6: independent",
+    ("example-2.29", "a"): "joint angles and link lengths: independent",
+}
+
+#: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)
+ON_DOMAIN = {
+    ("ex-2.6", "a"): {
+        "right": ["2*atan(ny/(1 + nx))", "sign(ny)*acos(nx)", "atan2(ny, nx) + nx^2 + ny^2 - 1",
+                  "atan2(ny/(nx^2 + ny^2), nx)", "2*atan2(ny, 1 + nx)"],
+        "wrong": ["atan(ny/nx)", "acos(nx)", "asin(ny)", "atan2(nx, ny)", "2*atan(ny/(1 - nx))"],
+    },
+}
+
+
+def _bank():
+    return load_bank()
+
+
+def _symbolic_parts():
+    bank = _bank()
+    for eid in bank:
+        ex = bank[eid]
+        for p in ex.parts:
+            if p.kind in SYMBOLIC:
+                yield ex, p
+
+
+def _grade(part, raw, key):
+    return grade_value(part.kind, raw, key, kinds.Ctx(part, raw))
+
+
+def _cli_a(cli, tmp_path, answer):
+    _, parts = _check(cli, tmp_path, {"ex-2.6": {"a": answer}})
+    return parts[("ex-2.6", "a")]
+
+
+# ---------------------------------------------------------------- ex. 2.6 through the CLI
+
+@pytest.mark.parametrize("answer", ["2*atan(ny/(1 + nx))", "sign(ny)*acos(nx)", "atan2(ny, nx)"])
+def test_ex_2_6_answers_right_on_the_unit_circle_are_correct(cli, tmp_path, answer):
+    """Were graded incorrect with the hint "use atan2": nx, ny were drawn independently in [−1, 1]."""
+    a = _cli_a(cli, tmp_path, answer)
+    assert a["status"] == "correct", a
+
+
+def test_ex_2_6_atan_of_the_ratio_is_still_wrong_with_the_atan2_hint(cli, tmp_path):
+    a = _cli_a(cli, tmp_path, "atan(ny/nx)")
+    assert a["status"] == "incorrect" and a["code"] == "angle.atan" and "atan2" in a["hint"], a
+    pt = a["details"]["counterexample"]
+    assert set(pt) == {"nx", "ny"} and pt["nx"] < 0
+    assert math.hypot(pt["nx"], pt["ny"]) == pytest.approx(1, abs=1e-5)   # a point of the domain
+
+
+def test_ex_2_6_arccos_without_the_sign_is_wrong(cli, tmp_path):
+    a = _cli_a(cli, tmp_path, "acos(nx)")
+    assert a["status"] == "incorrect" and a["details"]["counterexample"]["ny"] < 0, a
+
+
+def test_ex_2_6_points_lie_on_the_unit_circle_in_every_quadrant_and_are_seeded():
+    ex = _bank()["ex-2.6"]
+    part = ex.part("a")
+    ctx = kinds.Ctx(part, None)
+    derived, params = symbolic._plan(ctx)
+    env = symbolic._sample(["nx", "ny"], symbolic._sym_domains(ctx), derived, params, 12,
+                           symbolic._seed(ctx), 0)
+    again = symbolic._sample(["nx", "ny"], symbolic._sym_domains(ctx), derived, params, 12,
+                             symbolic._seed(ctx), 0)
+    assert np.array_equal(env["nx"], again["nx"]) and np.array_equal(env["ny"], again["ny"])
+    assert np.allclose(env["nx"] ** 2 + env["ny"] ** 2, 1, atol=1e-15)
+    quadrants = {(bool(x > 0), bool(y > 0)) for x, y in zip(env["nx"], env["ny"]) if abs(x) > 1e-9 and abs(y) > 1e-9}
+    assert len(quadrants) == 4
+
+
+# ---------------------------------------------------------------- the whole bank
+
+def test_every_symbolic_part_of_the_bank_is_audited():
+    found = {(ex.id, p.id) for ex, p in _symbolic_parts()}
+    assert found == set(AUDIT), found ^ set(AUDIT)
+    parametrised = {(ex.id, p.id) for ex, p in _symbolic_parts() if p.options.get("parametrise")}
+    assert parametrised == set(ON_DOMAIN)
+
+
+def _wrap(entry: str, var: str) -> str:
+    return f"({entry})*(cos({var})^2 + sin({var})^2)"
+
+
+@pytest.mark.parametrize("eid,pid", sorted(AUDIT))
+def test_each_symbolic_part_grades_its_key_and_an_equivalent_form_correct(eid, pid):
+    bank = _bank()
+    ex = bank[eid]
+    part = ex.part(pid)
+    key = bank.key(eid)[pid]
+    assert not validate_exercise(ex, check_ops=False)
+    v = _grade(part, key, key)
+    assert v.status == "correct", v
+    var = sorted(part.options["variables"])[0]
+    if part.kind == "symbolic":
+        alt = _wrap(key, var)
+    else:
+        alt = [[_wrap(x, var) for x in row] for row in key]
+    v = _grade(part, alt, key)
+    assert v.status == "correct", v
+    for right in ON_DOMAIN.get((eid, pid), {}).get("right", []):
+        v = _grade(part, right, key)
+        assert v.status == "correct", (right, v)
+    for wrong in ON_DOMAIN.get((eid, pid), {}).get("wrong", []):
+        v = _grade(part, wrong, key)
+        assert v.status == "incorrect", (wrong, v)
+
+
+def test_a_parametrised_domain_reaches_the_sympy_proof():
+    part = Part(id="a", kind="symbolic", prompt={}, key_spec={"value": "nx^2"},
+                options={"variables": {"nx": [-1, 1], "ny": [-1, 1]},
+                         "parametrise": {"nx": "cos(u)", "ny": "sin(u)"}, "parameters": {"u": "angle"},
+                         "prove": True})
+    v = _grade(part, "1 - ny^2", "nx^2")
+    assert v.status == "correct" and v.message == "equivalent (proved)", v
+
+
+def test_independent_symbols_are_unchanged_by_the_new_option():
+    """Without parametrise the points are those of before: 1 − ny² is not nx² there."""
+    part = Part(id="a", kind="symbolic", prompt={}, key_spec={"value": "nx^2"},
+                options={"variables": {"nx": [-1, 1], "ny": [-1, 1]}})
+    assert _grade(part, "1 - ny^2", "nx^2").status == "incorrect"
+
+
+# ---------------------------------------------------------------- validation of the option
+
+def _problems(**opts) -> list[str]:
+    part = {"id": "a", "kind": "symbolic", "prompt": {"en": "x", "mk": "x"}, "key": {"value": "atan2(ny, nx)"},
+            "variables": {"nx": [-1, 1], "ny": [-1, 1]}, **opts}
+    ex = exercise_from_dict({"id": "ex-9.9", "number": "9.9", "type": "exercise", "chapter": 9,
+                             "title": {"en": "t", "mk": "t"}, "statement": {"en": "s", "mk": "s"},
+                             "parts": [part]})
+    return validate_exercise(ex, check_ops=False)
+
+
+UNIT = {"nx": "cos(u)", "ny": "sin(u)"}
+
+
+@pytest.mark.parametrize("opts,needle", [
+    ({"parametrise": {"nz": "cos(u)"}, "parameters": {"u": "angle"}}, "'nz', which is not in variables"),
+    ({"parametrise": {"nx": "cos(v)", "ny": "sin(u)"}, "parameters": {"u": "angle"}}, "parametrise.nx = 'cos(v)'"),
+    ({"parametrise": {"nx": "cos(u", "ny": "sin(u)"}, "parameters": {"u": "angle"}}, "parametrise.nx = 'cos(u'"),
+    ({"parametrise": {"nx": "__import__('os')", "ny": "sin(u)"}, "parameters": {"u": "angle"}}, "parametrise.nx"),
+    ({"parametrise": {"nx": 1, "ny": "sin(u)"}, "parameters": {"u": "angle"}}, "must be an expression"),
+    ({"parametrise": UNIT}, "needs parameters"),
+    ({"parametrise": UNIT, "parameters": {"u": "angle", "w": "angle"}}, "'w' is used by no parametrise"),
+    ({"parametrise": UNIT, "parameters": {"u": "angel"}}, "domain of 'u'"),
+    ({"parametrise": UNIT, "parameters": {"u": [1, 0]}}, "domain of 'u'"),
+    ({"parametrise": UNIT, "parameters": {"nx": "angle", "u": "angle"}}, "'nx' is also a variable"),
+    ({"parametrise": {"nx": "2*cos(u)", "ny": "sin(u)"}, "parameters": {"u": "angle"}}, "leaves its declared domain"),
+    ({"parametrise": {"nx": "sqrt(u)", "ny": "sin(u)"}, "parameters": {"u": "angle"}}, "undefined at some drawn points"),
+    ({"parametrize": UNIT, "parameters": {"u": "angle"}}, "did you mean 'parametrise'"),
+    ({"parametrise": "cos(u)", "parameters": {"u": "angle"}}, "must be a table"),
+])
+def test_bank_validation_names_a_bad_parametrisation(opts, needle):
+    problems = _problems(**opts)
+    assert any(needle in p for p in problems), problems
+
+
+def test_bank_validation_accepts_a_good_parametrisation_and_the_shipped_bank():
+    assert _problems(parametrise=UNIT, parameters={"u": "angle"}) == []
+    bank = _bank()
+    for eid in bank:
+        assert validate_exercise(bank[eid], check_ops=False) == [], eid
