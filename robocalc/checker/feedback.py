@@ -57,4 +57,11 @@ RULE_CODES = sorted({c for k in kinds.REGISTRY.values() for r in k.rules for c i
 
 i18n.register({
     "fb.alternative": {"en": "this is the value for: {name}", "mk": "ова е вредноста за: {name}"},
+    # readable names (summary.csv's mistake_names, robocalc.checker.gradebook) of the codes named
+    # here and in robocalc.checker.compare
+    "gb.m.angles.inverse": {"en": "the angles of Rᵀ (the inverse rotation)", "mk": "аглите на Rᵀ (инверзната ротација)"},
+    "gb.m.book.printed": {"en": "the book's printed (wrong) answer", "mk": "отпечатениот (погрешен) одговор од книгата"},
+    "gb.m.book.misprint": {"en": "computed from the book's misprinted data", "mk": "пресметано од погрешно отпечатените податоци"},
+    "gb.m.near_miss": {"en": "a near miss (rounded too early)", "mk": "за малку (прерано заокружено)"},
+    "gb.m.set.excluded": {"en": "a solution the exercise excludes", "mk": "решение што задачата го исклучува"},
 })

@@ -152,7 +152,16 @@ def _fk_verifier(bank_mod, ex, part, key):
     """``verify = "fk"`` on a solution set of joint tuples: a tuple whose forward kinematics
     reaches what the key's first branch reaches (the pose, or the position when the key's
     branches differ in orientation) counts as a solution even if it is not listed (D3)."""
-    if str(part.options.get("verify", "")).lower() != "fk" or not key:
+    if str(part.options.get("verify", "")).lower() != "fk":
+        return None
+    return _fk_reaches(bank_mod, ex, part, key)
+
+
+def _fk_reaches(bank_mod, ex, part, key):
+    """The test "its forward kinematics reaches what the key's branches reach" (None if the part
+    has no robot); with ``excluded`` (the reason the key leaves some solutions out, e.g. d3 ≥ 0)
+    it names an unlisted tuple as valid but excluded (issue 8 item 9)."""
+    if not key:
         return None
     from robocalc.checker import ops
     from robocalc.checker.values import Computed
@@ -184,6 +193,8 @@ def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
     ctx = kinds.Ctx(part, raw, lambda: _alternatives(bank_mod, ex, part))
     if part.kind == "solution_set":
         ctx.verify = _fk_verifier(bank_mod, ex, part, key)
+        if part.options.get("excluded"):
+            ctx.excluded = ctx.verify or _fk_reaches(bank_mod, ex, part, key)
     try:
         with deadline(time_limit):
             val = kinds.parse(part.kind, raw, ctx)

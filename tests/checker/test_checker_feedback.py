@@ -136,6 +136,12 @@ def test_one_angle_sign_in_a_triple():
     check(verdict("angles", t * [1, 1, -1], t, raw="[..]", convention="zyz"), "sign.angle", "angle 3")
 
 
+def test_angles_of_the_transposed_rotation():
+    t = np.radians([30, 45, 60])
+    s = angles_from_matrix(matrix_from_angles(t, "zyz", "moving").T, "zyz", "moving")[0].values
+    check(verdict("angles", s, t, raw="[..]", convention="zyz"), "angles.inverse", "angles of Rᵀ")
+
+
 def test_angles_in_reverse_order_joint_tuple():
     t = np.radians([10, 20, 30])
     check(verdict("angles", t[::-1], t, raw="[..]"), "angles.order", "reverse order")

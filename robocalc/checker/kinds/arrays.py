@@ -239,23 +239,29 @@ def _angles_compare(ctx):
 
 @rule("unit.degrees", "unit.radians")
 def r_angles_units(s, t, same, ctx):
+    """Every angle (a joint tuple's revolute entries only) read in the other unit."""
     s = np.asarray(s, float)
+    rev = revolute(ctx, s.size)
+    if not rev.any():
+        return None
     cmp = _angles_compare(ctx)
-    if ok(cmp, np.radians(s), t, plain(ctx)):
-        return Finding("unit.degrees", i18n.t("fb.deg_for_rad"))
-    if ok(cmp, np.degrees(s), t, plain(ctx)):
-        return Finding("unit.radians", i18n.t("fb.rad_for_deg"))
+    for conv, code, key in ((np.radians, "unit.degrees", "fb.deg_for_rad"), (np.degrees, "unit.radians", "fb.rad_for_deg")):
+        c = s.copy()
+        c[rev] = conv(s[rev])
+        if ok(cmp, c, t, plain(ctx)):
+            return Finding(code, i18n.t(key))
     return None
 
 
 def _one_changed(s, t, ctx, change):
+    """The first angle (revolute entry of a joint tuple) whose change makes ``s`` right (1-based)."""
     s = np.asarray(s, float)
     cmp = _angles_compare(ctx)
-    for i in range(s.size):
+    for i in np.flatnonzero(revolute(ctx, s.size)):
         c = s.copy()
         c[i] = change(c[i])
         if ok(cmp, c, t, plain(ctx)):
-            return i + 1
+            return int(i) + 1
     return None
 
 
@@ -274,7 +280,39 @@ def r_angles_sign(s, t, same, ctx):
 r_angles_reversed = _reversed_rule("angles.order", "fb.reversed_angles")
 
 
+@rule("angles.inverse")
+def r_angles_inverse(s, t, same, ctx):
+    """The angles of Rᵀ (read from the transposed matrix): the inverse rotation."""
+    conv = convention(ctx)
+    if conv is None or np.size(t) != 3 or np.size(s) != 3:
+        return None
+    want, thr = angles_matrix(np.asarray(t, float), *conv), rot_tol(ctx)
+    if geodesic(want, want.T) > thr and geodesic(want.T, angles_matrix(np.asarray(s, float), *conv)) <= thr:
+        return Finding("angles.inverse", i18n.t("fb.angles_inverse"))
+    return None
+
+
+def _joint_rule(r):
+    """A vector kind's rule ``r`` of the joints kind: only for a part with ``joint_types``."""
+    def jr(s, t, same, ctx):
+        return r(s, t, same, ctx) if joint_types(ctx) else None
+    jr.codes, jr.__name__ = r.codes, f"joints_{r.__name__}"
+    return jr
+
+
 # ---------------------------------------------------------------- joints
+
+def prismatic(ctx: Ctx) -> set[int]:
+    """0-based indices of a joint tuple's prismatic entries (``prismatic``, ``joint_types``)."""
+    pris = {int(i) - 1 for i in (ctx.opt("prismatic", []) or [])}
+    return pris | {i for i, jt in enumerate(joint_types(ctx)) if jt == "P"}
+
+
+def revolute(ctx: Ctx, n: int) -> np.ndarray:
+    """Mask of the entries of an ``n``-tuple that are angles (all but the prismatic ones)."""
+    pris = prismatic(ctx)
+    return np.array([i not in pris for i in range(n)], dtype=bool)
+
 
 def parse_joints(raw: Any, ctx: Ctx) -> np.ndarray:
     """A joint tuple: R entries are angles (radians inside), P entries lengths (``joint_types``)."""
@@ -292,8 +330,7 @@ def cmp_joints(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
     s, t = np.asarray(s, float).ravel(), np.asarray(t, float).ravel()
     if s.shape != t.shape:
         return invalid(i18n.t("chk.shape", want=str(t.size), got=str(s.size)), code="shape")
-    pris = {int(i) - 1 for i in (ctx.opt("prismatic", []) or [])}
-    pris |= {i for i, jt in enumerate(joint_types(ctx)) if jt == "P"}
+    pris = prismatic(ctx)
     d = wrap_angle(s - t)
     thr = np.full(t.shape, angle_tol(ctx))
     for i in pris:
@@ -378,10 +415,13 @@ def _vector_literal(v: Any, options: dict) -> np.ndarray:
     return values.vector(v)
 
 
+#: a joint tuple's rules (revolute entries only): radians for degrees, one angle off by 180°, one sign
+_JOINT_RULES = (r_angles_units, r_angles_quadrant, r_angles_sign)
+
 KINDS = (
     Kind("vector", parse_vector, cmp_vector, _vector_literal, _vector_text, _how_vector,
          {"en": "vector", "mk": "вектор"}, ("ndarray (n,)", "`joint_types` (as for joints)", "`[1, 2, 3]`"),
-         rules=(r_negated, r_sign_entry), vector_like=True),
+         rules=(*(_joint_rule(r) for r in _JOINT_RULES), r_negated, r_sign_entry), vector_like=True),
     Kind("matrix", _parse_matrix, cmp_matrix, lambda v, o: values.matrix(v), _matrix_text,
          fixed_text("kind.fmt.matrix"), {"en": "matrix", "mk": "матрица"}, ("ndarray (m,n)", "", "`[1 0; 0 1]`"),
          rules=(r_transposed, r_inverse, r_sign_entry)),
@@ -395,13 +435,15 @@ KINDS = (
           "`convention` (a sequence \"zyz\", \"zxz\", \"zyx\" (= RPY), \"zxy\" …, for 3 angles) and `axes` "
           "(\"moving\" or \"fixed\"); without a convention the angles are compared one by one (mod 360°)",
           "`[30, 45, 60]`"),
-         rules=(r_angles_convention, r_angles_units, r_angles_quadrant, r_angles_sign, r_angles_reversed),
+         # reversed before the convention: a reversed triple is also one of another convention
+         rules=(r_angles_reversed, r_angles_inverse, r_angles_convention, r_angles_units, r_angles_quadrant,
+                r_angles_sign),
          vector_like=True),
     Kind("joints", parse_joints, cmp_joints, literal_joints, _joints_text, _how_joints,
          {"en": "joint values", "mk": "вредности на зглобовите"},
          ("ndarray (n,): R entries radians, P entries lengths",
           "`joint_types` (\"RRPRRR\": P entries are lengths, not angles)", "`[30, 60, 0.8, 40, 50, 20]`"),
-         rules=(r_angles_units, r_angles_quadrant, r_angles_sign), vector_like=True),
+         rules=_JOINT_RULES, vector_like=True),
     Kind("quaternion", _parse_vector, cmp_quaternion, _vector_literal, lambda v, ctx: _vec_text(v),
          fixed_text("kind.fmt.quaternion"), {"en": "quaternion", "mk": "кватернион"},
          ("ndarray (4,) scalar first", "(q and −q are the same rotation)", "`[0.707, 0, 0, 0.707]`"),
@@ -429,6 +471,8 @@ i18n.register({
                   "mk": "аголот {i} се разликува за 180°: грешка во квадрантот (atan наместо atan2?)"},
     "fb.sign_angle": {"en": "angle {i} has the wrong sign", "mk": "аголот {i} има погрешен знак"},
     "fb.reversed_angles": {"en": "the angles are in the reverse order", "mk": "аглите се во обратен редослед"},
+    "fb.angles_inverse": {"en": "these are the angles of Rᵀ (the inverse rotation): read them from R, not its transpose",
+                          "mk": "ова се аглите на Rᵀ (инверзната ротација): читајте ги од R, не од транспонираната"},
     "fb.scalar_last": {"en": "scalar part last: robocalc and the book write q = [w, x, y, z]",
                        "mk": "скаларниот дел е на крај: robocalc и книгата пишуваат q = [w, x, y, z]"},
     "fb.conjugate": {"en": "this is the conjugate quaternion (the inverse rotation)",

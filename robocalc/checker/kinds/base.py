@@ -47,6 +47,7 @@ class Ctx:
     raw: Any = None                          # the student's raw value (text) as written
     alternatives: Any = field(default_factory=dict)   # {name: typical wrong value} or a callable giving it
     verify: Callable[[Any], bool] | None = None        # "any solution whose FK reaches the target"
+    excluded: Callable[[Any], bool] | None = None      # FK reaches it, but the part's `excluded` rules it out
 
     def get_alternatives(self) -> dict[str, Any]:
         """The bank's typical wrong values, computed only when a wrong answer needs naming."""

@@ -143,6 +143,19 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
                 except Exception:  # a student value the verifier cannot use is just not verified
                     pass
     n_ok += verified
+    # a tuple the key leaves out on purpose (d3 < 0 where the exercise asks d3 ≥ 0) is a solution,
+    # just not one asked for: say so and why, rather than "matches no branch"
+    excluded = []
+    if ctx.excluded is not None:
+        for i in range(len(s)):
+            if i not in matched and not dup[i] and not any(adj[i]) and not any(
+                    k in excluded and np.shape(s[k]) == np.shape(s[i]) and cmp_joints(s[i], s[k], sub[i]).ok
+                    for k in range(i)):
+                try:
+                    if ctx.excluded(s[i]):
+                        excluded.append(i)
+                except Exception:  # a student value the verifier cannot use is just not one
+                    pass
     denom = max(len(t), len(s), 1)
     score = n_ok / denom
     if str(ctx.opt("scoring", "")).lower() == "stack":
@@ -160,24 +173,40 @@ def cmp_solution_set(s: list, t: list, ctx: Ctx) -> Verdict:
     if names:
         hints.append(i18n.t("chk.set_missing", names=", ".join(names)))
     repeated = [i + 1 for i in range(len(s)) if i not in matched and (dup[i] or any(adj[i]))]
-    if extra > len(repeated):
-        n_extra = extra - len(repeated)
+    if extra > len(repeated) + len(excluded):
+        n_extra = extra - len(repeated) - len(excluded)
         hints.append(i18n.t("chk.set_extra" if n_extra > 1 else "chk.set_extra_1", n=n_extra))
+    if excluded:
+        hints.append(i18n.t("chk.set_excluded" if len(excluded) == 1 else "chk.set_excluded_n",
+                            items=", ".join(str(i + 1) for i in excluded), reason=_reason(ctx)))
     if repeated:    # equal (mod 360°) to a branch already matched: the same solution twice
         hints.append(i18n.t("chk.set_repeated" if len(repeated) == 1 else "chk.set_repeated_n",
                             items=", ".join(map(str, repeated))))
     details = {"metric": "matched / max(n_key, n_given)", "error": 1 - score, "threshold": 0.0,
                "near_miss": False, "matched": n_ok, "expected": len(t), "given": len(s),
                "missing": names, "extra": extra}
+    if excluded:
+        details["excluded"] = [i + 1 for i in excluded]
+    code = "set.missing_branch" if names else \
+        ("set.excluded" if extra and len(excluded) == extra else "set.extra" if extra else "")
     v = Verdict(status, 1.0 if status == "correct" else score, msg, hint="; ".join(hints),
-                details=details, code="set.missing_branch" if names else ("set.extra" if extra else ""))
+                details=details, code=code)
     if extra and el_kind is not None:
         # the feedback (above the kinds, robocalc.checker.compare) names the mistake of the first
         # unmatched answer a rule recognises, against the keys no answer matched
         open_keys = [t[j] for j, i in enumerate(match) if i < 0] or list(t)
         v.details["_unmatched"] = (el, [(i18n.t("chk.set_item", i=i + 1), s[i], open_keys) for i in range(len(s))
-                                        if i not in matched and not dup[i] and not any(adj[i])])
+                                        if i not in matched and not dup[i] and not any(adj[i])
+                                        and i not in excluded])
     return v
+
+
+def _reason(ctx: Ctx) -> str:
+    """Why the part excludes some valid solutions (its ``excluded`` text, in the current language)."""
+    r = ctx.opt("excluded", "")
+    if isinstance(r, dict):
+        return str(r.get(i18n.get_lang()) or r.get("en") or "")
+    return str(r or "")
 
 
 def _literal(value: Any, options: dict) -> list:
@@ -233,6 +262,10 @@ i18n.register({
     "chk.set_repeated_n": {"en": "solutions {items} repeat branches already given",
                            "mk": "решенијата {items} повторуваат веќе дадени гранки"},
     "chk.set_item": {"en": "solution {i}", "mk": "решение {i}"},
+    "chk.set_excluded": {"en": "solution {items} is a valid solution, but the exercise excludes it: {reason}",
+                         "mk": "решението {items} е валидно решение, но задачата го исклучува: {reason}"},
+    "chk.set_excluded_n": {"en": "solutions {items} are valid solutions, but the exercise excludes them: {reason}",
+                           "mk": "решенијата {items} се валидни решенија, но задачата ги исклучува: {reason}"},
     "kind.fmt.solution_set": {"en": "a list of {n} solutions, each {el}", "mk": "листа од {n} решенија, секое {el}"},
     "kind.fmt.solution_set_1": {"en": "a list of one solution, {el}", "mk": "листа од едно решение, {el}"},
 })
