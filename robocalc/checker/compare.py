@@ -117,15 +117,22 @@ def near_miss_hint(v: Verdict) -> str | None:
 
 # ---------------------------------------------------------------- one element of a solution set
 
-def _wrong_elements(el: str, values: Any, keys: list, part: Any) -> list:
-    """The elements of ``values`` (a list) that are no branch of the key."""
+_WRONG: dict[tuple[int, int], tuple[Any, Any, list]] = {}   # the same for every student: cached
+
+
+def _wrong_elements(el: str, values: Any, keys: Any, part: Any) -> list:
+    """The elements of ``values`` (a list) that are no branch of the key ``keys``."""
     if not isinstance(values, (list, tuple)):
         return []
-    probe = Ctx(part, None)
-    return [a for a in values if not any(kinds.matches(el, a, tj, probe) for tj in keys)]
+    hit = _WRONG.get((id(values), id(keys)))
+    if hit is None or hit[0] is not values or hit[1] is not keys:
+        probe = Ctx(part, None)
+        wrong = [a for a in values if not any(kinds.matches(el, a, tj, probe) for tj in keys)]
+        hit = _WRONG[(id(values), id(keys))] = (values, keys, wrong)
+    return hit[2]
 
 
-def element_finding(el: str, si: Any, open_keys: list, keys: list, ctx: Ctx) -> Finding | None:
+def element_finding(el: str, si: Any, open_keys: list, keys: Any, ctx: Ctx) -> Finding | None:
     """The mistake of one unmatched element ``si`` of a solution set: one of the book's printed
     wrong elements, an element of a set-valued typical mistake (``alternatives``, with its
     ``message``), a rule of the element kind against the keys no answer matched, a near miss."""
@@ -190,7 +197,7 @@ def compare(kind: str, s: Any, t: Any, ctx: Ctx) -> Verdict:
         # name the mistake of the first unmatched element a rule recognises
         el, items = unmatched
         for label, si, open_keys in items:
-            f = element_finding(el, si, open_keys, list(t), ctx)
+            f = element_finding(el, si, open_keys, t, ctx)
             if f is not None:
                 v.hint += f"; {label}: {f.message}"
                 if f.code.startswith("book."):

@@ -189,12 +189,27 @@ def _fk_reaches(bank_mod, ex, part, key):
     return verify
 
 
+_REACHES: dict[tuple, Any] = {}     # (exercise, part) -> the FK test of `excluded`; keys repeat across students
+
+
+def _excluded_check(bank_mod, ex, part, key):
+    """The FK test naming valid solutions a part ``excluded`` (built once, on first use)."""
+    k = (ex.id, part.id, id(ex))
+
+    def check(q) -> bool:
+        if k not in _REACHES:
+            _REACHES[k] = (ex, _fk_reaches(bank_mod, ex, part, key))
+        fn = _REACHES[k][1]
+        return fn is not None and fn(q)
+    return check
+
+
 def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
     ctx = kinds.Ctx(part, raw, lambda: _alternatives(bank_mod, ex, part))
     if part.kind == "solution_set":
         ctx.verify = _fk_verifier(bank_mod, ex, part, key)
         if part.options.get("excluded"):
-            ctx.excluded = ctx.verify or _fk_reaches(bank_mod, ex, part, key)
+            ctx.excluded = ctx.verify or _excluded_check(bank_mod, ex, part, key)
     try:
         with deadline(time_limit):
             val = kinds.parse(part.kind, raw, ctx)
