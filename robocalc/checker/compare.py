@@ -189,7 +189,8 @@ def compare(kind: str, s: Any, t: Any, ctx: Ctx) -> Verdict:
             v.hint, v.code = f.message, f.code
             v.details["mistake"] = f.code
         elif near:
-            v.hint, v.code = near, "near_miss"
+            # a generic hint ("only the translation is wrong") stays: it says which part is near
+            v.hint, v.code = (f"{v.hint}; {near}" if v.hint else near), "near_miss"
             v.details["mistake"] = "near_miss"
         elif not v.hint:
             v.hint = _hints(ctx)

@@ -139,6 +139,10 @@ def test_a_near_miss_says_how_near_and_the_usual_cause(cli, tmp_path):
     assert "1.2× the tolerance" in a["hint"] and "4 or more significant digits" in a["hint"]
     b = parts[("example-2.17", "b")]
     assert "solution 1: a near miss" in b["hint"] and "rounded too early" in b["hint"], b
+    # a transform with the right rotation: which part is near stays said
+    _, parts = _check(cli, tmp_path, {"example-2.4": {"a": "[0 0 -1 10.3; 1 0 0 10; 0 -1 0 10; 0 0 0 1]"}})
+    a = parts[("example-2.4", "a")]
+    assert a["status"] == "partial" and a["hint"].startswith("the rotation is right") and "3.46× the tolerance" in a["hint"]
     _, parts = _check(cli, tmp_path, {"example-2.20": {"a": "5.03"}}, "--lang mk")
     assert "значајни цифри" in parts[("example-2.20", "a")]["hint"]
 
