@@ -201,8 +201,8 @@ def test_quaternion_sign_order_conjugate():
     assert grade("quaternion", "[-0.92388, 0, 0, -0.382683]", q).ok
     assert grade("quaternion", "[0, 0, 0.382683, 0.92388]", q).code == "Q.scalar_last"
     assert grade("quaternion", "[0.92388, 0, 0, -0.382683]", q).code == "Q.conjugate"
-    v = grade("quaternion", "[1.84776, 0, 0, 0.765367]", q)
-    assert v.ok and "not a unit quaternion" in v.hint
+    v = grade("quaternion", "[1.84776, 0, 0, 0.765367]", q)      # 2q: partial (issue 8 item 6)
+    assert v.status == "partial" and v.code == "Q.not_unit" and "not normalised: |q| = 2" in v.hint
 
 
 @pytest.mark.parametrize("raw", ["[0,0,1], 90deg", "[0,0,-1], -90deg", "[0,0,1], 450deg",

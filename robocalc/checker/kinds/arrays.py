@@ -352,7 +352,15 @@ def cmp_quaternion(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
     ang, thr = 2 * math.acos(min(1.0, dot)), rot_tol(ctx)
     v = numeric(ang <= thr * (1 + 1e-12), "∠(q, q_key)", ang, thr, fmt=deg)
     if abs(n - 1) > 1e-2:
-        v.hint = i18n.t("chk.not_unit_q", n=num(n))
+        if v.ok and abs(float(np.linalg.norm(t)) - 1) < 1e-6:
+            # a unit quaternion is asked (the key is one): the right direction, not normalised,
+            # is half the answer (issue 8 item 6); a later part computed from it is carried forward
+            credit = float(ctx.opt("partial_credit", 0.5))
+            v.status, v.score = ("partial" if credit > 0 else "incorrect"), credit
+            v.code, v.hint = "Q.not_unit", i18n.t("chk.q_not_normalised", n=f"{n:.4g}")
+            v.details["norm"] = n
+        else:
+            v.hint = i18n.t("chk.not_unit_q", n=num(n))
     return v
 
 
@@ -412,6 +420,8 @@ KINDS = (
 i18n.register({
     "chk.poly_len": {"en": "expected {want} coefficients, got {got}", "mk": "се очекуваат {want} коефициенти, дадени {got}"},
     "chk.zero_quaternion": {"en": "the zero quaternion is not a rotation", "mk": "нултиот кватернион не е ротација"},
+    "chk.q_not_normalised": {"en": "right direction, but not normalised: |q| = {n} (a rotation is a unit quaternion: divide by |q|)",
+                             "mk": "правилна насока, но не е нормиран: |q| = {n} (ротацијата е единичен кватернион: поделете со |q|)"},
     "chk.not_unit_q": {"en": "not a unit quaternion (|q| = {n}); compared after normalising",
                        "mk": "не е единичен кватернион (|q| = {n}); споредено по нормирање"},
     "chk.rounded_angles": {"en": "(each angle correctly rounded)", "mk": "(секој агол точно заокружен)"},

@@ -110,10 +110,15 @@ def _quat_axis_angle(k, angle):
 
 @op("quaternion.rotate", q="vector", p="vector")
 def _quat_rotate(q, p):
-    """v' = q·v·q̄ (2.157)–(2.159), Example 2.21."""
+    """v' = q·v·q̄ (2.157)–(2.159), Example 2.21, as the book writes it: with the conjugate (not
+    q⁻¹), so that a part carried forward from a student's non-unit q gets what that q gives."""
     from robocalc.core import quaternion
 
-    return np.asarray(quaternion.rotate(q, p), dtype=float)[:3]
+    p = np.asarray(p, dtype=float)
+    if p.shape != (3,):
+        return quaternion.rotate(q, p)      # the core's error for a point of the wrong size
+    pv = np.concatenate(([0.0], p))
+    return np.asarray(quaternion.multiply(quaternion.multiply(q, pv), quaternion.conjugate(q)), dtype=float)[1:]
 
 
 @op("quaternion.conjugate", q="vector")
