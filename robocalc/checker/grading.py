@@ -181,7 +181,7 @@ def _fk_verifier(bank_mod, ex, part, key):
 
 
 def _grade_part(ex, part, raw, key, parsed, status, bank_mod, time_limit):
-    ctx = kinds.Ctx(part, raw, lambda: _alternatives(bank_mod, ex, part))
+    ctx = kinds.Ctx(part, raw, lambda: _alternatives(bank_mod, ex, part), given=lambda: _given(bank_mod, ex))
     if part.kind == "solution_set":
         ctx.verify = _fk_verifier(bank_mod, ex, part, key)
     try:
@@ -228,7 +228,7 @@ def _ecf(ex, part, val, ctx, parsed, status, bank_mod) -> Verdict | None:
         alt_key = bank_mod.compute_part_key(ex, part, overrides={src: parsed[src]})
     except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
         return None
-    v = compare(part.kind, val, alt_key, kinds.Ctx(part, ctx.raw))
+    v = compare(part.kind, val, alt_key, kinds.Ctx(part, ctx.raw, given=ctx.given))
     if not v.ok:
         return None
     credit = float(part.options.get("ecf_credit", 1.0))
@@ -238,6 +238,26 @@ def _ecf(ex, part, val, ctx, parsed, status, bank_mod) -> Verdict | None:
     v.code = "ecf"
     v.details["ecf"] = src
     return v
+
+
+def _given(bank_mod, ex) -> dict[str, Any]:
+    """{name: value} of the exercise's given data (a derived value computed; one that cannot be
+    computed left out): a part of an answer equal to it earns no partial credit (issue 8 item 5)."""
+    from robocalc.checker.values import Computed
+
+    k = ("given", ex.id, "", id(ex))
+    if k not in _NAMED:
+        out: dict[str, Any] = {}
+        for name in ex.given:
+            try:
+                v = bank_mod._resolve_ref("$" + name, ex, None, None, ())
+            except LimitError:
+                return {}
+            except (RobocalcError, ValueError, TypeError, KeyError, ArithmeticError):
+                continue
+            out[name] = v.value if isinstance(v, Computed) else v
+        _NAMED[k] = out
+    return _NAMED[k]
 
 
 def _apply_alternative_meta(part, v: Verdict) -> None:

@@ -8,6 +8,49 @@ import math
 
 from answer_check import _check
 
+F = "[0 0 -1 5; 1 0 0 3; 0 -1 0 6; 0 0 0 1]"          # example 2.4's given frame
+F_NEW = "[0 0 -1 10; 1 0 0 10; 0 -1 0 10; 0 0 0 1]"     # Trans(5, 7, 4)·F, the key
+I4 = "[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]"
+
+
+# ---------------------------------------------------------------- item 5: the given data
+
+def test_the_given_frame_unchanged_earns_nothing(cli, tmp_path):
+    """example-2.4 (a) answered with F itself scored 0.5 'the rotation is right'."""
+    _, parts = _check(cli, tmp_path, {"example-2.4": {"a": F}})
+    p = parts[("example-2.4", "a")]
+    assert p["status"] == "incorrect" and p["score"] == 0, p
+    assert "given F" in p["hint"] and "no credit" in p["hint"], p["hint"]
+
+
+def test_the_identity_earns_nothing(cli, tmp_path):
+    """example-2.14 (a) answered with the identity (key Trans(4, 8, 5)): the rotation part is
+    right only because the key's rotation is the identity."""
+    _, parts = _check(cli, tmp_path, {"example-2.14": {"a": I4}})
+    p = parts[("example-2.14", "a")]
+    assert p["status"] == "incorrect" and p["score"] == 0, p
+    assert "identity" in p["hint"], p["hint"]
+
+
+def test_a_copied_position_earns_nothing_in_macedonian_too(cli, tmp_path):
+    """example-2.14: the given point copied into the last column, the rotation wrong."""
+    _, parts = _check(cli, tmp_path, {"example-2.14": {"a": "[0 -1 0 4; 1 0 0 8; 0 0 1 5; 0 0 0 1]"}},
+                      "--lang mk")
+    p = parts[("example-2.14", "a")]
+    assert p["status"] == "incorrect" and p["score"] == 0, p
+    assert "дадената вредност P" in p["hint"] and p["code"] == "T.copied", p["hint"]
+
+
+def test_a_part_the_student_computed_still_earns_partial_credit(cli, tmp_path):
+    """The policy takes credit only for a part equal to the given data: example 2.4 with the
+    right position and a wrong rotation is still half right (the position was computed)."""
+    _, parts = _check(cli, tmp_path, {"example-2.4": {"a": "[0 -1 0 10; 1 0 0 10; 0 0 1 10; 0 0 0 1]"}})
+    p = parts[("example-2.4", "a")]
+    assert p["status"] == "partial" and p["score"] == 0.5, p
+    _, parts = _check(cli, tmp_path, {"example-2.4": {"a": F_NEW}})
+    assert parts[("example-2.4", "a")]["status"] == "correct"
+
+
 # ---------------------------------------------------------------- item 6: unit quaternions
 
 def test_a_non_unit_quaternion_is_partial_and_carried_forward(cli, tmp_path):

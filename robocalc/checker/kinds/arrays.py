@@ -422,6 +422,7 @@ i18n.register({
     "chk.zero_quaternion": {"en": "the zero quaternion is not a rotation", "mk": "нултиот кватернион не е ротација"},
     "chk.q_not_normalised": {"en": "right direction, but not normalised: |q| = {n} (a rotation is a unit quaternion: divide by |q|)",
                              "mk": "правилна насока, но не е нормиран: |q| = {n} (ротацијата е единичен кватернион: поделете со |q|)"},
+    "gb.m.Q.not_unit": {"en": "a quaternion not normalised", "mk": "кватернион што не е нормиран"},
     "chk.not_unit_q": {"en": "not a unit quaternion (|q| = {n}); compared after normalising",
                        "mk": "не е единичен кватернион (|q| = {n}); споредено по нормирање"},
     "chk.rounded_angles": {"en": "(each angle correctly rounded)", "mk": "(секој агол точно заокружен)"},

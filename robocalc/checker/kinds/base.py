@@ -47,12 +47,20 @@ class Ctx:
     raw: Any = None                          # the student's raw value (text) as written
     alternatives: Any = field(default_factory=dict)   # {name: typical wrong value} or a callable giving it
     verify: Callable[[Any], bool] | None = None        # "any solution whose FK reaches the target"
+    given: Any = None      # the exercise's given data {name: value}, or a callable giving it
 
     def get_alternatives(self) -> dict[str, Any]:
         """The bank's typical wrong values, computed only when a wrong answer needs naming."""
         if callable(self.alternatives):
             self.alternatives = self.alternatives() or {}
         return self.alternatives or {}
+
+    def get_given(self) -> dict[str, Any]:
+        """The exercise's given values, computed only when partial credit asks (copying them
+        earns nothing, issue 8 item 5)."""
+        if callable(self.given):
+            self.given = self.given() or {}
+        return self.given or {}
 
     def opt(self, name: str, default: Any = None) -> Any:
         return opt(self.part, name, default)

@@ -17,6 +17,7 @@ from robocalc.checker.kinds.base import (ATOL, ORTHO_TOL, RTOL, AnswerError, Ctx
                                          rule, wrap_angle)
 from robocalc.checker.kinds.numbers import angle_text
 from robocalc.checker.verdict import Verdict, deg, invalid, num, numeric
+from robocalc.errors import InputError
 
 
 # ---------------------------------------------------------------- rotation
@@ -112,12 +113,59 @@ def cmp_transform(s: np.ndarray, t: np.ndarray, ctx: Ctx) -> Verdict:
     if rv.ok or pv.ok:
         credit = float(ctx.opt("partial_credit", 0.5))
         which = "chk.only_rotation_wrong" if pv.ok else "chk.only_translation_wrong"
+        hint = "" if rv.code else i18n.t(which)
+        copied = _copied_part(t, ctx, "rotation" if rv.ok else "position")
+        if copied is not None:
+            # the right part is the given data (or I, 0) the key shares: no credit for it
+            credit, details["copied"] = 0.0, copied[0]
+            hint = i18n.t("chk.copied_rotation" if rv.ok else "chk.copied_position", what=copied[1])
         st = "partial" if credit > 0 else "incorrect"
-        v = Verdict(st, credit, msg, details=details, code=rv.code if not rv.ok else "T.translation",
-                    hint="" if rv.code else i18n.t(which))
+        code = rv.code or ("T.copied" if copied is not None else "T.translation")
+        v = Verdict(st, credit, msg, details=details, code=code, hint=hint)
         v.details["_soft_hint"] = True
         return v
     return Verdict("incorrect", 0.0, msg, details=details, code=rv.code)
+
+
+def _given_blocks(ctx: Ctx) -> list[tuple[str, str, bool, np.ndarray]]:
+    """(name, "rotation" | "position", of a transform?, value) of every given value that is a
+    rotation (3×3), a transform (4×4: both parts) or a point (3 entries); other given data
+    (angles, motion steps) is left out."""
+    out = []
+    for name, g in ctx.get_given().items():
+        try:
+            a = np.asarray(g if isinstance(g, np.ndarray) else _parsing().parse_matrix(g), dtype=float)
+        except (InputError, ValueError, TypeError):
+            continue
+        if a.shape == (4, 4):
+            out += [(name, "rotation", True, a[:3, :3]), (name, "position", True, a[:3, 3])]
+        elif a.shape == (3, 3):
+            out.append((name, "rotation", False, a))
+        elif a.size == 3 and a.ndim <= 2:
+            out.append((name, "position", False, a.ravel()))
+    return out
+
+
+def _copied_part(t: np.ndarray, ctx: Ctx, part: str) -> tuple[str, str] | None:
+    """(what, words) when the key's ``part`` (rotation or position) is the identity (zero) or a
+    given value's, within the tolerance the answer is graded with: that part is free to copy, so a
+    right one earns no partial credit (issue 8 item 5); None when the student had to find it."""
+    if part == "rotation":
+        def same(a):
+            return _rotation_check(a, t[:3, :3], ctx).ok
+        trivial, words = np.eye(3), "chk.the_identity"
+    else:
+        thr = max(ctx.tol("atol", ATOL), ctx.tol("rtol", RTOL) * float(np.linalg.norm(t[:3, 3])))
+
+        def same(a):
+            return float(np.linalg.norm(a - t[:3, 3])) <= thr * (1 + 1e-12)
+        trivial, words = np.zeros(3), "chk.zero_position"
+    if same(trivial):
+        return "identity" if part == "rotation" else "zero", i18n.t(words)
+    for name, what, whole, a in _given_blocks(ctx):
+        if what == part and same(a):
+            return f"given.{name}", i18n.t(f"chk.given_{part}" if whole else "chk.given_value", name=name)
+    return None
 
 
 @rule("T.inverse")
@@ -265,6 +313,21 @@ i18n.register({
                      "mk": "последниот ред на хомогена трансформација мора да биде [0 0 0 1]"},
     "chk.rotation_part": {"en": "rotation", "mk": "ротација"},
     "chk.translation_part": {"en": "position", "mk": "позиција"},
+    "chk.copied_rotation": {"en": "the rotation is right, but it is {what}: copying the given data earns no credit; "
+                                  "the position (last column) is not right",
+                            "mk": "ротацијата е точна, но тоа е {what}: препишувањето на дадените податоци не носи "
+                                  "поени; позицијата (последната колона) не е точна"},
+    "chk.copied_position": {"en": "the position is right, but it is {what}: copying the given data earns no credit; "
+                                  "the rotation part is not right",
+                            "mk": "позицијата е точна, но тоа е {what}: препишувањето на дадените податоци не носи "
+                                  "поени; ротацискиот дел не е точен"},
+    "chk.the_identity": {"en": "the identity (no rotation)", "mk": "единичната матрица (без ротација)"},
+    "chk.zero_position": {"en": "zero (the origin)", "mk": "нула (почетокот)"},
+    "chk.given_rotation": {"en": "the rotation of the given {name}", "mk": "ротацијата на дадената матрица {name}"},
+    "chk.given_position": {"en": "the position of the given {name}", "mk": "позицијата на дадената матрица {name}"},
+    "chk.given_value": {"en": "the given {name}", "mk": "дадената вредност {name}"},
+    "gb.m.T.copied": {"en": "a part copied from the given data (no credit)",
+                      "mk": "дел препишан од дадените податоци (без поени)"},
     "chk.only_rotation_wrong": {"en": "the position is right; the rotation part is not",
                                 "mk": "позицијата е точна; ротацискиот дел не е"},
     "chk.only_translation_wrong": {"en": "the rotation is right; the position (last column) is not",
