@@ -158,6 +158,14 @@ def test_polynomial_order():
     check(verdict("polynomial", np.array([5.0, 0, 2, 1]), np.array([1.0, 2, 0, 5])), "poly.order", "reverse order")
 
 
+def test_trig_argument_in_degrees_read_as_radians():
+    # issue 8 item 7: cos(30) is cos of 30 rad; read as cosd(30) the answer is right
+    raw = "[cos(30) -sin(30); sin(30) cos(30)]"
+    M = np.array([[math.cos(30), -math.sin(30)], [math.sin(30), math.cos(30)]])
+    c, sn = math.cos(math.radians(30)), math.sin(math.radians(30))
+    check(verdict("matrix", M, np.array([[c, -sn], [sn, c]]), raw=raw), "trig.radians", "cosd(30)")
+
+
 def test_unrecognised_mistake_gets_the_parts_hint():
     part = Part(id="a", kind="scalar", prompt={}, key_spec={"value": 0}, hints={"en": ["Use (2.12)."]})
     v = compare("scalar", 3.3, 1.0, kinds.Ctx(part, "3.3"))

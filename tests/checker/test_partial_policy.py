@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from answer_check import _check
 
 F = "[0 0 -1 5; 1 0 0 3; 0 -1 0 6; 0 0 0 1]"          # example 2.4's given frame
@@ -83,3 +85,59 @@ def test_a_wrong_non_unit_quaternion_is_not_partial(cli, tmp_path):
     _, parts = _check(cli, tmp_path, {"example-2.21": {"a": "[1, 0, 1, 0]"}})
     p = parts[("example-2.21", "a")]
     assert p["status"] == "incorrect" and p["score"] == 0, p
+
+
+# ---------------------------------------------------------------- item 7: cos(30) in radians
+
+ROT30 = "[cos(30) -sin(30) 0 6; sin(30) cos(30) 0 8; 0 0 1 4; 0 0 0 1]"
+
+
+def test_cos_30_read_as_radians_is_named(cli, tmp_path):
+    """example-2.2 (a): cos(30) is cos of 30 radians; the verdict stays wrong, and the
+    feedback says why (it used to be 'half wrong' with no word)."""
+    _, parts = _check(cli, tmp_path, {"example-2.2": {"a": ROT30}})
+    p = parts[("example-2.2", "a")]
+    assert p["status"] == "incorrect" and p["code"] == "trig.radians", p
+    assert "cos(30) reads 30 as radians" in p["hint"] and "cosd(30)" in p["hint"], p["hint"]
+    _, parts = _check(cli, tmp_path, {"example-2.2": {"a": ROT30}}, "--lang mk")
+    assert "радијани" in parts[("example-2.2", "a")]["hint"]
+
+
+def test_degree_trig_functions_are_right(cli, tmp_path):
+    _, parts = _check(cli, tmp_path, {"example-2.2": {
+        "a": "[cosd(30) -sind(30) 0 6; sind(30) cosd(30) 0 8; 0 0 1 4; 0 0 0 1]"}})
+    assert parts[("example-2.2", "a")]["status"] == "correct"
+
+
+def test_trig_radians_in_a_toml_array(cli, tmp_path):
+    """The rule reads a matrix written as a TOML array of texts as well."""
+    rows = [["cos(30)", "-sin(30)", "0", "6"], ["sin(30)", "cos(30)", "0", "8"], [0, 0, 1, 4], [0, 0, 0, 1]]
+    _, parts = _check(cli, tmp_path, {"example-2.2": {"a": rows}})
+    assert parts[("example-2.2", "a")]["code"] == "trig.radians"
+
+
+def test_a_wrong_answer_with_trig_is_not_called_radians(cli, tmp_path):
+    """Read as degrees it is still wrong (the rotation's sense): no trig.radians."""
+    _, parts = _check(cli, tmp_path, {"example-2.2": {
+        "a": "[cos(30) sin(30) 0 6; -sin(30) cos(30) 0 8; 0 0 1 4; 0 0 0 1]"}})
+    assert parts[("example-2.2", "a")].get("code") != "trig.radians"
+    _, parts = _check(cli, tmp_path, {"example-2.2": {
+        "a": "[cos(pi/3) -sin(pi/3) 0 6; sin(pi/3) cos(pi/3) 0 8; 0 0 1 4; 0 0 0 1]"}})
+    assert parts[("example-2.2", "a")].get("code") != "trig.radians"
+
+
+def test_trig_radians_in_a_scalar_answer():
+    """A scalar written as 8*cos(30) (8·cos 30° wanted)."""
+    from robocalc.checker import kinds
+    from robocalc.checker.bank import Part
+    from robocalc.checker.compare import compare
+
+    part = Part(id="a", kind="scalar", prompt={}, key_spec={"value": 0})
+    raw = "8*cos(30)"
+    v = compare("scalar", 8 * math.cos(30), 8 * math.cos(math.radians(30)), kinds.Ctx(part, raw))
+    assert v.status == "incorrect" and v.code == "trig.radians", v
+    raw = "[8*cos(30), 8*sin(30), 0]"
+    part = Part(id="a", kind="vector", prompt={}, key_spec={"value": 0})
+    t = np.array([8 * math.cos(math.radians(30)), 4, 0])
+    v = compare("vector", np.array([8 * math.cos(30), 8 * math.sin(30), 0]), t, kinds.Ctx(part, raw))
+    assert v.code == "trig.radians" and "cos(30)" in v.hint, v

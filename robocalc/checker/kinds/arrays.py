@@ -4,14 +4,16 @@ angles, prismatic ones lengths, from the part's ``joint_types``) and ``quaternio
 
 from __future__ import annotations
 
+import bisect
 import math
+import re
 from typing import Any
 
 import numpy as np
 
 from robocalc import i18n
 from robocalc.checker import values
-from robocalc.checker.kinds.base import (ATOL, MIN_SIG, RTOL, Ctx, Finding, Kind, _arg,
+from robocalc.checker.kinds.base import (_UNIT_RE, ATOL, MIN_SIG, RTOL, Ctx, Finding, Kind, _arg,
                                          _entry_verdict, _finite, _g, _matrix_names, _parsing, _shape,
                                          _unit, _vec_text, angle_tol, fixed_text, geodesic, has_unit,
                                          joint_types, ok, plain, rot_tol, rounding_halves, rule, wrap_angle)
@@ -382,6 +384,84 @@ def r_quat_conj(s, t, same, ctx):
     return None
 
 
+# ---------------------------------------------------------------- trig arguments read as degrees
+
+_TRIG_CALL = re.compile(r"(?<![\w.])(sin|cos|tan|tg)\s*\(", re.IGNORECASE)
+_DEGREE_FUNCTION = {"sin": "sind", "cos": "cosd", "tan": "tand", "tg": "tand"}
+
+
+def _degree_text(text: str, first: list) -> str:
+    """``text`` with each sin/cos/tan whose argument has no unit and no π read as degrees
+    (``cos(30)`` → ``cosd(30)``, MATLAB's functions the parser knows); ``first`` collects the
+    first such call as written, its function and its argument. A text-level rename (linear in
+    the text: a bounded answer may nest calls deeply): the result is read by the safe parser."""
+    close, stack = {}, []
+    for i, ch in enumerate(text):
+        if ch == "(":
+            stack.append(i)
+        elif ch == ")" and stack:
+            close[stack.pop()] = i
+    units = [m.start() for m in _UNIT_RE.finditer(text)]
+    out, pos = [], 0
+    for m in _TRIG_CALL.finditer(text):
+        end = close.get(m.end() - 1)
+        if end is None:
+            continue
+        u = bisect.bisect_left(units, m.end())
+        if u < len(units) and units[u] < end:          # pi, rad or deg inside: radians were meant
+            continue
+        if not first:
+            first.append((text[m.start():end + 1], m.group(1), text[m.end():end].strip()))
+        out += [text[pos:m.start()], _DEGREE_FUNCTION[m.group(1).lower()], "("]
+        pos = m.end()
+    return "".join(out) + text[pos:]
+
+
+def degree_reading(raw: Any) -> tuple[Any, tuple[str, str, str]] | None:
+    """The raw answer (text, or TOML array of texts) with trig arguments read as degrees, and
+    the first call changed (as written, its function, its argument); None if nothing changes."""
+    first: list = []
+
+    def walk(v):
+        if isinstance(v, str):
+            return _degree_text(v, first)
+        if isinstance(v, (list, tuple)):
+            return [walk(x) for x in v]
+        return v
+
+    new = walk(raw) if isinstance(raw, (str, list, tuple)) else raw
+    return (new, first[0]) if first else None
+
+
+def trig_degrees_finding(kind: str, t: Any, ctx: Ctx) -> Finding | None:
+    """``cos(30)`` in an answer is cos of 30 radians: if the answer read with its trig arguments
+    in degrees is right, say so (issue 8 item 7; the value is still wrong)."""
+    from robocalc.checker import kinds
+    from robocalc.errors import RobocalcError
+
+    reading = degree_reading(ctx.raw)
+    if reading is None:
+        return None
+    raw, (call, func, arg) = reading
+    probe = Ctx(ctx.part, raw)
+    try:
+        if not kinds.matches(kind, kinds.parse(kind, raw, probe), t, probe):
+            return None
+    except (RobocalcError, ValueError, TypeError, ArithmeticError):
+        return None
+    fixed = f"{_DEGREE_FUNCTION[func.lower()]}({arg})"
+    return Finding("trig.radians", i18n.t("fb.trig_radians", call=call, arg=arg, fixed=fixed,
+                                          deg=f"{func}({arg}°)"))
+
+
+def trig_degrees_rule(kind: str):
+    """The rule :func:`trig_degrees_finding` for ``kind`` (a matrix, vector, rotation ... answer)."""
+    @rule("trig.radians")
+    def r_trig_degrees(s, t, same, ctx):
+        return trig_degrees_finding(kind, t, ctx)
+    return r_trig_degrees
+
+
 def _vector_literal(v: Any, options: dict) -> np.ndarray:
     return values.vector(v)
 
@@ -389,10 +469,10 @@ def _vector_literal(v: Any, options: dict) -> np.ndarray:
 KINDS = (
     Kind("vector", parse_vector, cmp_vector, _vector_literal, _vector_text, _how_vector,
          {"en": "vector", "mk": "вектор"}, ("ndarray (n,)", "`joint_types` (as for joints)", "`[1, 2, 3]`"),
-         rules=(r_negated, r_sign_entry), vector_like=True),
+         rules=(trig_degrees_rule("vector"), r_negated, r_sign_entry), vector_like=True),
     Kind("matrix", _parse_matrix, cmp_matrix, lambda v, o: values.matrix(v), _matrix_text,
          fixed_text("kind.fmt.matrix"), {"en": "matrix", "mk": "матрица"}, ("ndarray (m,n)", "", "`[1 0; 0 1]`"),
-         rules=(r_transposed, r_inverse, r_sign_entry)),
+         rules=(trig_degrees_rule("matrix"), r_transposed, r_inverse, r_sign_entry)),
     Kind("polynomial", _parse_vector, cmp_polynomial, _vector_literal, lambda v, ctx: _vec_text(v),
          fixed_text("kind.fmt.polynomial"), {"en": "polynomial", "mk": "полином"},
          ("ndarray of coefficients", "`order` (\"descending\" default, or \"ascending\")", "`[1, 0, -3]`"),
@@ -422,6 +502,9 @@ i18n.register({
     "chk.zero_quaternion": {"en": "the zero quaternion is not a rotation", "mk": "нултиот кватернион не е ротација"},
     "chk.q_not_normalised": {"en": "right direction, but not normalised: |q| = {n} (a rotation is a unit quaternion: divide by |q|)",
                              "mk": "правилна насока, но не е нормиран: |q| = {n} (ротацијата е единичен кватернион: поделете со |q|)"},
+    "fb.trig_radians": {"en": "{call} reads {arg} as radians; write {fixed} or {deg}",
+                        "mk": "во {call} бројот {arg} се чита во радијани; напишете {fixed} или {deg}"},
+    "gb.m.trig.radians": {"en": "a trig argument in degrees read as radians", "mk": "аргумент на тригонометриска функција во степени прочитан како радијани"},
     "gb.m.Q.not_unit": {"en": "a quaternion not normalised", "mk": "кватернион што не е нормиран"},
     "chk.not_unit_q": {"en": "not a unit quaternion (|q| = {n}); compared after normalising",
                        "mk": "не е единичен кватернион (|q| = {n}); споредено по нормирање"},

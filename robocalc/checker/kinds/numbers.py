@@ -147,11 +147,19 @@ def _how_angle(part) -> str:
     return i18n.t("kind.fmt.angle_rad" if (part.options or {}).get("unit") == "rad" else "kind.fmt.angle")
 
 
+@rule("trig.radians")
+def r_scalar_trig(s, t, same, ctx):
+    """8*cos(30) meant as 8·cos 30° (issue 8 item 7); the rule is the arrays module's."""
+    from robocalc.checker.kinds.arrays import trig_degrees_finding     # arrays imports this module
+
+    return trig_degrees_finding("scalar", t, ctx)
+
+
 KINDS = (
     Kind("scalar", parse_scalar, cmp_scalar, lambda v, o: values.scalar(v), lambda v, ctx: _g(v),
          fixed_text("kind.fmt.scalar"), {"en": "number", "mk": "број"},
          ("float", "`unit` (text shown)", "`0.866`, `sqrt(3)/2`"),
-         rules=(r_scalar_sign, r_scalar_units, r_decimal)),
+         rules=(r_scalar_trig, r_scalar_sign, r_scalar_units, r_decimal)),
     Kind("integer", parse_integer, cmp_integer, lambda v, o: int(values.scalar(v)), lambda v, ctx: int(v),
          fixed_text("kind.fmt.integer"), {"en": "integer", "mk": "цел број"}, ("int", "", "`6`")),
     Kind("angle", parse_angle, cmp_angle, literal_angle, lambda v, ctx: angle_text(ctx)(v),

@@ -10,7 +10,7 @@ import numpy as np
 
 from robocalc import i18n
 from robocalc.checker import values
-from robocalc.checker.kinds.arrays import _matrix_text, _parse_matrix, is_symmetric, r_sign_entry
+from robocalc.checker.kinds.arrays import _matrix_text, _parse_matrix, is_symmetric, r_sign_entry, trig_degrees_rule
 from robocalc.checker.kinds.base import (ATOL, ORTHO_TOL, RTOL, AnswerError, Ctx, Finding, Kind, _arg,
                                          _entries, _finite, _parsing, _shape, _text, _unit, _vec_text,
                                          angle_tol, fixed_text, geodesic, has_unit, ok, plain, rot_tol,
@@ -290,11 +290,11 @@ def r_axis_angle_units(s, t, same, ctx):
 KINDS = (
     Kind("rotation", _parse_matrix, cmp_rotation, lambda v, o: values.matrix(v), _matrix_text,
          fixed_text("kind.fmt.matrix"), {"en": "rotation matrix", "mk": "матрица на ротација"},
-         ("ndarray (3,3)", "", "matrix syntax"), rules=(r_rot_transposed, r_left_handed, r_sign_entry)),
+         ("ndarray (3,3)", "", "matrix syntax"), rules=(trig_degrees_rule("rotation"), r_rot_transposed, r_left_handed, r_sign_entry)),
     Kind("transform", _parse_matrix, cmp_transform, lambda v, o: values.matrix(v), _matrix_text,
          fixed_text("kind.fmt.matrix"), {"en": "homogeneous transform", "mk": "хомогена трансформација"},
          ("ndarray (4,4)", "", "matrix syntax"),
-         rules=(r_t_inverse, r_t_rot_transposed, r_left_handed, r_sign_entry)),
+         rules=(trig_degrees_rule("transform"), r_t_inverse, r_t_rot_transposed, r_left_handed, r_sign_entry)),
     Kind("axis_angle", _parse_axis_angle, cmp_axis_angle, literal_axis_angle, _axis_angle_text,
          fixed_text("kind.fmt.axis_angle"), {"en": "axis and angle", "mk": "оска и агол"},
          ("(ndarray (3,), float radians)", "((k, θ) and (−k, −θ) are the same rotation)", "`\"[0,0,1], 90deg\"`"),
