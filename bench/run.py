@@ -55,6 +55,64 @@ def startup(runs: int = 15) -> None:
     print("  " + (probe.stderr.strip().splitlines() or ["?"])[-1])
 
 
+# issue 9 item 2: roboticstoolbox's figures on the same kind of poses of the 6R arm, as quoted
+# in the issue (measured by its author, not here): one solution a pose from its random restarts
+RTB_IK_LM_CPP_MS = 0.08
+RTB_IKINE_LM_MS, RTB_IKINE_LM_SUCCESS = 4.2, 0.985
+
+
+def numeric_ik(n: int = 200, seed: int = 1) -> None:
+    """Numeric IK of the 6R arm (simple-6r) on ``n`` seeded reachable poses: median ms a pose
+    alone (`ik --method numeric`), ms a pose in a batch (`ik --batch`), success at 1e-10, and
+    how many of the closed form's branches the 64 starts find, beside roboticstoolbox's."""
+    import numpy as np
+
+    from robocalc.core.ik import solve_ik_batch, solve_ik_report, solve_ik_reports
+    from robocalc.robots import load_robot
+
+    robot = load_robot("simple-6r")
+    Q = np.random.default_rng(seed).uniform(-np.pi, np.pi, (n, robot.n))
+    T = robot.fk(Q)
+    solve_ik_report(robot, T[0], method="numeric")              # warm-up
+    alone, reps = [], []
+    for Ti in T:
+        t0 = time.perf_counter()
+        reps.append(solve_ik_report(robot, Ti, method="numeric"))
+        alone.append(time.perf_counter() - t0)
+    t0 = time.perf_counter()
+    together = solve_ik_reports(robot, list(T), method="numeric")
+    per_batch = (time.perf_counter() - t0) / n
+    same = all(not isinstance(b, Exception) and [s.values.tolist() for s in a.solutions]
+               == [s.values.tolist() for s in b.solutions] for a, b in zip(reps, together))
+
+    def ok(rep) -> bool:
+        return bool(rep.solutions) and all(s.meta["residual_position"] <= 1e-10
+                                           and s.meta["residual_orientation"] <= 1e-10 for s in rep.solutions)
+
+    success = sum(ok(r) for r in reps) / n
+    b = solve_ik_batch(robot, T)
+    rev = np.array([j.revolute for j in robot.joints])
+    want = found = 0
+    for k, rep in enumerate(reps):
+        for q in b.q[k][b.valid[k]]:
+            want += 1
+            found += any(np.max(np.abs(np.where(rev, (s.values - q + np.pi) % (2 * np.pi) - np.pi,
+                                                s.values - q))) < 1e-6 for s in rep.solutions)
+    single = statistics.median(alone) * 1e3
+    print(f"numeric IK, simple-6r, {n} seeded reachable poses, 64 starts, residual <= 1e-10")
+    print(f"  robocalc, a pose alone (ik --method numeric)  median {single:7.2f} ms/pose   "
+          f"(goal <= 2: {'met' if single <= 2 else 'NOT met'})")
+    print(f"  robocalc, poses together (ik --batch)          {per_batch * 1e3:7.2f} ms/pose   "
+          f"(goal <= 0.5: {'met' if per_batch * 1e3 <= 0.5 else 'NOT met'}; same solutions as alone: {same})")
+    print(f"  success {success:.1%}; {found}/{want} closed-form branches found "
+          f"({sum(len(r.solutions) for r in reps) / n:.2f} solutions/pose)")
+    print(f"  roboticstoolbox, quoted in issue 9 (not measured here), one solution a pose:")
+    print(f"    C++ ik_LM      {RTB_IK_LM_CPP_MS:7.2f} ms/pose   ratio robocalc/rtb: alone {single / RTB_IK_LM_CPP_MS:.0f}x,"
+          f" batch {per_batch * 1e3 / RTB_IK_LM_CPP_MS:.0f}x")
+    print(f"    Python ikine_LM {RTB_IKINE_LM_MS:6.2f} ms/pose at {RTB_IKINE_LM_SUCCESS:.1%} success   ratio: alone "
+          f"{single / RTB_IKINE_LM_MS:.2f}x, batch {per_batch * 1e3 / RTB_IKINE_LM_MS:.2f}x")
+
+
 PARTS = ["rotations", "fk", "ik", "checker"]
 
 
@@ -72,6 +130,11 @@ def main() -> int:
             mod.bench()
         except Exception as e:  # one failing part must not hide the others
             print(f"[{name}] failed: {type(e).__name__}: {e}")
+    print()
+    try:
+        numeric_ik()
+    except Exception as e:
+        print(f"[numeric ik] failed: {type(e).__name__}: {e}")
     return 0
 
 

@@ -133,7 +133,7 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
     import json
     import sys
 
-    from robocalc.core.ik import solve_ik_report
+    from robocalc.core.ik import solve_ik_reports
     from robocalc.errors import LimitError, RobocalcError
 
     poses = _batch_poses(read_batch_text(source))
@@ -145,10 +145,13 @@ def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
     digits = opts.precision if opts.precision_given else None
     scale = [1.0 if (opts.rad or not j.revolute) else 180 / math.pi for j in rb.joints]
     failed, first = 0, 0
-    for M in poses:
+    # the poses solved numerically have their starts iterated together (issue 9 item 2)
+    reports = solve_ik_reports(rb, poses, method=method, seeds=seeds, rng_seed=seed, force=opts.force)
+    for M, rep in zip(poses, reports):
         line: dict = {"T": M.tolist(), "joints": rb.joint_names, "unit": "rad" if opts.rad else "deg"}
         try:
-            rep = solve_ik_report(rb, M, method=method, seeds=seeds, rng_seed=seed, force=opts.force)
+            if isinstance(rep, RobocalcError):
+                raise rep
         except RobocalcError as e:
             failed += 1
             first = first or e.exit_code

@@ -166,3 +166,60 @@ def fk_dh(table, q=None, types: str | None = None, convention: str = "standard")
             d = d + q[..., i]
         mats.append(dh_matrix(th, d, a, al, convention))
     return chain(mats)
+
+
+def chain_frames(table, q, types: str, convention: str = "standard", base=None):
+    """Every frame 0T_0 … 0T_n of a chain (2.190) for S configurations at once, batch axis last.
+
+    ``q`` (n, S) is added to θ_i (R) or d_i (P) of the numeric ``table`` [(θ, d, a, α), ...].
+    Returns R (n+1, 3, 3, S), with ``R[i, c]`` the c-th column (x, y, z) of frame i, and the
+    origins p (n+1, 3, S); frame 0 is ``base`` (or the identity). Each A_i is applied as its
+    factors Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α) (modified: Rot(x,α)·Trans(a,0,0)·
+    Rot(z,θ)·Trans(0,0,d)) acting on the frame's columns — the same matrix as
+    :func:`dh_matrix`, without building it: on many small arrays numpy's stacked 4×4 products
+    cost more than the arithmetic. Every operation is elementwise over the batch, so a
+    configuration's frames do not depend on what else is in the batch.
+    """
+    rows = np.asarray(table, dtype=float).tolist()
+    q = np.asarray(q, dtype=float)
+    n, S = q.shape
+    R = np.empty((n + 1, 3, 3, S))
+    p = np.empty((n + 1, 3, S))
+    B = np.eye(4) if base is None else np.asarray(base, dtype=float)
+    R[0] = B[:3, :3].T[..., None]
+    p[0] = B[:3, 3][:, None]
+    std = convention == "standard"
+    for i in range(n):
+        th, d, a, al = rows[i]
+        if types[i] == "R":
+            th = th + q[i]
+        else:
+            d = d + q[i]
+        ct, st = np.cos(th), np.sin(th)
+        ca, sa = _cs1(al)
+        x, y, z, o = R[i, 0], R[i, 1], R[i, 2], p[i]
+        if not std:                          # Rot(x,α)·Trans(a,0,0) first
+            y, z = ca * y + sa * z, ca * z - sa * y
+            o = o + a * x if a else o
+        x1 = ct * x + st * y                 # Rot(z,θ)
+        y1 = ct * y - st * x
+        has_d = types[i] != "R" or d != 0.0
+        if std:
+            o = o + d * z if has_d else o
+            R[i + 1, 0] = x1
+            if a:
+                np.add(o, a * x1, out=p[i + 1])
+            else:
+                p[i + 1] = o
+            if sa:                           # Rot(x,α)
+                R[i + 1, 1] = ca * y1 + sa * z if ca else sa * z
+                R[i + 1, 2] = ca * z - sa * y1 if ca else -sa * y1
+            else:
+                R[i + 1, 1] = ca * y1
+                R[i + 1, 2] = ca * z
+        else:
+            R[i + 1, 0] = x1
+            R[i + 1, 1] = y1
+            R[i + 1, 2] = z
+            p[i + 1] = o + d * z if has_d else o
+    return R, p

@@ -55,6 +55,41 @@ def fk_jacobian(robot, q) -> tuple[np.ndarray, np.ndarray]:
     return Te, J
 
 
+def fk_jacobian_batch(robot, q) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`fk_jacobian` for many configurations, batch axis last (the numeric IK's layout).
+
+    ``q`` (n, S) gives the hand's rotation R (3, 3, S) with ``R[c]`` its c-th column (n, o, a),
+    its origin p (3, S) and J (6, n, S), from :func:`robocalc.core.dh.chain_frames`.
+    """
+    from robocalc.core.dh import chain_frames
+
+    q = np.asarray(q, dtype=float)
+    n, S = q.shape
+    F, O = chain_frames(robot.numeric_table(), q, robot.types, robot.convention, robot.base)
+    R, pe = F[n], O[n]
+    if robot.tool is not None:
+        t = robot.tool
+        pe = pe + R[0] * t[0, 3] + R[1] * t[1, 3] + R[2] * t[2, 3]
+        R = np.stack([R[0] * t[0, c] + R[1] * t[1, c] + R[2] * t[2, c] for c in range(3)])
+    # joint i turns about z_(i-1) through O_(i-1) (2.189); modified D-H: about z_i through O_i
+    Z, P = (F[:n, 2], O[:n]) if robot.convention == "standard" else (F[1:, 2], O[1:])
+    r = pe - P
+    J = np.empty((6, n, S))
+    # z × r for every joint at once, written out by components as in fk_jacobian
+    zx, zy, zz = Z[:, 0], Z[:, 1], Z[:, 2]
+    rx, ry, rz = r[:, 0], r[:, 1], r[:, 2]
+    np.subtract(zy * rz, zz * ry, out=J[0])
+    np.subtract(zz * rx, zx * rz, out=J[1])
+    np.subtract(zx * ry, zy * rx, out=J[2])
+    J[3], J[4], J[5] = zx, zy, zz
+    for i, j in enumerate(robot.joints):
+        if not j.revolute:
+            J[:3, i] = Z[i]
+            J[3:, i] = 0.0
+    return R, pe, J
+
+
+
 def jacobian(robot, q) -> np.ndarray:
     """The 6×n geometric Jacobian in the base frame, rows [dx dy dz δx δy δz] (§3.7, (3.77), (3.97)).
 
@@ -63,4 +98,4 @@ def jacobian(robot, q) -> np.ndarray:
     return fk_jacobian(robot, q)[1]
 
 
-__all__ = ["jacobian", "fk_jacobian"]
+__all__ = ["jacobian", "fk_jacobian", "fk_jacobian_batch"]

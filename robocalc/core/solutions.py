@@ -37,16 +37,17 @@ def distinct(values, periodic=True, tol: float = 1e-9) -> list[int]:
     ``periodic``: True, False, or one flag per entry — the entries that are angles, compared
     mod 2π (a revolute joint at θ and θ + 360° is one configuration).
     """
+    V = np.asarray([np.asarray(v, dtype=float) for v in values], dtype=float)
+    if len(V) == 0:
+        return []
+    # every pair at once (numeric IK hands in one vector a start, 64 by default)
+    wrap = np.broadcast_to(np.asarray(periodic, dtype=bool), V.shape[1:])
+    d = V[:, None] - V[None]
+    d = np.where(wrap, wrap_angle(d), d)
+    same = np.all(np.abs(d) <= tol, axis=tuple(range(2, d.ndim))).tolist()
     kept: list[int] = []
-    for i, v in enumerate(values):
-        v = np.asarray(v, dtype=float)
-        wrap = np.broadcast_to(np.asarray(periodic, dtype=bool), v.shape)
-        for k in kept:
-            d = v - np.asarray(values[k], dtype=float)
-            d = np.where(wrap, wrap_angle(d), d)
-            if np.all(np.abs(d) <= tol):
-                break
-        else:
+    for i, row in enumerate(same):
+        if not any(row[k] for k in kept):
             kept.append(i)
     return kept
 

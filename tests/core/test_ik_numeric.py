@@ -103,3 +103,109 @@ def test_log_rot_near_pi():
     w = rotation_vector(rot3("z", np.array([math.pi - 1e-9, 0.3, 1e-9])))
     assert w[0, 2] == pytest.approx(math.pi - 1e-9, abs=1e-6) or w[0, 2] == pytest.approx(-(math.pi - 1e-9), abs=1e-6)
     assert w[1, 2] == pytest.approx(0.3) and w[2, 2] == pytest.approx(1e-9)
+
+
+# ---- issue 9 item 2: the starts of one pose (and of many poses) iterate together
+
+def _poses(robot, count, seed):
+    rng = np.random.default_rng(seed)
+    return np.array([robot.fk(_rand_q(robot, rng)) for _ in range(count)])
+
+
+def _same_branch(a, b, revolute):
+    d = np.where(revolute, (a - b + np.pi) % (2 * np.pi) - np.pi, a - b)
+    return np.max(np.abs(d)) < 1e-6
+
+
+@pytest.mark.parametrize("name, seed", [("simple-6r", 11), ("puma560", 12)])
+def test_numeric_finds_every_analytic_branch(name, seed):
+    # the solver before the batched rewrite found all of these branches (72 and 32): keep it so
+    r = load_robot(name)
+    rev = np.array([j.revolute for j in r.joints])
+    for T in _poses(r, 10, seed):
+        analytic = solve_ik(r, T, method="analytic")
+        numeric = solve_ik(r, T, method="numeric")
+        for a in analytic:
+            assert any(_same_branch(s.values, a.values, rev) for s in numeric), a.values
+        for s in numeric:
+            assert np.max(np.abs(r.fk(s.values) - T)) < 1e-9
+            assert r.out_of_limits(s.values) == []
+
+
+def _as_values(found):
+    if isinstance(found, NoSolutionError):
+        return str(found)
+    return [(q.tolist(), r.tolist()) for q, r in found]
+
+
+def test_solve_many_is_solve_numeric_per_pose_whatever_the_chunk():
+    from robocalc.core.ik.numeric import solve_many
+
+    r = load_robot("puma560")
+    T = _poses(r, 5, 3)
+    far = np.eye(4)
+    far[:3, 3] = [3.0, 0, 0.5]
+    T = np.concatenate([T[:2], far[None], T[2:]])
+    alone = []
+    for Ti in T:
+        try:
+            alone.append(_as_values(solve_numeric(r, Ti, n_seeds=16)))
+        except NoSolutionError as e:
+            alone.append(str(e))
+    assert isinstance(alone[2], str) and "no inverse-kinematics solution" in alone[2]
+    for chunk in (16, 40, 4096):
+        together = [_as_values(f) for f in solve_many(r, T, n_seeds=16, chunk_rows=chunk)]
+        assert together == alone          # bit for bit: rows do not see each other
+
+
+def test_starts_ending_at_a_found_solution_change_nothing(monkeypatch):
+    # a start that comes within NEAR of a solution already found ends there; without that rule
+    # every start iterates to its own end: the same solutions, in the same order
+    from robocalc.core.ik import numeric
+
+    r = load_robot("simple-6r")
+    rev = np.array([j.revolute for j in r.joints])
+    for T in _poses(r, 4, 5):
+        quick = numeric.solve_numeric(r, T)
+        monkeypatch.setattr(numeric, "NEAR", -1.0)
+        slow = numeric.solve_numeric(r, T)
+        monkeypatch.undo()
+        assert len(quick) == len(slow)
+        for (a, _), (b, _) in zip(quick, slow):
+            assert _same_branch(a, b, rev)
+
+
+def test_solve_ik_reports_are_the_reports_alone():
+    from robocalc.core.ik import solve_ik_reports
+    from robocalc.errors import RobocalcError
+
+    r = load_robot("rrr")
+    T = list(_poses(r, 3, 8))
+    bad = np.eye(4)
+    bad[:3, 3] = [9.0, 0, 0]
+    targets = T[:1] + [bad] + T[1:]
+    reps = solve_ik_reports(r, targets)
+    assert isinstance(reps[1], RobocalcError) and reps[1].exit_code == 4
+    for target, rep in zip(targets, reps):
+        if target is bad:
+            continue
+        alone = solve_ik_report(r, target)
+        assert rep.method == alone.method == "numeric"
+        assert [str(n) for n in rep.notes] == [str(n) for n in alone.notes]
+        assert [s.values.tolist() for s in rep.solutions] == [s.values.tolist() for s in alone.solutions]
+
+
+def test_fit_limits_many_is_fit_limits_row_by_row():
+    from robocalc.core.ik.numeric import fit_limits, fit_limits_many
+
+    r = load_robot("puma560")
+    rng = np.random.default_rng(4)
+    Q = rng.uniform(-9, 9, (200, r.n))
+    F, ok = fit_limits_many(r, Q)
+    for q, f, k in zip(Q, F, ok):
+        one = fit_limits(r, q)
+        assert (one is not None) == k
+        if k:
+            assert np.array_equal(one, f)
+            assert r.out_of_limits(f) == []
+    assert 0 < ok.sum() < len(Q)

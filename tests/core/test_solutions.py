@@ -47,3 +47,27 @@ def test_wrap_angle_ranges_and_exactness():
     assert wrap_angle(math.radians(-116.6), positive=True) == pytest.approx(math.radians(243.4))
     assert wrap_angle(-1e-14, positive=True) == 0.0
     assert isinstance(wrap_angle(1.0), float)
+
+
+def test_distinct_is_the_first_of_each_group():
+    # issue 9 item 2: distinct compares every pair at once; the groups are those of the loop
+    import numpy as np
+
+    from robocalc.core.solutions import distinct, wrap_angle
+
+    rng = np.random.default_rng(3)
+    base = rng.uniform(-np.pi, np.pi, (6, 4))
+    vals = [base[rng.integers(6)] + rng.choice([0, 2 * np.pi, -2 * np.pi]) * np.array([1, 0, 1, 0])
+            + rng.normal(0, 1e-10, 4) for _ in range(40)]
+    periodic = [True, False, True, False]
+
+    def loop():
+        kept = []
+        for i, v in enumerate(vals):
+            if not any(np.all(np.abs(np.where(periodic, wrap_angle(v - vals[k]), v - vals[k])) <= 1e-9)
+                       for k in kept):
+                kept.append(i)
+        return kept
+
+    assert distinct(vals, periodic) == loop()
+    assert 1 <= len(loop()) <= 6 and distinct([], True) == []

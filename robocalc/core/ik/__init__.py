@@ -247,6 +247,64 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
                     seeds: int = 64, rng_seed: int = 0, force: bool = False,
                     steps: bool = False) -> IKReport:
     """Every IK branch of ``robot`` for ``target`` (see module doc), with notes and steps."""
+    work = _report(robot, target, method=method, phi=phi, seeds=seeds, force=force, steps=steps)
+    try:
+        T, mode, loose = next(work)
+    except StopIteration as done:
+        return done.value
+    try:
+        found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed, accept=loose)
+    except NoSolutionError as e:
+        return _resume(work, e)
+    return _resume(work, found)
+
+
+def solve_ik_reports(robot, targets, *, method: str = "auto", phi: float | None = None,
+                     seeds: int = 64, rng_seed: int = 0, force: bool = False) -> list:
+    """:func:`solve_ik_report` for many targets (``ik --batch``): one entry a target, its
+    IKReport or the RobocalcError it raises alone. Targets solved numerically have their starts
+    iterated together (:func:`numeric.solve_many`); each report is the one it gets alone."""
+    from robocalc.errors import RobocalcError
+
+    out: list = [None] * len(targets)
+    pending: dict = {}
+    for k, target in enumerate(targets):
+        work = _report(robot, target, method=method, phi=phi, seeds=seeds, force=force, steps=False)
+        try:
+            T, mode, loose = next(work)
+        except StopIteration as done:
+            out[k] = done.value
+        except RobocalcError as e:
+            out[k] = e
+        else:
+            pending.setdefault((mode, loose), []).append((k, T, work))
+    for (mode, loose), group in pending.items():
+        found = numeric.solve_many(robot, [T for _, T, _ in group], mode=mode, n_seeds=seeds,
+                                   rng_seed=rng_seed, accept=loose)
+        for (k, _, work), f in zip(group, found):
+            try:
+                out[k] = _resume(work, f)
+            except RobocalcError as e:
+                out[k] = e
+    return out
+
+
+def _resume(work, found):
+    """Hand the numeric solutions (or the NoSolutionError) to a suspended :func:`_report`."""
+    try:
+        if isinstance(found, NoSolutionError):
+            work.throw(found)
+        else:
+            work.send(found)
+    except StopIteration as done:
+        return done.value
+    raise RuntimeError      # unreachable: _report asks once
+
+
+def _report(robot, target, *, method, phi, seeds, force, steps):
+    """solve_ik_report's work, a generator: it yields (T, mode, accept) when the numeric solver
+    is needed and takes its solutions back (or has its NoSolutionError thrown in), so that
+    solve_ik_reports can solve many targets' starts together; it returns the IKReport."""
     method = (method or "auto").lower()
     if method not in METHODS:
         raise InputError(note("ik.unknown_method", method=method, choices=", ".join(METHODS)))
@@ -286,7 +344,7 @@ def solve_ik_report(robot, target, *, method: str = "auto", phi: float | None = 
     elif method == "analytic":
         raise InputError(note("ik.no_analytic", robot=robot.name, solvers=", ".join(sorted(SOLVERS))))
     try:
-        found = numeric.solve_numeric(robot, T, mode=mode, n_seeds=seeds, rng_seed=rng_seed, accept=loose)
+        found = yield T, mode, loose
     except NoSolutionError:
         if closed_err is not None:
             raise closed_err from None
@@ -384,5 +442,5 @@ def solve_ik_batch(robot, T: np.ndarray, *, verify: bool = True) -> IKBatch:
     return IKBatch(Q, valid, labels, res, up)
 
 
-__all__ = ["solve_ik", "solve_ik_report", "solve_ik_batch", "SOLVERS", "IKReport", "IKBatch",
+__all__ = ["solve_ik", "solve_ik_report", "solve_ik_reports", "solve_ik_batch", "SOLVERS", "IKReport", "IKBatch",
            "make_target", "residual"]

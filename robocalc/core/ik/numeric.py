@@ -1,9 +1,16 @@
 """Numeric inverse kinematics for any D-H robot: damped least squares (Levenberg–Marquardt).
 
-Used where no closed form exists (the book, §2.9: "numerical methods are used"). Several
-seeded starts run together (vectorised); every converged start is wrapped, fitted into the
-joint limits and kept when distinct. The geometric Jacobian (rows dx dy dz δx δy δz,
-:mod:`robocalc.core.jacobian`) comes from the same pass over the link matrices A_i as the pose.
+Used where no closed form exists (the book, §2.9: "numerical methods are used"). All seeded
+starts of a pose — and in :func:`solve_many` those of many poses — iterate together, batch axis
+last, so that numpy works on a few long arrays instead of many tiny ones. The pose and the
+geometric Jacobian (rows dx dy dz δx δy δz) come from one pass over the chain
+(:func:`robocalc.core.jacobian.fk_jacobian_batch`). A start leaves the batch when it converges,
+stalls or sits in a local minimum, and when it has come within :data:`NEAR` of a solution
+another start already reached. Every converged start is wrapped, fitted into the joint limits
+and kept when distinct, in the order of the starts.
+
+Every step is elementwise over the rows, so a pose's solutions do not depend on which other
+poses share the batch nor on the chunk size.
 """
 
 from __future__ import annotations
@@ -15,23 +22,52 @@ import numpy as np
 from robocalc.core import solutions
 from robocalc.core.axis_angle import rotation_vector
 from robocalc.core.ik._common import scale as _scale
-from robocalc.core.jacobian import fk_jacobian
+from robocalc.core.jacobian import fk_jacobian, fk_jacobian_batch
 from robocalc.core.notes import note
 from robocalc.errors import NoSolutionError
 
 RES_TOL = 1e-10      # position and orientation residual a start must reach
+CONVERGED = (RES_TOL * 1e-2) ** 2     # squared error at which a start stops
+# a start this close (every joint, mod 360°) to a solution found already, and nearly converged,
+# ends there: it is the solution distinct() would merge it into
+NEAR = 1e-6
+_NEAR_COST = 1e-16
+CHUNK_ROWS = 4096    # starts (poses × seeds) iterated together by solve_many; no effect on results
+
+_ROWS = {"pose": [0, 1, 2, 3, 4, 5], "xyz": [0, 1, 2], "xy": [0, 1], "xyphi": [0, 1, 5]}
+_I1, _I2 = [1, 2, 0], [2, 0, 1]
 
 
-def _error(Tq: np.ndarray, Tt: np.ndarray, mode: str) -> np.ndarray:
-    ep = Tt[..., :3, 3] - Tq[..., :3, 3]
+def _error(R: np.ndarray, p: np.ndarray, Rt: np.ndarray, pt: np.ndarray, mode: str) -> np.ndarray:
+    """Error rows (m, S) of hand (R (3, 3, S) by columns, p (3, S)) against the target.
+
+    Position: p_t − p. Orientation: the rotation vector of Rt·Rᵀ (2.60)–(2.63), from its skew
+    part ½·Σ r_c × t_c over the columns and its trace.
+    """
+    ep = pt - p
     if mode == "xyz":
         return ep
     if mode == "xy":
-        return ep[..., :2]
-    eo = rotation_vector(Tt[..., :3, :3] @ np.swapaxes(Tq[..., :3, :3], -1, -2))
+        return ep[:2]
+    v = R[:, _I1] * Rt[:, _I2] - R[:, _I2] * Rt[:, _I1]
+    w = 0.5 * (v[0] + v[1] + v[2])
+    tr = R * Rt
+    c = 0.5 * (tr[0, 0] + tr[0, 1] + tr[0, 2] + tr[1, 0] + tr[1, 1] + tr[1, 2]
+               + tr[2, 0] + tr[2, 1] + tr[2, 2] - 1.0)
+    s = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
+    th = np.arctan2(s, c)
+    tiny = s < 1e-300
+    eo = w * np.where(tiny, 1.0, th / np.where(tiny, 1.0, s))
+    hard = (c < 0) & (s < 1e-3)
+    if np.any(hard):
+        # near 180° the skew part vanishes: the axis comes from the symmetric part
+        k = np.nonzero(hard)[0]
+        Rtk = np.broadcast_to(Rt, R.shape)[..., k]
+        Re = np.einsum("cis,cjs->sij", Rtk, R[..., k])
+        eo[:, k] = rotation_vector(Re).T
     if mode == "xyphi":
-        return np.concatenate([ep[..., :2], eo[..., 2:3]], axis=-1)
-    return np.concatenate([ep, eo], axis=-1)
+        return np.concatenate([ep[:2], eo[2:3]])
+    return np.concatenate([ep, eo])
 
 
 def _limits(robot):
@@ -56,7 +92,140 @@ def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
     return np.vstack([first[None], rest])
 
 
-_ROWS = {"pose": [0, 1, 2, 3, 4, 5], "xyz": [0, 1, 2], "xy": [0, 1], "xyphi": [0, 1, 5]}
+def _solve_spd(A: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """x with A·x = g for a batch of symmetric positive definite systems, A (n, n, S), g (n, S).
+
+    Gaussian elimination without pivoting (A is damped, so its pivots are positive), written
+    over the batch: np.linalg.solve costs ~2 µs a 6×6 system, this a few numpy calls in all.
+    """
+    n = A.shape[0]
+    M = np.concatenate([A, g[:, None]], axis=1)
+    for k in range(n - 1):
+        f = M[k + 1:, k] / M[k, k]
+        M[k + 1:, k + 1:] -= f[:, None] * M[k, None, k + 1:]
+    x = np.empty_like(g)
+    for k in range(n - 1, -1, -1):
+        r = M[k, n]
+        if k < n - 1:
+            r = r - (M[k, k + 1:n] * x[k + 1:]).sum(axis=0)
+        x[k] = r / M[k, k]
+    return x
+
+
+class _Run:
+    """The rows (starts) of one Levenberg–Marquardt run, batch axis last.
+
+    ``Rt`` (3, 3, 1 or S) and ``pt`` (3, 1 or S): each row's target; ``pose`` (S,): the pose a
+    row belongs to (rows are pose-major), used to end a start at a solution of its own pose.
+    """
+
+    def __init__(self, robot, Rt, pt, mode, max_iter, pose=None, starts=None, tol=None):
+        self.robot, self.mode, self.max_iter = robot, mode, max_iter
+        lo, hi = _limits(robot)
+        rev = np.array([j.revolute for j in robot.joints])
+        # only prismatic limits are enforced while iterating: clamping angles stalls the
+        # descent, and a revolute result is fitted into its limits (mod 360°) afterwards
+        self.clip = [(i, lo[i], hi[i]) for i in range(robot.n)
+                     if not rev[i] and (np.isfinite(lo[i]) or np.isfinite(hi[i]))]
+        self.rev = rev
+        self.rows = _ROWS[mode]
+        self.Rt, self.pt = Rt, pt
+        self.pose, self.starts, self.tol = pose, starts, tol
+
+    def _eval(self, q, Rt, pt):
+        R, p, J = fk_jacobian_batch(self.robot, q)
+        e = _error(R, p, Rt, pt, self.mode)
+        if self.mode != "pose":
+            J = J[self.rows]
+        return e, J
+
+    def run(self, q):
+        """Iterate every row of q (S, n) to its end; returns q (n, S), e (m, S) and, per row,
+        the index of the row whose solution it ended at (−1: none)."""
+        q = np.array(q, dtype=float).T.copy()
+        for i, a, b in self.clip:
+            q[i] = np.clip(q[i], a, b)
+        n, S = q.shape
+        ended_at = np.full(S, -1)
+        ids = np.arange(S)
+        per_row = self.Rt.shape[-1] > 1
+        Rt, pt = self.Rt, self.pt
+        e, J = self._eval(q, Rt, pt)
+        Q, E = q.copy(), e.copy()
+        cost = (e * e).sum(axis=0)
+        lam = np.full(S, 1e-3)
+        stall = np.zeros(S, dtype=int)
+        # for NEAR: the solutions found so far, by pose (NaN: none yet); rows are pose-major
+        track = self.pose is not None
+        if track:
+            n_pose = int(self.pose[-1]) + 1 if S else 0
+            k_start = S // max(n_pose, 1)
+            found = np.full((n_pose, k_start, n), np.nan)
+            pose = self.pose
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            for it in range(1, self.max_iter + 1):
+                A = (J[:, :, None] * J[:, None]).sum(axis=0)
+                g = (J * e[:, None]).sum(axis=0)
+                diag = A.reshape(n * n, -1)[:: n + 1]
+                diag += lam * (diag + 1e-9)
+                qn = q + _solve_spd(A, g)
+                for i, a, b in self.clip:
+                    qn[i] = np.clip(qn[i], a, b)
+                en, Jn = self._eval(qn, Rt, pt)
+                cn = (en * en).sum(axis=0)
+                better = cn < cost
+                q = np.where(better, qn, q)
+                e = np.where(better, en, e)
+                J = np.where(better, Jn, J)
+                cost = np.where(better, cn, cost)
+                lam = np.where(better, np.maximum(lam / 3, 1e-12), lam * 4)
+                stall = np.where(better, 0, stall + 1)
+                done = (cost < CONVERGED) | (stall > 8) | (lam > 1e8)
+                if it == 40:
+                    # a start still far off after 40 steps sits in a local minimum: stop it
+                    done |= cost >= 1e-6
+                if it == self.max_iter:
+                    done[:] = True
+                if track:
+                    near = ~done & (cost < _NEAR_COST)
+                    if np.any(near):
+                        k = np.nonzero(near)[0]
+                        d = q[:, k].T[:, None] - found[pose[k]]
+                        d = np.where(self.rev, solutions.wrap_angle(d), d)
+                        hit = np.all(np.abs(d) <= NEAR, axis=-1)
+                        first = np.argmax(hit, axis=-1)
+                        ok = hit[np.arange(len(k)), first]
+                        if np.any(ok):
+                            done[k[ok]] = True
+                            ended_at[ids[k[ok]]] = pose[k[ok]] * k_start + first[ok]
+                if not np.any(done):
+                    continue
+                gi = ids[done]
+                Q[:, gi], E[:, gi] = q[:, done], e[:, done]
+                if track:
+                    good = done & self._accepted(e) & (ended_at[ids] < 0)
+                    gk = ids[good]
+                    found[pose[good], self.starts[gk]] = q[:, good].T
+                keep = ~done
+                if not np.any(keep):
+                    break
+                q, e, J, cost, lam, stall, ids = (q[:, keep], e[:, keep], J[..., keep], cost[keep],
+                                                  lam[keep], stall[keep], ids[keep])
+                if track:
+                    pose = pose[keep]
+                if per_row:
+                    Rt, pt = Rt[..., keep], pt[:, keep]
+        return Q, E, ended_at
+
+    def _accepted(self, e):
+        res = _residuals(e, self.mode)
+        tol, otol = self.tol
+        return (res[0] <= tol) & (res[1] <= otol)
+
+
+def _target(T: np.ndarray):
+    """Target rotation by columns (3, 3, N) and origin (3, N) of poses T (N, 4, 4)."""
+    return np.ascontiguousarray(T[:, :3, :3].transpose(2, 1, 0)), np.ascontiguousarray(T[:, :3, 3].T)
 
 
 def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int = 100):
@@ -65,82 +234,47 @@ def lm(robot, Tt: np.ndarray, q: np.ndarray, mode: str = "pose", max_iter: int =
     Only prismatic limits are enforced while iterating: clamping angles stalls the descent, and
     a revolute result is fitted into its limits (mod 360°) afterwards, or dropped.
     """
-    lo, hi = _limits(robot)
-    rev = np.array([j.revolute for j in robot.joints])
-    lo, hi = np.where(rev, -np.inf, lo), np.where(rev, np.inf, hi)
-    rows = _ROWS[mode]
-    q = np.clip(np.array(q, dtype=float), lo, hi)
-    S, n = q.shape
-    lam = np.full(S, 1e-3)
-    Tq, J = fk_jacobian(robot, q)
-    J = J[:, rows]
-    e = _error(Tq, Tt, mode)
-    cost = np.sum(e * e, axis=-1)
-    active = np.ones(S, dtype=bool)
-    stall = np.zeros(S, dtype=int)
-    eye = np.eye(n)
-    for it in range(max_iter):
-        if it == 40:
-            # a start still far off after 40 steps sits in a local minimum: stop it
-            active &= np.sqrt(cost) < 1e-3
-        idx = np.nonzero(active)[0]
-        if idx.size == 0:
-            break
-        Ji = J[idx]
-        JT = np.swapaxes(Ji, 1, 2)
-        A = JT @ Ji
-        g = (JT @ e[idx][..., None])[..., 0]
-        diag = np.einsum("sii->si", A)
-        A2 = A + (lam[idx][:, None] * (diag + 1e-9))[..., None] * eye
-        try:
-            dq = np.linalg.solve(A2, g[..., None])[..., 0]
-        except np.linalg.LinAlgError:
-            dq = (np.linalg.pinv(A2) @ g[..., None])[..., 0]
-        qn = np.clip(q[idx] + dq, lo, hi)
-        Tn, Jn = fk_jacobian(robot, qn)
-        en = _error(Tn, Tt, mode)
-        cn = np.sum(en * en, axis=-1)
-        better = cn < cost[idx]
-        bi = idx[better]
-        q[bi], e[bi], cost[bi], J[bi] = qn[better], en[better], cn[better], Jn[better][:, rows]
-        lam[bi] = np.maximum(lam[bi] / 3, 1e-12)
-        wi = idx[~better]
-        lam[wi] = lam[wi] * 4
-        stall[wi] += 1
-        stall[bi] = 0
-        done = np.sqrt(cost[idx]) < RES_TOL * 1e-2
-        active[idx[done]] = False
-        active[idx[(stall[idx] > 8) | (lam[idx] > 1e8)]] = False
-    return q, _residuals(e, mode)
+    Rt, pt = _target(np.asarray(Tt, dtype=float)[None])
+    Q, E, _ = _Run(robot, Rt, pt, mode, max_iter).run(q)
+    return Q.T, _residuals(E, mode).T
 
 
 def _residuals(e: np.ndarray, mode: str) -> np.ndarray:
+    """(2, S): position and orientation residual norms of error rows e (m, S)."""
     if mode == "pose":
-        return np.stack([np.linalg.norm(e[:, :3], axis=-1), np.linalg.norm(e[:, 3:], axis=-1)], axis=-1)
+        return np.stack([np.sqrt((e[:3] * e[:3]).sum(axis=0)), np.sqrt((e[3:] * e[3:]).sum(axis=0))])
     if mode == "xyphi":
-        return np.stack([np.linalg.norm(e[:, :2], axis=-1), np.abs(e[:, 2])], axis=-1)
-    return np.stack([np.linalg.norm(e, axis=-1), np.zeros(len(e))], axis=-1)
+        return np.stack([np.sqrt((e[:2] * e[:2]).sum(axis=0)), np.abs(e[2])])
+    return np.stack([np.sqrt((e * e).sum(axis=0)), np.zeros(e.shape[1])])
 
 
 def fit_limits(robot, q: np.ndarray) -> np.ndarray | None:
     """Wrap R joints to (−180°, 180°] and shift by ±360° into their limits; None if impossible."""
-    q = np.array(q, dtype=float)
+    Q, ok = fit_limits_many(robot, np.asarray(q, dtype=float)[None])
+    return Q[0] if ok[0] else None
+
+
+def fit_limits_many(robot, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`fit_limits` for rows Q (K, n): the fitted rows and which of them fit."""
+    Q = np.array(Q, dtype=float)
+    ok = np.ones(len(Q), dtype=bool)
     for i, j in enumerate(robot.joints):
         if j.revolute:
-            q[i] = solutions.wrap_angle(q[i])
-        if j.limits is not None:
-            lo, hi = j.limits
-            if j.revolute:
-                for k in (0, 1, -1, 2, -2):
-                    v = q[i] + 2 * math.pi * k
-                    if lo - 1e-12 <= v <= hi + 1e-12:
-                        q[i] = v
-                        break
-                else:
-                    return None
-            elif not (lo - 1e-12 <= q[i] <= hi + 1e-12):
-                return None
-    return q
+            Q[:, i] = solutions.wrap_angle(Q[:, i])
+        if j.limits is None:
+            continue
+        lo, hi = j.limits
+        if j.revolute:
+            v, fits = Q[:, i].copy(), np.zeros(len(Q), dtype=bool)
+            for k in (-2, 2, -1, 1, 0):        # the first of 0, 1, −1, 2, −2 that fits wins
+                w = Q[:, i] + 2 * math.pi * k
+                f = (lo - 1e-12 <= w) & (w <= hi + 1e-12)
+                v, fits = np.where(f, w, v), fits | f
+            Q[:, i] = v
+            ok &= fits
+        else:
+            ok &= (lo - 1e-12 <= Q[:, i]) & (Q[:, i] <= hi + 1e-12)
+    return Q, ok
 
 
 def distinct(robot, qs: list[np.ndarray], tol: float = 1e-6) -> list[int]:
@@ -172,10 +306,73 @@ def _rest_free(robot, T: np.ndarray, q: np.ndarray, mode: str, tol: float) -> np
     q2 = np.array(q, dtype=float)
     for i in free:
         q2[i] = min(max(0.0, lo[i]), hi[i])
-    Tq, _ = fk_jacobian(robot, q2[None])
-    if np.linalg.norm(_error(Tq, T, mode)[0]) <= tol:
+    Rt, pt = _target(np.asarray(T, dtype=float)[None])
+    R, p, _ = fk_jacobian_batch(robot, q2[:, None])
+    if np.linalg.norm(_error(R, p, Rt, pt, mode)[:, 0]) <= tol:
         return q2
     return q
+
+
+def _tolerances(robot, accept):
+    tol = RES_TOL * max(1.0, _scale(robot) / 10)
+    otol = RES_TOL
+    if accept:
+        tol, otol = max(tol, accept), max(otol, accept)
+    return tol, otol
+
+
+def solve_many(robot, targets, *, mode: str = "pose", n_seeds: int = 64, rng_seed: int = 0,
+               q0=None, max_iter: int = 100, accept: float | None = None,
+               chunk_rows: int = CHUNK_ROWS) -> list:
+    """:func:`solve_numeric` for N targets (N, 4, 4), their starts iterated together.
+
+    Returns one entry a target: its list of (q, residual pair), or the NoSolutionError it
+    raises alone. The same as N calls of :func:`solve_numeric`, whatever ``chunk_rows``.
+    """
+    T = np.asarray(targets, dtype=float).reshape(-1, 4, 4)
+    starts = seeds(robot, n_seeds, rng_seed, q0)
+    K = len(starts)
+    tols = _tolerances(robot, accept)
+    per_chunk = max(1, chunk_rows // K)
+    out: list = []
+    for c0 in range(0, len(T), per_chunk):
+        Tc = T[c0:c0 + per_chunk]
+        P = len(Tc)
+        Rt, pt = _target(Tc)
+        idx = np.repeat(np.arange(P), K)               # pose-major rows
+        track = mode in ("pose", "xyphi")
+        run = _Run(robot, Rt[..., idx], pt[:, idx], mode, max_iter,
+                   pose=idx if track else None, starts=np.tile(np.arange(K), P), tol=tols)
+        Q, E, ended_at = run.run(np.tile(starts, (P, 1)))
+        res = _residuals(E, mode).T
+        Qt = Q.T
+        for k in range(P):
+            rows = slice(k * K, (k + 1) * K)
+            out.append(_collect(robot, Tc[k], mode, Qt[rows], res[rows], ended_at[rows] - k * K, tols))
+    return out
+
+
+def _collect(robot, T, mode, q, res, ended_at, tols):
+    """One target's solutions from its starts' end points, in the order of the starts."""
+    tol, otol = tols
+    q, res = q.copy(), res.copy()
+    at = np.nonzero(ended_at >= 0)[0]
+    # a start that ended at another's solution stands for it (same place in the order)
+    q[at], res[at] = q[ended_at[at]], res[ended_at[at]]
+    good = np.nonzero((res[:, 0] <= tol) & (res[:, 1] <= otol))[0]
+    if good.size == 0:
+        best = res[np.argmin(res.sum(axis=1))]
+        return NoSolutionError(note("ik.numeric_failed", starts=len(q), p=float(best[0]), o=float(best[1])))
+    qg = q[good]
+    if mode in ("xy", "xyz"):
+        qg = np.array([_rest_free(robot, T, qi, mode, tol) for qi in qg])
+    fitted, ok = fit_limits_many(robot, qg)
+    fitted, r = fitted[ok], res[good][ok]
+    if not len(fitted):
+        best = res[np.argmin(res.sum(axis=1))]
+        return NoSolutionError(note("ik.numeric_failed", starts=len(q), p=float(best[0]), o=float(best[1])))
+    keep = distinct(robot, list(fitted))
+    return [(fitted[i], r[i]) for i in keep]
 
 
 def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 64, rng_seed: int = 0,
@@ -186,19 +383,8 @@ def solve_numeric(robot, T: np.ndarray, *, mode: str = "pose", n_seeds: int = 64
     exactly (the least-squares fit is kept). Returns a list of (q, residual pair); raises
     NoSolutionError when no start converges.
     """
-    T = np.asarray(T, dtype=float)
-    starts = seeds(robot, n_seeds, rng_seed, q0)
-    q, res = lm(robot, T, starts, mode, max_iter)
-    tol = RES_TOL * max(1.0, _scale(robot) / 10)
-    otol = RES_TOL
-    if accept:
-        tol, otol = max(tol, accept), max(otol, accept)
-    good = [(_rest_free(robot, T, q[i], mode, tol), res[i]) for i in range(len(q))
-            if res[i, 0] <= tol and res[i, 1] <= otol]
-    fitted = [(fit_limits(robot, qi), r) for qi, r in good]
-    fitted = [(qi, r) for qi, r in fitted if qi is not None]
-    if not fitted:
-        best = res[np.argmin(res.sum(axis=1))]
-        raise NoSolutionError(note("ik.numeric_failed", starts=len(starts), p=float(best[0]), o=float(best[1])))
-    keep = distinct(robot, [qi for qi, _ in fitted])
-    return [fitted[i] for i in keep]
+    found = solve_many(robot, np.asarray(T, dtype=float)[None], mode=mode, n_seeds=n_seeds,
+                       rng_seed=rng_seed, q0=q0, max_iter=max_iter, accept=accept)[0]
+    if isinstance(found, NoSolutionError):
+        raise found
+    return found
