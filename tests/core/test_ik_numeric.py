@@ -138,23 +138,34 @@ def _as_values(found):
     return [(q.tolist(), r.tolist()) for q, r in found]
 
 
-def test_solve_many_is_solve_numeric_per_pose_whatever_the_chunk():
+@pytest.mark.parametrize("name, mode", [("puma560", "pose"), ("stanford", "pose"), ("spatial-3r", "xyz"),
+                                        ("planar-3r", "xyphi"), ("planar-2r", "xy")])
+def test_solve_many_is_solve_numeric_per_pose_whatever_the_chunk(name, mode):
+    from robocalc.core.ik import make_target
     from robocalc.core.ik.numeric import solve_many
 
-    r = load_robot("puma560")
-    T = _poses(r, 5, 3)
+    r = load_robot(name)
+    rng = np.random.default_rng(3)
+    T = []
+    for _ in range(5):
+        F = r.fk(_rand_q(r, rng))
+        target = {"pose": F, "xyz": F[:3, 3], "xy": F[:2, 3]}.get(mode, F[:2, 3])
+        phi = math.atan2(F[1, 0], F[0, 0]) if mode == "xyphi" else None
+        T.append(make_target(target, phi=phi)[0])
     far = np.eye(4)
-    far[:3, 3] = [3.0, 0, 0.5]
-    T = np.concatenate([T[:2], far[None], T[2:]])
+    far[:3, 3] = [30.0, 0, 0.5]
+    T = np.array(T[:2] + [far] + T[2:])
     alone = []
     for Ti in T:
         try:
-            alone.append(_as_values(solve_numeric(r, Ti, n_seeds=16)))
+            alone.append(_as_values(solve_numeric(r, Ti, mode=mode, n_seeds=16)))
         except NoSolutionError as e:
             alone.append(str(e))
-    assert isinstance(alone[2], str) and "no inverse-kinematics solution" in alone[2]
+    if "P" not in r.types:                 # a slide without limits reaches 30 m
+        assert isinstance(alone[2], str) and "no inverse-kinematics solution" in alone[2]
+    assert all(isinstance(a, list) and a for k, a in enumerate(alone) if k != 2)
     for chunk in (16, 40, 4096):
-        together = [_as_values(f) for f in solve_many(r, T, n_seeds=16, chunk_rows=chunk)]
+        together = [_as_values(f) for f in solve_many(r, T, mode=mode, n_seeds=16, chunk_rows=chunk)]
         assert together == alone          # bit for bit: rows do not see each other
 
 
