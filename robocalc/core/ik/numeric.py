@@ -116,7 +116,9 @@ class _Run:
     """The rows (starts) of one Levenberg–Marquardt run, batch axis last.
 
     ``Rt`` (3, 3, 1 or S) and ``pt`` (3, 1 or S): each row's target; ``pose`` (S,): the pose a
-    row belongs to (rows are pose-major), used to end a start at a solution of its own pose.
+    row belongs to (rows are pose-major) and ``starts`` (S,) its start's number, used to end a
+    start at a solution of its own pose; ``tol``: the (position, orientation) residuals a
+    solution must reach. Without ``pose`` every row iterates to its own end (:func:`lm`).
     """
 
     def __init__(self, robot, Rt, pt, mode, max_iter, pose=None, starts=None, tol=None):
@@ -355,11 +357,14 @@ def solve_many(robot, targets, *, mode: str = "pose", n_seeds: int = 64, rng_see
 def _collect(robot, T, mode, q, res, ended_at, tols):
     """One target's solutions from its starts' end points, in the order of the starts."""
     tol, otol = tols
-    q, res = q.copy(), res.copy()
-    at = np.nonzero(ended_at >= 0)[0]
-    # a start that ended at another's solution stands for it (same place in the order)
-    q[at], res[at] = q[ended_at[at]], res[ended_at[at]]
-    good = np.nonzero((res[:, 0] <= tol) & (res[:, 1] <= otol))[0]
+    # a start that ended at another's solution stands for it, at its own place in the order;
+    # of the starts standing for one solution only the first is needed (distinct() would keep
+    # that one and drop the others)
+    key = np.where(ended_at >= 0, ended_at, np.arange(len(q)))
+    first = np.zeros(len(q), dtype=bool)
+    first[np.unique(key, return_index=True)[1]] = True
+    q, res = q[key], res[key]
+    good = np.nonzero(first & (res[:, 0] <= tol) & (res[:, 1] <= otol))[0]
     if good.size == 0:
         best = res[np.argmin(res.sum(axis=1))]
         return NoSolutionError(note("ik.numeric_failed", starts=len(q), p=float(best[0]), o=float(best[1])))
