@@ -832,6 +832,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "read.needs_values": {"en": "{what} needs {n} values, got {got}: {args}",
                           "mk": "за {what} се потребни {n} вредности, а се дадени {got}: {args}"},
     "read.what_point": {"en": "a point", "mk": "точка"},
+    "read.drop_w": {"en": "a homogeneous column [x, y, z, {w}]: drop the last {w} and give the 3 coordinates",
+                    "mk": "хомогена колона [x, y, z, {w}]: испуштете го последното {w} и дајте ги 3-те координати"},
     "read.what_homogeneous_point": {"en": "a homogeneous point", "mk": "хомогена точка"},
     "read.what_trans": {"en": "trans", "mk": "trans"},
     "read.unbalanced_paren": {"en": "unbalanced ')' in {text!r}", "mk": "неизбалансирана ')' во {text!r}"},

@@ -75,7 +75,11 @@ def values_from(args: list[str], n: int, what) -> list[str]:
     else:
         parts = [a.strip() for a in args]
     if len(parts) != n:
-        raise InputError(note("read.needs_values", what=what, n=n, got=len(parts), args=" ".join(args)))
+        err = note("read.needs_values", what=what, n=n, got=len(parts), args=" ".join(args))
+        if n == 3 and len(parts) == 4 and parts[3].strip() in ("0", "1", "1.0", "0.0"):
+            # the book writes points as homogeneous columns [x y z 1]ᵀ (2.5)
+            err = note("parse.hinted", what=err, hint=note("read.drop_w", w=parts[3].strip()))
+        raise InputError(err)
     return parts
 
 

@@ -222,3 +222,11 @@ def test_ik_force_names_the_entry_and_the_distance_too(cli):
     text = " ".join(res.json["notes"])
     assert "o_y = 0.189 — a rotation needs 0.8199 there" in text
     assert "differs from the matrix given by up to 0.471 in an entry (o_y: 0.189 → 0.6603)" in text
+
+
+def test_a_homogeneous_point_where_three_coordinates_are_asked_says_drop_w(cli):
+    # issue 8 item 13: '[x, y, z, 1]' for a point said only "needs 3 values, got 4"
+    r = cli("coords cartesian '[1,2,3,1]'")
+    assert r.code == 2 and "drop the last 1 and give the 3 coordinates" in r.err
+    assert "испуштете го последното 1" in cli("coords cartesian 1,2,3,1 --lang mk").err
+    assert "drop the last" not in cli("coords cartesian 1,2,3,4").err
