@@ -198,3 +198,22 @@ def test_bank_validation_accepts_a_good_parametrisation_and_the_shipped_bank():
     bank = _bank()
     for eid in bank:
         assert validate_exercise(bank[eid], check_ops=False) == [], eid
+
+
+@pytest.mark.parametrize("exercise, part, written, status", [
+    ("ex-2.6", "a", "atan2(ny, nx) + 2*pi", "correct"),
+    ("ex-2.6", "a", "atan2(ny, nx) - 4*pi", "correct"),
+    ("ex-2.6", "a", "atan2(ny, nx) + pi", "incorrect"),
+    ("example-2.26", "a", "atan2(y, x) + 2*pi", "correct"),
+    ("example-2.26", "a", "atan(y/x)", "incorrect"),
+    ("example-2.26", "b", "sqrt(x^2 + y^2) + 2*pi", "incorrect"),   # a length is not periodic
+])
+def test_an_angle_part_is_equal_modulo_two_pi(cli, tmp_path, exercise, part, written, status):
+    # an angle off by 2π was graded wrong (left open by the issue-7 session)
+    f = tmp_path / "a.toml"
+    f.write_text(f'[answers."{exercise}"]\n{part} = "{written}"\n', encoding="utf-8")
+    r = cli(f"check {f} --json")
+    got = {p["part"]: p for p in r.json["value"]}[part]
+    assert got["status"] == status, got
+    if written.startswith("atan(") or written.endswith("+ pi"):
+        assert got["code"] == "angle.atan"

@@ -266,6 +266,7 @@ def _sym_compare_values(pairs: list[tuple[Any, Any]], ctx: Ctx):
     derived, params = _plan(ctx)
     rtol = ctx.tol("sym", 1e-8)
     need = int(ctx.opt("samples", SYM_POINTS))
+    periodic = bool(ctx.opt("angle", False))    # an angle: θ + 2π is the same answer
     results = []
     for a, b in pairs:
         results.append({"ok": 0, "bad": None, "mismatch": None})
@@ -284,10 +285,12 @@ def _sym_compare_values(pairs: list[tuple[Any, Any]], ctx: Ctx):
                 done[k] = True
                 continue
             diff = np.abs(sv - tv)
+            if periodic:
+                diff = np.abs(np.remainder(sv - tv + math.pi, 2 * math.pi) - math.pi)
             off = valid & (diff > rtol * (1 + np.abs(tv)))
             if off.any():
                 i = int(np.flatnonzero(off)[0])
-                pi_off = bool(np.all(np.abs(np.abs(sv[off] - tv[off]) - math.pi) < 1e-6))
+                pi_off = bool(np.all(np.abs(diff[off] - math.pi) < 1e-6))
                 results[k]["bad"] = ({nm: float(env[nm][i]) for nm in names}, float(sv[i]), float(tv[i]),
                                      pi_off)
                 done[k] = True
@@ -442,7 +445,8 @@ KINDS = (
           "`variables = { x = [lo, hi] }` (sampling domains; `\"angle\"` = [−π, π], `\"length\"` = [0.2, 2]); "
           "`shorthand = true` (C1, S23, C234 allowed); `parametrise = { nx = \"cos(u)\", ny = \"sin(u)\" }` "
           "with `parameters = { u = \"angle\" }` (symbols that are not independent, e.g. a unit "
-          "vector: the points lie on that domain)", "`\"atan2(y, x)\"`"),
+          "vector: the points lie on that domain); `angle = true` (the value is an angle: "
+          "equal modulo 2π)", "`\"atan2(y, x)\"`"),
          element=False, validate=_validate),
     Kind("symbolic_matrix", parse_symbolic_matrix, _symbolic_matrix, lambda v, o: [[str(x) for x in row] for row in v],
          lambda v, ctx: [[str(x) for x in row] for row in v], _how,
