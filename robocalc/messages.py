@@ -912,6 +912,34 @@ CATALOGUE: dict[str, dict[str, str]] = {
                       "mk": "--type е exercise (задача) или example (пример), а не {type!r}"},
     "exercise.cannot_write": {"en": "cannot write {path}: {reason}", "mk": "не може да се запише {path}: {reason}"},
 
+    # ---- differential motion (robocalc/core/differential.py)
+    "differential.vector3": {"en": "{what} needs 3 components (x, y, z), got {n}",
+                             "mk": "за {what} се потребни 3 компоненти (x, y, z), дадени се {n}"},
+    "differential.not_skew": {
+        "en": "Δ is not skew-symmetric: its rotation part is off by {residual:.3g} (rounding allows {tol:.2g}); "
+              "not a differential motion, or a misprinted entry",
+        "mk": "Δ не е кососиметрична: ротацискиот дел отстапува за {residual:.3g} (заокружувањето дозволува "
+              "{tol:.2g}); не е диференцијално движење или има печатна грешка во некој елемент"},
+    "differential.last_row": {"en": "the last row of Δ and dT should be [0 0 0 0]; it is off by {residual:.3g}",
+                              "mk": "последниот ред на Δ и dT треба да е [0 0 0 0]; отстапува за {residual:.3g}"},
+    "differential.misprint": {
+        "en": "{entry} = {given:.6g}: a differential motion needs {value:.4g} there (the other entries agree on it); "
+              "a misprint? d and δ are read with it corrected",
+        "mk": "{entry} = {given:.6g}: за диференцијално движење таму треба {value:.4g} (другите елементи се "
+              "согласни); печатна грешка? d и δ се читаат со поправениот елемент"},
+    "differential.rounded_frame": {
+        "en": "T is orthonormal only to {err:.2g} (rounded entries): (3.69) and T⁻¹·Δ·T differ by up to "
+              "{difference:.2g}; the result is (3.69)",
+        "mk": "T е ортонормирана само до {err:.2g} (заокружени елементи): (3.69) и T⁻¹·Δ·T се разликуваат до "
+              "{difference:.2g}; резултатот е според (3.69)"},
+    "differential.not_small": {
+        "en": "|δ| = {angle:.3g} rad is not small: the first-order R(k, dθ) (3.50) is off the exact rotation "
+              "by up to {error:.2g}",
+        "mk": "|δ| = {angle:.3g} rad не е мала: диференцијалната ротација R(k, dθ) (3.50) од прв ред отстапува "
+              "од точната ротација до {error:.2g}"},
+    "differential.singular_frame": {"en": "T is singular: it has no inverse, so Δ = dT·T⁻¹ cannot be formed",
+                                    "mk": "T е сингуларна: нема инверзна матрица, па Δ = dT·T⁻¹ не може да се пресмета"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

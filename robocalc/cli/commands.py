@@ -17,6 +17,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("coords", ["coords", "pose"]),                         # coords cartesian / cylindrical / ...
     ("robot", ["robots", "fk", "dh"]),
     ("ik", ["ik"]),
+    ("differential", ["delta"]),                            # Δ (3.56), --apply, --relative-to, --from
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

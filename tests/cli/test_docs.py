@@ -192,6 +192,14 @@ def _check_trans(out, tmp):
     assert _close(out["value"], trans(5, 7, 4))
 
 
+def _check_delta_apply(out, tmp):
+    # Examples 3.7-3.8: dT = Δ·T with Δ of (3.56) written out here, T_new = T + dT
+    T = trans(6, 4, 8)
+    D = np.array([[0, 0, 0, 0], [0, 0, -0.02, 0.08], [0, 0.02, 0, 0.04], [0, 0, 0, 0]])
+    assert _close(out["value"]["dT"]["value"], D @ T)
+    assert _close(out["value"]["T_new"]["value"], T + D @ T)
+
+
 def _check_rot_111(out, tmp):
     # the book's cyclic permutation: 120° about (1, 1, 1) takes x to y, y to z, z to x
     R = np.asarray(out["value"])
@@ -456,6 +464,7 @@ README_CHECKS = {
     "robocalc ik rrr '[0.5 -0.866 0 0.6; 0.866 0.5 0 0.8; 0 0 1 0; 0 0 0 1]' --method numeric":
         _check_ik_rrr_numeric,
     "robocalc ik --dh 'θ1* 0 1 0; θ2* 0 1 0' --xy 1.2,0.5": _check_ik_inline_dh,
+    "robocalc delta 0,0.08,0.04 0.02,0,0 --apply '[1 0 0 6; 0 1 0 4; 0 0 1 8; 0 0 0 1]'": _check_delta_apply,
     "robocalc exercise list --chapter 2": _check_exercise_list,
     "robocalc exercise show 2.4 --lang mk": _check_exercise_show_mk,
     "robocalc exercise template 2.4 example-2.17": _check_exercise_template,
