@@ -30,6 +30,9 @@ NAMES = {
     "robot.fk", "robot.fk_symbolic", "robot.link_symbolic", "robot.partial_symbolic",
     "robot.dh_table_symbolic", "ik.solve",
     "workspace.reach_interval", "workspace.reaches_point", "workspace.highest_on_plane",
+    "differential.operator", "differential.rk", "differential.dT", "differential.new_frame",
+    "differential.exact_motion", "differential.inverse_frame", "differential.relative",
+    "differential.from_change", "differential.from_frames", "differential.from_frames_moving",
 }
 
 
