@@ -149,7 +149,8 @@ def _rk_steps(r: Result, dv: np.ndarray, rv: np.ndarray) -> df.RotationCompariso
 
 def cmd_delta(
     args: Optional[List[str]] = typer.Argument(None, metavar="D DELTA | T2",
-                                               help="d = dx,dy,dz and δ = δx,δy,δz (radians); "
+                                               help="d = dx,dy,dz and δ = δx,δy,δz (radians; 1deg is "
+                                                    "read as degrees); "
                                                     "with --from T1: the new frame T2."),
     apply_to: Optional[str] = typer.Option(None, "--apply", metavar="T",
                                            help="dT = Δ·T (3.54) and T_new = T + dT (3.62)."),
@@ -228,8 +229,7 @@ def _forward(d_text: str, delta_text: str, apply_to: str | None, relative_to: st
         _relative_into(r, value, rel, T, notes)
         meta["similarity_difference"] = rel.difference
         if ex is not None:
-            eT = _exact_matrix(relative_to, T)
-            _exact_relative(value, eT, ex)
+            _exact_relative(value, _exact_matrix(relative_to, T), ed, er)
     r.meta = meta
     emit(r)
 
@@ -247,12 +247,17 @@ def _relative_into(r: Result, value: dict, rel: df.Relative, T: np.ndarray, note
     value["similarity_difference"] = Result("scalar", rel.difference, title=t("dl.sim_difference"))
 
 
-def _exact_relative(value: dict, eT, eDelta) -> None:
-    TD = eT.inv() * eDelta * eT
-    TD = TD.applyfunc(lambda e: _sp().nsimplify(_sp().simplify(e)))
-    value["T_Delta"].exact = TD
-    value["T_d"].exact = [TD[0, 3], TD[1, 3], TD[2, 3]]
-    value["T_delta"].exact = [TD[2, 1], TD[0, 2], TD[1, 0]]
+def _exact_relative(value: dict, eT, ed, er) -> None:
+    """ᵀd, ᵀδ, ᵀΔ exactly, by the same dot products (3.69) as the numbers (a rounded T's exact
+    inverse would give other digits than (3.69))."""
+    sp = _sp()
+    n, o, a, p = (eT[:3, j] for j in range(4))
+    dv, rv = sp.Matrix(ed), sp.Matrix(er)
+    dp = rv.cross(p) + dv
+    T_delta = [sp.nsimplify(rv.dot(c)) for c in (n, o, a)]
+    T_d = [sp.nsimplify(c.dot(dp)) for c in (n, o, a)]
+    value["T_Delta"].exact = _exact_operator(T_d, T_delta)
+    value["T_d"].exact, value["T_delta"].exact = T_d, T_delta
 
 
 def _inverse(from_text: str, args: list[str], dT_text: str | None) -> None:

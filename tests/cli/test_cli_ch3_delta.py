@@ -108,6 +108,17 @@ def test_exercise_3_2_recovers_d_delta_and_names_the_misprinted_dn_z(cli):
     assert o2["meta"]["misprint"] is None and o2["value"]["skew_residual"]["value"] < 1e-4
 
 
+def test_exercise_3_2_as_two_frames_names_the_entry_of_T2(cli):
+    T, dT = M(EX32_T), M(EX32_DT)
+    T2 = T + dT                                   # the printed dT added: n_z of T2 carries the misprint
+    text = "'[" + "; ".join(" ".join(repr(float(x)) for x in row) for row in T2) + "]'"
+    o = ok(cli(f"delta --from {EX32_T} {text} --json"))
+    mis = o["meta"]["misprint"]
+    assert mis["entry"] == "n_z" and (mis["row"], mis["col"]) == (2, 0)
+    assert mis["given"] == pytest.approx(-0.857 - 0.00515) and mis["value"] == pytest.approx(-0.857 + 0.00515)
+    assert np.allclose(val(o, "delta"), [0.01, 0.05, 0.03], atol=1e-4)
+
+
 def test_exercise_3_2_misprint_in_macedonian(cli):
     r = cli(f"delta --from {EX32_T} --dT {EX32_DT} --lang mk")
     assert r.code == 0, r.err
@@ -146,6 +157,22 @@ def test_exact_is_sympy_only_when_asked(cli):
             "print(rc, 'sympy' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split()[-2:] == ["0", "False"]
+
+
+def test_exact_relative_operator_follows_3_69_like_the_numbers(cli):
+    # with a rounded T (0.707) the exact inverse would give ᵀδz = 250/707 = 0.35361, not (3.69)'s 0.3535
+    o = ok(cli(f"delta 0.08,0.3,0.25 0.2,0.1,0.3 --relative-to {EX33_T} --exact --json"))
+    from fractions import Fraction
+
+    for key in ("T_d", "T_delta"):
+        ex = [float(Fraction(x)) for x in o["value"][key]["exact"]]
+        assert np.allclose(ex, o["value"][key]["value"], atol=1e-12), key
+    assert o["value"]["T_delta"]["exact"][2] == "707/2000"
+
+
+def test_delta_accepts_a_unit_on_the_rotation(cli):
+    a = ok(cli("delta 0,0,0 1deg,0,0 --json"))
+    assert np.allclose(val(a, "delta"), [np.radians(1), 0, 0])
 
 
 def test_precision_and_text_output(cli):

@@ -36,6 +36,7 @@ NUMERIC_LINES = [
     ["fk", "puma560", "10,20,30,40,50,60"],
     ["ik", "planar-2r", "--xy", "1.2,0.5"],
     ["coords", "spherical", "--inverse", "4,8,5"],
+    ["delta", "0,0.08,0.04", "0.02,0,0", "--apply", "trans(6,4,8)", "--relative-to", "trans(6,4,8)"],
 ]
 
 
