@@ -54,6 +54,13 @@ def test_example_3_6_delta_from_d_and_delta(cli):
     assert o["notes"] == []
 
 
+def test_back_from_delta_to_d_and_delta(cli):
+    D = skew4([0.02, 0.06, 0.04], [0.01, 0.05, 0.03])
+    o = ok(cli("delta --from I --dT '" + json.dumps(D.tolist()) + "' --json"))
+    assert np.allclose(val(o, "d"), [0.02, 0.06, 0.04]) and np.allclose(val(o, "delta"), [0.01, 0.05, 0.03])
+    assert o["value"]["skew_residual"]["value"] == 0 and o["meta"]["misprint"] is None
+
+
 def test_examples_3_7_and_3_8_apply_to_a_frame(cli):
     o = ok(cli(f"delta 0,0.08,0.04 0.02,0,0 --apply {T37} --json"))
     T = trans(6, 4, 8)
