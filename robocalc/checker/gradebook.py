@@ -189,6 +189,45 @@ def restrict(results: list[dict[str, Any]], exercises: Iterable[str]) -> list[di
 
 # ---------------------------------------------------------------- outputs
 
+def printable(text: Any, keep: str = "") -> str:
+    """``text`` safe to show and to encode: a byte of a file name that is not UTF-8 (a lone
+    surrogate from ``os.fsdecode``) as ``\\xff``, a control character (ESC clears a terminal
+    on ``cat``) as ``\\x1b`` / ``\\n``, an invisible or bidirectional format character (U+202E
+    reverses the text after it) as ``\\u202e``; the characters of ``keep`` stay (issue 9 items 5, 12)."""
+    import unicodedata
+
+    text = str(text)
+    if text.isprintable() and text.isascii():
+        return text
+    out = []
+    for ch in text:
+        o = ord(ch)
+        if ch in keep:
+            out.append(ch)
+        elif 0xDC80 <= o <= 0xDCFF:          # surrogateescape: the raw byte
+            out.append(f"\\x{o - 0xDC00:02x}")
+        elif 0xD800 <= o <= 0xDFFF:
+            out.append(f"\\u{o:04x}")
+        elif unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp"):
+            out.append({"\n": "\\n", "\t": "\\t", "\r": "\\r"}.get(ch)
+                       or (f"\\x{o:02x}" if o < 0x100 else f"\\u{o:04x}"))
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def _printable_all(obj: Any, keep: str = "") -> Any:
+    """Every text of a result (keys too) through :func:`printable`."""
+    if isinstance(obj, str):
+        return printable(obj, keep)
+    if isinstance(obj, dict):
+        return {printable(k, keep) if isinstance(k, str) else k: _printable_all(v, keep)
+                for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_printable_all(v, keep) for v in obj]
+    return obj
+
+
 def _score(x: float) -> str:
     s = f"{x:.4f}".rstrip("0").rstrip(".")
     return "0" if s in ("", "-0") else s
@@ -326,13 +365,17 @@ def write_outputs(results: list[dict[str, Any]], columns: list[str], *, out: str
     ``excel``: the CSV files start with a UTF-8 BOM, by which Excel knows them as UTF-8 (else
     it shows Cyrillic names as mojibake)."""
     bom = "\ufeff" if excel else ""
+    # names and texts from the files (a name not UTF-8, ESC, U+202E) are written escaped: one
+    # bad name must not lose the gradebook, nor act on the terminal of whoever reads it
+    lined = _printable_all(results, keep="\n\t")
+    results = _printable_all(results)
     text = bom + csv_text(results, columns)
     if out:
         write_atomic(out, text)
     if summary:
         write_atomic(summary, bom + summary_text(results, columns))
     if jsonl:
-        write_atomic(jsonl, jsonl_text(results))
+        write_atomic(jsonl, jsonl_text(lined))     # JSON escapes line ends itself
     if reports:
         for r, name in zip(results, report_names(results)):
             write_atomic(Path(reports) / name, report_markdown(r))

@@ -151,7 +151,7 @@ def cmd_grade(
     robocalc grade answers/samples --out gradebook.csv --jsonl gradebook.jsonl
     """
     from robocalc.checker.gradebook import (assignment, collect, grade_files, newest_per_student,
-                                            restrict, write_outputs)
+                                            printable, restrict, write_outputs)
     from robocalc.cli.output import warn
 
     files = collect(paths)
@@ -173,8 +173,8 @@ def cmd_grade(
             bar.stop()
     results, dups = newest_per_student(results)     # one row per student: the newest file
     for d in dups:
-        warn(t("gb.duplicate", student=d["student"], n=1 + len(d["superseded"]), kept=d["kept"],
-               files=", ".join(d["superseded"])))
+        warn(t("gb.duplicate", student=printable(d["student"]), n=1 + len(d["superseded"]),
+               kept=printable(d["kept"]), files=", ".join(map(printable, d["superseded"]))))
     if exercises is None:
         chosen = assignment(results)
     elif exercises.strip().lower() == "all":
@@ -193,10 +193,11 @@ def cmd_grade(
             import json
             sys.stdout.write(json.dumps({"kind": "record", "title": "grade", "value": {
                 "files": len(results), "all_correct": ok, "invalid": bad, "out": out,
-                "duplicates": dups}, "notes": [t("gb.duplicates", n=len(dups))] if dups else [],
+                "duplicates": [{k: printable(v) if isinstance(v, str) else list(map(printable, v))
+                                for k, v in d.items()} for d in dups]}, "notes": [t("gb.duplicates", n=len(dups))] if dups else [],
                 "meta": {}}, ensure_ascii=False) + "\n")
         else:
-            sys.stderr.write(t("ck.graded", n=len(results), ok=ok, bad=bad, out=out) + "\n")
+            sys.stderr.write(t("ck.graded", n=len(results), ok=ok, bad=bad, out=printable(out)) + "\n")
             if dups:
                 sys.stderr.write(t("gb.duplicates", n=len(dups)) + "\n")
     n_bad = sum(1 for r in results if r["status"] != "correct")
