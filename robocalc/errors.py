@@ -6,6 +6,7 @@ Exit codes (documented in the README):
 0    success (``check``/``grade``: every answer correct)
 1    ``check``/``grade``: some answer not correct (incorrect, partial, missing, invalid)
 2    bad input or usage: unparsable value, wrong shape, unknown option, unreadable file
+     or an output that cannot be written (a full disk; a closed pipe is exit 0, quiet)
 3    a value of the wrong mathematical kind: not a rotation, not a rigid transform,
      not a valid frame (use ``--force`` to go on with the book's rounded numbers)
 4    no solution: target out of reach, no inverse-kinematics solution found

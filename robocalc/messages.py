@@ -578,6 +578,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
                         "mk": "JSON од видот '{kind}' не е една вредност"},
     "json.unit": {"en": "unknown unit '{unit}' in JSON (deg or rad)",
                   "mk": "непозната единица '{unit}' во JSON (deg или rad)"},
+    "json.not_finite": {"en": "{name} in the JSON value is not a finite number",
+                        "mk": "{name} во JSON-вредноста не е конечен број"},
     "json.null": {"en": "the JSON value holds null (a number that was not finite)",
                   "mk": "JSON-вредноста содржи null (број што не бил конечен)"},
     "json.not_a_number": {"en": "expected a number in the JSON value, got {got!r}",

@@ -240,6 +240,18 @@ def _aliases() -> dict[str, str]:
     return out
 
 
+def _is_file(path: Path) -> bool:
+    """``path.is_file()``, False for a name the system refuses (over 255 bytes: ENAMETOOLONG)."""
+    try:
+        return path.is_file()
+    except (OSError, ValueError):
+        return False
+
+
+def _shown(name: str, limit: int = 60) -> str:
+    return name if len(name) <= limit else name[:limit] + "…"
+
+
 def load_robot(name_or_path: str) -> Robot:
     """A shipped robot by name (or alias, e.g. ``example-2.25``) or a robot TOML file path."""
     text = str(name_or_path).strip()
@@ -248,16 +260,16 @@ def load_robot(name_or_path: str) -> Robot:
     key = _norm(text)
     shipped = DATA_DIR / f"{key}.toml"
     if "/" not in text and not text.endswith(".toml"):
-        if shipped.is_file():
+        if _is_file(shipped):
             return robot_from_dict(_read_toml(shipped), source=shipped.name)
         alias = _aliases().get(key)
         if alias:
             p = DATA_DIR / f"{alias}.toml"
             return robot_from_dict(_read_toml(p), source=p.name)
     path = Path(text).expanduser()
-    if path.is_file():
+    if _is_file(path):
         return robot_from_dict(_read_toml(path), source=str(path))
-    raise InputError(note("robots.unknown", name=text, names=", ".join(list_robots())))
+    raise InputError(note("robots.unknown", name=_shown(text), names=", ".join(list_robots())))
 
 
 # ------------------------------------------------------------ inline tables

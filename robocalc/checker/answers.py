@@ -37,6 +37,7 @@ MAX_LEAVES = 20_000
 MAX_EXERCISES = 500
 MAX_PARTS = 100
 ANSWER_SECONDS = 2.0
+MAX_NUMBER_DIGITS = 100    # an integer answer of more digits is refused (the parser's literal bound)
 
 
 @dataclass
@@ -163,6 +164,9 @@ def parse_text(data: bytes, fmt: str) -> dict:
         raise InputError(i18n.t("ans.syntax", fmt=fmt.upper(), msg=str(e))) from None
     except RecursionError:
         raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH)) from None
+    except ValueError:
+        # Python refuses to read an integer of more than 4300 digits (int_max_str_digits)
+        raise LimitError(i18n.t("ans.number_too_long", n=MAX_NUMBER_DIGITS)) from None
     if not isinstance(obj, dict):
         raise InputError(i18n.t("ans.shape"))
     return obj
@@ -183,6 +187,9 @@ def _check_value(v: Any, where: str, depth: int, count: list[int]) -> None:
         raise LimitError(i18n.t("ans.too_many"))
     if isinstance(v, float) and not math.isfinite(v):
         raise InputError(i18n.t("ans.not_finite", what=where))
+    if isinstance(v, int) and not isinstance(v, bool) and abs(v) >= 10 ** MAX_NUMBER_DIGITS:
+        # as the parser bounds a number literal: no float holds it (OverflowError later)
+        raise InputError(i18n.t("ans.number_too_long", n=MAX_NUMBER_DIGITS))
     if isinstance(v, (str, int, float, bool)):
         return
     if depth > 4:
@@ -367,6 +374,8 @@ i18n.register({
                          "mk": "{eid} нема дел {pid!r}: одговорот е игнориран."},
     "ans.did_you_mean": {"en": "Did you mean {name!r}?", "mk": "Дали мислевте на {name!r}?"},
     "ans.unwritable": {"en": "{path}: cannot write ({msg})", "mk": "{path}: не може да се запише ({msg})"},
+    "ans.number_too_long": {"en": "a number of more than {n} digits is not an answer",
+                            "mk": "број со повеќе од {n} цифри не е одговор"},
     "ans.time": {"en": "time limit of {s} s exceeded", "mk": "надминато временско ограничување од {s} s"},
 })
 

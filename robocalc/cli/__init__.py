@@ -8,6 +8,8 @@ Numeric commands must not import sympy at module level (start-up time matters).
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import importlib
 import importlib.util
 import inspect
@@ -305,6 +307,26 @@ def usage_note(e):
     return n
 
 
+_WRITE_ERRNOS = {getattr(errno, n) for n in ("ENOSPC", "EDQUOT", "EFBIG", "EIO") if hasattr(errno, n)}
+
+i18n.register({
+    "cli.unwritable": {"en": "cannot write the output: {msg}", "mk": "излезот не може да се запише: {msg}"},
+})
+
+
+def _drop_stdout() -> None:
+    """Send what is left of stdout to /dev/null, so that the interpreter's own flush at exit
+    neither fails again nor prints "Exception ignored"."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):   # not a real file (tests, wrappers)
+        return
+    with contextlib.suppress(OSError):
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, fd)
+        os.close(null)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run robocalc with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
     from robocalc.cli.output import error_line
@@ -331,12 +353,21 @@ def main(argv: list[str] | None = None) -> int:
 
         warnings.simplefilter("ignore", RuntimeWarning)
     try:
-        rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
+        try:
+            rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
+        finally:
+            # a full disk or a closed pipe is met here, not in the interpreter's last flush
+            sys.stdout.flush()
         # non-standalone click returns the code of a `raise typer.Exit(n)` instead of raising
         return rv if isinstance(rv, int) else 0
     except Exit as e:
         return e.exit_code
     except SystemExit as e:
+        if type(sys.stdout).__name__ == "PacifyFlushWrapper":
+            # click met a closed pipe (EPIPE) itself, wrapped stdout and exits 1: the reader
+            # left (`robocalc ... | head`), which is not our error
+            _drop_stdout()
+            return 0
         # typer's --install-completion / --show-completion and click's completion mode end with
         # sys.exit: main returns the code like any other command
         return e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
@@ -357,11 +388,16 @@ def main(argv: list[str] | None = None) -> int:
         return e.exit_code
     except BrokenPipeError:
         # e.g. `robocalc ... | head`: the reader left, which is not our error
-        try:
-            sys.stdout = open(os.devnull, "w")
-        except OSError:
-            pass
+        _drop_stdout()
         return 0
+    except OSError as e:
+        if debug or e.errno not in _WRITE_ERRNOS:
+            raise
+        # `robocalc ... > /dev/full`: the output was not written, which is an error of its own
+        _drop_stdout()
+        error_line(i18n.t("cli.unwritable", msg=e.strerror or str(e)), errors.EXIT_BAD_INPUT,
+                   as_json=as_json or None)
+        return errors.EXIT_BAD_INPUT
     except RecursionError:
         if debug:
             raise

@@ -41,6 +41,8 @@ i18n.register({
     "exr.hints": {"en": "hints", "mk": "совети"},
     "exr.ecf": {"en": "uses your answer to ({p})", "mk": "го користи вашиот одговор на ({p})"},
     "exr.not_gradable": {"en": "not auto-gradable: {reason}", "mk": "не се оценува автоматски: {reason}"},
+    "exr.no_such": {"en": "no exercise {name} (try `robocalc exercise list`)",
+                    "mk": "нема задача {name} (видете `robocalc exercise list`)"},
     "exr.none": {"en": "no exercise matches", "mk": "ниту една задача не одговара"},
     "exr.template.head": {"en": "Answer file for robocalc (fill in the values; `robocalc check` grades it).",
                           "mk": "Датотека со одговори за robocalc (пополнете ги вредностите; `robocalc check` ја оценува)."},
@@ -157,6 +159,19 @@ def cmd_list(
 
 # ---------------------------------------------------------------- show
 
+MAX_ID_SHOWN = 60
+
+
+def _resolve(bank, ident: str) -> str:
+    """The exercise meant by ``ident``; an unknown one is named in the user's language, at most
+    :data:`MAX_ID_SHOWN` characters of it (a 20 kB argument is not echoed back, issue 9 item 9)."""
+    try:
+        return bank.resolve(ident)
+    except (InputError, RecursionError):
+        shown = ident if len(ident) <= MAX_ID_SHOWN else ident[:MAX_ID_SHOWN] + "…"
+        raise InputError(t("exr.no_such", name=repr(shown))) from None
+
+
 def cmd_show(
     ident: str = typer.Argument(..., metavar="ID", help="ex-2.4, example-2.17, e2.17 or 2.4"),
     key: bool = typer.Option(False, "--key", help="Also show the key (computed by robocalc's core) and the notes."),
@@ -166,7 +181,7 @@ def cmd_show(
     robocalc exercise show example-2.17 --key --lang mk
     """
     bank = _bank()
-    ex = bank.get_exercise(ident)
+    ex = bank[_resolve(bank, ident)]
     keys = bank.key(ex.id) if key else None
     value: dict = {_label("exr.statement", "statement"): _one_line(_txt(ex.statement))}
     if ex.given:
@@ -246,7 +261,7 @@ def cmd_template(
     bank = _bank()
     seen: list[str] = []
     for ident in idents:
-        eid = bank.resolve(ident)
+        eid = _resolve(bank, ident)
         if eid not in seen:
             seen.append(eid)
     text = template_text([bank[e] for e in seen])

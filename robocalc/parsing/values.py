@@ -94,6 +94,12 @@ def _is_number(x: Any) -> bool:
 
 # ---------------------------------------------------------------- robocalc JSON
 
+def _not_finite(name: str):
+    """JSON's Infinity / NaN (Python's json reads them): refused where they are read, as the
+    safe parser refuses inf (issue 9 item 9)."""
+    raise InputError(note("json.not_finite", name=name))
+
+
 def _json_obj(text: str) -> dict | None:
     s = text.strip()
     if not s.startswith("{"):
@@ -101,7 +107,7 @@ def _json_obj(text: str) -> dict | None:
     import json   # only for JSON input
 
     try:
-        obj = json.loads(s)
+        obj = json.loads(s, parse_constant=_not_finite)
     except RecursionError:
         raise LimitError(note("limit.json_depth")) from None
     except json.JSONDecodeError as e:

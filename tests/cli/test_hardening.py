@@ -36,3 +36,76 @@ def test_a_file_name_that_is_not_utf8_is_written_escaped(cli, tmp_path):
     files = [json.loads(line)["file"] for line in jl.read_text(encoding="utf-8").splitlines()]
     assert sorted(Path(f).name for f in files) == ["bad\\xff.toml", "good.toml"]
     assert len(list(rep.iterdir())) == 2
+
+
+# ---- item 9: bad input gets a clear error, not exit 70
+
+LONG = "a" * 300
+
+
+@pytest.mark.parametrize("line", [f"robots {LONG}", f"fk {LONG} 1,2", f"ik {LONG} --xy 1,2"],
+                         ids=["robots", "fk", "ik"])
+def test_a_robot_name_over_255_bytes_is_an_unknown_robot(cli, line):
+    r = cli(line)
+    assert r.code == 2, r.err
+    assert "unknown robot" in r.err and "robocalc/data" not in r.err and LONG not in r.err
+
+
+@pytest.mark.parametrize("line", [
+    """dh q '{"value": Infinity}' a1 α1""",
+    """dh 30 '{"value": Infinity}' 1 1""",
+    """fk rrr '{"value": [NaN, 1, 2]}'""",
+    """fk rrr '{"value": [1, -Infinity, 2]}' --json""",
+])
+def test_json_input_with_infinity_or_nan_is_refused(cli, line):
+    r = cli(line)
+    assert r.code == 2, (r.code, r.out, r.err)
+    assert "not a finite number" in r.err and r.out == ""
+
+
+def test_json_input_not_finite_in_macedonian(cli):
+    r = cli("""fk rrr '{"value": [NaN, 1, 2]}' --lang mk""")
+    assert r.code == 2 and "не е конечен број" in r.err
+
+
+def test_an_integer_of_thousands_of_digits_in_an_answer_file(cli, tmp_path):
+    f5, f4 = tmp_path / "d5000.toml", tmp_path / "d4000.toml"
+    f5.write_text('[answers."ex-1.5"]\na = ' + "7" * 5000 + "\n")
+    f4.write_text('[answers."ex-1.5"]\na = ' + "7" * 4000 + "\n")
+    r = cli(f"check {f5}")
+    assert r.code == 6 and "digits" in r.err and "internal" not in r.err, r.err
+    r = cli(f"check {f4} --json")
+    assert r.code == 1
+    part = next(p for p in r.json["value"] if p["part"] == "a")
+    assert part["status"] == "invalid" and "digits" in part["message"]
+
+
+def _run(args, **kw):
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.run([sys.executable, "-m", "robocalc", *args], env=env, capture_output=True,
+                          text=True, timeout=60, **kw)
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="no /dev/full")
+def test_writing_to_a_full_device_is_an_error_of_its_own():
+    with open("/dev/full", "w") as full:
+        env = {**os.environ, "PYTHONPATH": str(ROOT)}
+        p = subprocess.run([sys.executable, "-m", "robocalc", "trans", "1", "2", "3"], env=env,
+                           stdout=full, stderr=subprocess.PIPE, text=True, timeout=60)
+    assert p.returncode == 2, p.stderr
+    assert p.stderr.startswith("robocalc: error: cannot write the output") and p.stderr.count("\n") == 1
+
+
+def test_a_closed_pipe_is_quiet():
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    p = subprocess.Popen([sys.executable, "-m", "robocalc", "trans", "1", "2", "3"], env=env,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.close()                     # the reader left before anything was written
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=60) == 0 and err == "", err
+
+
+def test_exercise_show_of_a_huge_id_is_a_short_error(cli):
+    r = cli(["exercise", "show", "x at column 1" * 1500, "--lang", "mk"])
+    assert r.code == 2 and "Traceback" not in r.err
+    assert "нема задача" in r.err and len(r.err) < 300
