@@ -20,6 +20,7 @@ import contextlib
 import difflib
 import json
 import math
+import re
 import signal
 import sys
 import threading
@@ -34,6 +35,8 @@ from robocalc.errors import InputError, LimitError
 MAX_BYTES = 256 * 1024
 MAX_DEPTH = 8              # brackets/braces; a matrix of rows inside a solution set needs 3
 MAX_LEAVES = 20_000
+MAX_KEY_DEPTH = 16         # segments of one dotted key or [table.header]: answers."ex-2.4".a is 3
+MAX_KEYS = 2 * MAX_LEAVES  # keys and headers, counted before parsing
 MAX_EXERCISES = 500
 MAX_PARTS = 100
 ANSWER_SECONDS = 2.0
@@ -109,32 +112,59 @@ def read_bytes(path: str, stdin=None) -> bytes:
     return data
 
 
-def _max_depth(text: str) -> int:
-    """Bracket nesting outside strings (a cheap pre-check before any recursive parser)."""
+_SPECIAL = re.compile(r"[\"'#\n.=\[\]{},]")
+_STRINGS = {'"': re.compile(r'"(?:[^"\\\n]|\\.)*"?'), "'": re.compile(r"'[^'\n]*'?"),
+            '"""': re.compile(r'"""(?:[^"\\]|\\.|"(?!""))*"""', re.S), "'''": re.compile(r"'''.*?'''", re.S)}
+
+
+def _structure(text: str) -> tuple[int, int, int]:
+    """(bracket nesting, most segments of one dotted key, number of keys) outside strings and
+    comments: a cheap linear pre-check before any parser (tomllib is quadratic in the depth of
+    a dotted key: ``a.a.a....= 1`` of 30,000 levels took 48 s and 3.5 GB, issue 9 item 6)."""
     depth = best = 0
-    quote = ""
-    esc = False
-    for ch in text:
-        if quote:
-            if esc:
-                esc = False
-            elif ch == "\\" and quote == '"':
-                esc = True
-            elif ch == quote:
-                quote = ""
-            elif ch == "\n" and quote in "\"'":
-                quote = ""
-            continue
+    stack: list[str] = []          # "[" an array, "{" an inline table
+    key_mode, header = True, False   # at the start of a line: a key or a [table] header
+    segs = most = keys = 0
+    i, n = 0, len(text)
+    while True:
+        m = _SPECIAL.search(text, i)
+        if m is None:
+            break
+        i = m.start()
+        ch = text[i]
         if ch in "\"'":
-            quote = ch
+            m = _STRINGS[text[i:i + 3] if text.startswith(ch * 3, i) else ch].match(text, i)
+            i = m.end() if m else n     # an unclosed string: the parser will say so
+            continue
+        if ch == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+            continue
+        if ch == "\n":
+            if not stack:
+                key_mode, header, segs = True, False, 0
+        elif key_mode and ch == ".":
+            segs += 1
+            most = max(most, segs + 1)
+        elif key_mode and ch == "=" and not header:
+            key_mode, segs, keys = False, 0, keys + 1
+        elif key_mode and header and ch == "]":
+            key_mode, segs, keys = False, 0, keys + 1
+        elif ch == "[" and key_mode and not stack and (not header or text[i - 1] == "[") and not segs:
+            header = True            # [table] or [[array of tables]]
         elif ch in "[{":
+            stack.append(ch)
             depth += 1
             best = max(best, depth)
+            key_mode = ch == "{"
         elif ch in "]}":
+            if stack:
+                stack.pop()
             depth = max(0, depth - 1)
-        elif ch == "#":
-            quote = "\n"   # a TOML comment ends at the line end
-    return best
+        elif ch == "," and stack and stack[-1] == "{":
+            key_mode, segs = True, 0
+        i += 1
+    return best, most, keys
 
 
 def _constant(name: str) -> float:
@@ -149,12 +179,15 @@ def parse_text(data: bytes, fmt: str) -> dict:
         raise InputError(i18n.t("ans.utf8", pos=e.start)) from None
     if text.startswith("\ufeff"):
         text = text[1:]
-    if _max_depth(text) > MAX_DEPTH:
+    nesting, key_depth, keys = _structure(text)
+    if fmt == "json":               # no dotted keys, and ':' is not '='
+        key_depth = keys = 0
+    if nesting > MAX_DEPTH:
         raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
-    for line in text.splitlines():
-        s = line.strip()
-        if s.startswith("[") and s.count(".") > 16:
-            raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
+    if key_depth > MAX_KEY_DEPTH:
+        raise LimitError(i18n.t("ans.key_too_deep", max=MAX_KEY_DEPTH))
+    if keys > MAX_KEYS:
+        raise LimitError(i18n.t("ans.too_many"))
     try:
         if fmt == "json":
             obj = json.loads(text, parse_constant=_constant)
@@ -359,6 +392,7 @@ i18n.register({
                  "mk": "не е UTF-8 текст (погрешен бајт на позиција {pos})"},
     "ans.too_deep": {"en": "nested too deeply (more than {max} levels)",
                      "mk": "премногу вгнездено (повеќе од {max} нивоа)"},
+    "ans.key_too_deep": {"en": "a dotted key of more than {max} parts", "mk": "клуч со точки од повеќе од {max} делови"},
     "ans.too_many": {"en": "too many answers or values in one file", "mk": "премногу одговори или вредности во датотеката"},
     "ans.syntax": {"en": "not valid {fmt}: {msg}", "mk": "не е валиден {fmt}: {msg}"},
     "ans.shape": {"en": "an answer file is a table with [student] and [answers.\"<exercise>\"]",

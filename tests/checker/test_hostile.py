@@ -113,3 +113,43 @@ def test_control_characters_in_the_student_table_never_reach_the_terminal(cli, t
     r = cli(f"grade {f} --jobs 1")
     assert "\x1b" not in r.out and "\x07" not in r.out and "Ana" in r.out
 
+
+
+# ---- issue 9 item 6: a deeply dotted key is refused before tomllib sees it
+
+def test_a_dotted_key_of_thirty_thousand_levels_is_refused_before_parsing(cli, tmp_path):
+    sample = Path(__file__).resolve().parents[2] / "answers" / "samples" / "01-all-right.toml"
+    f = tmp_path / "b.toml"
+    f.write_text(".".join(["a"] * 30000) + " = 1\n" + sample.read_text(encoding="utf-8"), encoding="utf-8")
+    r = cli(f"check {f}")            # was 48 s of CPU and 3.5 GB
+    assert r.code == 6 and "dotted key" in r.err, r.err
+    d = tmp_path / "class"
+    d.mkdir()
+    for i in range(5):
+        (d / f"s{i}.toml").write_bytes(f.read_bytes())
+    out = tmp_path / "g.csv"
+    r = cli(f"grade {d} --out {out} --jobs 1")
+    assert r.code == 1 and out.read_text().count(",invalid,") == 5
+
+
+@pytest.mark.parametrize("text", [
+    "x = { " + ".".join(["k"] * 17) + " = 1 }\n",
+    "[" + ".".join(["t"] * 17) + "]\n",
+    "[[" + ".".join(["t"] * 17) + "]]\n",
+])
+def test_deep_keys_inline_and_in_headers_are_refused(text):
+    from robocalc.checker.answers import parse_text
+    from robocalc.errors import LimitError
+
+    with pytest.raises(LimitError):
+        parse_text(text.encode(), "toml")
+
+
+def test_dots_in_strings_numbers_and_comments_are_not_key_depth():
+    from robocalc.checker.answers import parse_text
+
+    dots = ".".join(["a"] * 40)
+    text = (f'# {dots}\n[answers."ex-2.4"]\na = "{dots}"\nb = \'{dots}\'\nc = [1.5, 2.5, 3.5]\n'
+            f'd = """\n{dots} = 1\n"""\ne = {{ x.y = 1, z = "{dots}" }}\n')
+    obj = parse_text(text.encode(), "toml")
+    assert obj["answers"]["ex-2.4"]["a"] == dots and obj["answers"]["ex-2.4"]["e"] == {"x": {"y": 1}, "z": dots}
