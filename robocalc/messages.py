@@ -550,6 +550,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "read.stdin_not_utf8": {"en": "cannot read standard input: not UTF-8 text",
                             "mk": "не може да се прочита стандардниот влез: не е UTF-8 текст"},
     "read.cannot_read": {"en": "cannot read '{path}': {reason}", "mk": "не може да се прочита '{path}': {reason}"},
+    "read.not_regular": {"en": "cannot read '{path}': not a regular file (a pipe is read from stdin: -)",
+                         "mk": "не може да се прочита '{path}': не е обична датотека (цевка се чита од stdin: -)"},
     "read.not_utf8": {"en": "cannot read '{path}': not UTF-8 text",
                       "mk": "не може да се прочита '{path}': не е UTF-8 текст"},
     "pick.not_solutions": {"en": "'{spelled}' picks a branch of robocalc's solutions JSON, but the input is not one",

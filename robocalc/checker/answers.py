@@ -50,6 +50,7 @@ class Submission:
     answers: dict[str, dict[str, Any]] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     error: str | None = None          # the whole file is unreadable (status invalid)
+    empty: bool = False               # the file holds nothing but white space
 
     @property
     def student_id(self) -> str:
@@ -97,16 +98,26 @@ def read_bytes(path: str, stdin=None) -> bytes:
         if isinstance(data, str):
             data = data.encode("utf-8", "surrogatepass")
     else:
-        p = Path(path)
+        import errno
+        import os
+
+        from robocalc.parsing.values import read_regular
+
         try:
-            if not p.is_file():
-                raise InputError(i18n.t("ans.not_file", path=path))
-            if p.stat().st_size > MAX_BYTES:
-                raise LimitError(i18n.t("ans.too_big", size=p.stat().st_size, max=MAX_BYTES))
-            with open(p, "rb") as f:
-                data = f.read(MAX_BYTES + 1)
+            size = os.stat(path).st_size
+            data = read_regular(path, MAX_BYTES + 1)
+        except IsADirectoryError:
+            # a FIFO would block, a device never ends: reported, not read (issue 9 item 10)
+            raise InputError(i18n.t("ans.not_regular", path=path)) from None
+        except FileNotFoundError:
+            key = "ans.broken_link" if os.path.islink(path) else "ans.not_file"
+            raise InputError(i18n.t(key, path=path)) from None
         except OSError as e:
+            if e.errno == errno.ELOOP:
+                raise InputError(i18n.t("ans.link_loop", path=path)) from None
             raise InputError(i18n.t("ans.unreadable", path=path, msg=e.strerror or str(e))) from None
+        if size > MAX_BYTES:
+            raise LimitError(i18n.t("ans.too_big", size=size, max=MAX_BYTES))
     if len(data) > MAX_BYTES:
         raise LimitError(i18n.t("ans.too_big", size=f"> {MAX_BYTES}", max=MAX_BYTES))
     return data
@@ -322,6 +333,8 @@ def _unknown(msg: str, got: str, valid: list[str]) -> str:
 def read_answer_file(path: str, bank=None, stdin=None) -> Submission:
     """Read and check one answer file; raises :class:`InputError` if it cannot be used."""
     data = read_bytes(path, stdin)
+    if not data.lstrip(b"\xef\xbb\xbf").strip():
+        return Submission(path=path, empty=True)
     obj = parse_text(data, _sniff(path, data))
     return build_submission(obj, path, bank)
 
@@ -329,7 +342,10 @@ def read_answer_file(path: str, bank=None, stdin=None) -> Submission:
 def load_submission(path: str, bank=None) -> Submission:
     """Like :func:`read_answer_file` but never raises: an unusable file gets ``error`` set."""
     try:
-        return read_answer_file(path, bank)
+        sub = read_answer_file(path, bank)
+        if sub.empty:          # in a batch, an empty file is a row that says so (issue 9 item 10)
+            sub.error = i18n.t("ans.empty")
+        return sub
     except InputError as e:
         return Submission(path=path, error=str(e))
     except (RecursionError, MemoryError):
@@ -385,6 +401,11 @@ def deadline(seconds: float = ANSWER_SECONDS) -> Iterator[None]:
 
 i18n.register({
     "ans.not_file": {"en": "{path}: no such file", "mk": "{path}: нема таква датотека"},
+    "ans.not_regular": {"en": "{path}: not a regular file (a device, a FIFO or a socket): not read",
+                        "mk": "{path}: не е обична датотека (уред, FIFO или сокет): не е прочитана"},
+    "ans.broken_link": {"en": "{path}: a symbolic link to nothing", "mk": "{path}: симболичка врска кон ништо"},
+    "ans.link_loop": {"en": "{path}: a loop of symbolic links", "mk": "{path}: јамка од симболички врски"},
+    "ans.empty": {"en": "the answer file is empty", "mk": "датотеката со одговори е празна"},
     "ans.unreadable": {"en": "{path}: cannot read ({msg})", "mk": "{path}: не може да се прочита ({msg})"},
     "ans.too_big": {"en": "answer file too large ({size} bytes, at most {max})",
                     "mk": "датотеката со одговори е преголема ({size} бајти, најмногу {max})"},

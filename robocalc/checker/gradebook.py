@@ -32,12 +32,22 @@ def collect(paths: Iterable[str]) -> list[str]:
     for p in paths:
         pp = Path(p)
         if pp.is_dir():
-            out.update(str(f) for f in pp.rglob("*") if f.is_file() and f.suffix.lower() in ANSWER_SUFFIXES)
+            # every answer-file name that is not a folder: a symlink loop, a link to a device or
+            # to nothing becomes an invalid row with its reason, not a file silently left out
+            out.update(str(f) for f in pp.rglob("*")
+                       if f.suffix.lower() in ANSWER_SUFFIXES and not _is_dir(f))
         elif pp.exists() or p == "-":
             out.add(str(pp) if p != "-" else "-")
         else:
             raise InputError(i18n.t("gb.no_such", path=p))
     return sorted(out)
+
+
+def _is_dir(path: Path) -> bool:
+    try:
+        return path.is_dir()
+    except OSError:
+        return False
 
 
 # ---------------------------------------------------------------- grading (one process each)

@@ -28,6 +28,8 @@ i18n.register({
     "ck.total": {"en": "total: {score} / {max} ({pct} %)", "mk": "вкупно: {score} / {max} ({pct} %)"},
     "ck.nothing": {"en": "no answers to exercises of the bank in {file}",
                    "mk": "нема одговори на задачи од збирката во {file}"},
+    "ck.empty": {"en": "{file} is empty: no answers to exercises of the bank",
+                 "mk": "{file} е празна: нема одговори на задачи од збирката"},
     "ck.graded": {"en": "graded {n} file(s): {ok} all correct, {bad} invalid -> {out}",
                   "mk": "оценети {n} датотеки: {ok} целосно точни, {bad} неважечки -> {out}"},
     "ck.no_files": {"en": "no answer files (*.toml, *.json) found", "mk": "не се најдени датотеки со одговори (*.toml, *.json)"},
@@ -51,8 +53,10 @@ def _not_all_correct(summary: str) -> None:
     raise typer.Exit(errors.EXIT_NOT_ALL_CORRECT)
 
 
-def _finish(ok: bool, n_bad: int, n: int, what: str, file: str = "") -> None:
+def _finish(ok: bool, n_bad: int, n: int, what: str, file: str = "", empty: bool = False) -> None:
     if not ok and n == 0:
+        if empty:
+            _not_all_correct(t("ck.empty", file=file))
         _not_all_correct(t("ck.nothing", file=file))      # not "0 of 0 parts not correct"
     if not ok:
         _not_all_correct(t("ck.not_all", bad=n_bad, n=n, what=t(what)))
@@ -105,7 +109,7 @@ def cmd_check(
     n_bad = sum(1 for p in res.parts if not p.verdict.ok)
     if options.current.json:
         emit(Result("table", rows, title=t("ck.title", file=file), meta=meta))
-        _finish(ok, n_bad, len(res.parts), "ck.parts", file)
+        _finish(ok, n_bad, len(res.parts), "ck.parts", file, sub.empty)
         return
     from rich import box
     from rich.table import Table
@@ -115,7 +119,7 @@ def cmd_check(
 
     con = console()
     if not res.parts:
-        _finish(ok, n_bad, len(res.parts), "ck.parts", file)
+        _finish(ok, n_bad, len(res.parts), "ck.parts", file, sub.empty)
     tbl = Table(title=t("ck.title", file=file) + (f" — {res.student_id}" if res.student_id != "-" else ""),
                 box=box.SIMPLE_HEAD, show_lines=False)
     for c, kw in ((t("ck.exercise"), {}), (t("ck.part"), {}), (t("ck.verdict"), {}),

@@ -48,8 +48,9 @@ def read_input(text: str) -> str:
     if isinstance(text, str) and text.startswith("@"):
         path = text[1:]
         try:
-            with open(os.path.expanduser(path), "rb") as fh:
-                raw = fh.read(limit + 1)
+            raw = read_regular(os.path.expanduser(path), limit + 1)
+        except IsADirectoryError:
+            raise InputError(note("read.not_regular", path=path)) from None
         except OSError as e:
             raise InputError(note("read.cannot_read", path=path, reason=str(e.strerror or e))) from None
         if len(raw) > limit:
@@ -59,6 +60,26 @@ def read_input(text: str) -> str:
         except UnicodeDecodeError:
             raise InputError(note("read.not_utf8", path=path)) from None
     return _text(text, limit)
+
+
+def read_regular(path: str, limit: int) -> bytes:
+    """At most ``limit`` bytes of the regular file ``path``; anything else (a FIFO, which would
+    block forever, a device, a directory) raises IsADirectoryError, without waiting: the file is
+    opened non-blocking and checked on the open descriptor (issue 9 item 10)."""
+    import stat
+
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise IsADirectoryError(21, "not a regular file")
+        if hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb", closefd=True) as fh:
+            fd = -1
+            return fh.read(limit)
+    finally:
+        if fd >= 0:
+            os.close(fd)
 
 
 _PICK = re.compile(r"(-|@.+)#(\d{1,6})")

@@ -83,7 +83,7 @@ def test_an_integer_of_thousands_of_digits_in_an_answer_file(cli, tmp_path):
 def _run(args, **kw):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.run([sys.executable, "-m", "robocalc", *args], env=env, capture_output=True,
-                          text=True, timeout=60, **kw)
+                          text=True, timeout=20, **kw)
 
 
 @pytest.mark.skipif(not os.path.exists("/dev/full"), reason="no /dev/full")
@@ -109,3 +109,49 @@ def test_exercise_show_of_a_huge_id_is_a_short_error(cli):
     r = cli(["exercise", "show", "x at column 1" * 1500, "--lang", "mk"])
     assert r.code == 2 and "Traceback" not in r.err
     assert "нема задача" in r.err and len(r.err) < 300
+
+
+# ---- item 10: FIFOs, links and empty files
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs")
+def test_at_fifo_is_refused_without_waiting():
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as d:
+        fifo = os.path.join(d, "f")
+        os.mkfifo(fifo)
+        p = _run(["quat", "inv", f"@{fifo}"])         # blocked forever before
+    assert p.returncode == 2 and "not a regular file" in p.stderr, p.stderr
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs")
+def test_links_devices_fifos_and_empty_files_in_a_graded_folder_are_reported(cli, tmp_path):
+    d = tmp_path / "class"
+    d.mkdir()
+    (d / "good.toml").write_bytes(_answer("1"))
+    os.symlink("loop1.toml", d / "loop2.toml")
+    os.symlink("loop2.toml", d / "loop1.toml")
+    os.symlink("nothing.toml", d / "dangling.toml")
+    if os.path.exists("/dev/null"):
+        os.symlink("/dev/null", d / "device.toml")
+    os.mkfifo(d / "fifo.toml")
+    (d / "empty.toml").write_bytes(b"")
+    out = tmp_path / "g.csv"
+    r = cli(f"grade {d} --out {out} --jsonl {tmp_path / 'g.jsonl'}")
+    assert r.code == 1, r.err
+    rows = {Path(json.loads(line)["file"]).stem: json.loads(line)
+            for line in (tmp_path / "g.jsonl").read_text().splitlines()}
+    assert rows["good"]["status"] == "correct"
+    assert "loop" in rows["loop1"]["error"] and "loop" in rows["loop2"]["error"]
+    assert "link to nothing" in rows["dangling"]["error"]
+    assert "not a regular file" in rows["fifo"]["error"]
+    if "device" in rows:
+        assert "not a regular file" in rows["device"]["error"]
+    assert rows["empty"]["status"] == "invalid" and "empty" in rows["empty"]["error"]
+
+
+def test_check_of_an_empty_answer_file_says_empty(cli, tmp_path):
+    f = tmp_path / "e.toml"
+    f.write_text("\n  \n")
+    r = cli(f"check {f}")
+    assert r.code == 1 and "is empty: no answers" in r.err
