@@ -428,6 +428,8 @@ i18n.register({
     "ans.unknown_part": {"en": "{eid} has no part {pid!r}: answer ignored.",
                          "mk": "{eid} нема дел {pid!r}: одговорот е игнориран."},
     "ans.did_you_mean": {"en": "Did you mean {name!r}?", "mk": "Дали мислевте на {name!r}?"},
+    "ans.not_regular_out": {"en": "{path}: cannot write: not a regular file (a device, a symbolic link or a folder), not replaced",
+                            "mk": "{path}: не може да се запише: не е обична датотека (уред, симболичка врска или папка), не е заменета"},
     "ans.unwritable": {"en": "{path}: cannot write ({msg})", "mk": "{path}: не може да се запише ({msg})"},
     "ans.number_too_long": {"en": "a number of more than {n} digits is not an answer",
                             "mk": "број со повеќе од {n} цифри не е одговор"},
@@ -498,6 +500,25 @@ def dump_answer_file(answers: dict[str, dict[str, Any]], student: dict[str, str]
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
+def _target_mode(path: Path) -> int:
+    """The permissions the written file gets: those of the regular file it replaces, else the
+    user's umask applied to 0666 (mkstemp's 0600 made a gradebook unreadable to the group).
+    A target that is not a regular file (a device, a FIFO, a symbolic link, a folder) is refused:
+    replacing it would turn /dev/full or a link into a plain file (issue 9 item 11)."""
+    import os
+    import stat
+
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        mask = os.umask(0)
+        os.umask(mask)
+        return 0o666 & ~mask
+    if not stat.S_ISREG(st.st_mode):
+        raise InputError(i18n.t("ans.not_regular_out", path=str(path)))
+    return stat.S_IMODE(st.st_mode)
+
+
 def write_atomic(path: str | Path, data: str | bytes) -> None:
     """Write ``path`` through a temporary file in the same directory and ``os.replace``."""
     import os
@@ -506,8 +527,7 @@ def write_atomic(path: str | Path, data: str | bytes) -> None:
     path = Path(path)
     raw = data.encode("utf-8") if isinstance(data, str) else data
     try:
-        if path.is_dir():
-            raise IsADirectoryError(21, "is a directory")
+        mode = _target_mode(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     except OSError as e:           # an output that cannot be written is a usage error (exit 2)
@@ -515,6 +535,7 @@ def write_atomic(path: str | Path, data: str | bytes) -> None:
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(raw)
+            os.fchmod(f.fileno(), mode)
         os.replace(tmp, path)
     except OSError as e:
         with contextlib.suppress(OSError):

@@ -155,3 +155,48 @@ def test_check_of_an_empty_answer_file_says_empty(cli, tmp_path):
     f.write_text("\n  \n")
     r = cli(f"check {f}")
     assert r.code == 1 and "is empty: no answers" in r.err
+
+
+# ---- item 11: --out replaces only a regular file, and is written with the user's umask
+
+def _class(tmp_path) -> Path:
+    d = tmp_path / "class"
+    d.mkdir(exist_ok=True)
+    (d / "a.toml").write_bytes(_answer("1"))
+    return d
+
+
+@pytest.mark.parametrize("target", ["symlink", "fifo", "folder"])
+def test_out_that_is_not_a_regular_file_is_refused(cli, tmp_path, target):
+    d = _class(tmp_path)
+    real = tmp_path / "real.csv"
+    real.write_text("keep me\n")
+    out = tmp_path / "out.csv"
+    if target == "symlink":
+        os.symlink(real, out)
+    elif target == "fifo":
+        if not hasattr(os, "mkfifo"):
+            pytest.skip("no FIFOs")
+        os.mkfifo(out)
+    else:
+        out.mkdir()
+    r = cli(f"grade {d} --out {out}")
+    assert r.code == 2 and "not a regular file" in r.err and "not replaced" in r.err, r.err
+    assert real.read_text() == "keep me\n"
+    assert out.is_symlink() if target == "symlink" else True
+    assert not any(p.name.endswith(".tmp") for p in tmp_path.iterdir())
+
+
+def test_the_gradebook_is_written_with_the_users_umask(cli, tmp_path):
+    d = _class(tmp_path)
+    out = tmp_path / "g.csv"
+    old = os.umask(0o022)
+    try:
+        r = cli(f"grade {d} --out {out}")
+    finally:
+        os.umask(old)
+    assert r.code == 0, r.err
+    assert out.stat().st_mode & 0o777 == 0o644
+    os.chmod(out, 0o640)                  # a file replaced keeps its permissions
+    r = cli(f"grade {d} --out {out}")
+    assert out.stat().st_mode & 0o777 == 0o640
