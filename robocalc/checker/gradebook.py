@@ -324,25 +324,45 @@ def jsonl_text(results: list[dict[str, Any]]) -> str:
     return "".join(json.dumps(r, ensure_ascii=False, sort_keys=True) + "\n" for r in results)
 
 
+_MD_SPECIAL = re.compile(r"([\\`*\[\]<>])")    # HTML, links and images, emphasis, code spans
+
+
+def md(text: Any) -> str:
+    """Text from a file (a name, a message quoting an answer) as literal Markdown: control and
+    bidirectional characters escaped (:func:`printable`), then every character Markdown or HTML
+    would act on backslash-escaped, so ``<script>`` or ``[x](http://...)`` is shown, not run
+    (issue 9 item 12)."""
+    return _MD_SPECIAL.sub(r"\\\1", printable(text))
+
+
+def md_code(text: Any) -> str:
+    """Text as a Markdown code span (shown verbatim, HTML inert): fenced by one backtick more
+    than the longest run inside it."""
+    text = printable(text)
+    fence = "`" * (1 + max((len(m) for m in re.findall(r"`+", text)), default=0))
+    pad = " " if "`" in text else ""
+    return f"{fence}{pad}{text}{pad}{fence}"
+
+
 def report_markdown(r: dict[str, Any]) -> str:
     """A student's feedback report: one section per exercise, a line per part."""
-    lines = [f"# {i18n.t('gb.report')}: {r['student']}" + (f" ({r['name']})" if r["name"] else ""), ""]
-    lines.append(f"- {i18n.t('gb.file')}: `{r['file']}`")
+    lines = [f"# {i18n.t('gb.report')}: {md(r['student'])}" + (f" ({md(r['name'])})" if r["name"] else ""), ""]
+    lines.append(f"- {i18n.t('gb.file')}: {md_code(r['file'])}")
     lines.append(f"- {i18n.t('gb.total')}: {_score(r['score'])} / {_score(r['max'])}")
     if r.get("error"):
-        lines.append(f"- {status_label('invalid')}: {r['error']}")
+        lines.append(f"- {status_label('invalid')}: {md(r['error'])}")
     for w in r.get("warnings", []):
-        lines.append(f"- {i18n.t('warning')}: {w}")
+        lines.append(f"- {i18n.t('warning')}: {md(w)}")
     if r.get("superseded"):
-        lines.append(f"- {i18n.t('gb.superseded', files=', '.join(r['superseded']))}")
+        lines.append(f"- {i18n.t('gb.superseded', files=', '.join(map(md, r['superseded'])))}")
     current = None
     for p in r["parts"]:
         if p["exercise"] != current:
             current = p["exercise"]
-            lines += ["", f"## {current}", ""]
-        line = f"- **{p['part']}** — {status_label(p['status'])} ({_score(p['score'])}): {p['message']}"
+            lines += ["", f"## {md(current)}", ""]
+        line = f"- **{md(p['part'])}** — {status_label(p['status'])} ({_score(p['score'])}): {md(p['message'])}"
         if p.get("hint"):
-            line += f" — *{p['hint']}*"
+            line += f" — *{md(p['hint'])}*"
         lines.append(line)
     return "\n".join(lines) + "\n"
 

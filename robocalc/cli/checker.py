@@ -86,7 +86,7 @@ def cmd_check(
     robocalc check answers/samples/01-all-right.toml
     """
     from robocalc.checker.answers import read_answer_file
-    from robocalc.checker.gradebook import _score
+    from robocalc.checker.gradebook import _printable_all, _score, printable
     from robocalc.checker.grading import grade_submission
     from robocalc.checker.verdict import status_label
     from robocalc.cli.output import Result, emit, warn
@@ -100,16 +100,19 @@ def cmd_check(
     sub = read_answer_file(file, bank)          # InputError -> exit 2
     res = grade_submission(sub, bank, exercise=exercise, answered_only=not all_parts)
     for w in res.warnings:                      # the file's, and "not graded automatically"
-        warn(w)
-    rows = [p.to_dict() for p in res.parts]
-    meta = {"student": res.student_id, "name": res.student_name, "file": file, "status": res.status,
-            "score": round(res.score, 6), "max": round(res.max_score, 6), "warnings": res.warnings,
-            "columns": ["exercise", "part", "status", "score", "message", "hint"]}
+        warn(printable(w))
+    # names and texts from the file (ESC, U+202E, a name not UTF-8) are shown escaped (issue 9 item 12)
+    shown = printable(file)
+    rows = _printable_all([p.to_dict() for p in res.parts], keep="\n\t")
+    meta = _printable_all({"student": res.student_id, "name": res.student_name, "file": file,
+                           "status": res.status, "score": round(res.score, 6), "max": round(res.max_score, 6),
+                           "warnings": res.warnings,
+                           "columns": ["exercise", "part", "status", "score", "message", "hint"]}, keep="\n\t")
     ok = bool(res.parts) and res.all_correct
     n_bad = sum(1 for p in res.parts if not p.verdict.ok)
     if options.current.json:
-        emit(Result("table", rows, title=t("ck.title", file=file), meta=meta))
-        _finish(ok, n_bad, len(res.parts), "ck.parts", file, sub.empty)
+        emit(Result("table", rows, title=t("ck.title", file=shown), meta=meta))
+        _finish(ok, n_bad, len(res.parts), "ck.parts", shown, sub.empty)
         return
     from rich import box
     from rich.table import Table
@@ -119,18 +122,20 @@ def cmd_check(
 
     con = console()
     if not res.parts:
-        _finish(ok, n_bad, len(res.parts), "ck.parts", file, sub.empty)
-    tbl = Table(title=t("ck.title", file=file) + (f" — {res.student_id}" if res.student_id != "-" else ""),
+        _finish(ok, n_bad, len(res.parts), "ck.parts", shown, sub.empty)
+    # Text, not str: rich would read "[/]" in a student id as markup (MarkupError, exit 70)
+    tbl = Table(title=Text(t("ck.title", file=shown)
+                           + (f" — {printable(res.student_id)}" if res.student_id != "-" else "")),
                 box=box.SIMPLE_HEAD, show_lines=False)
     for c, kw in ((t("ck.exercise"), {}), (t("ck.part"), {}), (t("ck.verdict"), {}),
                   (t("ck.score"), {"justify": "right"}), (t("ck.why"), {"overflow": "fold"})):
         tbl.add_column(c, **kw)
     for p in res.parts:
         v = p.verdict
-        why = Text(v.message)
+        why = Text(printable(v.message))
         if v.hint:
-            why.append(f"\n→ {v.hint}", style="italic")
-        tbl.add_row(p.exercise, p.part, Text(status_label(v.status), style=_STYLE.get(v.status, "")),
+            why.append(f"\n→ {printable(v.hint)}", style="italic")
+        tbl.add_row(Text(p.exercise), Text(p.part), Text(status_label(v.status), style=_STYLE.get(v.status, "")),
                     _score(v.score * p.points), why)
     con.print(tbl)
     con.print(t("ck.total", score=_score(res.score), max=_score(res.max_score), pct=_pct(res.score, res.max_score)))

@@ -200,3 +200,51 @@ def test_the_gradebook_is_written_with_the_users_umask(cli, tmp_path):
     os.chmod(out, 0o640)                  # a file replaced keeps its permissions
     r = cli(f"grade {d} --out {out}")
     assert out.stat().st_mode & 0o777 == 0o640
+
+
+# ---- item 12: control characters, bidi and markup from files are escaped in every output
+
+HOSTILE_ID = "[/]<script>alert(1)</script>\u202eabc"
+HOSTILE_NAME = "\x1b[2J<b>*Ana*</b> [x](http://evil)"
+
+
+def _hostile_class(tmp_path) -> Path:
+    d = tmp_path / "class"
+    d.mkdir()
+    text = SAMPLE.read_text(encoding="utf-8").replace('id = "201001"', 'id = "[/]<script>alert(1)</script>\\u202eabc"')
+    text = text.replace('name = "Ana Petrovska"', 'name = "\\u001b[2J<b>*Ana*</b> [x](http://evil)"')
+    (d / "m.toml").write_text(text, encoding="utf-8")
+    (d / "e\x1b[2Jv\u202eabc.toml").write_bytes(_answer("2"))
+    return d
+
+
+def _no_raw(text: str) -> None:
+    assert "\x1b" not in text and "\u202e" not in text
+
+
+def test_hostile_names_are_escaped_in_csv_jsonl_and_reports(cli, tmp_path):
+    d = _hostile_class(tmp_path)
+    out, jl, rep, summ = tmp_path / "g.csv", tmp_path / "g.jsonl", tmp_path / "rep", tmp_path / "s.csv"
+    r = cli(f"grade {d} --out {out} --jsonl {jl} --reports {rep} --summary {summ}")
+    assert r.code == 0, r.err
+    for f in (out, jl, summ, *rep.iterdir()):
+        _no_raw(f.read_text(encoding="utf-8"))
+    _no_raw(r.err)
+    csv_text = out.read_text(encoding="utf-8")
+    assert "\\x1b[2Jv\\u202eabc.toml" in csv_text and "\\u202eabc" in csv_text
+    reports = "".join(p.read_text(encoding="utf-8") for p in rep.iterdir())
+    heading = next(line for line in reports.splitlines() if "script" in line)
+    assert "<script>" not in heading and "<b>" not in heading and "[x](http" not in heading
+    assert "\\<script\\>" in heading and "\\[x\\]" in heading and "\\*Ana\\*" in heading
+
+
+def test_check_of_a_hostile_student_id_is_shown_escaped(cli, tmp_path):
+    d = _hostile_class(tmp_path)
+    r = cli(f"check {d / 'm.toml'}")                # '[/]' was a rich MarkupError: exit 70
+    assert r.code == 0, r.err
+    assert "[/]<script>" in r.out
+    _no_raw(r.out + r.err)
+    f = next(p for p in d.iterdir() if p.name.startswith("e"))
+    r = cli(["check", str(f), "--json"])
+    assert r.code == 0 and "\\x1b[2Jv\\u202eabc.toml" in r.json["title"]
+    _no_raw(r.out)
