@@ -521,27 +521,45 @@ def _target_mode(path: Path) -> int:
 
 def write_atomic(path: str | Path, data: str | bytes) -> None:
     """Write ``path`` through a temporary file in the same directory and ``os.replace``."""
+    write_together([(path, data)])
+
+
+def write_together(outputs: list[tuple[str | Path, str | bytes]]) -> None:
+    """Write every ``(path, data)`` to a temporary file beside its path first, then rename them
+    all, last of all: a run killed while writing leaves the old outputs (or none), never a new
+    CSV beside an old JSONL (issue 9 item 8). An output that cannot be written is exit 2."""
     import os
     import tempfile
 
-    path = Path(path)
-    raw = data.encode("utf-8") if isinstance(data, str) else data
+    temps: list[tuple[str, Path]] = []
+
+    def unwritable(path, e):
+        return InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e)))
+
     try:
-        mode = _target_mode(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    except OSError as e:           # an output that cannot be written is a usage error (exit 2)
-        raise InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e))) from None
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(raw)
-            os.fchmod(f.fileno(), mode)
-        os.replace(tmp, path)
-    except OSError as e:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e))) from None
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+        for path, data in outputs:
+            path = Path(path)
+            raw = data.encode("utf-8") if isinstance(data, str) else data
+            try:
+                mode = _target_mode(path)
+                path.parent.mkdir(parents=True, exist_ok=True)
+                fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+            except OSError as e:
+                raise unwritable(path, e) from None
+            temps.append((tmp, path))
+            try:
+                with os.fdopen(fd, "wb") as f:
+                    f.write(raw)
+                    os.fchmod(f.fileno(), mode)
+            except OSError as e:
+                raise unwritable(path, e) from None
+        for tmp, path in temps:
+            try:
+                os.replace(tmp, path)
+            except OSError as e:
+                raise unwritable(path, e) from None
+        temps = []
+    finally:
+        for tmp, _ in temps:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable
 
 from robocalc import i18n
-from robocalc.checker.answers import write_atomic
+from robocalc.checker.answers import write_together
 from robocalc.checker.verdict import status_label
 
 ANSWER_SUFFIXES = (".toml", ".json")
@@ -55,10 +55,41 @@ def _is_dir(path: Path) -> bool:
 _worker_bank = None
 
 
-def _init(root: str | None, lang: str | None) -> None:
+def _die_with_parent(parent: int) -> None:
+    """End this worker when ``grade`` ends, however it ends (SIGTERM, SIGKILL): an orphaned
+    worker held the caller's pipes open and a CI step hung (issue 9 item 8). Linux: the kernel
+    sends SIGKILL when the parent dies (PR_SET_PDEATHSIG); elsewhere a thread watches the parent."""
+    import signal
+    import sys
+    import threading
+    import time
+
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            if libc.prctl(1, int(signal.SIGKILL), 0, 0, 0) == 0:    # PR_SET_PDEATHSIG = 1
+                if os.getppid() != parent:      # the parent died before prctl took effect
+                    os._exit(1)
+                return
+        except (OSError, AttributeError):
+            pass
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True, name="robocalc-parent-watch").start()
+
+
+def _init(root: str | None, lang: str | None, parent: int | None = None) -> None:
     global _worker_bank
     from robocalc.checker.bank import load_bank
 
+    if parent is not None:
+        _die_with_parent(parent)
     i18n.set_lang(lang)
     _worker_bank = load_bank(root)
 
@@ -99,7 +130,7 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
         return out
     chunk = max(1, len(paths) // (jobs * 8))
     try:
-        with ProcessPoolExecutor(max_workers=jobs, initializer=_init, initargs=(root, lang)) as ex:
+        with ProcessPoolExecutor(max_workers=jobs, initializer=_init, initargs=(root, lang, os.getpid())) as ex:
             for r in ex.map(_grade_in_worker, paths, chunksize=chunk):
                 out.append(r)
                 if progress:
@@ -116,7 +147,7 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
 
 def _grade_isolated(path: str, root: str | None, lang: str) -> dict[str, Any]:
     try:
-        with ProcessPoolExecutor(max_workers=1, initializer=_init, initargs=(root, lang)) as ex:
+        with ProcessPoolExecutor(max_workers=1, initializer=_init, initargs=(root, lang, os.getpid())) as ex:
             return ex.submit(_grade_in_worker, path).result()
     except BrokenProcessPool:
         from robocalc.checker.grading import SubmissionResult
@@ -400,15 +431,16 @@ def write_outputs(results: list[dict[str, Any]], columns: list[str], *, out: str
     lined = _printable_all(results, keep="\n\t")
     results = _printable_all(results)
     text = bom + csv_text(results, columns)
+    files: list[tuple[Any, str]] = []
     if out:
-        write_atomic(out, text)
+        files.append((out, text))
     if summary:
-        write_atomic(summary, bom + summary_text(results, columns))
+        files.append((summary, bom + summary_text(results, columns)))
     if jsonl:
-        write_atomic(jsonl, jsonl_text(lined))     # JSON escapes line ends itself
+        files.append((jsonl, jsonl_text(lined)))     # JSON escapes line ends itself
     if reports:
-        for r, name in zip(results, report_names(results)):
-            write_atomic(Path(reports) / name, report_markdown(r))
+        files += [(Path(reports) / name, report_markdown(r)) for r, name in zip(results, report_names(results))]
+    write_together(files)      # every output renamed together, last of all
     return None if out else text
 
 

@@ -248,3 +248,78 @@ def test_check_of_a_hostile_student_id_is_shown_escaped(cli, tmp_path):
     r = cli(["check", str(f), "--json"])
     assert r.code == 0 and "\\x1b[2Jv\\u202eabc.toml" in r.json["title"]
     _no_raw(r.out)
+
+
+# ---- item 8: workers die with grade; every output of a run is renamed together, last
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as f:
+                    stat = f.read()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                out.append(int(d))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self") or not sys.platform.startswith("linux"), reason="reads /proc")
+@pytest.mark.parametrize("sig", ["SIGKILL", "SIGTERM"])
+def test_grade_workers_die_with_their_parent(tmp_path, sig):
+    import signal
+    import time
+
+    key = (ROOT / "answers" / "key.toml").read_bytes()
+    d = tmp_path / "class"
+    d.mkdir()
+    for i in range(40):
+        (d / f"s{i}.toml").write_bytes(key.replace(b'id = "key"', f'id = "s{i}"'.encode()))
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    p = subprocess.Popen([sys.executable, "-m", "robocalc", "grade", str(d), "--out", str(tmp_path / "g.csv"),
+                          "--jobs", "2"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    kids: list[int] = []
+    try:
+        deadline = time.monotonic() + 15
+        while len(kids) < 2 and time.monotonic() < deadline and p.poll() is None:
+            kids = _children(p.pid)
+            time.sleep(0.05)
+        assert len(kids) >= 2, "no workers started"
+        time.sleep(0.3)                    # the workers are past their start
+        p.send_signal(getattr(signal, sig))
+        p.wait(timeout=10)
+        deadline = time.monotonic() + 5
+        while any(_alive(k) for k in kids) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not [k for k in kids if _alive(k)], "orphaned workers"
+    finally:
+        if p.poll() is None:
+            p.kill()
+        for k in kids:                     # never leave one behind, even when the test fails
+            if _alive(k):
+                with __import__("contextlib").suppress(OSError):
+                    os.kill(k, signal.SIGKILL)
+
+
+def test_outputs_of_a_run_are_renamed_together(cli, tmp_path):
+    d = _class(tmp_path)
+    out, jl = tmp_path / "g.csv", tmp_path / "g.jsonl"
+    out.write_text("old\n")
+    jl.write_text("old\n")
+    blocker = tmp_path / "reports"
+    blocker.write_text("a file where the reports folder should be\n")
+    r = cli(f"grade {d} --out {out} --jsonl {jl} --summary {tmp_path / 's.csv'} --reports {blocker / 'r'}")
+    assert r.code == 2, r.err
+    assert out.read_text() == "old\n" and jl.read_text() == "old\n"     # the CSV was new before
+    assert not (tmp_path / "s.csv").exists()
+    assert not [p for p in tmp_path.rglob(".*.tmp")]
