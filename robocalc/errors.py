@@ -11,12 +11,15 @@ Exit codes (documented in the README):
      not a valid frame (use ``--force`` to go on with the book's rounded numbers)
 4    no solution: target out of reach, no inverse-kinematics solution found
 5    singular configuration where a unique answer is required
-6    a resource bound was hit (time or size limit)
+6    a resource bound was hit (time or size limit; --exact/--symbolic work: 10 s of CPU, or
+     ROBOCALC_EXACT_SECONDS)
 70   internal error (a bug: please report it; ``ROBOCALC_DEBUG=1`` shows the traceback)
 ==== =====================================================================
 """
 
 from __future__ import annotations
+
+import contextlib
 
 EXIT_OK = 0
 EXIT_NOT_ALL_CORRECT = 1
@@ -123,3 +126,59 @@ class SingularError(RobocalcError):
     """A singular configuration where a unique answer is needed (exit 5)."""
 
     exit_code = EXIT_SINGULAR
+
+
+# ---------------------------------------------------------------- the one time bound
+
+class _Timeout(BaseException):
+    """Raised by the timer's signal inside a :func:`time_limit` block. Not an Exception, so that no
+    ``except Exception`` inside the block (sympy has some) swallows it."""
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float | None, error, *, cpu: bool = False):
+    """Raise ``error()`` (a :class:`LimitError`) if the block runs longer than ``seconds``.
+
+    The one time bound of robocalc: the checker's per-answer bound and the deadline of the
+    command line's ``--exact`` / ``--symbolic`` work. ``setitimer``, so in the main thread on
+    POSIX only (elsewhere the size bounds are the only limit): wall-clock time (SIGALRM), or with
+    ``cpu`` the process's CPU time (SIGPROF: a loaded machine does not shorten the bound). An
+    enclosing bound that is tighter stays in force, a looser one is restored after the block.
+    """
+    import signal
+    import threading
+
+    usable = (seconds and seconds > 0 and hasattr(signal, "setitimer")
+              and threading.current_thread() is threading.main_thread())
+    if not usable:
+        yield
+        return
+    import time
+
+    timer, signum = ((signal.ITIMER_PROF, signal.SIGPROF) if cpu else
+                     (signal.ITIMER_REAL, signal.SIGALRM))
+    outer = signal.getitimer(timer)[0]
+    if outer and outer <= seconds:
+        # an enclosing bound is tighter: run under it
+        try:
+            yield
+        except _Timeout:
+            raise error() from None
+        return
+
+    def on_alarm(signum, frame):
+        raise _Timeout()
+
+    clock = time.process_time if cpu else time.monotonic
+    start = clock()
+    old = signal.signal(signum, on_alarm)
+    signal.setitimer(timer, seconds)
+    try:
+        yield
+    except _Timeout:
+        raise error() from None
+    finally:
+        signal.setitimer(timer, 0)
+        signal.signal(signum, old)
+        if outer:
+            signal.setitimer(timer, max(outer - (clock() - start), 1e-3))

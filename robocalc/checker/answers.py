@@ -21,9 +21,7 @@ import difflib
 import json
 import math
 import re
-import signal
 import sys
-import threading
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -356,47 +354,14 @@ def load_submission(path: str, bank=None) -> Submission:
 
 # ---------------------------------------------------------------- time bound
 
-class _Timeout(Exception):
-    pass
-
-
 @contextlib.contextmanager
 def deadline(seconds: float = ANSWER_SECONDS) -> Iterator[None]:
-    """Raise :class:`LimitError` if the block runs longer than ``seconds`` (main thread, POSIX).
+    """Raise :class:`LimitError` if the block runs longer than ``seconds`` (main thread, POSIX):
+    :func:`robocalc.errors.time_limit`, with the checker's message."""
+    from robocalc.errors import time_limit
 
-    Elsewhere (threads, Windows) the parser's own size bounds are the only limit.
-    """
-    usable = (seconds and seconds > 0 and hasattr(signal, "setitimer")
-              and threading.current_thread() is threading.main_thread())
-    if not usable:
+    with time_limit(seconds, lambda: LimitError(i18n.t("ans.time", s=seconds))):
         yield
-        return
-    import time
-
-    outer = signal.getitimer(signal.ITIMER_REAL)[0]
-    if outer and outer <= seconds:
-        # an enclosing bound is tighter: run under it
-        try:
-            yield
-        except _Timeout:
-            raise LimitError(i18n.t("ans.time", s=seconds)) from None
-        return
-
-    def on_alarm(signum, frame):
-        raise _Timeout()
-
-    start = time.monotonic()
-    old = signal.signal(signal.SIGALRM, on_alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    except _Timeout:
-        raise LimitError(i18n.t("ans.time", s=seconds)) from None
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
-        if outer:
-            signal.setitimer(signal.ITIMER_REAL, max(outer - (time.monotonic() - start), 1e-3))
 
 
 i18n.register({

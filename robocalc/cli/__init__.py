@@ -310,8 +310,40 @@ def usage_note(e):
 _WRITE_ERRNOS = {getattr(errno, n) for n in ("ENOSPC", "EDQUOT", "EFBIG", "EIO") if hasattr(errno, n)}
 
 i18n.register({
+    "cli.exact_time": {"en": "the exact computation took longer than {s} s of CPU: leave out --exact for the numeric result",
+                       "mk": "точното пресметување трае подолго од {s} s процесорско време: изоставете --exact за нумеричкиот резултат"},
+    "cli.symbolic_time": {"en": "the symbolic computation took longer than {s} s of CPU: leave out --symbolic for the "
+                                "numeric result, or make fewer joints symbolic",
+                          "mk": "симболичкото пресметување трае подолго од {s} s процесорско време: изоставете --symbolic за "
+                                "нумеричкиот резултат или направете помалку зглобови симболички"},
     "cli.unwritable": {"en": "cannot write the output: {msg}", "mk": "излезот не може да се запише: {msg}"},
 })
+
+
+#: the deadline of --exact and --symbolic work, in seconds of CPU (sympy has no bound of its own); the environment
+#: variable ROBOCALC_EXACT_SECONDS sets another (README, "Exit codes")
+EXACT_SECONDS = 10.0
+
+
+def _exact_deadline(args: list[str]):
+    """The time bound of a command line with ``--exact`` or ``--symbolic``: exit 6 with what to
+    do instead (issue 9 item 7); :func:`robocalc.errors.time_limit`, as the checker's."""
+    words = args[:args.index("--")] if "--" in args else args
+    flag = "--symbolic" if "--symbolic" in words else "--exact" if "--exact" in words else None
+    if flag is None:
+        return contextlib.nullcontext()
+    try:
+        seconds = float(os.environ.get("ROBOCALC_EXACT_SECONDS", EXACT_SECONDS))
+    except ValueError:
+        seconds = EXACT_SECONDS
+    key = "cli.symbolic_time" if flag == "--symbolic" else "cli.exact_time"
+    # CPU time: a loaded machine must not stop an ordinary --exact command
+    def error():
+        from robocalc.cli.output import fmt_sig
+
+        return errors.LimitError(i18n.t(key, s=fmt_sig(seconds, 3)))
+
+    return errors.time_limit(seconds, error, cpu=True)
 
 
 def _drop_stdout() -> None:
@@ -354,7 +386,8 @@ def main(argv: list[str] | None = None) -> int:
         warnings.simplefilter("ignore", RuntimeWarning)
     try:
         try:
-            rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
+            with _exact_deadline(args):
+                rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
         finally:
             # a full disk or a closed pipe is met here, not in the interpreter's last flush
             sys.stdout.flush()

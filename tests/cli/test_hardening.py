@@ -323,3 +323,23 @@ def test_outputs_of_a_run_are_renamed_together(cli, tmp_path):
     assert out.read_text() == "old\n" and jl.read_text() == "old\n"     # the CSV was new before
     assert not (tmp_path / "s.csv").exists()
     assert not [p for p in tmp_path.rglob(".*.tmp")]
+
+
+# ---- item 7: --exact and --symbolic work has a deadline (exit 6, and what to do instead)
+
+S8 = "sin(sin(sin(sin(sin(sin(sin(sin(1))))))))"
+
+
+@pytest.mark.skipif(not hasattr(__import__("signal"), "setitimer"), reason="POSIX timers")
+@pytest.mark.parametrize("args,flag", [
+    (["rot", "x", S8, "--exact"], "--exact"),
+    (["coords", "spherical", "--inverse", f"{S8},1,1", "--exact"], "--exact"),
+    (["fk", "--dh", "; ".join(f"q d{i} l{i} 30" for i in range(1, 11)), "--symbolic"], "--symbolic"),
+], ids=["rot", "coords", "fk-symbolic"])
+def test_exact_and_symbolic_work_stops_at_its_deadline(args, flag):
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "ROBOCALC_EXACT_SECONDS": "1"}
+    p = subprocess.run([sys.executable, "-m", "robocalc", *args], env=env, capture_output=True,
+                       text=True, timeout=30)                      # each ran past 30 s before
+    assert p.returncode == 6, p.stderr
+    assert "took longer than 1 s of CPU" in p.stderr and f"leave out {flag}" in p.stderr
+    assert p.stderr.count("\n") == 1 and p.stdout == ""
