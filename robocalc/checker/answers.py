@@ -23,7 +23,6 @@ import math
 import re
 import sys
 import tomllib
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
 
@@ -41,14 +40,20 @@ ANSWER_SECONDS = 2.0
 MAX_NUMBER_DIGITS = 100    # an integer answer of more digits is refused (the parser's literal bound)
 
 
-@dataclass
 class Submission:
-    path: str
-    student: dict[str, str] = field(default_factory=dict)
-    answers: dict[str, dict[str, Any]] = field(default_factory=dict)
-    warnings: list[str] = field(default_factory=list)
-    error: str | None = None          # the whole file is unreadable (status invalid)
-    empty: bool = False               # the file holds nothing but white space
+    """One answer file as read (a plain class, not a dataclass: start-up, issue 9 item 3)."""
+
+    __slots__ = ("path", "student", "answers", "warnings", "error", "empty")
+
+    def __init__(self, path: str, student: dict[str, str] | None = None,
+                 answers: dict[str, dict[str, Any]] | None = None, warnings: list[str] | None = None,
+                 error: str | None = None, empty: bool = False):
+        self.path = path
+        self.student = {} if student is None else student
+        self.answers = {} if answers is None else answers
+        self.warnings = [] if warnings is None else warnings
+        self.error = error          # the whole file is unreadable (status invalid)
+        self.empty = empty          # the file holds nothing but white space
 
     @property
     def student_id(self) -> str:
@@ -62,12 +67,23 @@ class Submission:
         return str(self.student.get("name", ""))
 
 
-@dataclass(frozen=True)
 class BadValue:
     """An answer value that is not an answer (a TOML date, NaN): that part is ``invalid`` with
     ``reason``; the other answers of the file are still graded."""
 
-    reason: str
+    __slots__ = ("reason",)
+
+    def __init__(self, reason: str):
+        self.reason = reason
+
+    def __eq__(self, other):
+        return isinstance(other, BadValue) and other.reason == self.reason
+
+    def __hash__(self):
+        return hash(self.reason)
+
+    def __repr__(self) -> str:
+        return f"BadValue({self.reason!r})"
 
     def __str__(self) -> str:
         return self.reason

@@ -12,8 +12,6 @@ import io
 import json
 import os
 import re
-from concurrent.futures import ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
@@ -120,6 +118,11 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
 
     jobs = max(1, jobs or os.cpu_count() or 1)
     lang = i18n.get_lang()
+    # multiprocessing (with logging, socket, tempfile) only where processes are used: `check`
+    # imports this module too, and starts faster without it (issue 9 item 3)
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
     out: list[dict[str, Any]] = []
     if jobs == 1 or len(paths) < 2 * jobs:
         bank = load_bank(root)
@@ -146,6 +149,9 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
 
 
 def _grade_isolated(path: str, root: str | None, lang: str) -> dict[str, Any]:
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
     try:
         with ProcessPoolExecutor(max_workers=1, initializer=_init, initargs=(root, lang, os.getpid())) as ex:
             return ex.submit(_grade_in_worker, path).result()

@@ -359,6 +359,56 @@ def _drop_stdout() -> None:
         os.close(null)
 
 
+class _DeferredClass(type):
+    """A stand-in for a class of a module not imported yet: calling it or reading an attribute
+    imports the module and uses the real class."""
+
+    def __getattr__(cls, name):
+        return getattr(cls._real(), name)
+
+    def __call__(cls, *args, **kwargs):
+        return cls._real()(*args, **kwargs)
+
+
+def _deferred_class(module: str, name: str) -> type:
+    def real():
+        return getattr(importlib.import_module(module), name)
+
+    return _DeferredClass(name, (), {"_real": staticmethod(real)})
+
+
+def _import_help_formatter() -> None:
+    """typer's help formatter (typer.rich_utils) without rich.markdown and rich.traceback, which
+    it imports up front and uses only for markup_mode="markdown" and for pretty tracebacks
+    (robocalc uses neither): they bring markdown_it and pygments, a third of the start-up of
+    ``--help`` (issue 9 item 3). Stand-ins are in sys.modules only while typer.rich_utils loads,
+    so any later ``import rich.markdown`` gets the real module."""
+    if "typer.rich_utils" in sys.modules:
+        return
+    import types
+
+    stubs = {}
+    for module, name in (("rich.markdown", "Markdown"), ("rich.traceback", "Traceback")):
+        if module not in sys.modules:
+            stub = types.ModuleType(module)
+            setattr(stub, name, _deferred_class(module, name))
+            stubs[module] = stub
+    sys.modules.update(stubs)
+    try:
+        importlib.import_module("typer.rich_utils")
+    except ImportError:       # typer without rich: it formats help itself
+        pass
+    finally:
+        for module, stub in stubs.items():
+            if sys.modules.get(module) is stub:
+                del sys.modules[module]
+
+
+def _wants_help(args: list[str]) -> bool:
+    words = args[:args.index("--")] if "--" in args else args
+    return not words or "--help" in words or "-h" in words
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run robocalc with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
     from robocalc.cli.output import error_line
@@ -384,6 +434,8 @@ def main(argv: list[str] | None = None) -> int:
         import warnings
 
         warnings.simplefilter("ignore", RuntimeWarning)
+    if _wants_help(args):
+        _import_help_formatter()
     try:
         try:
             with _exact_deadline(args):

@@ -22,7 +22,6 @@ from __future__ import annotations
 import json
 import math
 import sys
-from dataclasses import dataclass, field
 from typing import Any
 
 from robocalc import i18n
@@ -32,16 +31,30 @@ from robocalc.errors import LimitError
 ANGLE_KINDS = {"angle", "angles"}
 
 
-@dataclass
 class Result:
-    kind: str
-    value: Any
-    title: Any = ""                    # text, or a core Note (rendered when shown)
-    labels: list[str] | None = None
-    notes: list[Any] = field(default_factory=list)   # text or core Notes
-    meta: dict[str, Any] = field(default_factory=dict)
-    steps: list["Result"] = field(default_factory=list)
-    exact: Any = None   # sympy object of the same shape, shown with --exact
+    """What a command returns (a plain class, not a dataclass: start-up, issue 9 item 3)."""
+
+    __slots__ = ("kind", "value", "title", "labels", "notes", "meta", "steps", "exact")
+
+    def __init__(self, kind: str, value: Any, title: Any = "", labels: list[str] | None = None,
+                 notes: list[Any] | None = None, meta: dict[str, Any] | None = None,
+                 steps: list["Result"] | None = None, exact: Any = None):
+        self.kind = kind
+        self.value = value
+        self.title = title                  # text, or a core Note (rendered when shown)
+        self.labels = labels
+        self.notes = [] if notes is None else notes      # text or core Notes
+        self.meta = {} if meta is None else meta
+        self.steps = [] if steps is None else steps
+        self.exact = exact    # sympy object of the same shape, shown with --exact
+
+    def __repr__(self) -> str:
+        return f"Result({self.kind!r}, {self.value!r}, title={self.title!r})"
+
+    def with_title(self, title: Any) -> "Result":
+        """A copy with another title."""
+        return Result(self.kind, self.value, title, self.labels, self.notes, self.meta, self.steps,
+                      self.exact)
 
     def step(self, title: str, kind: str, value: Any, **kw: Any) -> "Result":
         """Append an intermediate result (shown with ``--steps``) and return it."""
@@ -303,7 +316,7 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
         out.append((f"{head} — {count}", "bold"))
         for i, sol in enumerate(r.value, 1):
             label = _text(sol.title) or f"{i18n.t('solution')} {i}"
-            sub = Result(**{**sol.__dict__, "title": f"[{i}] {label}"})
+            sub = sol.with_title(f"[{i}] {label}")
             out.extend(_renderables(sub, depth + 1))
     elif r.kind == "record":
         inline = [_inline(name, sub) for name, sub in r.value.items()]
@@ -322,7 +335,7 @@ def _renderables(r: Result, depth: int = 0) -> list[Any]:
                 out.append((line, ""))
             elif isinstance(sub, Result):
                 if not sub.title:
-                    sub = Result(**{**sub.__dict__, "title": name})
+                    sub = sub.with_title(name)
                 out.extend(_renderables(sub, depth + 1))
             else:
                 out.append((f"{name}: {sub if isinstance(sub, str) else fmt(sub)}", ""))

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
-
 from robocalc.core.notes import Note, note
 from robocalc.errors import LimitError, ParseError, at
 from robocalc.parsing.limits import LIMITS
@@ -28,15 +26,23 @@ _TOKEN = re.compile(
 )
 
 
-@dataclass(slots=True)
 class Token:
-    kind: str        # "num" | "name" | "op" | "end"
-    text: str
-    line: int
-    col: int
-    sp: bool = False     # whitespace right before
-    nl: bool = False     # a newline in that whitespace
-    value: float = 0.0   # for numbers
+    """One token (a plain class, not a dataclass: start-up, issue 9 item 3)."""
+
+    __slots__ = ("kind", "text", "line", "col", "sp", "nl", "value")
+
+    def __init__(self, kind: str, text: str, line: int, col: int, sp: bool = False,
+                 nl: bool = False, value: float = 0.0):
+        self.kind = kind      # "num" | "name" | "op" | "end"
+        self.text = text
+        self.line = line
+        self.col = col
+        self.sp = sp          # whitespace right before
+        self.nl = nl          # a newline in that whitespace
+        self.value = value    # for numbers
+
+    def __repr__(self) -> str:
+        return f"Token({self.kind!r}, {self.text!r}, {self.line}, {self.col})"
 
 
 def perr(message: Note, line: int, col: int, hint: Note | None = None) -> ParseError:

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
-
-@dataclass
 class Limits:
+    """The bounds as class defaults; an instance's fields may be changed (tests, embedders)."""
+
     max_input: int = 1_000_000      # characters of one argument, file or stdin (1 MB)
     max_expr: int = 100_000         # characters of one scalar, angle or symbolic expression
     max_depth: int = 100            # nesting of (), [], calls, unary signs and powers

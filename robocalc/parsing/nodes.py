@@ -2,93 +2,129 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
+# Plain classes with __slots__, not dataclasses: twelve @dataclass(slots=True) classes cost
+# more start-up than the rest of the parser (each generates and execs its methods; issue 9
+# item 3). Equality and repr are those a dataclass would give.
 
 class Node:
     """Base class of expression nodes; ``line`` and ``col`` are 1-based."""
 
     __slots__ = ()
+    __hash__ = None     # mutable, compared by value (as a dataclass with eq)
+
+    def __eq__(self, other):
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return all(getattr(self, f) == getattr(other, f) for f in self.__slots__)
+
+    def __repr__(self) -> str:
+        args = ", ".join(f"{f}={getattr(self, f)!r}" for f in self.__slots__)
+        return f"{type(self).__name__}({args})"
 
 
-@dataclass(slots=True)
 class Num(Node):
-    text: str           # the literal as written, used for exact values ("0.5" -> 1/2)
-    value: float
-    line: int = 1
-    col: int = 1
+    __slots__ = ("text", "value", "line", "col")
+
+    def __init__(self, text: str, value: float, line: int = 1, col: int = 1):
+        self.text = text        # the literal as written, used for exact values ("0.5" -> 1/2)
+        self.value = value
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Const(Node):
-    name: str           # "pi" or "e"
-    line: int = 1
-    col: int = 1
+    __slots__ = ("name", "line", "col")
+
+    def __init__(self, name: str, line: int = 1, col: int = 1):
+        self.name = name        # "pi" or "e"
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Sym(Node):
-    name: str           # canonical name, e.g. "theta1"
-    raw: str = ""       # as written, e.g. "θ1" or "q1"
-    line: int = 1
-    col: int = 1
+    __slots__ = ("name", "raw", "line", "col")
+
+    def __init__(self, name: str, raw: str = "", line: int = 1, col: int = 1):
+        self.name = name        # canonical name, e.g. "theta1"
+        self.raw = raw          # as written, e.g. "θ1" or "q1"
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Neg(Node):
-    operand: Node
-    line: int = 1
-    col: int = 1
+    __slots__ = ("operand", "line", "col")
+
+    def __init__(self, operand: Node, line: int = 1, col: int = 1):
+        self.operand = operand
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Add(Node):
-    terms: list[Node] = field(default_factory=list)
-    signs: list[int] = field(default_factory=list)     # +1 / -1 for each term
-    line: int = 1
-    col: int = 1
+    __slots__ = ("terms", "signs", "line", "col")
+
+    def __init__(self, terms: list[Node] | None = None, signs: list[int] | None = None,
+                 line: int = 1, col: int = 1):
+        self.terms = [] if terms is None else terms
+        self.signs = [] if signs is None else signs      # +1 / -1 for each term
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Mul(Node):
-    factors: list[Node] = field(default_factory=list)
-    ops: list[str] = field(default_factory=list)       # "*" or "/" for each factor
-    locs: list[tuple[int, int]] = field(default_factory=list)  # (line, col) of each operator
-    line: int = 1
-    col: int = 1
+    __slots__ = ("factors", "ops", "locs", "line", "col")
+
+    def __init__(self, factors: list[Node] | None = None, ops: list[str] | None = None,
+                 locs: list[tuple[int, int]] | None = None, line: int = 1, col: int = 1):
+        self.factors = [] if factors is None else factors
+        self.ops = [] if ops is None else ops            # "*" or "/" for each factor
+        self.locs = [] if locs is None else locs         # (line, col) of each operator
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Pow(Node):
-    base: Node
-    exp: Node
-    line: int = 1
-    col: int = 1
+    __slots__ = ("base", "exp", "line", "col")
+
+    def __init__(self, base: Node, exp: Node, line: int = 1, col: int = 1):
+        self.base = base
+        self.exp = exp
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Call(Node):
-    name: str           # canonical function name ("tan" for "tg")
-    args: list[Node] = field(default_factory=list)
-    line: int = 1
-    col: int = 1
+    __slots__ = ("name", "args", "line", "col")
+
+    def __init__(self, name: str, args: list[Node] | None = None, line: int = 1, col: int = 1):
+        self.name = name        # canonical function name ("tan" for "tg")
+        self.args = [] if args is None else args
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class Unit(Node):
-    operand: Node
-    unit: str           # "deg" or "rad"
-    line: int = 1
-    col: int = 1
+    __slots__ = ("operand", "unit", "line", "col")
+
+    def __init__(self, operand: Node, unit: str, line: int = 1, col: int = 1):
+        self.operand = operand
+        self.unit = unit        # "deg" or "rad"
+        self.line = line
+        self.col = col
 
 
-@dataclass(slots=True)
 class ListVal:
     """A bracketed list ``[...]``: rows of items (nodes or nested lists). Not an expression."""
 
-    rows: list[list]
-    line: int = 1
-    col: int = 1
+    __slots__ = ("rows", "line", "col")
+    __hash__ = None
+    __eq__ = Node.__eq__
+    __repr__ = Node.__repr__
+
+    def __init__(self, rows: list[list], line: int = 1, col: int = 1):
+        self.rows = rows
+        self.line = line
+        self.col = col
 
 
 def where(line: int, col: int) -> str:

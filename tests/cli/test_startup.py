@@ -58,3 +58,45 @@ def test_numeric_commands_do_not_import_sympy_or_other_command_modules(argv):
     # the shared readers and output are in their own modules: a numeric command loads no
     # other command module
     assert others == [], others
+
+
+# ---- issue 9 item 3: what `check FILE` and `--help` leave out at start-up
+
+DEFERRED = ("rich.markdown", "rich.syntax", "rich.traceback", "pygments", "markdown_it",
+            "multiprocessing", "concurrent.futures")
+SAMPLE = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "answers" / "samples" / "01-all-right.toml")
+
+
+@pytest.mark.parametrize("argv", [["check", SAMPLE], ["--help"], ["check", "--help"], ["rpy", "--help"]],
+                         ids=["check", "help", "check-help", "rpy-help"])
+def test_check_and_help_do_not_import_what_they_do_not_use(argv):
+    deferred = DEFERRED
+    code = (
+        "import sys, io\n"
+        "from robocalc.cli import main\n"
+        "out = io.StringIO(); real = sys.stdout; sys.stdout = out\n"
+        f"rc = main({argv!r})\n"
+        "sys.stdout = real\n"
+        f"bad = sorted(m for m in sys.modules if m in {deferred!r}"
+        f" or any(m.startswith(d + '.') for d in {deferred!r}))\n"
+        "import json; print(json.dumps([rc, len(out.getvalue()), bad]))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    rc, n, bad = json.loads(out.stdout.strip().splitlines()[-1])
+    assert rc == 0 and n > 100, out.stdout + out.stderr
+    assert bad == [], bad
+
+
+def test_help_still_renders_markdown_free_text_and_tracebacks_later():
+    """The stand-ins used while typer's help formatter loads are gone afterwards: a later import
+    of rich.markdown is the real module."""
+    code = (
+        "import sys, io\n"
+        "from robocalc.cli import main\n"
+        "real = sys.stdout; sys.stdout = io.StringIO(); main(['--help']); sys.stdout = real\n"
+        "import rich.markdown, rich.traceback, typer.rich_utils as ru\n"
+        "print(hasattr(rich.markdown, 'MarkdownIt'), ru.Markdown('*x*').__class__.__module__,"
+        " ru.Traceback.__name__)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["True", "rich.markdown", "Traceback"], out.stdout + out.stderr
