@@ -20,11 +20,9 @@ import contextlib
 import difflib
 import json
 import math
-import signal
+import re
 import sys
-import threading
 import tomllib
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator
 
@@ -34,18 +32,28 @@ from robocalc.errors import InputError, LimitError
 MAX_BYTES = 256 * 1024
 MAX_DEPTH = 8              # brackets/braces; a matrix of rows inside a solution set needs 3
 MAX_LEAVES = 20_000
+MAX_KEY_DEPTH = 16         # segments of one dotted key or [table.header]: answers."ex-2.4".a is 3
+MAX_KEYS = 2 * MAX_LEAVES  # keys and headers, counted before parsing
 MAX_EXERCISES = 500
 MAX_PARTS = 100
 ANSWER_SECONDS = 2.0
+MAX_NUMBER_DIGITS = 100    # an integer answer of more digits is refused (the parser's literal bound)
 
 
-@dataclass
 class Submission:
-    path: str
-    student: dict[str, str] = field(default_factory=dict)
-    answers: dict[str, dict[str, Any]] = field(default_factory=dict)
-    warnings: list[str] = field(default_factory=list)
-    error: str | None = None          # the whole file is unreadable (status invalid)
+    """One answer file as read (a plain class, not a dataclass: start-up, issue 9 item 3)."""
+
+    __slots__ = ("path", "student", "answers", "warnings", "error", "empty")
+
+    def __init__(self, path: str, student: dict[str, str] | None = None,
+                 answers: dict[str, dict[str, Any]] | None = None, warnings: list[str] | None = None,
+                 error: str | None = None, empty: bool = False):
+        self.path = path
+        self.student = {} if student is None else student
+        self.answers = {} if answers is None else answers
+        self.warnings = [] if warnings is None else warnings
+        self.error = error          # the whole file is unreadable (status invalid)
+        self.empty = empty          # the file holds nothing but white space
 
     @property
     def student_id(self) -> str:
@@ -59,12 +67,23 @@ class Submission:
         return str(self.student.get("name", ""))
 
 
-@dataclass(frozen=True)
 class BadValue:
     """An answer value that is not an answer (a TOML date, NaN): that part is ``invalid`` with
     ``reason``; the other answers of the file are still graded."""
 
-    reason: str
+    __slots__ = ("reason",)
+
+    def __init__(self, reason: str):
+        self.reason = reason
+
+    def __eq__(self, other):
+        return isinstance(other, BadValue) and other.reason == self.reason
+
+    def __hash__(self):
+        return hash(self.reason)
+
+    def __repr__(self) -> str:
+        return f"BadValue({self.reason!r})"
 
     def __str__(self) -> str:
         return self.reason
@@ -93,47 +112,84 @@ def read_bytes(path: str, stdin=None) -> bytes:
         if isinstance(data, str):
             data = data.encode("utf-8", "surrogatepass")
     else:
-        p = Path(path)
+        import errno
+        import os
+
+        from robocalc.parsing.values import read_regular
+
         try:
-            if not p.is_file():
-                raise InputError(i18n.t("ans.not_file", path=path))
-            if p.stat().st_size > MAX_BYTES:
-                raise LimitError(i18n.t("ans.too_big", size=p.stat().st_size, max=MAX_BYTES))
-            with open(p, "rb") as f:
-                data = f.read(MAX_BYTES + 1)
+            size = os.stat(path).st_size
+            data = read_regular(path, MAX_BYTES + 1)
+        except IsADirectoryError:
+            # a FIFO would block, a device never ends: reported, not read (issue 9 item 10)
+            raise InputError(i18n.t("ans.not_regular", path=path)) from None
+        except FileNotFoundError:
+            key = "ans.broken_link" if os.path.islink(path) else "ans.not_file"
+            raise InputError(i18n.t(key, path=path)) from None
         except OSError as e:
+            if e.errno == errno.ELOOP:
+                raise InputError(i18n.t("ans.link_loop", path=path)) from None
             raise InputError(i18n.t("ans.unreadable", path=path, msg=e.strerror or str(e))) from None
+        if size > MAX_BYTES:
+            raise LimitError(i18n.t("ans.too_big", size=size, max=MAX_BYTES))
     if len(data) > MAX_BYTES:
         raise LimitError(i18n.t("ans.too_big", size=f"> {MAX_BYTES}", max=MAX_BYTES))
     return data
 
 
-def _max_depth(text: str) -> int:
-    """Bracket nesting outside strings (a cheap pre-check before any recursive parser)."""
+_SPECIAL = re.compile(r"[\"'#\n.=\[\]{},]")
+_STRINGS = {'"': re.compile(r'"(?:[^"\\\n]|\\.)*"?'), "'": re.compile(r"'[^'\n]*'?"),
+            '"""': re.compile(r'"""(?:[^"\\]|\\.|"(?!""))*"""', re.S), "'''": re.compile(r"'''.*?'''", re.S)}
+
+
+def _structure(text: str) -> tuple[int, int, int]:
+    """(bracket nesting, most segments of one dotted key, number of keys) outside strings and
+    comments: a cheap linear pre-check before any parser (tomllib is quadratic in the depth of
+    a dotted key: ``a.a.a....= 1`` of 30,000 levels took 48 s and 3.5 GB, issue 9 item 6)."""
     depth = best = 0
-    quote = ""
-    esc = False
-    for ch in text:
-        if quote:
-            if esc:
-                esc = False
-            elif ch == "\\" and quote == '"':
-                esc = True
-            elif ch == quote:
-                quote = ""
-            elif ch == "\n" and quote in "\"'":
-                quote = ""
-            continue
+    stack: list[str] = []          # "[" an array, "{" an inline table
+    key_mode, header = True, False   # at the start of a line: a key or a [table] header
+    segs = most = keys = 0
+    i, n = 0, len(text)
+    while True:
+        m = _SPECIAL.search(text, i)
+        if m is None:
+            break
+        i = m.start()
+        ch = text[i]
         if ch in "\"'":
-            quote = ch
+            m = _STRINGS[text[i:i + 3] if text.startswith(ch * 3, i) else ch].match(text, i)
+            i = m.end() if m else n     # an unclosed string: the parser will say so
+            continue
+        if ch == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+            continue
+        if ch == "\n":
+            if not stack:
+                key_mode, header, segs = True, False, 0
+        elif key_mode and ch == ".":
+            segs += 1
+            most = max(most, segs + 1)
+        elif key_mode and ch == "=" and not header:
+            key_mode, segs, keys = False, 0, keys + 1
+        elif key_mode and header and ch == "]":
+            key_mode, segs, keys = False, 0, keys + 1
+        elif ch == "[" and key_mode and not stack and (not header or text[i - 1] == "[") and not segs:
+            header = True            # [table] or [[array of tables]]
         elif ch in "[{":
+            stack.append(ch)
             depth += 1
             best = max(best, depth)
+            key_mode = ch == "{"
         elif ch in "]}":
+            if stack:
+                stack.pop()
             depth = max(0, depth - 1)
-        elif ch == "#":
-            quote = "\n"   # a TOML comment ends at the line end
-    return best
+        elif ch == "," and stack and stack[-1] == "{":
+            key_mode, segs = True, 0
+        i += 1
+    return best, most, keys
 
 
 def _constant(name: str) -> float:
@@ -148,12 +204,15 @@ def parse_text(data: bytes, fmt: str) -> dict:
         raise InputError(i18n.t("ans.utf8", pos=e.start)) from None
     if text.startswith("\ufeff"):
         text = text[1:]
-    if _max_depth(text) > MAX_DEPTH:
+    nesting, key_depth, keys = _structure(text)
+    if fmt == "json":               # no dotted keys, and ':' is not '='
+        key_depth = keys = 0
+    if nesting > MAX_DEPTH:
         raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
-    for line in text.splitlines():
-        s = line.strip()
-        if s.startswith("[") and s.count(".") > 16:
-            raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH))
+    if key_depth > MAX_KEY_DEPTH:
+        raise LimitError(i18n.t("ans.key_too_deep", max=MAX_KEY_DEPTH))
+    if keys > MAX_KEYS:
+        raise LimitError(i18n.t("ans.too_many"))
     try:
         if fmt == "json":
             obj = json.loads(text, parse_constant=_constant)
@@ -163,6 +222,9 @@ def parse_text(data: bytes, fmt: str) -> dict:
         raise InputError(i18n.t("ans.syntax", fmt=fmt.upper(), msg=str(e))) from None
     except RecursionError:
         raise LimitError(i18n.t("ans.too_deep", max=MAX_DEPTH)) from None
+    except ValueError:
+        # Python refuses to read an integer of more than 4300 digits (int_max_str_digits)
+        raise LimitError(i18n.t("ans.number_too_long", n=MAX_NUMBER_DIGITS)) from None
     if not isinstance(obj, dict):
         raise InputError(i18n.t("ans.shape"))
     return obj
@@ -183,6 +245,9 @@ def _check_value(v: Any, where: str, depth: int, count: list[int]) -> None:
         raise LimitError(i18n.t("ans.too_many"))
     if isinstance(v, float) and not math.isfinite(v):
         raise InputError(i18n.t("ans.not_finite", what=where))
+    if isinstance(v, int) and not isinstance(v, bool) and abs(v) >= 10 ** MAX_NUMBER_DIGITS:
+        # as the parser bounds a number literal: no float holds it (OverflowError later)
+        raise InputError(i18n.t("ans.number_too_long", n=MAX_NUMBER_DIGITS))
     if isinstance(v, (str, int, float, bool)):
         return
     if depth > 4:
@@ -282,6 +347,8 @@ def _unknown(msg: str, got: str, valid: list[str]) -> str:
 def read_answer_file(path: str, bank=None, stdin=None) -> Submission:
     """Read and check one answer file; raises :class:`InputError` if it cannot be used."""
     data = read_bytes(path, stdin)
+    if not data.lstrip(b"\xef\xbb\xbf").strip():
+        return Submission(path=path, empty=True)
     obj = parse_text(data, _sniff(path, data))
     return build_submission(obj, path, bank)
 
@@ -289,7 +356,10 @@ def read_answer_file(path: str, bank=None, stdin=None) -> Submission:
 def load_submission(path: str, bank=None) -> Submission:
     """Like :func:`read_answer_file` but never raises: an unusable file gets ``error`` set."""
     try:
-        return read_answer_file(path, bank)
+        sub = read_answer_file(path, bank)
+        if sub.empty:          # in a batch, an empty file is a row that says so (issue 9 item 10)
+            sub.error = i18n.t("ans.empty")
+        return sub
     except InputError as e:
         return Submission(path=path, error=str(e))
     except (RecursionError, MemoryError):
@@ -300,51 +370,23 @@ def load_submission(path: str, bank=None) -> Submission:
 
 # ---------------------------------------------------------------- time bound
 
-class _Timeout(Exception):
-    pass
-
-
 @contextlib.contextmanager
 def deadline(seconds: float = ANSWER_SECONDS) -> Iterator[None]:
-    """Raise :class:`LimitError` if the block runs longer than ``seconds`` (main thread, POSIX).
+    """Raise :class:`LimitError` if the block runs longer than ``seconds`` (main thread, POSIX):
+    :func:`robocalc.errors.time_limit`, with the checker's message."""
+    from robocalc.errors import time_limit
 
-    Elsewhere (threads, Windows) the parser's own size bounds are the only limit.
-    """
-    usable = (seconds and seconds > 0 and hasattr(signal, "setitimer")
-              and threading.current_thread() is threading.main_thread())
-    if not usable:
+    with time_limit(seconds, lambda: LimitError(i18n.t("ans.time", s=seconds))):
         yield
-        return
-    import time
-
-    outer = signal.getitimer(signal.ITIMER_REAL)[0]
-    if outer and outer <= seconds:
-        # an enclosing bound is tighter: run under it
-        try:
-            yield
-        except _Timeout:
-            raise LimitError(i18n.t("ans.time", s=seconds)) from None
-        return
-
-    def on_alarm(signum, frame):
-        raise _Timeout()
-
-    start = time.monotonic()
-    old = signal.signal(signal.SIGALRM, on_alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    except _Timeout:
-        raise LimitError(i18n.t("ans.time", s=seconds)) from None
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
-        if outer:
-            signal.setitimer(signal.ITIMER_REAL, max(outer - (time.monotonic() - start), 1e-3))
 
 
 i18n.register({
     "ans.not_file": {"en": "{path}: no such file", "mk": "{path}: нема таква датотека"},
+    "ans.not_regular": {"en": "{path}: not a regular file (a device, a FIFO or a socket): not read",
+                        "mk": "{path}: не е обична датотека (уред, FIFO или сокет): не е прочитана"},
+    "ans.broken_link": {"en": "{path}: a symbolic link to nothing", "mk": "{path}: симболичка врска кон ништо"},
+    "ans.link_loop": {"en": "{path}: a loop of symbolic links", "mk": "{path}: јамка од симболички врски"},
+    "ans.empty": {"en": "the answer file is empty", "mk": "датотеката со одговори е празна"},
     "ans.unreadable": {"en": "{path}: cannot read ({msg})", "mk": "{path}: не може да се прочита ({msg})"},
     "ans.too_big": {"en": "answer file too large ({size} bytes, at most {max})",
                     "mk": "датотеката со одговори е преголема ({size} бајти, најмногу {max})"},
@@ -352,6 +394,7 @@ i18n.register({
                  "mk": "не е UTF-8 текст (погрешен бајт на позиција {pos})"},
     "ans.too_deep": {"en": "nested too deeply (more than {max} levels)",
                      "mk": "премногу вгнездено (повеќе од {max} нивоа)"},
+    "ans.key_too_deep": {"en": "a dotted key of more than {max} parts", "mk": "клуч со точки од повеќе од {max} делови"},
     "ans.too_many": {"en": "too many answers or values in one file", "mk": "премногу одговори или вредности во датотеката"},
     "ans.syntax": {"en": "not valid {fmt}: {msg}", "mk": "не е валиден {fmt}: {msg}"},
     "ans.shape": {"en": "an answer file is a table with [student] and [answers.\"<exercise>\"]",
@@ -366,7 +409,11 @@ i18n.register({
     "ans.unknown_part": {"en": "{eid} has no part {pid!r}: answer ignored.",
                          "mk": "{eid} нема дел {pid!r}: одговорот е игнориран."},
     "ans.did_you_mean": {"en": "Did you mean {name!r}?", "mk": "Дали мислевте на {name!r}?"},
+    "ans.not_regular_out": {"en": "{path}: cannot write: not a regular file (a device, a symbolic link or a folder), not replaced",
+                            "mk": "{path}: не може да се запише: не е обична датотека (уред, симболичка врска или папка), не е заменета"},
     "ans.unwritable": {"en": "{path}: cannot write ({msg})", "mk": "{path}: не може да се запише ({msg})"},
+    "ans.number_too_long": {"en": "a number of more than {n} digits is not an answer",
+                            "mk": "број со повеќе од {n} цифри не е одговор"},
     "ans.time": {"en": "time limit of {s} s exceeded", "mk": "надминато временско ограничување од {s} s"},
 })
 
@@ -434,29 +481,66 @@ def dump_answer_file(answers: dict[str, dict[str, Any]], student: dict[str, str]
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
+def _target_mode(path: Path) -> int:
+    """The permissions the written file gets: those of the regular file it replaces, else the
+    user's umask applied to 0666 (mkstemp's 0600 made a gradebook unreadable to the group).
+    A target that is not a regular file (a device, a FIFO, a symbolic link, a folder) is refused:
+    replacing it would turn /dev/full or a link into a plain file (issue 9 item 11)."""
+    import os
+    import stat
+
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        mask = os.umask(0)
+        os.umask(mask)
+        return 0o666 & ~mask
+    if not stat.S_ISREG(st.st_mode):
+        raise InputError(i18n.t("ans.not_regular_out", path=str(path)))
+    return stat.S_IMODE(st.st_mode)
+
+
 def write_atomic(path: str | Path, data: str | bytes) -> None:
     """Write ``path`` through a temporary file in the same directory and ``os.replace``."""
+    write_together([(path, data)])
+
+
+def write_together(outputs: list[tuple[str | Path, str | bytes]]) -> None:
+    """Write every ``(path, data)`` to a temporary file beside its path first, then rename them
+    all, last of all: a run killed while writing leaves the old outputs (or none), never a new
+    CSV beside an old JSONL (issue 9 item 8). An output that cannot be written is exit 2."""
     import os
     import tempfile
 
-    path = Path(path)
-    raw = data.encode("utf-8") if isinstance(data, str) else data
+    temps: list[tuple[str, Path]] = []
+
+    def unwritable(path, e):
+        return InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e)))
+
     try:
-        if path.is_dir():
-            raise IsADirectoryError(21, "is a directory")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    except OSError as e:           # an output that cannot be written is a usage error (exit 2)
-        raise InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e))) from None
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(raw)
-        os.replace(tmp, path)
-    except OSError as e:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise InputError(i18n.t("ans.unwritable", path=str(path), msg=e.strerror or str(e))) from None
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+        for path, data in outputs:
+            path = Path(path)
+            raw = data.encode("utf-8") if isinstance(data, str) else data
+            try:
+                mode = _target_mode(path)
+                path.parent.mkdir(parents=True, exist_ok=True)
+                fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+            except OSError as e:
+                raise unwritable(path, e) from None
+            temps.append((tmp, path))
+            try:
+                with os.fdopen(fd, "wb") as f:
+                    f.write(raw)
+                    os.fchmod(f.fileno(), mode)
+            except OSError as e:
+                raise unwritable(path, e) from None
+        for tmp, path in temps:
+            try:
+                os.replace(tmp, path)
+            except OSError as e:
+                raise unwritable(path, e) from None
+        temps = []
+    finally:
+        for tmp, _ in temps:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)

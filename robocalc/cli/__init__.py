@@ -8,6 +8,8 @@ Numeric commands must not import sympy at module level (start-up time matters).
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import importlib
 import importlib.util
 import inspect
@@ -305,6 +307,108 @@ def usage_note(e):
     return n
 
 
+_WRITE_ERRNOS = {getattr(errno, n) for n in ("ENOSPC", "EDQUOT", "EFBIG", "EIO") if hasattr(errno, n)}
+
+i18n.register({
+    "cli.exact_time": {"en": "the exact computation took longer than {s} s of CPU: leave out --exact for the numeric result",
+                       "mk": "точното пресметување трае подолго од {s} s процесорско време: изоставете --exact за нумеричкиот резултат"},
+    "cli.symbolic_time": {"en": "the symbolic computation took longer than {s} s of CPU: leave out --symbolic for the "
+                                "numeric result, or make fewer joints symbolic",
+                          "mk": "симболичкото пресметување трае подолго од {s} s процесорско време: изоставете --symbolic за "
+                                "нумеричкиот резултат или направете помалку зглобови симболички"},
+    "cli.unwritable": {"en": "cannot write the output: {msg}", "mk": "излезот не може да се запише: {msg}"},
+})
+
+
+#: the deadline of --exact and --symbolic work, in seconds of CPU (sympy has no bound of its own); the environment
+#: variable ROBOCALC_EXACT_SECONDS sets another (README, "Exit codes")
+EXACT_SECONDS = 10.0
+
+
+def _exact_deadline(args: list[str]):
+    """The time bound of a command line with ``--exact`` or ``--symbolic``: exit 6 with what to
+    do instead (issue 9 item 7); :func:`robocalc.errors.time_limit`, as the checker's."""
+    words = args[:args.index("--")] if "--" in args else args
+    flag = "--symbolic" if "--symbolic" in words else "--exact" if "--exact" in words else None
+    if flag is None:
+        return contextlib.nullcontext()
+    try:
+        seconds = float(os.environ.get("ROBOCALC_EXACT_SECONDS", EXACT_SECONDS))
+    except ValueError:
+        seconds = EXACT_SECONDS
+    key = "cli.symbolic_time" if flag == "--symbolic" else "cli.exact_time"
+    # CPU time: a loaded machine must not stop an ordinary --exact command
+    def error():
+        from robocalc.cli.output import fmt_sig
+
+        return errors.LimitError(i18n.t(key, s=fmt_sig(seconds, 3)))
+
+    return errors.time_limit(seconds, error, cpu=True)
+
+
+def _drop_stdout() -> None:
+    """Send what is left of stdout to /dev/null, so that the interpreter's own flush at exit
+    neither fails again nor prints "Exception ignored"."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):   # not a real file (tests, wrappers)
+        return
+    with contextlib.suppress(OSError):
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, fd)
+        os.close(null)
+
+
+class _DeferredClass(type):
+    """A stand-in for a class of a module not imported yet: calling it or reading an attribute
+    imports the module and uses the real class."""
+
+    def __getattr__(cls, name):
+        return getattr(cls._real(), name)
+
+    def __call__(cls, *args, **kwargs):
+        return cls._real()(*args, **kwargs)
+
+
+def _deferred_class(module: str, name: str) -> type:
+    def real():
+        return getattr(importlib.import_module(module), name)
+
+    return _DeferredClass(name, (), {"_real": staticmethod(real)})
+
+
+def _import_help_formatter() -> None:
+    """typer's help formatter (typer.rich_utils) without rich.markdown and rich.traceback, which
+    it imports up front and uses only for markup_mode="markdown" and for pretty tracebacks
+    (robocalc uses neither): they bring markdown_it and pygments, a third of the start-up of
+    ``--help`` (issue 9 item 3). Stand-ins are in sys.modules only while typer.rich_utils loads,
+    so any later ``import rich.markdown`` gets the real module."""
+    if "typer.rich_utils" in sys.modules:
+        return
+    import types
+
+    stubs = {}
+    for module, name in (("rich.markdown", "Markdown"), ("rich.traceback", "Traceback")):
+        if module not in sys.modules:
+            stub = types.ModuleType(module)
+            setattr(stub, name, _deferred_class(module, name))
+            stubs[module] = stub
+    sys.modules.update(stubs)
+    try:
+        importlib.import_module("typer.rich_utils")
+    except ImportError:       # typer without rich: it formats help itself
+        pass
+    finally:
+        for module, stub in stubs.items():
+            if sys.modules.get(module) is stub:
+                del sys.modules[module]
+
+
+def _wants_help(args: list[str]) -> bool:
+    words = args[:args.index("--")] if "--" in args else args
+    return not words or "--help" in words or "-h" in words
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run robocalc with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
     from robocalc.cli.output import error_line
@@ -330,13 +434,25 @@ def main(argv: list[str] | None = None) -> int:
         import warnings
 
         warnings.simplefilter("ignore", RuntimeWarning)
+    if _wants_help(args):
+        _import_help_formatter()
     try:
-        rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
+        try:
+            with _exact_deadline(args):
+                rv = _command(args).main(args=args, prog_name="robocalc", standalone_mode=False)
+        finally:
+            # a full disk or a closed pipe is met here, not in the interpreter's last flush
+            sys.stdout.flush()
         # non-standalone click returns the code of a `raise typer.Exit(n)` instead of raising
         return rv if isinstance(rv, int) else 0
     except Exit as e:
         return e.exit_code
     except SystemExit as e:
+        if type(sys.stdout).__name__ == "PacifyFlushWrapper":
+            # click met a closed pipe (EPIPE) itself, wrapped stdout and exits 1: the reader
+            # left (`robocalc ... | head`), which is not our error
+            _drop_stdout()
+            return 0
         # typer's --install-completion / --show-completion and click's completion mode end with
         # sys.exit: main returns the code like any other command
         return e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
@@ -357,11 +473,16 @@ def main(argv: list[str] | None = None) -> int:
         return e.exit_code
     except BrokenPipeError:
         # e.g. `robocalc ... | head`: the reader left, which is not our error
-        try:
-            sys.stdout = open(os.devnull, "w")
-        except OSError:
-            pass
+        _drop_stdout()
         return 0
+    except OSError as e:
+        if debug or e.errno not in _WRITE_ERRNOS:
+            raise
+        # `robocalc ... > /dev/full`: the output was not written, which is an error of its own
+        _drop_stdout()
+        error_line(i18n.t("cli.unwritable", msg=e.strerror or str(e)), errors.EXIT_BAD_INPUT,
+                   as_json=as_json or None)
+        return errors.EXIT_BAD_INPUT
     except RecursionError:
         if debug:
             raise

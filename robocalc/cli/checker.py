@@ -28,6 +28,8 @@ i18n.register({
     "ck.total": {"en": "total: {score} / {max} ({pct} %)", "mk": "вкупно: {score} / {max} ({pct} %)"},
     "ck.nothing": {"en": "no answers to exercises of the bank in {file}",
                    "mk": "нема одговори на задачи од збирката во {file}"},
+    "ck.empty": {"en": "{file} is empty: no answers to exercises of the bank",
+                 "mk": "{file} е празна: нема одговори на задачи од збирката"},
     "ck.graded": {"en": "graded {n} file(s): {ok} all correct, {bad} invalid -> {out}",
                   "mk": "оценети {n} датотеки: {ok} целосно точни, {bad} неважечки -> {out}"},
     "ck.no_files": {"en": "no answer files (*.toml, *.json) found", "mk": "не се најдени датотеки со одговори (*.toml, *.json)"},
@@ -51,8 +53,10 @@ def _not_all_correct(summary: str) -> None:
     raise typer.Exit(errors.EXIT_NOT_ALL_CORRECT)
 
 
-def _finish(ok: bool, n_bad: int, n: int, what: str, file: str = "") -> None:
+def _finish(ok: bool, n_bad: int, n: int, what: str, file: str = "", empty: bool = False) -> None:
     if not ok and n == 0:
+        if empty:
+            _not_all_correct(t("ck.empty", file=file))
         _not_all_correct(t("ck.nothing", file=file))      # not "0 of 0 parts not correct"
     if not ok:
         _not_all_correct(t("ck.not_all", bad=n_bad, n=n, what=t(what)))
@@ -82,7 +86,7 @@ def cmd_check(
     robocalc check answers/samples/01-all-right.toml
     """
     from robocalc.checker.answers import read_answer_file
-    from robocalc.checker.gradebook import _score
+    from robocalc.checker.gradebook import _printable_all, _score, printable
     from robocalc.checker.grading import grade_submission
     from robocalc.checker.verdict import status_label
     from robocalc.cli.output import Result, emit, warn
@@ -96,16 +100,19 @@ def cmd_check(
     sub = read_answer_file(file, bank)          # InputError -> exit 2
     res = grade_submission(sub, bank, exercise=exercise, answered_only=not all_parts)
     for w in res.warnings:                      # the file's, and "not graded automatically"
-        warn(w)
-    rows = [p.to_dict() for p in res.parts]
-    meta = {"student": res.student_id, "name": res.student_name, "file": file, "status": res.status,
-            "score": round(res.score, 6), "max": round(res.max_score, 6), "warnings": res.warnings,
-            "columns": ["exercise", "part", "status", "score", "message", "hint"]}
+        warn(printable(w))
+    # names and texts from the file (ESC, U+202E, a name not UTF-8) are shown escaped (issue 9 item 12)
+    shown = printable(file)
+    rows = _printable_all([p.to_dict() for p in res.parts], keep="\n\t")
+    meta = _printable_all({"student": res.student_id, "name": res.student_name, "file": file,
+                           "status": res.status, "score": round(res.score, 6), "max": round(res.max_score, 6),
+                           "warnings": res.warnings,
+                           "columns": ["exercise", "part", "status", "score", "message", "hint"]}, keep="\n\t")
     ok = bool(res.parts) and res.all_correct
     n_bad = sum(1 for p in res.parts if not p.verdict.ok)
     if options.current.json:
-        emit(Result("table", rows, title=t("ck.title", file=file), meta=meta))
-        _finish(ok, n_bad, len(res.parts), "ck.parts", file)
+        emit(Result("table", rows, title=t("ck.title", file=shown), meta=meta))
+        _finish(ok, n_bad, len(res.parts), "ck.parts", shown, sub.empty)
         return
     from rich import box
     from rich.table import Table
@@ -115,18 +122,20 @@ def cmd_check(
 
     con = console()
     if not res.parts:
-        _finish(ok, n_bad, len(res.parts), "ck.parts", file)
-    tbl = Table(title=t("ck.title", file=file) + (f" — {res.student_id}" if res.student_id != "-" else ""),
+        _finish(ok, n_bad, len(res.parts), "ck.parts", shown, sub.empty)
+    # Text, not str: rich would read "[/]" in a student id as markup (MarkupError, exit 70)
+    tbl = Table(title=Text(t("ck.title", file=shown)
+                           + (f" — {printable(res.student_id)}" if res.student_id != "-" else "")),
                 box=box.SIMPLE_HEAD, show_lines=False)
     for c, kw in ((t("ck.exercise"), {}), (t("ck.part"), {}), (t("ck.verdict"), {}),
                   (t("ck.score"), {"justify": "right"}), (t("ck.why"), {"overflow": "fold"})):
         tbl.add_column(c, **kw)
     for p in res.parts:
         v = p.verdict
-        why = Text(v.message)
+        why = Text(printable(v.message))
         if v.hint:
-            why.append(f"\n→ {v.hint}", style="italic")
-        tbl.add_row(p.exercise, p.part, Text(status_label(v.status), style=_STYLE.get(v.status, "")),
+            why.append(f"\n→ {printable(v.hint)}", style="italic")
+        tbl.add_row(Text(p.exercise), Text(p.part), Text(status_label(v.status), style=_STYLE.get(v.status, "")),
                     _score(v.score * p.points), why)
     con.print(tbl)
     con.print(t("ck.total", score=_score(res.score), max=_score(res.max_score), pct=_pct(res.score, res.max_score)))
@@ -151,7 +160,7 @@ def cmd_grade(
     robocalc grade answers/samples --out gradebook.csv --jsonl gradebook.jsonl
     """
     from robocalc.checker.gradebook import (assignment, collect, grade_files, newest_per_student,
-                                            restrict, write_outputs)
+                                            printable, restrict, write_outputs)
     from robocalc.cli.output import warn
 
     files = collect(paths)
@@ -173,8 +182,8 @@ def cmd_grade(
             bar.stop()
     results, dups = newest_per_student(results)     # one row per student: the newest file
     for d in dups:
-        warn(t("gb.duplicate", student=d["student"], n=1 + len(d["superseded"]), kept=d["kept"],
-               files=", ".join(d["superseded"])))
+        warn(t("gb.duplicate", student=printable(d["student"]), n=1 + len(d["superseded"]),
+               kept=printable(d["kept"]), files=", ".join(map(printable, d["superseded"]))))
     if exercises is None:
         chosen = assignment(results)
     elif exercises.strip().lower() == "all":
@@ -193,10 +202,11 @@ def cmd_grade(
             import json
             sys.stdout.write(json.dumps({"kind": "record", "title": "grade", "value": {
                 "files": len(results), "all_correct": ok, "invalid": bad, "out": out,
-                "duplicates": dups}, "notes": [t("gb.duplicates", n=len(dups))] if dups else [],
+                "duplicates": [{k: printable(v) if isinstance(v, str) else list(map(printable, v))
+                                for k, v in d.items()} for d in dups]}, "notes": [t("gb.duplicates", n=len(dups))] if dups else [],
                 "meta": {}}, ensure_ascii=False) + "\n")
         else:
-            sys.stderr.write(t("ck.graded", n=len(results), ok=ok, bad=bad, out=out) + "\n")
+            sys.stderr.write(t("ck.graded", n=len(results), ok=ok, bad=bad, out=printable(out)) + "\n")
             if dups:
                 sys.stderr.write(t("gb.duplicates", n=len(dups)) + "\n")
     n_bad = sum(1 for r in results if r["status"] != "correct")

@@ -48,8 +48,9 @@ def read_input(text: str) -> str:
     if isinstance(text, str) and text.startswith("@"):
         path = text[1:]
         try:
-            with open(os.path.expanduser(path), "rb") as fh:
-                raw = fh.read(limit + 1)
+            raw = read_regular(os.path.expanduser(path), limit + 1)
+        except IsADirectoryError:
+            raise InputError(note("read.not_regular", path=path)) from None
         except OSError as e:
             raise InputError(note("read.cannot_read", path=path, reason=str(e.strerror or e))) from None
         if len(raw) > limit:
@@ -59,6 +60,26 @@ def read_input(text: str) -> str:
         except UnicodeDecodeError:
             raise InputError(note("read.not_utf8", path=path)) from None
     return _text(text, limit)
+
+
+def read_regular(path: str, limit: int) -> bytes:
+    """At most ``limit`` bytes of the regular file ``path``; anything else (a FIFO, which would
+    block forever, a device, a directory) raises IsADirectoryError, without waiting: the file is
+    opened non-blocking and checked on the open descriptor (issue 9 item 10)."""
+    import stat
+
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise IsADirectoryError(21, "not a regular file")
+        if hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb", closefd=True) as fh:
+            fd = -1
+            return fh.read(limit)
+    finally:
+        if fd >= 0:
+            os.close(fd)
 
 
 _PICK = re.compile(r"(-|@.+)#(\d{1,6})")
@@ -94,6 +115,12 @@ def _is_number(x: Any) -> bool:
 
 # ---------------------------------------------------------------- robocalc JSON
 
+def _not_finite(name: str):
+    """JSON's Infinity / NaN (Python's json reads them): refused where they are read, as the
+    safe parser refuses inf (issue 9 item 9)."""
+    raise InputError(note("json.not_finite", name=name))
+
+
 def _json_obj(text: str) -> dict | None:
     s = text.strip()
     if not s.startswith("{"):
@@ -101,7 +128,7 @@ def _json_obj(text: str) -> dict | None:
     import json   # only for JSON input
 
     try:
-        obj = json.loads(s)
+        obj = json.loads(s, parse_constant=_not_finite)
     except RecursionError:
         raise LimitError(note("limit.json_depth")) from None
     except json.JSONDecodeError as e:
