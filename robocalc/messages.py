@@ -912,6 +912,26 @@ CATALOGUE: dict[str, dict[str, str]] = {
                       "mk": "--type е exercise (задача) или example (пример), а не {type!r}"},
     "exercise.cannot_write": {"en": "cannot write {path}: {reason}", "mk": "не може да се запише {path}: {reason}"},
 
+    # ---- Jacobians (robocalc/core/jacobian.py, analytic_jacobian.py, mapping.py; issue 10)
+    "jacobian.unknown_frame": {"en": "unknown frame '{frame}' for the Jacobian (choose {choices})",
+                               "mk": "непознат координатен систем '{frame}' за Јакобијанот (изберете {choices})"},
+    "jacobian.singular": {"en": "singular configuration: rank J = {rank} < {full} (det J = 0, §3.11)",
+                          "mk": "сингуларна конфигурација: ранг J = {rank} < {full} (det J = 0, §3.11)"},
+    "jacobian.near_singular": {"en": "near a singular configuration: condition number {cond:.4g} > {limit:g}",
+                               "mk": "близу сингуларна конфигурација: условен број {cond:.4g} > {limit:g}"},
+    "jacobian.unknown_row": {"en": "unknown row '{row}' of D (rows: {choices}; also vx…vz, rx…rz, deltax…deltaz, wx…wz)",
+                             "mk": "непознат ред '{row}' на D (редови: {choices}; и vx…vz, rx…rz, deltax…deltaz, wx…wz)"},
+    "jacobian.repeated_row": {"en": "row '{row}' is picked twice", "mk": "редот '{row}' е избран двапати"},
+    "jacobian.rates_singular": {
+        "en": "{seq} angles are singular here ({which} of the middle angle = 0 at {angle:deg}): E_R (3.39) does not "
+              "exist, the analytic Jacobian is undefined (a singularity of the representation, not of the arm)",
+        "mk": "аглите {seq} се сингуларни тука ({which} од средниот агол = 0 при {angle:deg}): E_R (3.39) не "
+              "постои, аналитичкиот Јакобијан не е дефиниран (сингуларитет на претставувањето, не на раката)"},
+    "jacobian.missing_values": {"en": "no value for {names} (give it with --at, e.g. --at {names}=...)",
+                                "mk": "нема вредност за {names} (задајте ја со --at, на пр. --at {names}=...)"},
+    "jacobian.not_finite": {"en": "the Jacobian entry ({row}, {col}) is not a finite real number at these values",
+                            "mk": "елементот ({row}, {col}) на Јакобијанот не е конечен реален број за овие вредности"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

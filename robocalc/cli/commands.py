@@ -17,6 +17,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("coords", ["coords", "pose"]),                         # coords cartesian / cylindrical / ...
     ("robot", ["robots", "fk", "dh"]),
     ("ik", ["ik"]),
+    ("jacobian", ["jacobian"]),                             # chapter 3: J of a robot or a mapping
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

@@ -476,6 +476,58 @@ def read_robot(name: str | None, dh: str | None, convention: str | None, params:
     return r.with_params(**values) if values else r
 
 
+def joint_values(text: str, robot) -> np.ndarray:
+    """Revolute joints as angles (degrees unless a unit or --rad), prismatic as plain lengths."""
+    p = parsing()
+    s = p.read_input(text)
+    rad = options.current.rad
+    types = robot.types
+    if "P" not in types:
+        out = p.parse_angles(s, rad=rad)
+    elif "R" not in types:
+        out = p.parse_vector(s)
+    else:
+        lengths = p.parse_vector(s)
+        angles = p.parse_angles(s, rad=rad)
+        out = np.where(np.array([c == "R" for c in types]), angles, lengths) if len(angles) == robot.n else angles
+    if len(out) != robot.n:
+        fields = {"robot": robot.name, "n": robot.n, "names": ", ".join(robot.joint_names), "got": len(out)}
+        raise InputError(note("fk.n_values_1", **fields) if len(out) == 1 else note("fk.n_values", **fields))
+    return out
+
+
+def user_q(robot, q: np.ndarray) -> list[float]:
+    """Joint values as the user gave them: degrees (or radians with --rad) and lengths."""
+    rad = options.current.rad
+    # 12 digits undo the degree-radian round trip (30 -> 29.999999999999996)
+    return [float(f"{(float(v) if (not j.revolute or rad) else math.degrees(float(v))):.12g}")
+            for v, j in zip(q, robot.joints)]
+
+
+def joint_values_exact(text: str, robot):
+    """The joint values as sympy numbers (bare degrees -> π/180 multiples), as the numeric path reads
+    each entry (0.5rad, 30°, 180^0, pi/6 keep their units); None when not exact-able (--exact is best
+    effort)."""
+    import sympy
+
+    rad = options.current.rad
+    try:
+        s = parsing().read_input(text)
+        if s.lstrip().startswith("{"):
+            vals = list(parsing().parse_matrix_exact(s))
+            q = [v * sympy.pi / 180 if (j.revolute and not rad and not v.has(sympy.pi)) else v
+                 for v, j in zip(vals, robot.joints)]
+        else:
+            from robocalc.parsing.expr import parse_rows
+            from robocalc.parsing.values import _angle, _as_vector, _exact, _grid
+
+            nodes = _as_vector(_grid(parse_rows(s, angle=True)))
+            q = [_angle(x, rad, True) if j.revolute else _exact(x) for x, j in zip(nodes, robot.joints)]
+    except Exception:  # noqa: BLE001 - --exact is best effort; the numeric answer stands
+        return None
+    return q if len(q) == robot.n else None
+
+
 def read_batch_text(source: str) -> str:
     """The text of a --batch source: a file (``@`` optional) or ``-`` (stdin), up to MAX_BATCH_BYTES."""
     if source == "-":

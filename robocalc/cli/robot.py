@@ -20,7 +20,10 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_joint
+from robocalc.cli.read import joint_values as _joint_values
+from robocalc.cli.read import joint_values_exact
 from robocalc.cli.read import read_batch_text, read_params, read_robot
+from robocalc.cli.read import user_q as _user_q
 from robocalc.core.notes import note
 from robocalc.errors import InputError, LimitError
 
@@ -79,34 +82,6 @@ def _shown_params(robot, params: dict[str, float]) -> dict[str, float]:
     angles = robot.angle_symbols()
     # 12 digits undo the degree-radian round trip (30 -> 29.999999999999996)
     return {k: (float(f"{math.degrees(v):.12g}") if k in angles else v) for k, v in params.items()}
-
-
-def _joint_values(text: str, robot) -> np.ndarray:
-    """Revolute joints as angles (degrees unless a unit or --rad), prismatic as plain lengths."""
-    p = _parsing()
-    s = p.read_input(text)
-    rad = options.current.rad
-    types = robot.types
-    if "P" not in types:
-        out = p.parse_angles(s, rad=rad)
-    elif "R" not in types:
-        out = p.parse_vector(s)
-    else:
-        lengths = p.parse_vector(s)
-        angles = p.parse_angles(s, rad=rad)
-        out = np.where(np.array([c == "R" for c in types]), angles, lengths) if len(angles) == robot.n else angles
-    if len(out) != robot.n:
-        fields = {"robot": robot.name, "n": robot.n, "names": ", ".join(robot.joint_names), "got": len(out)}
-        raise InputError(note("fk.n_values_1", **fields) if len(out) == 1 else note("fk.n_values", **fields))
-    return out
-
-
-def _user_q(robot, q: np.ndarray) -> list[float]:
-    """Joint values as the user gave them: degrees (or radians with --rad) and lengths."""
-    rad = options.current.rad
-    # 12 digits undo the degree-radian round trip (30 -> 29.999999999999996)
-    return [float(f"{(float(v) if (not j.revolute or rad) else math.degrees(float(v))):.12g}")
-            for v, j in zip(q, robot.joints)]
 
 
 def _limit_notes(robot, q: np.ndarray) -> list[str]:
@@ -242,29 +217,10 @@ def _fk_numeric(robot, qtext: str) -> None:
 
 def _exact_fk(robot, qtext: str):
     """0T_n with exact joint values (bare degrees -> π/180 multiples); None when not exact-able."""
-    import sympy
-
     from robocalc.core import symbolic
 
-    rad = options.current.rad
-    try:
-        s = _parsing().read_input(qtext)
-        if s.lstrip().startswith("{"):
-            vals = list(_parsing().parse_matrix_exact(s))
-            q = [v * sympy.pi / 180 if (j.revolute and not rad and not v.has(sympy.pi)) else v
-                 for v, j in zip(vals, robot.joints)]
-        else:
-            # each entry read as the numeric path reads it: 0.5rad, 30°, 180^0, pi/6 keep their units
-            from robocalc.parsing.expr import parse_rows
-            from robocalc.parsing.values import _angle, _as_vector, _exact, _grid
-
-            nodes = _as_vector(_grid(parse_rows(s, angle=True)))
-            q = [_angle(x, rad, True) if j.revolute else _exact(x) for x, j in zip(nodes, robot.joints)]
-    except Exception:  # noqa: BLE001 - --exact is best effort; the numeric answer stands
-        return None
-    if len(q) != robot.n:
-        return None
-    return symbolic.exact_fk(robot, q)
+    q = joint_values_exact(qtext, robot)
+    return None if q is None else symbolic.exact_fk(robot, q)
 
 
 def _fk_symbolic(robot, given_names: set[str]) -> None:

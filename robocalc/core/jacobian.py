@@ -10,6 +10,8 @@ that of base·A_1⋯A_n·tool.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
 
@@ -55,6 +57,165 @@ def fk_jacobian(robot, q) -> tuple[np.ndarray, np.ndarray]:
     return Te, J
 
 
+# ---------------------------------------------------------------- other frames (§3.8), measures
+
+FRAMES = ("base", "tool", "spatial")
+
+
+def jacobian_tool(robot, q) -> np.ndarray:
+    """Paul's last-frame Jacobian ᵀⁿJ (3.106)–(3.110), the (3.108) sign corrected (roboticstoolbox ``jacobe``).
+
+    Column i from the n, o, a, p of the frame the joint moves in, carried to the hand
+    (^{i-1}T_n, tool included; modified D-H: ^iT_n): revolute
+    [−n_x p_y + n_y p_x, −o_x p_y + o_y p_x, −a_x p_y + a_y p_x, n_z, o_z, a_z] (the book prints
+    −n_x p_y − n_y p_x), prismatic [n_z, o_z, a_z, 0, 0, 0] (3.109). Rows: velocity of the hand
+    origin and ω, both in hand axes. (n,) -> (6, n), (N, n) -> (N, 6, n).
+    """
+    q = robot._q(q)
+    single = q.ndim == 1
+    if single:
+        q = q[None]
+    mats = robot.link_transforms(q)
+    S = q.shape[0]
+    F = np.broadcast_to(robot.tool if robot.tool is not None else np.eye(4), (S, 4, 4))
+    std = robot.convention == "standard"
+    J = np.zeros((S, 6, robot.n))
+    for i in range(robot.n - 1, -1, -1):
+        if std:                       # ^{i-1}T_n = A_i·…·A_n·tool
+            F = mats[i] @ F
+        n, o, a, p = F[:, :3, 0], F[:, :3, 1], F[:, :3, 2], F[:, :3, 3]
+        if robot.joints[i].revolute:
+            J[:, 0, i] = -n[:, 0] * p[:, 1] + n[:, 1] * p[:, 0]
+            J[:, 1, i] = -o[:, 0] * p[:, 1] + o[:, 1] * p[:, 0]
+            J[:, 2, i] = -a[:, 0] * p[:, 1] + a[:, 1] * p[:, 0]
+            J[:, 3, i], J[:, 4, i], J[:, 5, i] = n[:, 2], o[:, 2], a[:, 2]
+        else:
+            J[:, 0, i], J[:, 1, i], J[:, 2, i] = n[:, 2], o[:, 2], a[:, 2]
+        if not std:                   # modified D-H: the joint moves frame i, ^{i-1}T_n next
+            F = mats[i] @ F
+    return J[0] if single else J
+
+
+def change_frame(J, R) -> np.ndarray:
+    """ᴮJ = [[ᴮR_A, 0], [0, ᴮR_A]]·ᴬJ (3.111): both 3-row blocks turned, the reference point kept."""
+    J, R = np.asarray(J, float), np.asarray(R, float)
+    out = np.empty(np.broadcast_shapes(J.shape[:-2], R.shape[:-2]) + J.shape[-2:])
+    out[..., :3, :] = R @ J[..., :3, :]
+    out[..., 3:, :] = R @ J[..., 3:, :]
+    return out
+
+
+def spatial_from_base(J0, p) -> np.ndarray:
+    """[[I, [p]×], [0, I]]·J0: translation rows d = v + p × ω = v − ω × p, the velocity of the point at
+    the base origin, which is what Δ·T (3.54) needs (§3.9; modern_robotics JacobianSpace, blocks swapped)."""
+    J0, p = np.asarray(J0, float), np.asarray(p, float)
+    out = np.array(J0, dtype=float, copy=True)
+    w = J0[..., 3:, :]
+    px, py, pz = (p[..., k, None] for k in range(3))
+    out[..., 0, :] += py * w[..., 2, :] - pz * w[..., 1, :]
+    out[..., 1, :] += pz * w[..., 0, :] - px * w[..., 2, :]
+    out[..., 2, :] += px * w[..., 1, :] - py * w[..., 0, :]
+    return out
+
+
+def jacobian_in(robot, q, frame: str = "base") -> tuple[np.ndarray, np.ndarray]:
+    """(T, J) with J in ``frame``: "base" (§3.7, jacob0), "tool" (Paul's ᵀⁿJ, §3.8, jacobe) or
+    "spatial" ([[I,[p]×],[0,I]]·J0, consistent with dT = Δ·T of §3.9)."""
+    if frame not in FRAMES:
+        from robocalc.core.notes import note
+        from robocalc.errors import InputError
+
+        raise InputError(note("jacobian.unknown_frame", frame=frame, choices=", ".join(FRAMES)))
+    T, J0 = fk_jacobian(robot, q)
+    if frame == "base":
+        return T, J0
+    if frame == "tool":
+        return T, jacobian_tool(robot, q)
+    return T, spatial_from_base(J0, T[..., :3, 3])
+
+
+#: condition number above which a configuration is reported as near a singularity
+NEAR_SINGULAR_COND = 1e3
+#: singular values below this are zero whatever the largest one (entries of rounding noise)
+RANK_FLOOR = 1e-12
+
+
+@dataclass
+class JacobianMeasures:
+    """How far J is from a singularity (§3.11): det (square J), rank, singular values, condition,
+    manipulability w = √det(JJᵀ) (Yoshikawa; √det(JᵀJ) for a tall J), and notes (codes)."""
+
+    shape: tuple[int, int]
+    det: float | None
+    rank: int
+    singular_values: np.ndarray
+    condition: float            # σ_max/σ_min, inf at a singularity
+    manipulability: float
+    manipulability_form: str    # "JJᵀ" or "JᵀJ"
+    notes: list = field(default_factory=list)
+
+    @property
+    def singular(self) -> bool:
+        return self.rank < min(self.shape)
+
+
+def jacobian_measures(J, *, near_cond: float = NEAR_SINGULAR_COND) -> JacobianMeasures:
+    """det, rank, σ, κ, w of a numeric J (one core function for ``jacobian`` and ``singularities``).
+
+    Rank uses numpy's tolerance σ_max·max(m, n)·ε (at least RANK_FLOOR); a rank drop is note ``jacobian.singular``,
+    κ > ``near_cond`` is ``jacobian.near_singular``. Lengths and angles share J's units, so κ depends
+    on the length unit.
+    """
+    from robocalc.core.notes import note
+
+    J = np.asarray(J, float)
+    m, n = J.shape
+    sv = np.linalg.svd(J, compute_uv=False) if J.size else np.zeros(0)
+    k = min(m, n)
+    # numpy's relative tolerance, with a floor: a J of rounding noise only (cos 90°) has rank 0
+    tol = max((sv[0] if sv.size else 0.0) * max(m, n) * np.finfo(float).eps, RANK_FLOOR)
+    rank = int(np.sum(sv > tol))
+    det = float(np.linalg.det(J)) if m == n else None
+    if det is not None and rank < k:
+        det = 0.0                     # not 1e-17: the matrix is singular to working precision
+    cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > tol else float("inf")
+    w = float(np.prod(sv[:k])) if rank == k else 0.0
+    notes = []
+    if rank < k:
+        notes.append(note("jacobian.singular", rank=rank, full=k))
+    elif cond > near_cond:
+        notes.append(note("jacobian.near_singular", cond=cond, limit=near_cond))
+    return JacobianMeasures((m, n), det, rank, sv, cond, w, "JJᵀ" if m <= n else "JᵀJ", notes)
+
+
+#: row names of D (3.25), in order, and the spellings each accepts
+ROW_NAMES = ("dx", "dy", "dz", "δx", "δy", "δz")
+_ROW_ALIASES = {
+    "dx": 0, "dy": 1, "dz": 2, "vx": 0, "vy": 1, "vz": 2, "x": 0, "y": 1, "z": 2,
+    "δx": 3, "δy": 4, "δz": 5, "rx": 3, "ry": 4, "rz": 5, "deltax": 3, "deltay": 4, "deltaz": 5,
+    "ωx": 3, "ωy": 4, "ωz": 5, "wx": 3, "wy": 4, "wz": 5,
+}
+
+
+def row_indices(names) -> list[int]:
+    """Rows picked by name (dx dy dz δx δy δz; also vx…, rx…, deltax…, ωx/wx…), as (3.134) deletes rows."""
+    from robocalc.core.notes import note
+    from robocalc.errors import InputError
+
+    out = []
+    for raw in names:
+        key = str(raw).strip().lower().replace("_", "").replace(" ", "")
+        if key not in _ROW_ALIASES:
+            raise InputError(note("jacobian.unknown_row", row=raw, choices=" ".join(ROW_NAMES)))
+        i = _ROW_ALIASES[key]
+        if i in out:
+            raise InputError(note("jacobian.repeated_row", row=raw))
+        out.append(i)
+    if not out:
+        raise InputError(note("jacobian.unknown_row", row="", choices=" ".join(ROW_NAMES)))
+    return out
+
+
 def jacobian(robot, q) -> np.ndarray:
     """The 6×n geometric Jacobian in the base frame, rows [dx dy dz δx δy δz] (§3.7, (3.77), (3.97)).
 
@@ -63,4 +224,5 @@ def jacobian(robot, q) -> np.ndarray:
     return fk_jacobian(robot, q)[1]
 
 
-__all__ = ["jacobian", "fk_jacobian"]
+__all__ = ["jacobian", "fk_jacobian", "jacobian_tool", "change_frame", "spatial_from_base", "jacobian_in",
+           "JacobianMeasures", "jacobian_measures", "row_indices", "ROW_NAMES", "FRAMES"]

@@ -416,7 +416,27 @@ def _check_key(out, tmp):
     assert not key_differences(written, (ROOT / "answers" / "key.toml").read_text(encoding="utf-8"))
 
 
+def _check_jacobian_tool(out, tmp):
+    # Paul's ᵀ⁶J = blockdiag(Rᵀ, Rᵀ)·J0 (3.111); its first column on the digest's 6R test (ch3.md §7)
+    assert _close(np.asarray(out["value"])[:, 0], [0.606578, -1.050624, -1.445783, 0.91938, 0.377203, 0.111619], 1e-6)
+    assert abs(out["meta"]["det"] + 0.743465) < 1e-6
+
+
+def _check_jacobian_symbolic(out, tmp):
+    # Example 3.14 / 3.17: J_v of the planar 2R, det = l1 l2 S2
+    assert out["value"] == [["-l1S1 - l2S12", "-l2S12"], ["l1C1 + l2C12", "l2C12"]]
+    assert out["meta"]["det"] == "l1l2S2"
+
+
+def _check_jacobian_of(out, tmp):
+    # Example 3.1 (3.10): the same J by differentiating the typed mapping
+    assert out["value"] == [["-l1S1 - l2S12", "-l2S12"], ["l1C1 + l2C12", "l2C12"]]
+
+
 README_CHECKS = {
+    "robocalc jacobian simple-6r 20,35,-50,25,40,60 --frame tool": _check_jacobian_tool,
+    "robocalc jacobian planar-2r --symbolic --rows dx,dy": _check_jacobian_symbolic,
+    "robocalc jacobian --of 'l1*cos(q1) + l2*cos(q1+q2); l1*sin(q1) + l2*sin(q1+q2)' --wrt q1,q2": _check_jacobian_of,
     "robocalc fk puma560 10,20,30,40,50,60 --json | robocalc ik puma560 -": _check_puma_round_trip,
     "robocalc euler '[0 -1 0; 1 0 0; 0 0 1]' --json | robocalc convert euler quat -#1": _check_gimbal_to_quat,
     "robocalc point 4,6,7 --w 3": _check_point_w,
