@@ -264,21 +264,19 @@ def _symbolic(robot, given_names: set[str], frame: str, rows: list[str], analyti
     from robocalc.core import symbolic
     from robocalc.core.jacobian import ROW_NAMES, row_indices
     from robocalc.core.symbolic import _tidy
-    from robocalc.core.symbolic_jacobian import symbolic_det, symbolic_jacobian
+    from robocalc.core.symbolic_jacobian import symbolic_det, symbolic_jacobian, symbolic_jacobian_tool
 
     exact, prec = options.current.exact, options.current.precision
     given = {k: v for k, v in robot.params.items() if k in given_names}
-    J = symbolic_jacobian(robot, params=given)
-    if frame != "base":
-        T = symbolic.symbolic_fk(robot, params=given)
-        R, p = T[:3, :3], T[:3, 3]
-        if frame == "tool":
-            J = sympy.diag(R.T, R.T) * J
-        else:
-            S = sympy.eye(6)
-            S[0:3, 3:6] = sympy.Matrix([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]])
-            J = S * J
-        J = J.applyfunc(lambda e: _tidy(sympy.trigsimp(sympy.expand(e))))
+    if frame == "tool":
+        J = symbolic_jacobian_tool(robot, params=given)          # Paul's method, (3.110)
+    else:
+        J = symbolic_jacobian(robot, params=given)
+    if frame == "spatial":
+        p = symbolic.symbolic_fk(robot, params=given)[:3, 3]
+        S = sympy.eye(6)
+        S[0:3, 3:6] = sympy.Matrix([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]])
+        J = (S * J).applyfunc(lambda e: _tidy(sympy.trigsimp(sympy.expand(e))))
     labels = list(ROW_NAMES)
     idx = row_indices(rows) if rows else list(range(6))
     J = J.extract(idx, list(range(robot.n)))
@@ -418,7 +416,7 @@ def _mapping(of: str, wrt: str, at: list[str] | None) -> None:
 def cmd_jacobian(
     robot: Optional[str] = typer.Argument(None, help="Shipped robot (see 'robocalc robots') or a robot .toml file."),
     q: Optional[str] = typer.Argument(None, help="Joint values q1,q2,...: degrees for R joints (unless --rad or a unit), lengths for P."),
-    frame: str = typer.Option("base", "--frame", help="base (§3.7, J0), tool (Paul's ᵀJ, §3.8) or spatial ([[I,[p]×],[0,I]]·J0, §3.9)."),
+    frame: str = typer.Option("base", "--frame", help="base (§3.7, J0), tool (Paul's ᵀJ, §3.8) or spatial (J0 with d = v + p × ω, for dT = Δ·T, §3.9)."),
     rows: Optional[str] = typer.Option(None, "--rows", help="Rows to keep by name: dx,dy,dz,δx,δy,δz (also vx.., rx.., deltax.., wx..)."),
     analytic: Optional[str] = typer.Option(None, "--analytic", help="Analytic Jacobian diag(I, E_R)·J for angles SEQ: zxz, zyz (euler), rpy (zyx) or any of the 12."),
     axes: str = typer.Option("moving", "--axes", help="For --analytic: the angles about moving (default) or fixed axes."),

@@ -15,11 +15,13 @@ def _simplify(e):
 
     from robocalc.core.symbolic import _tidy
 
+    from sympy.simplify.fu import TR5
+
     if not e.has(sympy.sin, sympy.cos):
         return sympy.expand(e)
-    e = sympy.expand(e)
-    out = _tidy(e)
-    return out
+    # S² → 1 − C² first, so that C1² + S1² (from products of rotations) cancels
+    e = sympy.expand(TR5(sympy.expand(e)))
+    return _tidy(e)
 
 
 def symbolic_jacobian(robot: Robot, *, params: dict | None = None):
@@ -52,6 +54,37 @@ def symbolic_jacobian(robot: Robot, *, params: dict | None = None):
     return J
 
 
+def symbolic_jacobian_tool(robot: Robot, *, params: dict | None = None):
+    """Paul's ᵀⁿJ (3.106)–(3.110) in symbols: column i from the n, o, a, p of ^{i-1}T_n (modified D-H:
+    ^iT_n), each built as the sub-chain's symbolic FK (so it reads C4C5C6 − S4S6 as (2.202)), with
+    the (3.108) sign corrected: [−n_x p_y + n_y p_x, −o_x p_y + o_y p_x, −a_x p_y + a_y p_x, n_z, o_z, a_z];
+    prismatic [n_z, o_z, a_z, 0, 0, 0] (3.109)."""
+    from dataclasses import replace
+
+    import sympy
+
+    from robocalc.core.symbolic import _exact_transform, symbolic_fk
+
+    J = sympy.zeros(6, robot.n)
+    std = robot.convention == "standard"
+    for i, j in enumerate(robot.joints):
+        rest = robot.joints[i:] if std else robot.joints[i + 1:]
+        if rest:
+            sub = replace(robot, joints=list(rest), base=None)
+            T = symbolic_fk(sub, params=params)
+        else:
+            T = sympy.eye(4) if robot.tool is None else _exact_transform(robot.tool)
+        n, o, a, p = (T[:3, k] for k in range(4))
+        if j.revolute:
+            col = [-n[0] * p[1] + n[1] * p[0], -o[0] * p[1] + o[1] * p[0], -a[0] * p[1] + a[1] * p[0],
+                   n[2], o[2], a[2]]
+        else:
+            col = [n[2], o[2], a[2], 0, 0, 0]
+        for r in range(6):
+            J[r, i] = _simplify(sympy.Integer(col[r]) if isinstance(col[r], int) else col[r])
+    return J
+
+
 #: a full symbolic det is expanded only up to this size (a 6×6 trigonometric det takes minutes)
 MAX_FULL_DET = 4
 
@@ -78,4 +111,4 @@ def symbolic_det(J):
     return one(J)
 
 
-__all__ = ["symbolic_jacobian", "symbolic_det", "MAX_FULL_DET"]
+__all__ = ["symbolic_jacobian", "symbolic_jacobian_tool", "symbolic_det", "MAX_FULL_DET"]

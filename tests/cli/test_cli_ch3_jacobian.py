@@ -75,6 +75,13 @@ def test_example_3_14_planar_2r(cli):
                             ["0", "0"], ["1", "1"]]
 
 
+def test_symbolic_tool_and_spatial_frames(cli):
+    tool = cli("jacobian planar-2r --symbolic --frame tool --json").json
+    assert tool["value"][:2] == [["l1S2", "0"], ["l2 + l1C2", "l2"]]     # ᵀJ of the 2R, no C² + S² left
+    sp = cli("jacobian stanford --symbolic --frame spatial --json").json
+    assert [row[0] for row in sp["value"]] == ["0", "0", "0", "0", "0", "1"]   # joint 1 passes through O
+
+
 def test_rows_pick_by_name_and_det_of_the_2x2(cli):
     out = cli("jacobian planar-2r 30,45 --param l1=0.5,l2=0.3 --rows dx,dy --json").json
     assert out["meta"]["rows"] == ["dx", "dy"]

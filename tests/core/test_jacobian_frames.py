@@ -239,6 +239,20 @@ def test_symbolic_jacobian_equals_numeric(name):
     np.testing.assert_allclose(N, jacobian(r, q), atol=1e-12)
 
 
+@pytest.mark.parametrize("name", list_robots())
+def test_symbolic_paul_tool_jacobian_equals_numeric(name):
+    import sympy
+
+    from robocalc.core.symbolic import joint_symbols
+    from robocalc.core.symbolic_jacobian import symbolic_jacobian_tool
+
+    r = load_robot(name)
+    J = symbolic_jacobian_tool(r, params=r.params)
+    q = random_q(r, np.random.default_rng(6))
+    N = np.array(J.xreplace(dict(zip(joint_symbols(r), map(sympy.Float, q)))).evalf(), dtype=float)
+    np.testing.assert_allclose(N, jacobian_tool(r, q), atol=1e-12)
+
+
 def test_symbolic_det_of_the_planar_2r_and_block_triangular_6x6():
     import sympy
 
