@@ -236,22 +236,19 @@ def _exact(robot, qtext: str, frame: str, idx: list[int]):
     import sympy
 
     from robocalc.core import symbolic
-    from robocalc.core.symbolic_jacobian import symbolic_jacobian
+    from robocalc.core.symbolic_jacobian import symbolic_jacobian, symbolic_jacobian_tool
 
     qe = joint_values_exact(qtext, robot)
     if qe is None:
         return None
-    J = symbolic_jacobian(robot, params=robot.params)
+    build = symbolic_jacobian_tool if frame == "tool" else symbolic_jacobian
+    J = build(robot, params=robot.params)
     J = J.xreplace(dict(zip(symbolic.joint_symbols(robot), qe)))
-    if frame != "base":
-        T = symbolic.exact_fk(robot, qe)
-        R, p = T[:3, :3], T[:3, 3]
-        if frame == "tool":
-            J = sympy.diag(R.T, R.T) * J
-        else:
-            S = sympy.eye(6)
-            S[0:3, 3:6] = sympy.Matrix([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]])
-            J = S * J
+    if frame == "spatial":
+        p = symbolic.exact_fk(robot, qe)[:3, 3]
+        S = sympy.eye(6)
+        S[0:3, 3:6] = sympy.Matrix([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]])
+        J = S * J
     J = J.applyfunc(lambda e: sympy.expand(e) if e.is_number else sympy.simplify(e))
     return J.extract(idx, list(range(J.shape[1])))
 

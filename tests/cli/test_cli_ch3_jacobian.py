@@ -221,3 +221,12 @@ def test_numeric_jacobian_does_not_import_sympy():
             "import json; print(json.dumps([rc, rc2, 'sympy' in sys.modules]))\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert json.loads(out.stdout.strip().splitlines()[-1]) == [0, 0, False]
+
+
+@pytest.mark.parametrize("frame", ["base", "tool", "spatial"])
+def test_exact_jacobian_equals_the_numbers(cli, frame):
+    from robocalc.parsing import parse_scalar
+
+    out = cli(f"jacobian simple-6r 30,60,-45,0,90,120 --frame {frame} --exact --json").json
+    exact = np.array([[float(parse_scalar(e)) for e in row] for row in out["exact"]])
+    np.testing.assert_allclose(exact, out["value"], atol=1e-12)

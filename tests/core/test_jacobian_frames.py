@@ -287,3 +287,19 @@ def test_mapping_example_3_2_position_jacobian():
                          [P[0], S(t1) * C(t2) * d3, S(t1) * S(t2), 0, 0, 0],
                          [0, -S(t2) * d3, C(t2), 0, 0, 0]])
     assert (J - book).applyfunc(sympy.simplify).is_zero_matrix
+
+
+@pytest.mark.parametrize("name", list_robots())
+def test_tool_and_spatial_frames_match_modern_robotics(name):
+    # ᵀJ = JacobianBody and the spatial J = JacobianSpace, each with its (ω, v) blocks swapped
+    from test_jacobian import _screws
+
+    mr, S, M = _screws(name)
+    B = mr.Adjoint(mr.TransInv(M)) @ S
+    r = load_robot(name)
+    rng = np.random.default_rng(13)
+    for _ in range(5):
+        q = random_q(r, rng)
+        Jb, Js = mr.JacobianBody(B, q), mr.JacobianSpace(S, q)
+        np.testing.assert_allclose(jacobian_tool(r, q), np.r_[Jb[3:], Jb[:3]], atol=1e-10)
+        np.testing.assert_allclose(jacobian_in(r, q, "spatial")[1], np.r_[Js[3:], Js[:3]], atol=1e-10)
