@@ -212,6 +212,13 @@ def _numeric(robot, qtext: str, frame: str, rows: list[str], analytic: str | Non
             meta["analytic"]["angles"] = [math.degrees(a) for a in angles]
     idx = list(range(6))
     if rows:
+        if analytic is not None:
+            # the rate rows by their own names too: dφ, dtheta, dη ... (δx δy δz are the same rows)
+            ascii_ = {"φ": "phi", "θ": "theta", "ψ": "psi", "ϑ": "vartheta", "η": "eta"}
+            own = {}
+            for k, n in enumerate(_rate_names(sequence(analytic))):
+                own[f"d{n}"] = own[f"d{ascii_[n]}"] = ROW_NAMES[3 + k]
+            rows = [own.get(r.strip(), own.get(r.strip().lower(), r)) for r in rows]
         idx = row_indices(rows)
         J = J[idx]
         labels = [labels[i] for i in idx]

@@ -170,6 +170,10 @@ def test_analytic_jacobian_and_its_singular_case(cli):
     assert r.code == 5 and "E_R (3.39) does not exist" in r.err
     mk = cli("jacobian planar-2r 10,20 --analytic zyz --lang mk")
     assert mk.code == 5 and "не постои" in mk.err
+    # rows by the rates' names: fixed-axes ZYX of a planar arm, only the first angle (about z) moves
+    fixed = cli("jacobian planar-2r 30,45 --analytic zyx --axes fixed --rows dx,dy,dphi,dη --json").json
+    assert fixed["meta"]["rows"] == ["dx", "dy", "dφ", "dη"]
+    np.testing.assert_allclose(np.asarray(fixed["value"])[2:], [[1, 1], [0, 0]], atol=1e-12)
     bad = cli(f"jacobian {SIXR} --analytic zxz --frame tool")
     assert bad.code == 2
 
