@@ -18,6 +18,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("robot", ["robots", "fk", "dh"]),
     ("ik", ["ik"]),
     ("differential", ["delta"]),                            # Δ (3.56), --apply, --relative-to, --from
+    ("jacobian", ["jacobian"]),                             # chapter 3: J of a robot or a mapping
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]
