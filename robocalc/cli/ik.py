@@ -11,7 +11,7 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt_joint, fmt_sig
-from robocalc.cli.read import read_batch_text, read_robot
+from robocalc.cli.read import read_robot
 from robocalc.core.notes import note
 from robocalc.errors import InputError
 from robocalc.messages import render
@@ -72,102 +72,57 @@ def _target(text: str | None, xy: str | None, xyz: str | None):
     return M
 
 
+#: poses in one ik batch (memory does not grow with them; the time is bounded too, cli/batch.py)
 MAX_BATCH_POSES = 100_000
 
 
-def _batch_poses(text: str) -> list:
-    """Poses from `fk --batch` output (CSV with nx … pz columns, JSON lines {"T": ...}), JSON
-    lines of 4x4 lists, or one JSON array of them."""
-    import csv
-    import io
-    import json
-
-    s = text.strip()
-    if not s:
-        raise InputError(note("batch.empty"))
-    if s[0] in "[{":
-        try:
-            data = json.loads(s)
-            items = data if isinstance(data, list) and data and isinstance(data[0], (list, dict)) \
-                and not (isinstance(data[0], list) and data[0] and not isinstance(data[0][0], list)) else [data]
-        except json.JSONDecodeError:
-            items = []
-            for k, line in enumerate(s.splitlines(), 1):
-                if line.strip():
-                    try:
-                        items.append(json.loads(line))
-                    except json.JSONDecodeError as e:
-                        raise InputError(note("batch.json_line", k=k, reason=e.msg)) from None
-        out = []
-        for k, it in enumerate(items, 1):
-            T = it.get("T", it.get("value")) if isinstance(it, dict) else it
-            try:
-                M = np.asarray(T, dtype=float)
-            except (TypeError, ValueError):
-                raise InputError(note("ik.cli.batch_pose_numbers", k=k)) from None
-            if M.shape not in ((4, 4), (3, 4)):
-                raise InputError(note("ik.cli.batch_pose_shape", k=k, shape=M.shape))
-            out.append(M)
-        return out
-    rows = [r for r in csv.reader(io.StringIO(s)) if r and any(c.strip() for c in r)]
-    head = [c.strip().lower() for c in rows[0]]
-    cols = [f"{c}{ax}" for c in "noap" for ax in "xyz"]
-    if not all(c in head for c in cols):
-        raise InputError(note("ik.cli.batch_csv_header"))
-    idx = [head.index(c) for c in cols]
-    out = []
-    for k, r in enumerate(rows[1:], 2):
-        try:
-            v = [float(r[i]) for i in idx]
-        except (IndexError, ValueError):
-            raise InputError(note("ik.cli.batch_csv_line", k=k)) from None
-        M = np.eye(4)
-        M[:3, :] = np.array(v).reshape(4, 3).T
-        out.append(M)
-    return out
-
-
 def _batch(rb, source: str, method: str, seeds: int, seed: int) -> int:
-    """`ik ROBOT --batch FILE`: every pose's branches as JSON lines; a pose that fails is an error
-    line, and the exit code is that of the first such pose (4: no solution)."""
+    """`ik ROBOT --batch FILE`: every pose's branches as JSON lines, each written when solved; a pose
+    that fails is an error line, and the exit code is that of the first such pose (4: no solution).
+    The poses are read in chunks (robocalc.cli.batch), so a bad pose stops the batch at its chunk."""
     import json
     import sys
 
+    from robocalc.cli import batch
     from robocalc.core.ik import solve_ik_report
-    from robocalc.errors import LimitError, RobocalcError
+    from robocalc.errors import RobocalcError
 
-    poses = _batch_poses(read_batch_text(source))
-    if not poses:
-        raise InputError(note("ik.cli.batch_no_poses"))
-    if len(poses) > MAX_BATCH_POSES:
-        raise LimitError(note("ik.cli.batch_max", n=MAX_BATCH_POSES))
+    poses = batch.Poses(batch.Batch(source), MAX_BATCH_POSES)
     opts = options.current
     digits = opts.precision if opts.precision_given else None
     scale = [1.0 if (opts.rad or not j.revolute) else 180 / math.pi for j in rb.joints]
-    failed, first = 0, 0
-    for M in poses:
-        line: dict = {"T": M.tolist(), "joints": rb.joint_names, "unit": "rad" if opts.rad else "deg"}
-        try:
-            rep = solve_ik_report(rb, M, method=method, seeds=seeds, rng_seed=seed, force=opts.force)
-        except RobocalcError as e:
-            failed += 1
-            first = first or e.exit_code
-            line.update({"solutions": [], "error": render(e.note or str(e)), "code": e.exit_code})
-        else:
-            sols = []
-            for sol in rep.solutions:
-                q = [float(v) * k for v, k in zip(sol.values, scale)]
-                e = {"branch": render(sol.label), "q": [round(v, digits) if digits is not None else v for v in q],
-                     "residual": sol.meta.get("residual")}
-                if sol.family:
-                    # scripts read the family in English, whatever --lang (as the `ik --json` meta)
-                    e.update({"family": render(sol.family, "en"), "free": [rb.joint_names[i] for i in sol.free]})
-                sols.append(e)
-            line.update({"solutions": sols, "notes": [render(n) for n in rep.notes]})
-        sys.stdout.write(json.dumps(line, ensure_ascii=False) + "\n")
+    clock = batch.Clock()
+    failed, first, done = 0, 0, 0
+    w = sys.stdout
+    for chunk in poses:
+        for M in chunk:
+            if done:
+                clock.check(done)
+            line: dict = {"T": M.tolist(), "joints": rb.joint_names, "unit": "rad" if opts.rad else "deg"}
+            try:
+                rep = solve_ik_report(rb, M, method=method, seeds=seeds, rng_seed=seed, force=opts.force)
+            except RobocalcError as e:
+                failed += 1
+                first = first or e.exit_code
+                line.update({"solutions": [], "error": render(e.note or str(e)), "code": e.exit_code})
+            else:
+                sols = []
+                for sol in rep.solutions:
+                    q = [float(v) * k for v, k in zip(sol.values, scale)]
+                    e = {"branch": render(sol.label), "q": [round(v, digits) if digits is not None else v for v in q],
+                         "residual": sol.meta.get("residual")}
+                    if sol.family:
+                        # scripts read the family in English, whatever --lang (as the `ik --json` meta)
+                        e.update({"family": render(sol.family, "en"), "free": [rb.joint_names[i] for i in sol.free]})
+                    sols.append(e)
+                line.update({"solutions": sols, "notes": [render(n) for n in rep.notes]})
+            w.write(json.dumps(line, ensure_ascii=False) + "\n")
+            done += 1
+    if not done:
+        raise InputError(note("ik.cli.batch_no_poses"))
     if failed:
         # the exit code of the first pose that failed: 4 (no solution), 3 (not rigid), 2 (bad entries)
-        sys.stderr.write(f"robocalc: {render(note('ik.cli.batch_failed', failed=failed, n=len(poses)))}\n")
+        sys.stderr.write(f"robocalc: {render(note('ik.cli.batch_failed', failed=failed, n=done))}\n")
         return first
     return 0
 

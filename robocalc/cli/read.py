@@ -10,9 +10,7 @@ Value arguments accept ``-`` (stdin) and ``@file``. No sympy unless ``--exact``.
 from __future__ import annotations
 
 import math
-import os
 import re
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,7 +20,7 @@ from robocalc.cli import options
 from robocalc.cli.output import fmt, fmt_angle, fmt_sig, fmt_vec
 from robocalc.core import transforms as tf
 from robocalc.core.notes import note
-from robocalc.errors import InputError, LimitError, NotARotationError
+from robocalc.errors import InputError, NotARotationError
 from robocalc.messages import render
 
 t = i18n.t
@@ -431,10 +429,6 @@ def read_seq(seq: str | None, axes: str) -> str:
 
 # ---------------------------------------------------------------- robots (fk, ik)
 
-#: batch input larger than this is refused (the batch path reads files itself: 1 MB is too small)
-MAX_BATCH_BYTES = 50_000_000
-
-
 def read_params(items: list[str] | None, angles: set[str] = frozenset()) -> dict[str, float]:
     """``--param l2=0.5`` (repeatable, or ``l1=1,l2=0.5``) -> {name: value}.
 
@@ -475,25 +469,3 @@ def read_robot(name: str | None, dh: str | None, convention: str | None, params:
             raise InputError(note("read.convention"))
     values = read_params(params, r.angle_symbols())
     return r.with_params(**values) if values else r
-
-
-def read_batch_text(source: str) -> str:
-    """The text of a --batch source: a file (``@`` optional) or ``-`` (stdin), up to MAX_BATCH_BYTES."""
-    if source == "-":
-        data = sys.stdin.read(MAX_BATCH_BYTES + 1)
-        if len(data) > MAX_BATCH_BYTES:
-            raise LimitError(note("read.batch_stdin", n=MAX_BATCH_BYTES))
-        return data
-    path = os.path.expanduser(source[1:] if source.startswith("@") else source)
-    try:
-        size = os.path.getsize(path)
-        if size > MAX_BATCH_BYTES:
-            raise LimitError(note("read.batch_file", path=path, n=MAX_BATCH_BYTES))
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_BATCH_BYTES + 1)
-    except OSError as e:
-        raise InputError(note("read.cannot_read", path=path, reason=str(e.strerror or e))) from None
-    try:
-        return raw.decode("utf-8-sig")
-    except UnicodeDecodeError:
-        raise InputError(note("read.not_utf8", path=path)) from None

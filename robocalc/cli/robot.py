@@ -7,8 +7,6 @@ and the partial products 0T_1, 0T_2 ..., ``--batch`` for many configurations at 
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
 import sys
@@ -20,7 +18,7 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_joint
-from robocalc.cli.read import read_batch_text, read_params, read_robot
+from robocalc.cli.read import read_params, read_robot
 from robocalc.core.notes import note
 from robocalc.errors import InputError, LimitError
 
@@ -63,7 +61,8 @@ i18n.register({
 
 CTX = {"ignore_unknown_options": True}   # negative joint values (-30,20,10) are values, not options
 
-MAX_BATCH_ROWS = 1_000_000
+#: rows in one fk batch (memory does not grow with them; the time is bounded too, cli/batch.py)
+MAX_BATCH_ROWS = 10_000_000
 
 
 # ---------------------------------------------------------------- helpers
@@ -299,108 +298,65 @@ def _fk_symbolic(robot, given_names: set[str]) -> None:
 
 # ---------------------------------------------------------------- batch
 
-def _number(x, revolute: bool, where) -> float:
-    """One batch entry: a plain number fast, anything else through the safe parser."""
-    rad = options.current.rad
-    if isinstance(x, bool):
-        raise InputError(note("fk.batch_not_number", where=where, value=x))
-    if isinstance(x, (int, float)):
-        v = float(x)
-    else:
-        s = str(x).strip()
-        try:
-            v = float(s)
-        except ValueError:
-            p = _parsing()
-            try:
-                return float(p.parse_angle(s, rad=rad)) if revolute else float(p.parse_scalar(s))
-            except InputError as e:
-                raise InputError(note("fk.batch_entry", where=where, error=e.note or str(e))) from None
-    if not math.isfinite(v):
-        raise InputError(note("fk.batch_not_finite", where=where))
-    return v * (math.pi / 180 if revolute and not rad else 1.0)
-
-
-def _batch_rows(text: str, n: int) -> tuple[list[list], str]:
-    """Configurations from CSV (optional header), a JSON array, or JSON lines; and the input format."""
-    s = text.strip()
-    if not s:
-        raise InputError(note("batch.empty"))
-    if s[0] in "[{":
-        try:
-            data = json.loads(s)
-            rows = data.get("q", data.get("value")) if isinstance(data, dict) else data
-            if isinstance(rows, list) and rows and not isinstance(rows[0], list):
-                rows = [rows]
-            fmt_in = "json"
-        except json.JSONDecodeError:
-            rows = []
-            for k, line in enumerate(s.splitlines(), 1):
-                if not line.strip():
-                    continue
-                try:
-                    item = json.loads(line)
-                except json.JSONDecodeError as e:
-                    raise InputError(note("batch.json_line", k=k, reason=e.msg)) from None
-                rows.append(item.get("q") if isinstance(item, dict) else item)
-            fmt_in = "jsonl"
-        if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
-            raise InputError(note("fk.batch_json_form"))
-        return rows, fmt_in
-    rows = []
-    reader = csv.reader(io.StringIO(s))
-    for k, rec in enumerate(reader, 1):
-        rec = [c.strip() for c in rec]
-        if not rec or all(not c for c in rec) or rec[0].startswith("#"):
-            continue
-        if k == 1 and any(c and c[0].isalpha() and c.lower() not in ("pi", "nan", "inf") and not c.lower().startswith("pi")
-                          for c in rec):
-            continue  # header line (q1,q2,... or θ1,θ2,...)
-        rows.append(rec)
-    return rows, "csv"
+#: robocalc.core.dh snaps cos/sin below 1e-15 to 0 in arrays of at most this many entries only: the
+#: rows of a batch are computed in arrays larger than this (or all together when the batch is not)
+#: so that a row's pose does not depend on the chunk it falls in
+_SNAP_ROWS = 64
 
 
 def _fk_batch(robot, source: str, out_format: str | None) -> None:
-    text = read_batch_text(source)
-    rows, fmt_in = _batch_rows(text, robot.n)
-    if len(rows) > MAX_BATCH_ROWS:
-        raise LimitError(note("fk.batch_max", n=MAX_BATCH_ROWS))
-    if not rows:
-        raise InputError(note("fk.batch_no_rows"))
-    Q = np.empty((len(rows), robot.n))
+    """``fk ROBOT --batch FILE``: read a chunk of configurations, write its poses, read on
+    (robocalc.cli.batch: the chunks, the fast path for plain numbers, the bounds)."""
+    from robocalc.cli import batch
+
+    opts = options.current
+    b = batch.Batch(source)
+    out_format = (out_format or ("csv" if b.form == "csv" and not opts.json else "jsonl")).lower()
+    digits = opts.precision if opts.precision_given else None
     rev = [j.revolute for j in robot.joints]
-    for k, rec in enumerate(rows):
-        if len(rec) != robot.n:
-            raise InputError(note("fk.batch_row_size", k=k + 1, robot=robot.name, n=robot.n, got=len(rec)))
-        for i, x in enumerate(rec):
-            Q[k, i] = _number(x, rev[i], note("fk.batch_where", k=k + 1, i=i + 1))
-    T = robot.fk(Q)
-    out_format = (out_format or ("csv" if fmt_in == "csv" and not options.current.json else "jsonl")).lower()
-    digits = options.current.precision if options.current.precision_given else None
-    scale = np.array([180 / math.pi if (r and not options.current.rad) else 1.0 for r in rev])
-    Qu = np.array([float(f"{v:.12g}") for v in (Q * scale).ravel()]).reshape(Q.shape)
+    scale = np.array([180 / math.pi if (r and not opts.rad) else 1.0 for r in rev])
+    configs = batch.Configurations(b, robot.n, rev, opts.rad, MAX_BATCH_ROWS, robot.name)
+    clock = batch.Clock()
     w = sys.stdout
-    if out_format == "csv":
-        qn = [f"q{i + 1}" for i in range(robot.n)]
-        cols = [f"{c}{ax}" for c in "noap" for ax in "xyz"]
-        w.write(",".join(qn + cols) + "\n")
-        flat = np.concatenate([Qu, T[:, :3, :].transpose(0, 2, 1).reshape(len(Q), 12)], axis=1)
-        if digits is not None:
-            flat = np.round(flat, digits)
-        flat = flat + 0.0
-        if digits is None:
-            w.write("".join(",".join(map(repr, row)) + "\n" for row in flat.tolist()))
+    written = 0
+    pending: list[np.ndarray] = []          # the first rows, while there are at most _SNAP_ROWS
+
+    def write(Q: np.ndarray, pad: bool) -> None:
+        nonlocal written
+        if out_format not in ("csv", "jsonl", "json"):
+            raise InputError(note("fk.format", format=out_format))
+        m = len(Q)
+        T = robot.fk(np.vstack([Q, np.zeros((_SNAP_ROWS + 1 - m, robot.n))]) if pad else Q)[:m]
+        Qu = batch.round12(Q * scale)
+        if out_format == "csv":
+            if not written:
+                w.write(",".join([f"q{i + 1}" for i in range(robot.n)] + batch.POSE_COLUMNS) + "\n")
+            flat = np.concatenate([Qu, T[:, :3, :].transpose(0, 2, 1).reshape(m, 12)], axis=1)
+            if digits is not None:
+                flat = np.round(flat, digits)
+            w.write(batch.csv_text(flat + 0.0, digits))
         else:
-            buf = io.StringIO()
-            np.savetxt(buf, flat, delimiter=",", fmt=f"%.{digits}f")
-            w.write(buf.getvalue())
-    elif out_format in ("jsonl", "json"):
-        Tl = np.round(T, digits) + 0.0 if digits is not None else T + 0.0
-        Ql = np.round(Qu, digits) + 0.0 if digits is not None else Qu
-        for k in range(len(Q)):
-            w.write(json.dumps({"q": Ql[k].tolist(), "T": Tl[k].tolist()}) + "\n")
-    else:
-        raise InputError(note("fk.format", format=out_format))
+            Tl = np.round(T, digits) + 0.0 if digits is not None else T + 0.0
+            Ql = np.round(Qu, digits) + 0.0 if digits is not None else Qu
+            w.write(batch.jsonl_text(Ql, Tl))
+        written += m
+
+    for Q in configs:
+        if not len(Q):
+            continue
+        if written:
+            clock.check(written)
+        if configs.rows <= _SNAP_ROWS:
+            pending.append(Q)
+            continue
+        if pending:
+            Q = np.vstack(pending + [Q])
+            pending = []
+        write(Q, pad=len(Q) <= _SNAP_ROWS)
+    if pending:
+        write(np.vstack(pending), pad=False)
+    if not configs.rows:
+        raise InputError(note("fk.batch_no_rows"))
 
 
 def cmd_fk(
