@@ -1,20 +1,23 @@
 """Checker throughput: 200 generated submissions × the whole bank, graded on all cores.
 
-Goal (issue 4): < 10 s on 2 cores. Each submission answers every auto-gradable part; about a
-third of the answers are wrong (another part's key of the same kind), so the feedback rules —
-the slow path — run too.
+Goal (issue 4): < 10 s on 2 cores, for ``robocalc grade DIR`` run as a process (issue 9 item 4:
+the time a user waits, start-up and writing included; the key is not computed before the clock).
+Each submission answers every auto-gradable part; about a third of the answers are wrong (another
+part's key of the same kind), so the feedback rules — the slow path — run too.
 """
 
 from __future__ import annotations
 
 import os
 import random
+import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 
 N_SUBMISSIONS = 200
 
@@ -56,20 +59,27 @@ def make_submissions(folder: Path, n: int = N_SUBMISSIONS, seed: int = 4) -> int
 
 
 def bench(n: int = N_SUBMISSIONS, jobs: int | None = None) -> float:
-    from robocalc.checker.gradebook import collect, grade_files
-
+    """``robocalc grade DIR --out FILE`` as a process, as a user runs it: start-up, the key, the
+    workers, grading and writing the gradebook are all in the time (issue 9 item 4)."""
     jobs = jobs or os.cpu_count() or 1
     with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp)
+        folder = Path(tmp) / "class"
+        folder.mkdir()
         parts = make_submissions(folder, n)
-        files = collect([str(folder)])
+        out = Path(tmp) / "gradebook.csv"
+        env = {**os.environ, "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+        argv = [sys.executable, "-m", "robocalc", "grade", str(folder), "--out", str(out), "--jobs", str(jobs)]
         t0 = time.perf_counter()
-        results = grade_files(files, jobs=jobs)
+        r = subprocess.run(argv, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         dt = time.perf_counter() - t0
-    graded = sum(len(r["parts"]) for r in results)
-    print(f"checker: {len(results)} submissions × {parts // max(n, 1)} parts on {jobs} process(es): "
-          f"{dt:.2f} s, {len(results) / dt:.1f} submissions/s, {graded / dt:.0f} parts/s "
+        if r.returncode not in (0, 1):          # 1: some answers are not correct, as intended
+            raise RuntimeError(f"robocalc grade exit {r.returncode}: {r.stderr.strip()[:300]}")
+        rows = max(len(out.read_text(encoding="utf-8").splitlines()) - 1, 0)
+    print(f"checker: robocalc grade DIR --out FILE --jobs {jobs} as a process, {rows} submissions x "
+          f"{parts // max(n, 1)} parts: {dt:.2f} s, {rows / dt:.1f} submissions/s "
           f"(goal < 10 s on 2 cores: {'met' if dt < 10 else 'NOT met'})")
+    print("  includes start-up, the key (computed by robocalc as it grades), the workers and writing "
+          "the gradebook; the answer files are written before the clock starts")
     return dt
 
 

@@ -62,7 +62,7 @@ def bench(n: int = N) -> dict[str, float]:
 
     print(f"forward kinematics, Puma 560 (standard D-H), {n:,} configurations (best of 7)")
     print(f"  robocalc Robot.fk(Q), vectorised      {t_ours * 1e3:8.2f} ms")
-    print(f"  plain numpy A_i + batched @           {t_ref * 1e3:8.2f} ms   (max |difference| {err:.1e})")
+    print(f"  floor: plain numpy A_i + batched @    {t_ref * 1e3:8.2f} ms   (max |difference| {err:.1e})")
     print(f"  Robot.fk(q) in a Python loop          {t_loop * 1e3:8.1f} ms   (extrapolated from 1,000)")
     print(f"  ratio robocalc / plain numpy          {t_ours / t_ref:8.2f}")
 

@@ -1,5 +1,7 @@
 """Rotations: 100,000 matrices → the book's RPY (2.128), robocalc's vectorised path against references.
 
+The floor does what robocalc does but the gimbal mask: both branches, in plain numpy (issue 9 item 4).
+
 Goal (issue "foundation, rotations"): ≤ 10 ms on the reference machine (scipy took 45 ms there).
 """
 
@@ -23,11 +25,16 @@ def _best(fn, runs: int = 7) -> float:
 
 
 def _plain_numpy_rpy(R):
-    """A plain reference: branch 1 of (2.128) only, no second branch, no gimbal mask."""
+    """The floor: both branches of (2.128) with plain numpy, as robocalc returns them (branch 2 is
+    φ ± π, ±π − ϑ, η ± π); no gimbal mask and no Newton refinement near it."""
     yaw = np.arctan2(R[:, 1, 0], R[:, 0, 0])
     pitch = np.arctan2(-R[:, 2, 0], np.hypot(R[:, 0, 0], R[:, 1, 0]))
     roll = np.arctan2(R[:, 2, 1], R[:, 2, 2])
-    return np.stack((yaw, pitch, roll), axis=-1)
+    first = np.stack((yaw, pitch, roll), axis=-1)
+    second = np.stack((np.where(yaw > 0, yaw - np.pi, yaw + np.pi),
+                       np.where(pitch > 0, np.pi - pitch, -np.pi - pitch),
+                       np.where(roll > 0, roll - np.pi, roll + np.pi)), axis=-1)
+    return first, second
 
 
 def bench(n: int = N) -> dict[str, float]:
@@ -39,10 +46,11 @@ def bench(n: int = N) -> dict[str, float]:
     out = {
         "robocalc rpy_from_matrices (both branches + gimbal mask)": _best(lambda: rpy_from_matrices(R)),
         "robocalc angles_from_matrices zyz": _best(lambda: angles_from_matrices(R, "zyz")),
-        "plain numpy arctan2, branch 1 only": _best(lambda: _plain_numpy_rpy(R)),
+        "floor: plain numpy arctan2, both branches, no gimbal mask": _best(lambda: _plain_numpy_rpy(R)),
         "robocalc matrix_from_angles zyx (reverse)": _best(lambda: matrix_from_angles(A, "zyx")),
     }
-    assert np.allclose(rpy_from_matrices(R).first, _plain_numpy_rpy(R))
+    ours, floor = rpy_from_matrices(R), _plain_numpy_rpy(R)
+    assert np.allclose(ours.first, floor[0]) and np.allclose(ours.second, floor[1])
     try:
         from scipy.spatial.transform import Rotation
     except ImportError:
@@ -52,11 +60,13 @@ def bench(n: int = N) -> dict[str, float]:
     print(f"rotations: {n:,} matrices -> RPY (best of 7)")
     for name, ms in out.items():
         if ms != ms:   # NaN
-            print(f"  {name:50s}  skipped (not installed)")
+            print(f"  {name:58s}  skipped (not installed)")
         else:
-            print(f"  {name:50s} {ms:8.2f} ms")
+            print(f"  {name:58s} {ms:8.2f} ms")
     ms = out["robocalc rpy_from_matrices (both branches + gimbal mask)"]
-    print(f"  goal <= {GOAL_MS:g} ms: {'met' if ms <= GOAL_MS else 'NOT met'}")
+    floor = out["floor: plain numpy arctan2, both branches, no gimbal mask"]
+    print(f"  goal <= {GOAL_MS:g} ms: {'met' if ms <= GOAL_MS else 'NOT met'};  "
+          f"ratio to the floor {ms / floor:.2f} (robocalc also finds the gimbal rows)")
     return out
 
 

@@ -55,7 +55,7 @@ def startup(runs: int = 15) -> None:
     print("  " + (probe.stderr.strip().splitlines() or ["?"])[-1])
 
 
-PARTS = ["rotations", "fk", "ik", "checker"]
+PARTS = ["rotations", "fk", "batch", "ik", "checker"]
 
 
 def main() -> int:
