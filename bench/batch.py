@@ -4,11 +4,12 @@ the same read → compute → write with byte-identical output (issue 9 item 1).
 * ``robocalc fk puma560 --batch FILE`` (10⁵ configurations, 4 decimals) against
   bench/numpy_fk_batch.py: ``np.loadtxt``, the numpy D-H product, ``csv.writer``.
   Goal: ≤ 1.2× end to end (start-up, reading and writing included).
-* peak memory of the command at 10⁴ and 10⁵ rows (flat: the rows are read and written in chunks).
+* peak memory of the command at 10⁴ and 10⁵ rows (flat: the rows are read and written in chunks);
+  ``BENCH_MILLION=1`` adds 10⁶ rows (a 52 MB file; about 20 s more).
 * ``robocalc ik puma560 --batch FILE`` (the poses fk wrote) against bench/plain_ik_batch.py:
   the same solver called pose by pose from a plain script; the difference is the command's cost.
 
-Old and new are compared best of RUNS, alternating, because other processes share the cores.
+robocalc and its floor run best of RUNS, alternating, because other processes share the cores.
 """
 
 from __future__ import annotations
@@ -45,36 +46,53 @@ def write_configs(path: Path, n: int) -> None:
         np.savetxt(fh, _configs(n), fmt="%.4f", delimiter=",")
 
 
-def run(argv: list[str], out: Path) -> tuple[float, int]:
-    """Wall time (s) and peak RSS (kB) of one process writing its stdout to ``out``."""
-    env = {**os.environ, "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+def run(argv: list[str], out: Path) -> float:
+    """Wall time (s) of one process writing its stdout to ``out``."""
     with out.open("wb") as fh:
         t0 = time.perf_counter()
-        p = subprocess.Popen(argv, stdout=fh, stderr=subprocess.PIPE, env=env)
-        _, status, usage = os.wait4(p.pid, 0)
+        r = subprocess.run(argv, stdout=fh, stderr=subprocess.PIPE, env=_env())
         dt = time.perf_counter() - t0
-    p.returncode = os.waitstatus_to_exitcode(status)
-    err = p.stderr.read().decode(errors="replace")
-    p.stderr.close()
-    if p.returncode:
-        raise RuntimeError(f"{' '.join(argv[:4])} ... exit {p.returncode}: {err.strip()[:300]}")
-    return dt, usage.ru_maxrss
+    if r.returncode:
+        raise RuntimeError(f"{' '.join(argv[:4])} ... exit {r.returncode}: {r.stderr.decode()[:300]}")
+    return dt
 
 
-def race(a: list[str], b: list[str], tmp: Path, runs: int = RUNS) -> tuple[float, float, int, int]:
+def _env() -> dict[str, str]:
+    return {**os.environ, "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+
+
+# A child's ru_maxrss counts the pages of the process it was forked from (this one holds numpy,
+# robocalc, sympy): a small interpreter forks the measured process and reports its peak instead.
+_PEAK = """import os, sys
+fd = os.open(sys.argv[1], os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+pid = os.fork()
+if pid == 0:
+    os.dup2(fd, 1)
+    os.execv(sys.argv[2], sys.argv[2:])
+_, status, usage = os.wait4(pid, 0)
+print(usage.ru_maxrss)
+sys.exit(os.waitstatus_to_exitcode(status))
+"""
+
+
+def peak_rss(argv: list[str], out: Path) -> float:
+    """Peak resident memory (MB) of one process writing its stdout to ``out``."""
+    r = subprocess.run([sys.executable, "-S", "-c", _PEAK, str(out), *argv], capture_output=True, text=True,
+                       env=_env())
+    if r.returncode:
+        raise RuntimeError(f"{' '.join(argv[:4])} ... exit {r.returncode}: {r.stderr[:300]}")
+    return int(r.stdout.split()[-1]) / 1024
+
+
+def race(a: list[str], b: list[str], tmp: Path, runs: int = RUNS) -> tuple[float, float]:
     """Best-of-``runs`` times of ``a`` and ``b``, alternating; their outputs must be byte-identical."""
-    ta, tb, ma, mb = [], [], 0, 0
+    ta, tb = [], []
     for _ in range(runs):
-        t, m = run(a, tmp / "a.out")
-        ta.append(t)
-        ma = max(ma, m)
-        t, m = run(b, tmp / "b.out")
-        tb.append(t)
-        mb = max(mb, m)
-    # compared in small pieces: a child's peak RSS counts the parent's pages it was forked with
+        ta.append(run(a, tmp / "a.out"))
+        tb.append(run(b, tmp / "b.out"))
     if not filecmp.cmp(tmp / "a.out", tmp / "b.out", shallow=False):
         raise AssertionError(f"outputs differ: {' '.join(a[:5])} vs {' '.join(b[:3])}")
-    return min(ta), min(tb), ma, mb
+    return min(ta), min(tb)
 
 
 def bench() -> dict[str, float]:
@@ -86,26 +104,34 @@ def bench() -> dict[str, float]:
         big, small = tmp / "q.csv", tmp / "q-small.csv"
         write_configs(big, N_FK)
         write_configs(small, N_SMALL)
-        t_rc, t_np, m_rc, m_np = race(rc + ["fk", "puma560", "--batch", str(big)],
-                                      [py, str(HERE / "numpy_fk_batch.py"), str(big)], tmp)
-        _, m_small = run(rc + ["fk", "puma560", "--batch", str(small)], tmp / "s.out")
+        fk_big = rc + ["fk", "puma560", "--batch", str(big)]
+        numpy_big = [py, str(HERE / "numpy_fk_batch.py"), str(big)]
+        t_rc, t_np = race(fk_big, numpy_big, tmp)
+        m_rc, m_np = peak_rss(fk_big, tmp / "m.out"), peak_rss(numpy_big, tmp / "m.out")
+        m_small = peak_rss(rc + ["fk", "puma560", "--batch", str(small)], tmp / "m.out")
         ratio = t_rc / t_np
         print(f"[batch] fk --batch end to end, Puma 560, {N_FK:,} configurations at 4 decimals "
               f"(processes, best of {RUNS}, byte-identical output)")
-        print(f"  robocalc fk puma560 --batch FILE        {t_rc:7.2f} s   peak RSS {m_rc / 1024:6.1f} MB")
-        print(f"  plain numpy script                      {t_np:7.2f} s   peak RSS {m_np / 1024:6.1f} MB   "
+        print(f"  robocalc fk puma560 --batch FILE        {t_rc:7.2f} s   peak RSS {m_rc:6.1f} MB")
+        print(f"  plain numpy script                      {t_np:7.2f} s   peak RSS {m_np:6.1f} MB   "
               "(bench/numpy_fk_batch.py: np.loadtxt, numpy D-H, csv.writer; no checks, no expressions)")
         print(f"  ratio {ratio:.2f}  (goal <= {GOAL}: {'met' if ratio <= GOAL else 'NOT met'})")
-        print(f"  memory: peak RSS {m_small / 1024:.1f} MB at {N_SMALL:,} rows, {m_rc / 1024:.1f} MB at "
+        print(f"  memory: peak RSS {m_small:.1f} MB at {N_SMALL:,} rows, {m_rc:.1f} MB at "
               f"{N_FK:,} (chunks of 10,000 rows: flat in the rows)")
         out.update({"fk_batch_s": t_rc, "numpy_script_s": t_np, "fk_batch_ratio": ratio,
-                    "rss_small_mb": m_small / 1024, "rss_big_mb": m_rc / 1024})
+                    "rss_small_mb": m_small, "rss_big_mb": m_rc})
+        if os.environ.get("BENCH_MILLION"):
+            million = tmp / "q-million.csv"
+            write_configs(million, 1_000_000)
+            m = peak_rss(rc + ["fk", "puma560", "--batch", str(million)], tmp / "m.out")
+            print(f"  memory: peak RSS {m:.1f} MB at 1,000,000 rows ({million.stat().st_size / 1e6:.0f} MB of CSV)")
+            out["rss_million_mb"] = m
 
         poses = tmp / "poses.csv"
         with big.open() as fh:
             (tmp / "q-ik.csv").write_text("".join(next(fh) for _ in range(N_IK + 1)))
         run(rc + ["fk", "puma560", "--batch", str(tmp / "q-ik.csv")], poses)
-        t_ik, t_plain, _, _ = race(rc + ["ik", "puma560", "--batch", str(poses)],
+        t_ik, t_plain = race(rc + ["ik", "puma560", "--batch", str(poses)],
                                    [py, str(HERE / "plain_ik_batch.py"), str(poses)], tmp)
         ratio_ik = t_ik / t_plain
         print(f"  ik --batch end to end, Puma 560, {N_IK:,} poses (all 8 branches each)")

@@ -38,6 +38,8 @@ t = i18n.t
 
 #: lines read, checked and answered at a time (a bad row keeps its whole chunk from the output)
 CHUNK_ROWS = 10_000
+#: ... or fewer lines, once they hold this many characters (10,000 rows of numbers are far less)
+CHUNK_CHARS = 16_000_000
 #: characters read from the source at a time
 BLOCK_CHARS = 1 << 20
 #: a longer line is refused: a row of joint values or a pose is far shorter
@@ -114,7 +116,7 @@ class _Source:
                         continue
                     started = True
                     if block[0] not in "[{":
-                        self.keep = None        # CSV: never one document
+                        self.keep, self.max_line = None, MAX_LINE_CHARS     # CSV: never one document
                 cut = max(block.rfind("\n"), block.rfind("\r"))
                 if cut == len(block) - 1 and block[cut] == "\r":
                     # a "\r\n" may be split between two blocks: leave the "\r" to the next piece
@@ -170,7 +172,6 @@ class Batch:
 
     def __init__(self, source: str):
         src = _Source(source)
-        self._src = src
         lists = src.line_lists()
         first = next(lists, None)
         if first is None:
@@ -213,16 +214,24 @@ class Batch:
         self._lists = chain(buffered, lists)
 
     def chunks(self, size: int | None = None) -> Iterator[tuple[list[str], int]]:
-        """(lines, k0): about ``size`` lines at a time; k0 is the number of lines[0] (1 = the first)."""
+        """(lines, k0): ``size`` lines at a time (fewer once they hold CHUNK_CHARS, which only very
+        long lines do); k0 is the number of lines[0] (1 = the first)."""
         size = size or CHUNK_ROWS
         pending: list[str] = []
+        chars = 0
         k = 1
         for lines in self._lists:
             pending.extend(lines)
+            chars += sum(map(len, lines))
             while len(pending) >= size:
                 yield pending[:size], k
                 pending = pending[size:]
                 k += size
+                chars = sum(map(len, pending))
+            if chars > CHUNK_CHARS:
+                yield pending, k
+                k += len(pending)
+                pending, chars = [], 0
         if pending:
             yield pending, k
 

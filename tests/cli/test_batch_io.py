@@ -289,3 +289,28 @@ def test_round12_at_decades_and_halves():
     v = np.concatenate([dec, np.nextafter(dec, 0), np.nextafter(dec, np.inf), halves, -halves,
                         [0.0, -0.0, 5e-324, 1e-310, 1.7976931348623157e308]])
     assert batch.round12(v).tolist() == [float(f"{x:.12g}") for x in v.tolist()]
+
+
+def test_too_many_poses_stop_the_ik_batch_after_the_chunks_before(cli, monkeypatch):
+    from robocalc.cli import ik
+
+    poses = cli("fk stanford --batch -", stdin="".join(f"{30 + i},60,0.8,40,50,20\n" for i in range(7))).out
+    monkeypatch.setattr(ik, "MAX_BATCH_POSES", 4)
+    monkeypatch.setattr(batch, "CHUNK_ROWS", 3)
+    r = cli("ik stanford --batch -", stdin=poses)
+    # lines 1-3: the header and poses 1-2, solved; lines 4-6, poses 3-5, pass the bound
+    assert r.code == 6 and "at most 4 poses" in r.err
+    assert len(r.out.splitlines()) == 2
+
+
+def test_very_long_lines_make_smaller_chunks(cli, monkeypatch):
+    monkeypatch.setattr(batch, "CHUNK_CHARS", 3000)
+    monkeypatch.setattr(batch, "BLOCK_CHARS", 1000)
+    pad = " " * 500
+    lines = [json.dumps({"q": [30 + i, 40], "note": pad}) for i in range(100)]
+    lines[90] = "{bad"
+    r = cli("fk planar-2r --batch -", stdin="\n".join(lines))
+    assert r.code == 2 and "batch line 91: not JSON" in r.err
+    # the chunks of about 6 lines before line 91 were written (the first 64 rows wait for a 65th)
+    got = [json.loads(x)["q"] for x in r.out.splitlines()]
+    assert 65 <= len(got) < 90 and got == [[30.0 + i, 40.0] for i in range(len(got))]
