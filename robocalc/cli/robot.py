@@ -20,7 +20,7 @@ from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_joint
 from robocalc.cli.read import read_params, read_robot
 from robocalc.core.notes import note
-from robocalc.errors import InputError, LimitError
+from robocalc.errors import InputError
 
 t = i18n.t
 
