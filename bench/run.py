@@ -146,7 +146,7 @@ def startup_check_and_help(runs: int = 15) -> None:
               f"  goal <= {goal:.2f}: {'met' if max(r_wall, r_cpu) <= goal else 'NOT met'}")
 
 
-PARTS = ["rotations", "fk", "ik", "checker"]
+PARTS = ["rotations", "fk", "batch", "ik", "checker"]
 
 
 def main() -> int:
