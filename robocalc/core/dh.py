@@ -177,10 +177,13 @@ def chain_frames(table, q, types: str, convention: str = "standard", base=None):
     factors Rot(z,θ)·Trans(0,0,d)·Trans(a,0,0)·Rot(x,α) (modified: Rot(x,α)·Trans(a,0,0)·
     Rot(z,θ)·Trans(0,0,d)) acting on the frame's columns — the same matrix as
     :func:`dh_matrix`, without building it: on many small arrays numpy's stacked 4×4 products
-    cost more than the arithmetic. Every operation is elementwise over the batch, so a
-    configuration's frames do not depend on what else is in the batch.
+    cost more than the arithmetic. The cosines and sines of all joints come from one call each
+    and the frames are written in place, so a 6-joint chain is ~60 numpy calls. Every
+    operation is elementwise over the batch, so a configuration's frames do not depend on what
+    else is in the batch.
     """
-    rows = np.asarray(table, dtype=float).tolist()
+    tab = np.asarray(table, dtype=float)
+    rows = tab.tolist()
     q = np.asarray(q, dtype=float)
     n, S = q.shape
     R = np.empty((n + 1, 3, 3, S))
@@ -189,37 +192,54 @@ def chain_frames(table, q, types: str, convention: str = "standard", base=None):
     R[0] = B[:3, :3].T[..., None]
     p[0] = B[:3, 3][:, None]
     std = convention == "standard"
+    rev = np.array([t == "R" for t in types[:n]])[:, None]
+    th = np.where(rev, tab[:, :1] + q, tab[:, :1])
+    C, Sn = np.cos(th), np.sin(th)
     for i in range(n):
-        th, d, a, al = rows[i]
-        if types[i] == "R":
-            th = th + q[i]
-        else:
-            d = d + q[i]
-        ct, st = np.cos(th), np.sin(th)
+        _, d, a, al = rows[i]
+        d = d + q[i] if types[i] != "R" else d
+        ct, st = C[i], Sn[i]
         ca, sa = _cs1(al)
         x, y, z, o = R[i, 0], R[i, 1], R[i, 2], p[i]
         if not std:                          # Rot(x,α)·Trans(a,0,0) first
             y, z = ca * y + sa * z, ca * z - sa * y
             o = o + a * x if a else o
-        x1 = ct * x + st * y                 # Rot(z,θ)
-        y1 = ct * y - st * x
+        x1, y1 = R[i + 1, 0], R[i + 1, 1]    # Rot(z,θ), written in place
+        np.multiply(ct, x, out=x1)
+        x1 += st * y
+        if std:
+            y1 = ct * y - st * x
+        else:
+            np.multiply(ct, y, out=y1)
+            y1 -= st * x
         has_d = types[i] != "R" or d != 0.0
         if std:
             o = o + d * z if has_d else o
-            R[i + 1, 0] = x1
             if a:
                 np.add(o, a * x1, out=p[i + 1])
             else:
                 p[i + 1] = o
-            if sa:                           # Rot(x,α)
-                R[i + 1, 1] = ca * y1 + sa * z if ca else sa * z
-                R[i + 1, 2] = ca * z - sa * y1 if ca else -sa * y1
+            # Rot(x,α); α = ±90° or 0° (ca or sa 0 and the other ±1) cost one copy each
+            if sa and ca:
+                R[i + 1, 1] = ca * y1 + sa * z
+                R[i + 1, 2] = ca * z - sa * y1
+            elif sa:
+                _scaled(z, sa, R[i + 1, 1])
+                _scaled(y1, -sa, R[i + 1, 2])
             else:
-                R[i + 1, 1] = ca * y1
-                R[i + 1, 2] = ca * z
+                _scaled(y1, ca, R[i + 1, 1])
+                _scaled(z, ca, R[i + 1, 2])
         else:
-            R[i + 1, 0] = x1
-            R[i + 1, 1] = y1
             R[i + 1, 2] = z
             p[i + 1] = o + d * z if has_d else o
     return R, p
+
+
+def _scaled(x: np.ndarray, k: float, out: np.ndarray) -> None:
+    """out = k·x, a copy or a negation when k = ±1 (the same numbers as the product)."""
+    if k == 1.0:
+        out[...] = x
+    elif k == -1.0:
+        np.negative(x, out=out)
+    else:
+        np.multiply(k, x, out=out)

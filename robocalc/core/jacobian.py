@@ -81,9 +81,9 @@ def fk_jacobian_batch(robot, q) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     np.subtract(zy * rz, zz * ry, out=J[0])
     np.subtract(zz * rx, zx * rz, out=J[1])
     np.subtract(zx * ry, zy * rx, out=J[2])
-    J[3], J[4], J[5] = zx, zy, zz
-    for i, j in enumerate(robot.joints):
-        if not j.revolute:
+    J[3:] = Z.transpose(1, 0, 2)
+    for i, t in enumerate(robot.types):
+        if t != "R":
             J[:3, i] = Z[i]
             J[3:, i] = 0.0
     return R, pe, J

@@ -153,8 +153,12 @@ class _Run:
         per_row = self.Rt.shape[-1] > 1
         Rt, pt = self.Rt, self.pt
         e, J = self._eval(q, Rt, pt)
+        m = e.shape[0]
+        # a row's whole state (q, e, J, cost) in one array: a step's accept/reject and the
+        # retiring of rows are then one numpy call each, not one per piece
+        Z = np.concatenate([q, e, J.reshape(m * n, S), (e * e).sum(axis=0)[None]])
+        jz = n + m + m * n
         Q, E = q.copy(), e.copy()
-        cost = (e * e).sum(axis=0)
         lam = np.full(S, 1e-3)
         stall = np.zeros(S, dtype=int)
         # for NEAR: the solutions found so far, by pose (NaN: none yet); rows are pose-major
@@ -166,6 +170,8 @@ class _Run:
             pose = self.pose
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             for it in range(1, self.max_iter + 1):
+                s_ = Z.shape[1]
+                q, e, J, cost = Z[:n], Z[n:n + m], Z[n + m:jz].reshape(m, n, s_), Z[jz]
                 A = (J[:, :, None] * J[:, None]).sum(axis=0)
                 g = (J * e[:, None]).sum(axis=0)
                 diag = A.reshape(n * n, -1)[:: n + 1]
@@ -176,10 +182,8 @@ class _Run:
                 en, Jn = self._eval(qn, Rt, pt)
                 cn = (en * en).sum(axis=0)
                 better = cn < cost
-                q = np.where(better, qn, q)
-                e = np.where(better, en, e)
-                J = np.where(better, Jn, J)
-                cost = np.where(better, cn, cost)
+                Z = np.where(better, np.concatenate([qn, en, Jn.reshape(m * n, s_), cn[None]]), Z)
+                cost = Z[jz]
                 lam = np.where(better, np.maximum(lam / 3, 1e-12), lam * 4)
                 stall = np.where(better, 0, stall + 1)
                 done = (cost < CONVERGED) | (stall > 8) | (lam > 1e8)
@@ -192,7 +196,7 @@ class _Run:
                     near = ~done & (cost < _NEAR_COST)
                     if np.any(near):
                         k = np.nonzero(near)[0]
-                        d = q[:, k].T[:, None] - found[pose[k]]
+                        d = Z[:n, k].T[:, None] - found[pose[k]]
                         d = np.where(self.rev, solutions.wrap_angle(d), d)
                         hit = np.all(np.abs(d) <= NEAR, axis=-1)
                         first = np.argmax(hit, axis=-1)
@@ -203,16 +207,16 @@ class _Run:
                 if not np.any(done):
                     continue
                 gi = ids[done]
-                Q[:, gi], E[:, gi] = q[:, done], e[:, done]
+                Zd = Z[:, done]
+                Q[:, gi], E[:, gi] = Zd[:n], Zd[n:n + m]
                 if track:
-                    good = done & self._accepted(e) & (ended_at[ids] < 0)
-                    gk = ids[good]
-                    found[pose[good], self.starts[gk]] = q[:, good].T
+                    good = self._accepted(Zd[n:n + m]) & (ended_at[gi] < 0)
+                    gk = gi[good]
+                    found[pose[done][good], self.starts[gk]] = Zd[:n, good].T
                 keep = ~done
                 if not np.any(keep):
                     break
-                q, e, J, cost, lam, stall, ids = (q[:, keep], e[:, keep], J[..., keep], cost[keep],
-                                                  lam[keep], stall[keep], ids[keep])
+                Z, lam, stall, ids = Z[:, keep], lam[keep], stall[keep], ids[keep]
                 if track:
                     pose = pose[keep]
                 if per_row:
