@@ -220,3 +220,14 @@ def test_fit_limits_many_is_fit_limits_row_by_row():
             assert np.array_equal(one, f)
             assert r.out_of_limits(f) == []
     assert 0 < ok.sum() < len(Q)
+
+
+def test_normal_equations_are_the_same_numbers_in_a_long_batch():
+    # a long batch takes JᵀJ by its upper triangle; a row must get the same bits as alone
+    from robocalc.core.ik.numeric import _normal
+
+    J = np.random.default_rng(6).standard_normal((6, 6, 1500))
+    long = _normal(J)
+    alone = np.concatenate([_normal(J[..., s:s + 1]) for s in range(0, 1500, 7)], axis=-1)
+    assert np.array_equal(long[..., ::7], alone)
+    np.testing.assert_allclose(long.transpose(2, 0, 1), J.transpose(2, 1, 0) @ J.transpose(2, 0, 1), atol=1e-12)

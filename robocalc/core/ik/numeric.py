@@ -50,10 +50,10 @@ def _error(R: np.ndarray, p: np.ndarray, Rt: np.ndarray, pt: np.ndarray, mode: s
     if mode == "xy":
         return ep[:2]
     v = R[:, _I1] * Rt[:, _I2] - R[:, _I2] * Rt[:, _I1]
-    w = 0.5 * (v[0] + v[1] + v[2])
-    tr = R * Rt
-    c = 0.5 * (tr[0, 0] + tr[0, 1] + tr[0, 2] + tr[1, 0] + tr[1, 1] + tr[1, 2]
-               + tr[2, 0] + tr[2, 1] + tr[2, 2] - 1.0)
+    w = 0.5 * v.sum(axis=0)
+    # trace(Rt·Rᵀ) by two sums of 3: numpy sums 8 or more contiguous numbers pairwise, which
+    # would make a row alone (S = 1) round differently from the same row in a batch
+    c = 0.5 * ((R * Rt).sum(axis=0).sum(axis=0) - 1.0)
     s = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
     th = np.arctan2(s, c)
     tiny = s < 1e-300
@@ -110,6 +110,24 @@ def _solve_spd(A: np.ndarray, g: np.ndarray) -> np.ndarray:
             r = r - (M[k, k + 1:n] * x[k + 1:]).sum(axis=0)
         x[k] = r / M[k, k]
     return x
+
+
+def _normal(J: np.ndarray) -> np.ndarray:
+    """JᵀJ (n, n, S) of J (m, n, S), each entry summed over the m rows in order.
+
+    On a long batch only the upper triangle is computed and mirrored (the (m, n, n, S) product
+    of the short form is ~7 MB at 4096 rows); both forms give the same numbers, so a row's
+    result does not depend on the batch it is in.
+    """
+    m, n, S = J.shape
+    if S < 1024:
+        return (J[:, :, None] * J[:, None]).sum(axis=0)
+    A = np.empty((n, n, S))
+    for i in range(n):
+        r = (J[:, i, None] * J[:, i:]).sum(axis=0)
+        A[i, i:] = r
+        A[i + 1:, i] = r[1:]
+    return A
 
 
 class _Run:
@@ -172,7 +190,7 @@ class _Run:
             for it in range(1, self.max_iter + 1):
                 s_ = Z.shape[1]
                 q, e, J, cost = Z[:n], Z[n:n + m], Z[n + m:jz].reshape(m, n, s_), Z[jz]
-                A = (J[:, :, None] * J[:, None]).sum(axis=0)
+                A = _normal(J)
                 g = (J * e[:, None]).sum(axis=0)
                 diag = A.reshape(n * n, -1)[:: n + 1]
                 diag += lam * (diag + 1e-9)
