@@ -52,3 +52,23 @@ def test_chain_frames_are_the_running_products(convention):
         for i, F in enumerate(partial_products(mats), 1):
             np.testing.assert_allclose(R[i, :, :, s].T, F[:3, :3], atol=1e-14)
             np.testing.assert_allclose(p[i, :, s], F[:3, 3], atol=1e-14)
+
+
+@pytest.mark.parametrize("convention", ["standard", "modified"])
+def test_chain_frames_right_angle_twists(convention):
+    # α = ±90°, 0°, 180° write the frame's y and z columns as copies or negations: the same
+    # frames as the running products of dh_matrix
+    rng = np.random.default_rng(8)
+    table = rng.uniform(-1, 1, (5, 4))
+    table[:, 3] = np.radians([90, -90, 0, 180, -90])
+    types = "RRPRR"
+    q = rng.uniform(-2, 2, (5, 4))
+    R, p = chain_frames(table, q, types, convention)
+    for s in range(4):
+        mats = []
+        for i, (th, d, a, al) in enumerate(table):
+            th, d = (th + q[i, s], d) if types[i] == "R" else (th, d + q[i, s])
+            mats.append(dh_matrix(th, d, a, al, convention))
+        for i, F in enumerate(partial_products(mats), 1):
+            np.testing.assert_allclose(R[i, :, :, s].T, F[:3, :3], atol=1e-14)
+            np.testing.assert_allclose(p[i, :, s], F[:3, 3], atol=1e-14)
