@@ -912,6 +912,66 @@ CATALOGUE: dict[str, dict[str, str]] = {
                       "mk": "--type е exercise (задача) или example (пример), а не {type!r}"},
     "exercise.cannot_write": {"en": "cannot write {path}: {reason}", "mk": "не може да се запише {path}: {reason}"},
 
+    # ---- joint rates (robocalc/core/joint_rates.py)
+    "rates.unknown_row": {"en": "unknown row '{row}' of [v; ω] (rows: {choices}; also vx…vz, ωx…ωz, wx…wz, rx…rz)",
+                          "mk": "непознат ред '{row}' на [v; ω] (редови: {choices}; и vx…vz, ωx…ωz, wx…wz, rx…rz)"},
+    "rates.repeated_row": {"en": "row '{row}' is kept twice", "mk": "редот '{row}' е избран двапати"},
+    "rates.negative_damping": {"en": "the damping λ must be ≥ 0, not {damping}",
+                               "mk": "пригушувањето λ мора да биде ≥ 0, а не {damping}"},
+    "rates.singular": {
+        "en": "singular configuration: rank J = {rank} < {full} (det J = 0, §3.11): {cause}; J⁻¹ (3.119) does "
+              "not exist — --damped gives a damped least-squares answer",
+        "mk": "сингуларна конфигурација: ранг J = {rank} < {full} (det J = 0, §3.11): {cause}; J⁻¹ (3.119) не "
+              "постои — --damped дава решение со пригушени најмали квадрати"},
+    "rates.cause_collinear": {"en": "the axes of {a} and {b} are collinear (the motion of one cancels the other's)",
+                              "mk": "оските на {a} и {b} се колинеарни (движењето на едниот го поништува движењето "
+                                    "на другиот)"},
+    "rates.cause_joints": {"en": "a motion of {joints} together moves the hand nowhere",
+                           "mk": "заедничко движење на {joints} не ја поместува раката"},
+    "rates.cause_lost": {"en": "the hand cannot move in one direction of {rows}",
+                         "mk": "раката не може да се движи во една насока на {rows}"},
+    "rates.near_singular": {
+        "en": "near a singular configuration: condition number {cond:.4g} > {limit:g}; the rates are large and "
+              "sensitive (--damped for damped least squares)",
+        "mk": "близу сингуларна конфигурација: условен број {cond:.4g} > {limit:g}; брзините на зглобовите се "
+              "големи и чувствителни (--damped за пригушени најмали квадрати)"},
+    "rates.damped": {
+        "en": "damped least squares q̇ = Jᵀ(JJᵀ + λ²I)⁻¹·[v; ω] with λ = {damping:.4g} (σ_min = {sigma:.4g})",
+        "mk": "пригушени најмали квадрати q̇ = Jᵀ(JJᵀ + λ²I)⁻¹·[v; ω] со λ = {damping:.4g} (σ_min = {sigma:.4g})"},
+    "rates.redundant": {
+        "en": "{n} joints, {m} rows: redundant arm, q̇ = Jᵀ(JJᵀ)⁻¹·[v; ω] gives the smallest rates (not (3.135))",
+        "mk": "{n} зглобови, {m} редови: редуваност, q̇ = Jᵀ(JJᵀ)⁻¹·[v; ω] ги дава најмалите брзини (не (3.135))"},
+    "rates.residual": {"en": "the twist is met only approximately: ‖J·q̇ − [v; ω]‖ = {residual:.4g}",
+                       "mk": "просторната брзина е постигната само приближно: ‖J·q̇ − [v; ω]‖ = {residual:.4g}"},
+    "rates.dropped_rows": {
+        "en": "the deleted rows {rows} (3.134) are not controlled: there J·q̇ differs from the twist asked (--steps)",
+        "mk": "избришаните редови {rows} (3.134) не се управуваат: таму J·q̇ се разликува од бараната просторна брзина "
+              "(--steps)"},
+    "rates.n_values": {"en": "{what}: {n} values needed, got {got}", "mk": "{what}: потребни се {n} вредности, дадени се {got}"},
+    "rates.what_q": {"en": "the joint values of {robot}", "mk": "вредностите на зглобовите на {robot}"},
+    "rates.what_qdot": {"en": "the joint rates of {robot}", "mk": "брзините на зглобовите на {robot}"},
+    "rates.what_twist": {"en": "the twist [vx vy vz ωx ωy ωz]", "mk": "просторната брзина [vx vy vz ωx ωy ωz]"},
+    "rates.twist_values": {"en": "give the twist as 6 values [vx vy vz ωx ωy ωz] or the {n} rows kept, got {got}",
+                           "mk": "дадете ја просторната брзина со 6 вредности [vx vy vz ωx ωy ωz] или со {n}-те "
+                                 "задржани редови, дадени се {got}"},
+    "rates.dh_values_only": {"en": "with --dh give only the joint values and the rates",
+                             "mk": "со --dh дајте ги само вредностите и брзините на зглобовите"},
+    "rates.give_values": {"en": "give the joint values of {robot} ({names}) and the rates",
+                          "mk": "дајте ги вредностите на зглобовите на {robot} ({names}) и брзините"},
+    "rates.no_exact": {"en": "--exact is not offered for velocities and joint rates (numeric commands; the symbolic "
+                             "J is 'robocalc jacobian ROBOT --symbolic')",
+                       "mk": "--exact не е достапно за брзини (нумерички команди; симболичкиот J е "
+                             "'robocalc jacobian ROBOT --symbolic')"},
+    "rates.frame": {"en": "--frame {frame}: only base is available for now (J and [v; ω] in the base frame)",
+                    "mk": "--frame {frame}: засега е достапен само base (J и [v; ω] во основниот координатен систем)"},
+    "rates.method": {"en": "--method is jacobian or equations, not {method!r}",
+                     "mk": "--method е jacobian или equations, а не {method!r}"},
+    "rates.equations_robot": {"en": "--method equations is example 3.16's 6R arm (simple-6r, no base or tool), not {robot}",
+                              "mk": "--method equations е за роботската рака 6R од примерот 3.16 (simple-6r, без "
+                                    "основа и алат), а не за {robot}"},
+    "rates.equation_singular": {"en": "the equations of example 3.16 divide by {which} = 0 here",
+                                "mk": "равенките од примерот 3.16 тука делат со {which} = 0"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

@@ -17,6 +17,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("coords", ["coords", "pose"]),                         # coords cartesian / cylindrical / ...
     ("robot", ["robots", "fk", "dh"]),
     ("ik", ["ik"]),
+    ("rates", ["velocity", "joint-rates"]),                # §3.10
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

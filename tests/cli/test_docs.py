@@ -416,6 +416,20 @@ def _check_key(out, tmp):
     assert not key_differences(written, (ROOT / "answers" / "key.toml").read_text(encoding="utf-8"))
 
 
+def _check_velocity_spherical(out, tmp):
+    # example 3.13: p = r·(SβCγ, SβSγ, Cβ), differentiated by hand, at r = 0.25, β = 45°, γ = 60°
+    r, b, g, rd, bd, gd = 0.25, D(45), D(60), 0.05, 0.02, 0.06
+    v = [rd * math.sin(b) * math.cos(g) + r * math.cos(b) * math.cos(g) * bd - r * math.sin(b) * math.sin(g) * gd,
+         rd * math.sin(b) * math.sin(g) + r * math.cos(b) * math.sin(g) * bd + r * math.sin(b) * math.cos(g) * gd,
+         rd * math.cos(b) - r * math.sin(b) * bd]
+    assert _close(out["value"][:3], v, 1e-12)
+
+
+def _check_joint_rates_2r(out, tmp):
+    # exercise 3.6: the rates 1 rad/s and 3 rad/s give v = (−0.332732, 0.692329); back again
+    assert _close(out["value"], [1, 3], 1e-5)
+
+
 README_CHECKS = {
     "robocalc fk puma560 10,20,30,40,50,60 --json | robocalc ik puma560 -": _check_puma_round_trip,
     "robocalc euler '[0 -1 0; 1 0 0; 0 0 1]' --json | robocalc convert euler quat -#1": _check_gimbal_to_quat,
@@ -456,6 +470,9 @@ README_CHECKS = {
     "robocalc ik rrr '[0.5 -0.866 0 0.6; 0.866 0.5 0 0.8; 0 0 1 0; 0 0 0 1]' --method numeric":
         _check_ik_rrr_numeric,
     "robocalc ik --dh 'θ1* 0 1 0; θ2* 0 1 0' --xy 1.2,0.5": _check_ik_inline_dh,
+    "robocalc velocity spherical 60,45,0.25 0.06rad,0.02rad,0.05": _check_velocity_spherical,
+    "robocalc joint-rates planar-2r 167.028deg,-156.44deg -0.332732,0.692329 --param l1=0.5,l2=0.3 --rad":
+        _check_joint_rates_2r,
     "robocalc exercise list --chapter 2": _check_exercise_list,
     "robocalc exercise show 2.4 --lang mk": _check_exercise_show_mk,
     "robocalc exercise template 2.4 example-2.17": _check_exercise_template,
