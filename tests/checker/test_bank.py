@@ -22,7 +22,7 @@ from reference import Rx, Ry, Rz
 
 ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
-                + [f"example-2.{i}" for i in range(1, 30)])
+                + [f"example-2.{i}" for i in range(1, 30)] + ["ex-3.6", "example-3.16"])
 
 
 @pytest.fixture(scope="module")
@@ -80,7 +80,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-2.29"
+    assert list(bank)[-1] == "example-3.16"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)

@@ -30,6 +30,8 @@ NAMES = {
     "robot.fk", "robot.fk_symbolic", "robot.link_symbolic", "robot.partial_symbolic",
     "robot.dh_table_symbolic", "ik.solve",
     "workspace.reach_interval", "workspace.reaches_point", "workspace.highest_on_plane",
+    "rates.velocity", "rates.jacobian_inverse", "rates.joint_rates", "rates.jacobian_symbolic",
+    "rates.differential_ik_6r",
 }
 
 

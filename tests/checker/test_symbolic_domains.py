@@ -34,6 +34,7 @@ AUDIT = {
     ("example-2.26", "b"): "the tip (x, y) is any point of the plane: independent",
     ("example-2.28", "b"): "θ4, θ6: independent",
     ("example-2.29", "a"): "joint angles and link lengths: independent",
+    ("ex-3.6", "a"): "joint angles and link lengths of the 2R arm: independent",
 }
 
 #: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)

@@ -10,7 +10,8 @@ One module per topic declares its operations (``OPERATIONS, op = table()``, then
 :mod:`.transforms` (points, Trans/Rot, motion sequences, products, inverses, frames),
 :mod:`.orientation` (axis-angle, Euler/RPY angles, quaternions, angle sums),
 :mod:`.coordinates` (position parameters, pose position), :mod:`.robots` (D-H, FK, IK,
-symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach of a 2-link arm).
+symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach of a 2-link arm),
+:mod:`.rates` (§3.10: velocities, joint rates, the inverse Jacobian, example 3.16).
 Adding an operation is adding a function to one of them; a new topic is one more name in
 :data:`MODULES`.
 
@@ -36,7 +37,7 @@ from robocalc.checker.ops.base import ARG_TYPES, Operation
 from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
-MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace")
+MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "rates")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
