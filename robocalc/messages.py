@@ -938,6 +938,10 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "rates.damped": {
         "en": "damped least squares q̇ = Jᵀ(JJᵀ + λ²I)⁻¹·[v; ω] with λ = {damping:.4g} (σ_min = {sigma:.4g})",
         "mk": "пригушени најмали квадрати q̇ = Jᵀ(JJᵀ + λ²I)⁻¹·[v; ω] со λ = {damping:.4g} (σ_min = {sigma:.4g})"},
+    "rates.not_damped": {"en": "--damped: λ = 0, the configuration is not near a singularity (condition number "
+                                 "{cond:.4g} ≤ {limit:g}); the exact inverse is used",
+                           "mk": "--damped: λ = 0, конфигурацијата не е близу сингуларитет (условен број {cond:.4g} ≤ "
+                                 "{limit:g}); се користи точната инверзна матрица"},
     "rates.redundant": {
         "en": "{n} joints, {m} rows: redundant arm, q̇ = Jᵀ(JJᵀ)⁻¹·[v; ω] gives the smallest rates (not (3.135))",
         "mk": "{n} зглобови, {m} редови: редуваност, q̇ = Jᵀ(JJᵀ)⁻¹·[v; ω] ги дава најмалите брзини (не (3.135))"},

@@ -185,6 +185,8 @@ def joint_rates(J, twist, rows=None, *, damped: bool = False, damping: float | N
         method = "damped"
         notes.append(note("rates.damped", damping=lam, sigma=float(sv[-1]) if sv.size else 0.0))
     else:
+        if damped:
+            notes.append(note("rates.not_damped", cond=cond, limit=NEAR_SINGULAR_COND))
         if rank < full:
             cause = describe_singularity(Jr, names, [ROW_NAMES[i] for i in rows])
             raise SingularError(note("rates.singular", rank=rank, full=full, cause=cause))

@@ -161,6 +161,7 @@ def test_damping_is_zero_away_from_a_singularity():
     x = np.arange(6.0)
     d = jr.joint_rates(J, x, damped=True)
     assert d.damping == 0 and np.allclose(d.qdot, np.linalg.solve(J, x))
+    assert [n.code for n in d.notes] == ["rates.not_damped"]
 
 
 def test_near_a_singularity_the_rates_come_with_a_warning():
