@@ -550,6 +550,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "read.stdin_not_utf8": {"en": "cannot read standard input: not UTF-8 text",
                             "mk": "не може да се прочита стандардниот влез: не е UTF-8 текст"},
     "read.cannot_read": {"en": "cannot read '{path}': {reason}", "mk": "не може да се прочита '{path}': {reason}"},
+    "read.not_regular": {"en": "cannot read '{path}': not a regular file (a pipe is read from stdin: -)",
+                         "mk": "не може да се прочита '{path}': не е обична датотека (цевка се чита од stdin: -)"},
     "read.not_utf8": {"en": "cannot read '{path}': not UTF-8 text",
                       "mk": "не може да се прочита '{path}': не е UTF-8 текст"},
     "pick.not_solutions": {"en": "'{spelled}' picks a branch of robocalc's solutions JSON, but the input is not one",
@@ -578,6 +580,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
                         "mk": "JSON од видот '{kind}' не е една вредност"},
     "json.unit": {"en": "unknown unit '{unit}' in JSON (deg or rad)",
                   "mk": "непозната единица '{unit}' во JSON (deg или rad)"},
+    "json.not_finite": {"en": "{name} in the JSON value is not a finite number",
+                        "mk": "{name} во JSON-вредноста не е конечен број"},
     "json.null": {"en": "the JSON value holds null (a number that was not finite)",
                   "mk": "JSON-вредноста содржи null (број што не бил конечен)"},
     "json.not_a_number": {"en": "expected a number in the JSON value, got {got!r}",
@@ -832,6 +836,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "read.needs_values": {"en": "{what} needs {n} values, got {got}: {args}",
                           "mk": "за {what} се потребни {n} вредности, а се дадени {got}: {args}"},
     "read.what_point": {"en": "a point", "mk": "точка"},
+    "read.drop_w": {"en": "a homogeneous column [x, y, z, {w}]: drop the last {w} and give the 3 coordinates",
+                    "mk": "хомогена колона [x, y, z, {w}]: испуштете го последното {w} и дајте ги 3-те координати"},
     "read.what_homogeneous_point": {"en": "a homogeneous point", "mk": "хомогена точка"},
     "read.what_trans": {"en": "trans", "mk": "trans"},
     "read.unbalanced_paren": {"en": "unbalanced ')' in {text!r}", "mk": "неизбалансирана ')' во {text!r}"},
@@ -912,6 +918,33 @@ CATALOGUE: dict[str, dict[str, str]] = {
                       "mk": "--type е exercise (задача) или example (пример), а не {type!r}"},
     "exercise.cannot_write": {"en": "cannot write {path}: {reason}", "mk": "не може да се запише {path}: {reason}"},
 
+    # ---- differential motion (robocalc/core/differential.py)
+    "differential.vector3": {"en": "{what} needs 3 components (x, y, z), got {n}",
+                             "mk": "за {what} се потребни 3 компоненти (x, y, z), дадени се {n}"},
+    "differential.not_skew": {
+        "en": "Δ is not skew-symmetric: its rotation part is off by {residual:.3g} (rounding allows {tol:.2g}); "
+              "not a differential motion, or a misprinted entry",
+        "mk": "Δ не е кососиметрична: ротацискиот дел отстапува за {residual:.3g} (заокружувањето дозволува "
+              "{tol:.2g}); не е диференцијално движење или има печатна грешка во некој елемент"},
+    "differential.last_row": {"en": "the last row of Δ and dT should be [0 0 0 0]; it is off by {residual:.3g}",
+                              "mk": "последниот ред на Δ и dT треба да е [0 0 0 0]; отстапува за {residual:.3g}"},
+    "differential.misprint": {
+        "en": "{entry} = {given:.6g}: a differential motion needs {value:.4g} there (the other entries agree on it); "
+              "a misprint? d and δ are read with it corrected",
+        "mk": "{entry} = {given:.6g}: за диференцијално движење таму треба {value:.4g} (другите елементи се "
+              "согласни); печатна грешка? d и δ се читаат со поправениот елемент"},
+    "differential.rounded_frame": {
+        "en": "T is orthonormal only to {err:.2g} (rounded entries): (3.69) and T⁻¹·Δ·T differ by up to "
+              "{difference:.2g}; the result is (3.69)",
+        "mk": "T е ортонормирана само до {err:.2g} (заокружени елементи): (3.69) и T⁻¹·Δ·T се разликуваат до "
+              "{difference:.2g}; резултатот е според (3.69)"},
+    "differential.not_small": {
+        "en": "|δ| = {angle:.3g} rad is not small: the first-order R(k, dθ) (3.50) is off the exact rotation "
+              "by up to {error:.2g}",
+        "mk": "|δ| = {angle:.3g} rad не е мала: диференцијалната ротација R(k, dθ) (3.50) од прв ред отстапува "
+              "од точната ротација до {error:.2g}"},
+    "differential.singular_frame": {"en": "T is singular: it has no inverse, so Δ = dT·T⁻¹ cannot be formed",
+                                    "mk": "T е сингуларна: нема инверзна матрица, па Δ = dT·T⁻¹ не може да се пресмета"},
     # ---- joint rates (robocalc/core/joint_rates.py)
     "rates.unknown_row": {"en": "unknown row '{row}' of [v; ω] (rows: {choices}; also vx…vz, ωx…ωz, wx…wz, rx…rz)",
                           "mk": "непознат ред '{row}' на [v; ω] (редови: {choices}; и vx…vz, ωx…ωz, wx…wz, rx…rz)"},

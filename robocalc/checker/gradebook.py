@@ -12,13 +12,11 @@ import io
 import json
 import os
 import re
-from concurrent.futures import ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
 from robocalc import i18n
-from robocalc.checker.answers import write_atomic
+from robocalc.checker.answers import write_together
 from robocalc.checker.verdict import status_label
 
 ANSWER_SUFFIXES = (".toml", ".json")
@@ -32,7 +30,10 @@ def collect(paths: Iterable[str]) -> list[str]:
     for p in paths:
         pp = Path(p)
         if pp.is_dir():
-            out.update(str(f) for f in pp.rglob("*") if f.is_file() and f.suffix.lower() in ANSWER_SUFFIXES)
+            # every answer-file name that is not a folder: a symlink loop, a link to a device or
+            # to nothing becomes an invalid row with its reason, not a file silently left out
+            out.update(str(f) for f in pp.rglob("*")
+                       if f.suffix.lower() in ANSWER_SUFFIXES and not _is_dir(f))
         elif pp.exists() or p == "-":
             out.add(str(pp) if p != "-" else "-")
         else:
@@ -40,15 +41,53 @@ def collect(paths: Iterable[str]) -> list[str]:
     return sorted(out)
 
 
+def _is_dir(path: Path) -> bool:
+    try:
+        return path.is_dir()
+    except OSError:
+        return False
+
+
 # ---------------------------------------------------------------- grading (one process each)
 
 _worker_bank = None
 
 
-def _init(root: str | None, lang: str | None) -> None:
+def _die_with_parent(parent: int) -> None:
+    """End this worker when ``grade`` ends, however it ends (SIGTERM, SIGKILL): an orphaned
+    worker held the caller's pipes open and a CI step hung (issue 9 item 8). Linux: the kernel
+    sends SIGKILL when the parent dies (PR_SET_PDEATHSIG); elsewhere a thread watches the parent."""
+    import signal
+    import sys
+    import threading
+    import time
+
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            if libc.prctl(1, int(signal.SIGKILL), 0, 0, 0) == 0:    # PR_SET_PDEATHSIG = 1
+                if os.getppid() != parent:      # the parent died before prctl took effect
+                    os._exit(1)
+                return
+        except (OSError, AttributeError):
+            pass
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True, name="robocalc-parent-watch").start()
+
+
+def _init(root: str | None, lang: str | None, parent: int | None = None) -> None:
     global _worker_bank
     from robocalc.checker.bank import load_bank
 
+    if parent is not None:
+        _die_with_parent(parent)
     i18n.set_lang(lang)
     _worker_bank = load_bank(root)
 
@@ -79,6 +118,11 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
 
     jobs = max(1, jobs or os.cpu_count() or 1)
     lang = i18n.get_lang()
+    # multiprocessing (with logging, socket, tempfile) only where processes are used: `check`
+    # imports this module too, and starts faster without it (issue 9 item 3)
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
     out: list[dict[str, Any]] = []
     if jobs == 1 or len(paths) < 2 * jobs:
         bank = load_bank(root)
@@ -89,7 +133,7 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
         return out
     chunk = max(1, len(paths) // (jobs * 8))
     try:
-        with ProcessPoolExecutor(max_workers=jobs, initializer=_init, initargs=(root, lang)) as ex:
+        with ProcessPoolExecutor(max_workers=jobs, initializer=_init, initargs=(root, lang, os.getpid())) as ex:
             for r in ex.map(_grade_in_worker, paths, chunksize=chunk):
                 out.append(r)
                 if progress:
@@ -105,8 +149,11 @@ def grade_files(paths: list[str], *, root: str | None = None, jobs: int | None =
 
 
 def _grade_isolated(path: str, root: str | None, lang: str) -> dict[str, Any]:
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
     try:
-        with ProcessPoolExecutor(max_workers=1, initializer=_init, initargs=(root, lang)) as ex:
+        with ProcessPoolExecutor(max_workers=1, initializer=_init, initargs=(root, lang, os.getpid())) as ex:
             return ex.submit(_grade_in_worker, path).result()
     except BrokenProcessPool:
         from robocalc.checker.grading import SubmissionResult
@@ -188,6 +235,45 @@ def restrict(results: list[dict[str, Any]], exercises: Iterable[str]) -> list[di
 
 
 # ---------------------------------------------------------------- outputs
+
+def printable(text: Any, keep: str = "") -> str:
+    """``text`` safe to show and to encode: a byte of a file name that is not UTF-8 (a lone
+    surrogate from ``os.fsdecode``) as ``\\xff``, a control character (ESC clears a terminal
+    on ``cat``) as ``\\x1b`` / ``\\n``, an invisible or bidirectional format character (U+202E
+    reverses the text after it) as ``\\u202e``; the characters of ``keep`` stay (issue 9 items 5, 12)."""
+    import unicodedata
+
+    text = str(text)
+    if text.isprintable() and text.isascii():
+        return text
+    out = []
+    for ch in text:
+        o = ord(ch)
+        if ch in keep:
+            out.append(ch)
+        elif 0xDC80 <= o <= 0xDCFF:          # surrogateescape: the raw byte
+            out.append(f"\\x{o - 0xDC00:02x}")
+        elif 0xD800 <= o <= 0xDFFF:
+            out.append(f"\\u{o:04x}")
+        elif unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp"):
+            out.append({"\n": "\\n", "\t": "\\t", "\r": "\\r"}.get(ch)
+                       or (f"\\x{o:02x}" if o < 0x100 else f"\\u{o:04x}"))
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def _printable_all(obj: Any, keep: str = "") -> Any:
+    """Every text of a result (keys too) through :func:`printable`."""
+    if isinstance(obj, str):
+        return printable(obj, keep)
+    if isinstance(obj, dict):
+        return {printable(k, keep) if isinstance(k, str) else k: _printable_all(v, keep)
+                for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_printable_all(v, keep) for v in obj]
+    return obj
+
 
 def _score(x: float) -> str:
     s = f"{x:.4f}".rstrip("0").rstrip(".")
@@ -275,25 +361,45 @@ def jsonl_text(results: list[dict[str, Any]]) -> str:
     return "".join(json.dumps(r, ensure_ascii=False, sort_keys=True) + "\n" for r in results)
 
 
+_MD_SPECIAL = re.compile(r"([\\`*\[\]<>])")    # HTML, links and images, emphasis, code spans
+
+
+def md(text: Any) -> str:
+    """Text from a file (a name, a message quoting an answer) as literal Markdown: control and
+    bidirectional characters escaped (:func:`printable`), then every character Markdown or HTML
+    would act on backslash-escaped, so ``<script>`` or ``[x](http://...)`` is shown, not run
+    (issue 9 item 12)."""
+    return _MD_SPECIAL.sub(r"\\\1", printable(text))
+
+
+def md_code(text: Any) -> str:
+    """Text as a Markdown code span (shown verbatim, HTML inert): fenced by one backtick more
+    than the longest run inside it."""
+    text = printable(text)
+    fence = "`" * (1 + max((len(m) for m in re.findall(r"`+", text)), default=0))
+    pad = " " if "`" in text else ""
+    return f"{fence}{pad}{text}{pad}{fence}"
+
+
 def report_markdown(r: dict[str, Any]) -> str:
     """A student's feedback report: one section per exercise, a line per part."""
-    lines = [f"# {i18n.t('gb.report')}: {r['student']}" + (f" ({r['name']})" if r["name"] else ""), ""]
-    lines.append(f"- {i18n.t('gb.file')}: `{r['file']}`")
+    lines = [f"# {i18n.t('gb.report')}: {md(r['student'])}" + (f" ({md(r['name'])})" if r["name"] else ""), ""]
+    lines.append(f"- {i18n.t('gb.file')}: {md_code(r['file'])}")
     lines.append(f"- {i18n.t('gb.total')}: {_score(r['score'])} / {_score(r['max'])}")
     if r.get("error"):
-        lines.append(f"- {status_label('invalid')}: {r['error']}")
+        lines.append(f"- {status_label('invalid')}: {md(r['error'])}")
     for w in r.get("warnings", []):
-        lines.append(f"- {i18n.t('warning')}: {w}")
+        lines.append(f"- {i18n.t('warning')}: {md(w)}")
     if r.get("superseded"):
-        lines.append(f"- {i18n.t('gb.superseded', files=', '.join(r['superseded']))}")
+        lines.append(f"- {i18n.t('gb.superseded', files=', '.join(map(md, r['superseded'])))}")
     current = None
     for p in r["parts"]:
         if p["exercise"] != current:
             current = p["exercise"]
-            lines += ["", f"## {current}", ""]
-        line = f"- **{p['part']}** — {status_label(p['status'])} ({_score(p['score'])}): {p['message']}"
+            lines += ["", f"## {md(current)}", ""]
+        line = f"- **{md(p['part'])}** — {status_label(p['status'])} ({_score(p['score'])}): {md(p['message'])}"
         if p.get("hint"):
-            line += f" — *{p['hint']}*"
+            line += f" — *{md(p['hint'])}*"
         lines.append(line)
     return "\n".join(lines) + "\n"
 
@@ -326,16 +432,21 @@ def write_outputs(results: list[dict[str, Any]], columns: list[str], *, out: str
     ``excel``: the CSV files start with a UTF-8 BOM, by which Excel knows them as UTF-8 (else
     it shows Cyrillic names as mojibake)."""
     bom = "\ufeff" if excel else ""
+    # names and texts from the files (a name not UTF-8, ESC, U+202E) are written escaped: one
+    # bad name must not lose the gradebook, nor act on the terminal of whoever reads it
+    lined = _printable_all(results, keep="\n\t")
+    results = _printable_all(results)
     text = bom + csv_text(results, columns)
+    files: list[tuple[Any, str]] = []
     if out:
-        write_atomic(out, text)
+        files.append((out, text))
     if summary:
-        write_atomic(summary, bom + summary_text(results, columns))
+        files.append((summary, bom + summary_text(results, columns)))
     if jsonl:
-        write_atomic(jsonl, jsonl_text(results))
+        files.append((jsonl, jsonl_text(lined)))     # JSON escapes line ends itself
     if reports:
-        for r, name in zip(results, report_names(results)):
-            write_atomic(Path(reports) / name, report_markdown(r))
+        files += [(Path(reports) / name, report_markdown(r)) for r, name in zip(results, report_names(results))]
+    write_together(files)      # every output renamed together, last of all
     return None if out else text
 
 

@@ -22,7 +22,8 @@ from reference import Rx, Ry, Rz
 
 ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
-                + [f"example-2.{i}" for i in range(1, 30)] + ["ex-3.6", "example-3.16"])
+                + [f"example-2.{i}" for i in range(1, 30)]
+                + [f"ex-3.{i}" for i in range(1, 5)] + [f"example-3.{i}" for i in range(5, 11)] + ["ex-3.6", "example-3.16"])
 
 
 @pytest.fixture(scope="module")

@@ -11,6 +11,7 @@ One module per topic declares its operations (``OPERATIONS, op = table()``, then
 :mod:`.orientation` (axis-angle, Euler/RPY angles, quaternions, angle sums),
 :mod:`.coordinates` (position parameters, pose position), :mod:`.robots` (D-H, FK, IK,
 symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach of a 2-link arm),
+:mod:`.differential` (§3.3–3.5: Δ, dT, ᵀΔ and their inverse problems),
 :mod:`.rates` (§3.10: velocities, joint rates, the inverse Jacobian, example 3.16).
 Adding an operation is adding a function to one of them; a new topic is one more name in
 :data:`MODULES`.
@@ -37,7 +38,7 @@ from robocalc.checker.ops.base import ARG_TYPES, Operation
 from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
-MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "rates")
+MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "rates")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
