@@ -946,9 +946,6 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "differential.singular_frame": {"en": "T is singular: it has no inverse, so Δ = dT·T⁻¹ cannot be formed",
                                     "mk": "T е сингуларна: нема инверзна матрица, па Δ = dT·T⁻¹ не може да се пресмета"},
     # ---- joint rates (robocalc/core/joint_rates.py)
-    "rates.unknown_row": {"en": "unknown row '{row}' of [v; ω] (rows: {choices}; also vx…vz, ωx…ωz, wx…wz, rx…rz)",
-                          "mk": "непознат ред '{row}' на [v; ω] (редови: {choices}; и vx…vz, ωx…ωz, wx…wz, rx…rz)"},
-    "rates.repeated_row": {"en": "row '{row}' is kept twice", "mk": "редот '{row}' е избран двапати"},
     "rates.negative_damping": {"en": "the damping λ must be ≥ 0, not {damping}",
                                "mk": "пригушувањето λ мора да биде ≥ 0, а не {damping}"},
     "rates.singular": {
@@ -999,8 +996,8 @@ CATALOGUE: dict[str, dict[str, str]] = {
                              "J is 'robocalc jacobian ROBOT --symbolic')",
                        "mk": "--exact не е достапно за брзини (нумерички команди; симболичкиот J е "
                              "'robocalc jacobian ROBOT --symbolic')"},
-    "rates.frame": {"en": "--frame {frame}: only base is available for now (J and [v; ω] in the base frame)",
-                    "mk": "--frame {frame}: засега е достапен само base (J и [v; ω] во основниот координатен систем)"},
+    "rates.equations_frame": {"en": "--method equations takes the twist in the base frame (--frame base)",
+                              "mk": "--method equations ја зема просторната брзина во основниот систем (--frame base)"},
     "rates.method": {"en": "--method is jacobian or equations, not {method!r}",
                      "mk": "--method е jacobian или equations, а не {method!r}"},
     "rates.equations_robot": {"en": "--method equations is example 3.16's 6R arm (simple-6r, no base or tool), not {robot}",

@@ -5,7 +5,9 @@ pseudo-inverse for a J that is not square, damped least squares with ``--damped`
 ROBOT as ``fk`` reads it (a shipped robot, a .toml file, or ``--dh``). Q in degrees for R joints
 (unless a unit or ``--rad``), lengths for P; rates per second: revolute rates and ω in °/s
 (``--rad``: rad/s), prismatic rates and v in the robot's length unit per second. J is the
-base-frame Jacobian of core/jacobian.py (``--frame base``).
+Jacobian of core/jacobian.py in ``--frame base`` (the default: the velocity of the hand origin and ω
+in base axes), ``tool`` (Paul's ᵀⁿJ: the same twist in hand axes, q̇ = ᵀⁿJ⁻¹·ᵀⁿD (3.120)) or
+``spatial`` ([[I, [p]×], [0, I]]·J0: the velocity of the point at the base origin, the d of Δ·T, §3.9).
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt_sig
-from robocalc.cli.read import read_robot
+from robocalc.cli.read import joint_values, read_robot
 from robocalc.core.notes import note
 from robocalc.errors import InputError
 
@@ -38,6 +40,16 @@ i18n.register({
                       "mk": "брзините на ротациските зглобови во {w}, на транслациските во должина/s"},
     "rates.step_J": {"en": "J (3.77), (3.97): base frame, rows dx dy dz δx δy δz, per rad and per length",
                      "mk": "J (3.77), (3.97): основен координатен систем, редови dx dy dz δx δy δz, по rad и по должина"},
+    "rates.step_J_tool": {"en": "ᵀJ (3.106)–(3.110), (3.108) corrected: hand frame, rows dx dy dz δx δy δz, per rad and per length",
+                          "mk": "ᵀJ (3.106)–(3.110), (3.108) поправена: координатен систем на раката, редови dx dy dz δx δy δz, "
+                                "по rad и по должина"},
+    "rates.step_J_spatial": {"en": "[[I, [p]×], [0, I]]·J (§3.9): rows d = v − ω×p, δ = ω, per rad and per length",
+                             "mk": "[[I, [p]×], [0, I]]·J (§3.9): редови d = v − ω×p, δ = ω, по rad и по должина"},
+    "rates.frame_tool": {"en": "tool frame: [v; ω] in the hand's axes (n, o, a), q̇ = ᵀJ⁻¹·ᵀD (3.120)",
+                         "mk": "координатен систем на раката: [v; ω] во оските на раката (n, o, a), q̇ = ᵀJ⁻¹·ᵀD (3.120)"},
+    "rates.frame_spatial": {"en": "spatial form: v is the velocity of the point at the base origin (d of Δ·T, §3.9)",
+                            "mk": "просторна форма: v е брзината на точката во координатниот почеток на основата "
+                                  "(d од Δ·T, §3.9)"},
     "rates.step_qdot_si": {"en": "q̇ in rad/s (and length/s)", "mk": "q̇ во rad/s (и должина/s)"},
     "rates.step_rows": {"en": "J with the rows kept: {rows} (3.134)", "mk": "J со задржаните редови: {rows} (3.134)"},
     "rates.step_twist_si": {"en": "[v; ω] of the rows kept, ω in rad/s", "mk": "[v; ω] на задржаните редови, ω во rad/s"},
@@ -110,11 +122,17 @@ def _robot(robot, q, third, dh, convention, param):
     return r, qtext, rtext
 
 
-def _common_checks(frame: str) -> None:
+def _common_checks(frame: str) -> str:
     if options.current.exact:
         raise InputError(note("rates.no_exact"))
-    if frame.strip().lower() != "base":
-        raise InputError(note("rates.frame", frame=frame))
+    return frame.strip().lower()
+
+
+_STEP_J = {"base": "rates.step_J", "tool": "rates.step_J_tool", "spatial": "rates.step_J_spatial"}
+
+
+def _frame_notes(frame: str) -> list[str]:
+    return [t("rates.frame_tool")] if frame == "tool" else [t("rates.frame_spatial")] if frame == "spatial" else []
 
 
 def _angle_unit() -> str:
@@ -144,7 +162,7 @@ TWIST_REV = [False, False, False, True, True, True]
 def _meta(r, q) -> dict:
     rev = [j.revolute for j in r.joints]
     k = 1.0 if options.current.rad else 180.0 / math.pi
-    return {"robot": r.name, "frame": "base", "joints": r.joint_names, "types": r.types,
+    return {"robot": r.name, "joints": r.joint_names, "types": r.types,
             "q": [float(f"{(v * k if rv else v):.12g}") for v, rv in zip(q, rev)],
             "units": {"v": "length/s", "omega": "rad/s" if options.current.rad else "deg/s",
                       "revolute_rate": "rad/s" if options.current.rad else "deg/s",
@@ -160,28 +178,29 @@ def cmd_velocity(
     dh: Optional[str] = typer.Option(None, "--dh", help="Inline D-H table, as fk --dh takes it; then give only Q and QDOT."),
     param: Optional[List[str]] = typer.Option(None, "--param", help="Value of a symbolic length, e.g. --param l2=0.5 (repeatable)."),
     convention: Optional[str] = typer.Option(None, "--convention", help="For --dh: standard (default) or modified (Craig)."),
-    frame: str = typer.Option("base", "--frame", help="The frame of J and of [v; ω]: base (the velocity of the hand origin in base axes)."),
+    frame: str = typer.Option("base", "--frame", help="The frame of J and of [v; ω]: base (the hand origin's velocity in base axes), tool (in hand axes, (3.120)) or spatial (§3.9's d = v − ω×p)."),
     rows: Optional[str] = typer.Option(None, "--rows", help="Show only these rows, e.g. dx,dy,δz (vx…vz, ωx…ωz also)."),
 ) -> None:
     """The hand's linear and angular velocity [v; ω] = J·q̇ (3.27) from the joint rates, in the base frame."""
-    from robocalc.core.jacobian import jacobian
+    from robocalc.core.jacobian import jacobian_in
     from robocalc.core.joint_rates import ROW_NAMES, velocity
 
-    _common_checks(frame)
+    frame = _common_checks(frame)
     r, qtext, rtext = _robot(robot, q, qdot, dh, convention, param)
-    qv = _typed_values(qtext, r.types, note("rates.what_q", robot=r.name))
+    qv = joint_values(qtext, r)
     qd = _typed_values(rtext, r.types, note("rates.what_qdot", robot=r.name))
-    J = jacobian(r, qv)
+    J = jacobian_in(r, qv, frame)[1]
     tw = velocity(J, qd)
     keep = _rows(rows) or list(range(6))
     rev = [j.revolute for j in r.joints]
     shown = _shown(tw, TWIST_REV)
-    meta = {**_meta(r, qv), "qdot": _user(qd, rev), "rows": [ROW_NAMES[i] for i in keep],
+    meta = {**_meta(r, qv), "frame": frame, "qdot": _user(qd, rev), "rows": [ROW_NAMES[i] for i in keep],
             "speed": float(np.linalg.norm(tw[:3])), "angular_speed": float(_shown([np.linalg.norm(tw[3:])], [True])[0])}
     res = Result("vector", shown[keep], title=t("rates.velocity_title", robot=r.name),
-                 labels=[ROW_LABELS[i] for i in keep], notes=[t("rates.units_v", w=_angle_unit())], meta=meta)
+                 labels=[ROW_LABELS[i] for i in keep], notes=[*_frame_notes(frame), t("rates.units_v", w=_angle_unit())],
+                 meta=meta)
     if options.current.steps:
-        res.step(t("rates.step_J"), "matrix", J)
+        res.step(t(_STEP_J[frame]), "matrix", J)
         res.step(t("rates.step_qdot_si"), "vector", qd, labels=[_dotted(n) for n in r.joint_names])
     emit(res)
 
@@ -196,7 +215,7 @@ def cmd_joint_rates(
     dh: Optional[str] = typer.Option(None, "--dh", help="Inline D-H table, as fk --dh takes it; then give only Q and TWIST."),
     param: Optional[List[str]] = typer.Option(None, "--param", help="Value of a symbolic length, e.g. --param l2=0.5 (repeatable)."),
     convention: Optional[str] = typer.Option(None, "--convention", help="For --dh: standard (default) or modified (Craig)."),
-    frame: str = typer.Option("base", "--frame", help="The frame of J and of [v; ω]: base (the velocity of the hand origin in base axes)."),
+    frame: str = typer.Option("base", "--frame", help="The frame of J and of [v; ω]: base (the hand origin's velocity in base axes), tool (in hand axes, (3.120)) or spatial (§3.9's d = v − ω×p)."),
     rows: Optional[str] = typer.Option(None, "--rows", help="The rows of [v; ω] kept (3.134), e.g. dx,dy,δz, or all; default: "
                                        "all for 6 or more joints, else the rows the arm controls (reported)."),
     damped: bool = typer.Option(False, "--damped", help="Damped least squares Jᵀ(JJᵀ + λ²I)⁻¹, λ from the smallest singular value (0 away from a singularity)."),
@@ -205,16 +224,17 @@ def cmd_joint_rates(
                                "differentiated IK equations; the 6R arm simple-6r only)."),
 ) -> None:
     """The joint rates q̇ = J⁻¹·[v; ω] (3.119) that give the hand the twist [v; ω], in the base frame."""
-    from robocalc.core.jacobian import fk_jacobian
+    from robocalc.core.jacobian import jacobian_in
     from robocalc.core.joint_rates import ROW_NAMES, default_rows, joint_rates
 
-    _common_checks(frame)
+    frame = _common_checks(frame)
     r, qtext, ttext = _robot(robot, q, twist, dh, convention, param)
-    qv = _typed_values(qtext, r.types, note("rates.what_q", robot=r.name))
+    qv = joint_values(qtext, r)
     keep = _rows(rows)
-    notes: list = []
+    notes: list = _frame_notes(frame)
+    T, J = jacobian_in(r, qv, frame)
     if keep is None:
-        keep = list(range(6)) if r.n >= 6 else default_rows(r)
+        keep = list(range(6)) if r.n >= 6 else default_rows(r, frame=frame)
         if r.n < 6:
             notes.append(t("rates.default_rows", rows=", ".join(ROW_NAMES[i] for i in keep), robot=r.name))
     p = _parsing()
@@ -226,19 +246,20 @@ def cmd_joint_rates(
         x[keep] = _typed_values(ttext, "".join("R" if TWIST_REV[i] else "P" for i in keep), note("rates.what_twist"))
     else:
         raise InputError(note("rates.twist_values", n=len(keep), got=count))
-    T, J = fk_jacobian(r, qv)
     rev = [j.revolute for j in r.joints]
     labels = [_dotted(n) for n in r.joint_names]
     meth = method.strip().lower()
     if meth not in ("jacobian", "equations"):
         raise InputError(note("rates.method", method=method))
     if meth == "equations":
+        if frame != "base":
+            raise InputError(note("rates.equations_frame"))
         _by_equations(r, qv, T, J, x, labels, rev)
         return
     sol = joint_rates(J, x, keep, damped=damped, damping=damping, joint_names=r.joint_names, asked_all=count == 6)
     notes.extend(sol.notes)
     notes.append(t("rates.units_q", w=_angle_unit()))
-    meta = {**_meta(r, qv), "twist": _user(x, TWIST_REV), "rows": [ROW_NAMES[i] for i in keep],
+    meta = {**_meta(r, qv), "frame": frame, "twist": _user(x, TWIST_REV), "rows": [ROW_NAMES[i] for i in keep],
             "method": sol.method, "damping": sol.damping, "rank": sol.rank,
             "condition": sol.cond if math.isfinite(sol.cond) else None,
             "singular_values": sol.singular_values, "achieved": _user(sol.achieved, TWIST_REV),
@@ -246,7 +267,7 @@ def cmd_joint_rates(
     res = Result("vector", _shown(sol.qdot, rev), title=t("rates.rates_title", robot=r.name), labels=labels,
                  notes=notes, meta=meta)
     if options.current.steps:
-        res.step(t("rates.step_J"), "matrix", J)
+        res.step(t(_STEP_J[frame]), "matrix", J)
         res.step(t("rates.step_rows", rows=", ".join(ROW_NAMES[i] for i in keep)), "matrix", sol.J)
         key = {"inverse": "rates.step_inverse", "right_pseudo": "rates.step_right", "left_pseudo": "rates.step_left",
                "damped": "rates.step_damped"}[sol.method]
@@ -273,7 +294,7 @@ def _by_equations(r, qv, T, J, x, labels, rev) -> None:
     except np.linalg.LinAlgError:
         pass
     notes.append(t("rates.units_q", w=_angle_unit()))
-    meta = {**_meta(r, qv), "twist": _user(x, TWIST_REV), "method": "equations", "rows": None}
+    meta = {**_meta(r, qv), "frame": "base", "twist": _user(x, TWIST_REV), "method": "equations", "rows": None}
     res = Result("vector", _shown(qd, rev), title=t("rates.equations_title", robot=r.name), labels=labels,
                  notes=notes, meta=meta)
     if options.current.steps:

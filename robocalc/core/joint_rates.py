@@ -1,8 +1,8 @@
 """Velocities and joint rates (§3.10): [v; ω] = J·q̇ (3.27) and q̇ = J⁻¹·[v; ω] (3.119).
 
-J is the base-frame geometric Jacobian of :mod:`robocalc.core.jacobian` (rows
-[dx dy dz δx δy δz], the velocity of the hand origin and ω, both in base axes); rates are per
-second, radians for revolute joints. For fewer than 6 joints the rows the arm cannot control are
+J is a geometric Jacobian of :mod:`robocalc.core.jacobian` (rows [dx dy dz δx δy δz]; in the base
+frame the velocity of the hand origin and ω in base axes, in the tool frame Paul's ᵀⁿJ, and
+q̇ = ᵀⁿJ⁻¹·ᵀⁿD is (3.120)); rates are per second, radians for revolute joints. For fewer than 6 joints the rows the arm cannot control are
 deleted (3.134); a J that is still not square is inverted by the pseudo-inverse of the right side:
 Jᵀ(JJᵀ)⁻¹ for a redundant arm (more joints than rows kept, the minimum-norm q̇) and (JᵀJ)⁻¹Jᵀ for
 fewer joints (least squares). The book's (3.135) gives (JᵀJ)⁻¹Jᵀ for a 6×100 J, where JᵀJ has rank
@@ -16,20 +16,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from robocalc.core.jacobian import NEAR_SINGULAR_COND, ROW_NAMES   # the one table of rows, one limit
 from robocalc.core.notes import Note, note
 from robocalc.errors import InputError, SingularError
 
-#: the rows of D (3.25) in order, and the spellings each accepts
-ROW_NAMES = ("dx", "dy", "dz", "δx", "δy", "δz")
-_ROW_ALIASES = {
-    "dx": 0, "dy": 1, "dz": 2, "vx": 0, "vy": 1, "vz": 2, "x": 0, "y": 1, "z": 2,
-    "δx": 3, "δy": 4, "δz": 5, "rx": 3, "ry": 4, "rz": 5, "deltax": 3, "deltay": 4, "deltaz": 5,
-    "ωx": 3, "ωy": 4, "ωz": 5, "wx": 3, "wy": 4, "wz": 5,
-}
-#: κ = σ_max/σ_min above this is "near a singularity" (the same limit as the Jacobian's measures)
-NEAR_SINGULAR_COND = 1e3
-#: a singular value below σ_max·max(m, n)·eps (and at least this) counts as zero
-RANK_FLOOR = 1e-12
 #: a requested rate the answer misses by more than this (relative to the twist) is reported
 MISS_TOL = 1e-9
 
@@ -40,43 +30,29 @@ def velocity(J, qdot) -> np.ndarray:
 
 
 def row_indices(names) -> list[int]:
-    """Rows picked by name (dx … δz; also vx…, ωx/wx…, rx…, deltax…), as (3.134) deletes rows.
+    """Rows picked by name (dx … δz; also vx…, ωx/wx…, rx…, deltax…), as (3.134) deletes rows:
+    :func:`robocalc.core.jacobian.row_indices`, the Jacobian's ``--rows``."""
+    from robocalc.core.jacobian import row_indices as rows
 
-    Later this is :func:`robocalc.core.jacobian.row_indices` (the Jacobian's ``--rows``)."""
-    out: list[int] = []
-    for raw in names:
-        key = str(raw).strip().lower().replace("_", "").replace(" ", "")
-        if key not in _ROW_ALIASES:
-            raise InputError(note("rates.unknown_row", row=str(raw).strip(), choices=" ".join(ROW_NAMES)))
-        i = _ROW_ALIASES[key]
-        if i in out:
-            raise InputError(note("rates.repeated_row", row=str(raw).strip()))
-        out.append(i)
-    if not out:
-        raise InputError(note("rates.unknown_row", row="", choices=" ".join(ROW_NAMES)))
-    return out
+    return rows(names)
 
 
 def conditioning(J) -> tuple[np.ndarray, int, float]:
-    """(σ, rank, κ) of J by numpy's SVD; κ = ∞ when rank drops.
+    """(σ, rank, κ) of J from the shared conditioning measures (:func:`core.jacobian.jacobian_measures`);
+    κ = ∞ when the rank drops."""
+    from robocalc.core.jacobian import jacobian_measures
 
-    Temporary: this should call the shared conditioning function of core/jacobian.py
-    (``jacobian_measures``: det, rank, σ, κ, manipulability) once it is on main."""
-    J = np.asarray(J, float)
-    sv = np.linalg.svd(J, compute_uv=False) if J.size else np.zeros(0)
-    tol = max((sv[0] if sv.size else 0.0) * max(J.shape) * np.finfo(float).eps, RANK_FLOOR)
-    rank = int(np.sum(sv > tol))
-    cond = float(sv[0] / sv[-1]) if sv.size and rank == min(J.shape) else float("inf")
-    return sv, rank, cond
+    m = jacobian_measures(np.asarray(J, float))
+    return m.singular_values, m.rank, m.condition
 
 
-def default_rows(robot, samples: int = 6) -> list[int]:
+def default_rows(robot, samples: int = 6, frame: str = "base") -> list[int]:
     """The rows (3.134) keeps for an arm of n < 6 joints: those it controls, translations first.
 
     A row is kept when it raises the rank of the kept rows at seeded generic configurations (the
     structure of the arm, not the given q, so that a singular q does not change the task): the
-    planar 2R keeps dx, dy, a SCARA dx, dy, dz, δz."""
-    from robocalc.core.jacobian import jacobian
+    planar 2R keeps dx, dy, a SCARA dx, dy, dz, δz. ``frame`` as :func:`core.jacobian.jacobian_in`."""
+    from robocalc.core.jacobian import jacobian_in
 
     rng = np.random.default_rng(0)
     Q = np.empty((samples, robot.n))
@@ -86,7 +62,7 @@ def default_rows(robot, samples: int = 6) -> list[int]:
             lo = max(lo, min(0.2, hi))
             hi = min(hi, lo + 1.0)
         Q[:, i] = rng.uniform(lo, hi, samples)
-    Js = jacobian(robot, Q)
+    Js = jacobian_in(robot, Q, frame)[1]
     kept: list[int] = []
     rank = 0
     for i in range(6):

@@ -107,6 +107,36 @@ def test_a_redundant_inline_arm_gets_the_minimum_norm_rates(cli):
     assert np.allclose(out["meta"]["achieved"], [0.1, 0.2, 0.3, 1, 2, 3], atol=1e-9)
 
 
+# ---------------------------------------------------------------- frames: tool (3.120) and spatial (§3.9)
+
+def test_tool_frame_rates_are_3_120(cli, tmp_path):
+    """ᵀ⁶D = ᵀ⁶J·D_q and D_q = ᵀ⁶J⁻¹·ᵀ⁶D (3.120): the twist in hand axes, blockdiag(Rᵀ, Rᵀ)·[v; ω]."""
+    import json
+
+    from robocalc.robots import load_robot
+
+    q, qdot = "20,35,-50,25,40,60", "10,20,30,40,50,60"
+    base = _ok(cli(f"velocity simple-6r {q} {qdot} --json"))
+    tool = _ok(cli(f"velocity simple-6r {q} {qdot} --frame tool --json"))
+    R = load_robot("simple-6r").fk(np.radians([20, 35, -50, 25, 40, 60]))[:3, :3]
+    vb, vt = np.array(base["value"]), np.array(tool["value"])
+    assert np.allclose(vt[:3], R.T @ vb[:3]) and np.allclose(vt[3:], R.T @ vb[3:])
+    f = tmp_path / "t.json"
+    f.write_text(json.dumps(tool))
+    back = _ok(cli(f"joint-rates simple-6r {q} @{f} --frame tool --json"))
+    assert np.allclose(back["value"], [10, 20, 30, 40, 50, 60]) and back["meta"]["frame"] == "tool"
+
+
+def test_spatial_frame_velocity_is_that_of_the_base_origin_point(cli):
+    from robocalc.robots import load_robot
+
+    base = np.array(_ok(cli("velocity stanford 30,60,0.8,40,50,20 10,20,0.1,30,40,50 --json"))["value"])
+    sp = np.array(_ok(cli("velocity stanford 30,60,0.8,40,50,20 10,20,0.1,30,40,50 --frame spatial --json"))["value"])
+    p = load_robot("stanford").fk(np.array([np.radians(30), np.radians(60), 0.8, *np.radians([40, 50, 20])]))[:3, 3]
+    w = np.radians(base[3:])                      # ω is shown in °/s
+    assert np.allclose(sp[:3], base[:3] - np.cross(w, p)) and np.allclose(sp[3:], base[3:])
+
+
 # ---------------------------------------------------------------- singular configurations
 
 def test_a_singular_jacobian_is_exit_5_and_names_the_singularity(cli):
@@ -134,9 +164,10 @@ def test_near_singular_warns(cli):
 
 @pytest.mark.parametrize("line,code", [
     ("velocity planar-2r 30,45 10,20 --exact", "rates.no_exact"),
-    ("joint-rates planar-2r 30,45 0.1,0.2 --frame tool", "rates.frame"),
+    ("joint-rates planar-2r 30,45 0.1,0.2 --frame hand", "jacobian.unknown_frame"),
+    ("joint-rates simple-6r 20,35,-50,25,40,60 1,2,3,4,5,6 --frame tool --method equations", "rates.equations_frame"),
     ("joint-rates planar-2r 30,45 0.1,0.2 --method equations", "rates.equations_robot"),
-    ("joint-rates planar-2r 30,45 0.1,0.2 --rows dx,dq", "rates.unknown_row"),
+    ("joint-rates planar-2r 30,45 0.1,0.2 --rows dx,dq", "jacobian.unknown_row"),
     ("velocity planar-2r 30,45 10", "rates.n_values"),
 ])
 def test_refusals_are_exit_2_with_their_code(cli, line, code):
