@@ -33,6 +33,8 @@ NAMES = {
     "differential.operator", "differential.rk", "differential.dT", "differential.new_frame",
     "differential.exact_motion", "differential.inverse_frame", "differential.relative",
     "differential.from_change", "differential.from_frames", "differential.from_frames_moving",
+    "rates.velocity", "rates.jacobian_inverse", "rates.joint_rates", "rates.jacobian_symbolic",
+    "rates.differential_ik_6r",
 }
 
 
