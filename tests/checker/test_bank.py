@@ -23,7 +23,8 @@ from reference import Rx, Ry, Rz
 ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)]
-                + [f"ex-3.{i}" for i in range(1, 5)] + [f"example-3.{i}" for i in range(5, 11)])
+                + [f"ex-3.{i}" for i in range(1, 5)] + ["ex-3.6"]
+                + [f"example-3.{i}" for i in range(1, 15)])
 
 
 @pytest.fixture(scope="module")
@@ -81,7 +82,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-3.10"
+    assert list(bank)[-1] == "example-3.14"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)
@@ -144,6 +145,8 @@ def _same(part, a, b):
     if isinstance(a, str) or isinstance(b, str):
         return a == b
     if isinstance(a, list) and isinstance(b, list):
+        if any(isinstance(x, str) for r in a + b for x in (r if isinstance(r, list) else [r])):
+            return a == b          # symbolic matrices (text); `robocalc key --self-test` grades them
         return len(a) == len(b) and all(np.allclose(x, y, atol=1e-9) for x, y in zip(a, b))
     if isinstance(a, tuple):
         return np.allclose(a[0], b[0]) and abs(a[1] - b[1]) < 1e-12

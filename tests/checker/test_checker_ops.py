@@ -33,6 +33,8 @@ NAMES = {
     "differential.operator", "differential.rk", "differential.dT", "differential.new_frame",
     "differential.exact_motion", "differential.inverse_frame", "differential.relative",
     "differential.from_change", "differential.from_frames", "differential.from_frames_moving",
+    "jacobian.of_mapping", "jacobian.robot", "jacobian.robot_symbolic", "jacobian.rates",
+    "jacobian.rates_singular", "jacobian.times", "jacobian.swap_blocks",
 }
 
 

@@ -34,6 +34,16 @@ AUDIT = {
     ("example-2.26", "b"): "the tip (x, y) is any point of the plane: independent",
     ("example-2.28", "b"): "θ4, θ6: independent",
     ("example-2.29", "a"): "joint angles and link lengths: independent",
+    ("example-3.1", "a"): "joint angles and link lengths: independent",
+    ("example-3.2", "a"): "joint angles, d2 and the prismatic d3: independent",
+    ("example-3.4", "a"): "φ and θ (θ away from sin θ = 0, where E_R does not exist): independent",
+    ("example-3.11", "a"): "cylindrical coordinates r, α, l: independent",
+    ("example-3.12", "a"): "spherical coordinates r, β, γ: independent",
+    ("example-3.14", "a"): "joint angles and link lengths: independent",
+    ("example-3.14", "b"): "joint angles and link lengths: independent",
+    ("example-3.14", "c"): "joint angles and link lengths: independent",
+    ("ex-3.6", "a"): "joint angles and link lengths: independent",
+    ("ex-3.6", "b"): "joint angles and link lengths (θ2 away from sin θ2 = 0, where J_v⁻¹ does not exist): independent",
 }
 
 #: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)
