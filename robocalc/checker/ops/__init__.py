@@ -11,7 +11,8 @@ One module per topic declares its operations (``OPERATIONS, op = table()``, then
 :mod:`.orientation` (axis-angle, Euler/RPY angles, quaternions, angle sums),
 :mod:`.coordinates` (position parameters, pose position), :mod:`.robots` (D-H, FK, IK,
 symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach of a 2-link arm),
-:mod:`.differential` (§3.3–3.5: Δ, dT, ᵀΔ and their inverse problems).
+:mod:`.differential` (§3.3–3.5: Δ, dT, ᵀΔ and their inverse problems), :mod:`.jacobian` (§3.2,
+§3.7: Jacobian of a mapping, J of a robot, E_R, D = J·D_q).
 Adding an operation is adding a function to one of them; a new topic is one more name in
 :data:`MODULES`.
 
