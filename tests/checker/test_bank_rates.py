@@ -21,9 +21,12 @@ def bank():
 
 def test_exercise_3_6_keys(bank):
     key = bank.key("ex-3.6")
-    assert np.allclose(key["b"], [[-4.918445, -0.919396], [-3.208129, 2.791381]], atol=1e-6)
-    assert np.allclose(key["c"], [-0.332732, 0.692329], atol=1e-6)
-    assert key["a"][0][1] == "-l2*sin(theta1 + theta2)"
+    # (the bank's ex-3.6: (a) J_v, (b) J_v⁻¹ symbolic, (c) J_v⁻¹ at the data, (d) v)
+    assert np.allclose(key["c"], [[-4.918445, -0.919396], [-3.208129, 2.791381]], atol=1e-6)
+    assert np.allclose(key["d"], [-0.332732, 0.692329], atol=1e-6)
+    J = ops.call("rates.jacobian_inverse", {"robot": {"name": "planar-2r", "params": {"l1": 0.5, "l2": 0.3}},
+                                            "q": [167.028, -156.44], "rows": ["dx", "dy"]})
+    assert np.allclose(J, key["c"], atol=1e-9)           # the two topic modules agree
 
 
 def test_example_3_16_key_is_the_digests_rates(bank):
@@ -53,10 +56,12 @@ def test_answers_to_exercise_3_6_are_graded(cli, tmp_path):
     f = tmp_path / "a.toml"
     f.write_text('[answers."ex-3.6"]\n'
                  'a = "[-l1*S1 - l2*S12, -l2*S12; l1*C1 + l2*C12, l2*C12]"\n'
-                 'b = "[-4.918 -0.919; -3.208 2.791]"\n'
-                 'c = "[-0.333, 0.692]"\n', encoding="utf-8")
+                 'b = "[l2*C12/(l1*l2*S2), l2*S12/(l1*l2*S2); (-l1*C1 - l2*C12)/(l1*l2*S2), '
+                 '(-l1*S1 - l2*S12)/(l1*l2*S2)]"\n'
+                 'c = "[-4.918 -0.919; -3.208 2.791]"\n'
+                 'd = "[-0.333, 0.692]"\n', encoding="utf-8")
     r = cli(f"check {f} --json")
     assert r.code == 0, r.out + r.err
     wrong = tmp_path / "w.toml"
-    wrong.write_text('[answers."ex-3.6"]\nc = "[0.2475, -1.3122]"\n', encoding="utf-8")   # θ2 read absolutely
+    wrong.write_text('[answers."ex-3.6"]\nd = "[0.2475, -1.3122]"\n', encoding="utf-8")   # θ2 read absolutely
     assert cli(f"check {wrong}").code == 1

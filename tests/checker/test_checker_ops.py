@@ -35,6 +35,8 @@ NAMES = {
     "differential.from_change", "differential.from_frames", "differential.from_frames_moving",
     "rates.velocity", "rates.jacobian_inverse", "rates.joint_rates", "rates.jacobian_symbolic",
     "rates.differential_ik_6r",
+    "jacobian.of_mapping", "jacobian.robot", "jacobian.robot_symbolic", "jacobian.rates",
+    "jacobian.rates_singular", "jacobian.times", "jacobian.swap_blocks",
 }
 
 
