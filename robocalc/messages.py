@@ -966,6 +966,58 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "jacobian.not_finite": {"en": "the Jacobian entry ({row}, {col}) is not a finite real number at these values",
                             "mk": "елементот ({row}, {col}) на Јакобијанот не е конечен реален број за овие вредности"},
 
+    # ---- frame motion (robocalc/core/frame_motion.py)
+    "frame_motion.unknown_recipe": {"en": "unknown recipe '{recipe}' (choose {choices})",
+                                    "mk": "непознат рецепт '{recipe}' (изберете {choices})"},
+    "frame_motion.not_matrix": {"en": "J must be a matrix (rows of D, columns of the joints)",
+                                "mk": "J мора да биде матрица (редови на D, колони на зглобовите)"},
+    "frame_motion.too_many_rows": {
+        "en": "J has {m} rows, more than the 6 of D (dx … δz), and dropping zero rows does not make it 6×n in one way",
+        "mk": "J има {m} редови, повеќе од 6-те на D (dx … δz), а со отстранување нулти редови не се добива "
+              "еднозначно матрица 6×n"},
+    "frame_motion.zero_rows_dropped": {
+        "en": "J has {m} rows: {k} zero row(s) dropped, a 6-row J was meant (the book prints exercise 3.5's J with 7 rows)",
+        "mk": "J има {m} редови: отстранет(и) {k} нулти ред(ови), се мисли на J со 6 редови (книгата го печати J "
+              "од задача 3.5 со 7 редови)"},
+    "frame_motion.name_rows": {"en": "J has {m} rows: name them (of dx dy dz δx δy δz), as Example 3.15 drops δz",
+                               "mk": "J има {m} редови: именувајте ги (од dx dy dz δx δy δz), како што пример 3.15 "
+                                     "го испушта δz"},
+    "frame_motion.rows_count": {"en": "J has {m} rows but {k} row names are given",
+                                "mk": "J има {m} редови, а дадени се {k} имиња на редови"},
+    "frame_motion.dq_count": {"en": "D_q has {got} values, J has {n} columns (one a joint)",
+                              "mk": "D_q има {got} вредности, а J има {n} колони (по една за секој зглоб)"},
+    "frame_motion.row_dropped": {
+        "en": "row {row} is dropped, so it is 0 in D; J0·D_q gives {value:.4g} there",
+        "mk": "редот {row} е испуштен, па во D е 0; J0·D_q таму дава {value:.4g}"},
+    "frame_motion.book_given": {
+        "en": "the book's recipe puts J·D_q straight into Δ: right if J is Paul's spatial Jacobian (d = v − ω × p); "
+              "if J is the §3.7 Jacobian of the hand origin's velocity, recipe 'exact' moves the origin to "
+              "({x:.6g}, {y:.6g}, {z:.6g}), up to {diff:.4g} away (δ × p; data precision {tol:.2g})",
+        "mk": "рецептот од книгата го внесува J·D_q директно во Δ: точно ако J е просторниот Јакобијан на Paul "
+              "(d = v − ω × p); ако J е Јакобијанот од §3.7 (брзина на почетокот на раката), рецептот 'exact' го "
+              "поместува почетокот во ({x:.6g}, {y:.6g}, {z:.6g}), до {diff:.4g} подалеку (δ × p; прецизност "
+              "на податоците {tol:.2g})"},
+    "frame_motion.book_robot": {
+        "en": "the book's recipe puts J0·D_q straight into Δ and counts δ × p twice: recipe 'exact' "
+              "([[I, [p]×], [0, I]]·J0) moves the origin to ({x:.6g}, {y:.6g}, {z:.6g}), up to {diff:.4g} away "
+              "(precision {tol:.2g})",
+        "mk": "рецептот од книгата го внесува J0·D_q директно во Δ и δ × p го брои двапати: рецептот 'exact' "
+              "([[I, [p]×], [0, I]]·J0) го поместува почетокот во ({x:.6g}, {y:.6g}, {z:.6g}), до {diff:.4g} "
+              "подалеку (прецизност {tol:.2g})"},
+    "frame_motion.exact_given": {
+        "en": "J is read as the §3.7 Jacobian of the hand origin's velocity (d = J_v·D_q + p × δ); the book's recipe "
+              "(J·D_q straight into Δ) moves the origin to ({x:.6g}, {y:.6g}, {z:.6g}), up to {diff:.4g} away "
+              "(δ × p; data precision {tol:.2g})",
+        "mk": "J се чита како Јакобијанот од §3.7 (брзина на почетокот на раката, d = J_v·D_q + p × δ); рецептот "
+              "од книгата (J·D_q директно во Δ) го поместува почетокот во ({x:.6g}, {y:.6g}, {z:.6g}), до "
+              "{diff:.4g} подалеку (δ × p; прецизност на податоците {tol:.2g})"},
+    "frame_motion.exact_robot": {
+        "en": "recipe 'exact': D from [[I, [p]×], [0, I]]·J0, so Δ·T moves the origin by J_v·D_q; the book's recipe "
+              "(J0·D_q straight into Δ) gives ({x:.6g}, {y:.6g}, {z:.6g}), up to {diff:.4g} away (precision {tol:.2g})",
+        "mk": "рецепт 'exact': D од [[I, [p]×], [0, I]]·J0, па Δ·T го поместува почетокот за J_v·D_q; рецептот од "
+              "книгата (J0·D_q директно во Δ) дава ({x:.6g}, {y:.6g}, {z:.6g}), до {diff:.4g} подалеку "
+              "(прецизност {tol:.2g})"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

@@ -19,6 +19,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("ik", ["ik"]),
     ("differential", ["delta"]),                            # Δ (3.56), --apply, --relative-to, --from
     ("jacobian", ["jacobian"]),                             # chapter 3: J of a robot or a mapping
+    ("frame_motion", ["diff-motion"]),                      # §3.9: D = J·D_q -> Δ -> dT -> T_new
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

@@ -23,7 +23,8 @@ from reference import Rx, Ry, Rz
 ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)]
-                + [f"ex-3.{i}" for i in range(1, 5)] + [f"example-3.{i}" for i in range(5, 11)])
+                + [f"ex-3.{i}" for i in range(1, 6)] + [f"example-3.{i}" for i in range(5, 11)]
+                + ["example-3.15"])
 
 
 @pytest.fixture(scope="module")
@@ -81,7 +82,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-3.10"
+    assert list(bank)[-1] == "example-3.15"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)

@@ -441,7 +441,17 @@ def _check_jacobian_of(out, tmp):
     assert out["value"] == [["-l1S1 - l2S12", "-l2S12"], ["l1C1 + l2C12", "l2C12"]]
 
 
+def _check_diff_motion(out, tmp):
+    # Example 3.15 (3.118): D = J·D_q straight into Δ (3.56), T_new = T + Δ·T, written out here
+    T = trans(2, 4, 5) @ rotz(math.pi / 2)
+    D = np.array([[0, 0, -0.08, 0.24], [0, 0, -0.11, -0.1], [0.08, 0.11, 0, -0.16], [0, 0, 0, 0]])
+    assert _close(out["value"]["T_new"]["value"], T + D @ T)
+    assert _close(np.asarray(out["value"]["T_new"]["value"])[:3, 3], [1.84, 3.35, 5.44])
+
+
 README_CHECKS = {
+    "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
+    "--T '[0 -1 0 2; 1 0 0 4; 0 0 1 5; 0 0 0 1]' 0.08,-0.04,0.06,0.15,0 --rows dx,dy,dz,δx,δy": _check_diff_motion,
     "robocalc jacobian simple-6r 20,35,-50,25,40,60 --frame tool": _check_jacobian_tool,
     "robocalc jacobian planar-2r --symbolic --rows dx,dy": _check_jacobian_symbolic,
     "robocalc jacobian --of 'l1*cos(q1) + l2*cos(q1+q2); l1*sin(q1) + l2*sin(q1+q2)' --wrt q1,q2": _check_jacobian_of,

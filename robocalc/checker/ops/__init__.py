@@ -11,7 +11,8 @@ One module per topic declares its operations (``OPERATIONS, op = table()``, then
 :mod:`.orientation` (axis-angle, Euler/RPY angles, quaternions, angle sums),
 :mod:`.coordinates` (position parameters, pose position), :mod:`.robots` (D-H, FK, IK,
 symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach of a 2-link arm),
-:mod:`.differential` (§3.3–3.5: Δ, dT, ᵀΔ and their inverse problems).
+:mod:`.differential` (§3.3–3.5: Δ, dT, ᵀΔ and their inverse problems), :mod:`.frame_motion`
+(§3.9: D = J·D_q → Δ → dT → T_new).
 Adding an operation is adding a function to one of them; a new topic is one more name in
 :data:`MODULES`.
 
@@ -37,7 +38,7 @@ from robocalc.checker.ops.base import ARG_TYPES, Operation
 from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
-MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential")
+MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "frame_motion")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
