@@ -64,7 +64,6 @@ i18n.register({
     "fm.jacobian_alone": {"en": "with --jacobian give only D_q", "mk": "со --jacobian дадете само D_q"},
     "fm.no_value": {"en": "{robot} has no value for {names}: give it with --param {first}=...",
                     "mk": "{robot} нема вредност за {names}: задајте ја со --param {first}=..."},
-    "fm.joints": {"en": "joint {i}", "mk": "зглоб {i}"},
 })
 
 
@@ -140,10 +139,12 @@ def _emit(fm, *, robot=None, q=None, labels_cols: list[str], exact=None) -> None
     if fm.recipe == "exact":
         r.step(t("fm.J_exact"), "matrix", m.J)
     r.step(t("fm.dq"), "vector", fm.dq, labels=labels_cols)
+    r.step(t("fm.v"), "vector", fm.v, labels=["x", "y", "z"])
     if fm.recipe == "exact":
         r.step(t("fm.cross"), "vector", fm.cross, labels=["x", "y", "z"])
     # the book shows D with the rows it keeps (3.115); exact adds the rows its shift fills
-    shown = list(fm.rows) if fm.recipe == "book" else [i for i in range(6) if i in fm.rows or m.D[i] != 0]
+    # (the shift [p]×·ω fills the translation rows only: a shape that does not depend on the values)
+    shown = list(fm.rows) if fm.recipe == "book" else sorted(set(fm.rows) | {0, 1, 2})
     value["D"] = Result("vector", m.D[shown], title=t("fm.D" if fm.recipe == "book" else "fm.D_exact"),
                         labels=[ROW_NAMES[i] for i in shown])
     value["Delta"] = Result("matrix", m.Delta, title=t("fm.Delta"))
