@@ -23,8 +23,7 @@ from reference import Rx, Ry, Rz
 ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)]
-                + [f"ex-3.{i}" for i in range(1, 5)] + ["ex-3.6"]
-                + [f"example-3.{i}" for i in range(1, 15)] + ["example-3.16"])
+                + [f"ex-3.{i}" for i in range(1, 7)] + [f"example-3.{i}" for i in range(1, 17)])
 
 
 @pytest.fixture(scope="module")

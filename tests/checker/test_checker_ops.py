@@ -37,6 +37,7 @@ NAMES = {
     "rates.differential_ik_6r",
     "jacobian.of_mapping", "jacobian.robot", "jacobian.robot_symbolic", "jacobian.rates",
     "jacobian.rates_singular", "jacobian.times", "jacobian.swap_blocks",
+    "frame_motion.given",
 }
 
 
