@@ -167,6 +167,19 @@ def startup_check_and_help(runs: int = 15) -> None:
     <= 1.3 for the calculator command)."""
     py = sys.executable
     sample = str(HERE.parent / "answers" / "samples" / "01-all-right.toml")
+    # measured as an installed robocalc starts, with its bytecode cached: without .pyc files
+    # (PYTHONDONTWRITEBYTECODE in a fresh checkout) every run would compile robocalc's modules
+    no_pyc = os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+    try:
+        for argv in (["rpy", RPY_MATRIX], ["check", sample], ["--help"]):
+            subprocess.run([py, "-m", "robocalc", *argv], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        _startup_ratios(py, sample, runs)
+    finally:
+        if no_pyc is not None:
+            os.environ["PYTHONDONTWRITEBYTECODE"] = no_pyc
+
+
+def _startup_ratios(py: str, sample: str, runs: int) -> None:
     base_wall, base_cpu = _cpu_command([py, "-c", "import numpy, typer, rich"], runs)
     print("start-up of check and --help (best of %d runs; wall and CPU time, ratio to the baseline)" % runs)
     print(f"  {'python -c import numpy, typer, rich':<38} {base_wall * 1e3:7.1f} ms  cpu {base_cpu * 1e3:7.1f} ms")

@@ -213,21 +213,54 @@ def canonical_id(text: str) -> str | list[str]:
 
 
 class Bank(Mapping):
-    """Mapping id -> :class:`Exercise`, in book order (exercises, then worked examples)."""
+    """Mapping id -> :class:`Exercise`, in book order (exercises, then worked examples).
 
-    def __init__(self, exercises: dict[str, Exercise], root: Path | None = None):
-        self._ex = {k: exercises[k] for k in sorted(exercises, key=_sort_key)}
+    ``files`` {id: path} are exercises read on first use: the ids come from the file names
+    (cheap), an exercise's TOML is parsed and checked only when it is looked up, so that
+    ``check FILE`` reads the exercises the file answers and not the whole bank (issue 9 item 3).
+    """
+
+    def __init__(self, exercises: dict[str, Exercise], root: Path | None = None,
+                 files: dict[str, Path] | None = None):
+        self._ex = dict(exercises)
+        self._files = {k: v for k, v in (files or {}).items() if k not in self._ex}
+        self._ids = sorted(set(self._ex) | set(self._files), key=_sort_key)
+        self._known = frozenset(self._ids)
         self.root = root
         self._keys: dict[str, dict[str, Any]] = {}
 
     def __getitem__(self, eid: str) -> Exercise:
-        return self._ex[eid]
+        ex = self._ex.get(eid)
+        if ex is None:
+            path = self._files.get(eid)
+            if path is None:
+                raise KeyError(eid)
+            ex = load_exercise(path)
+            if ex.id != eid:     # the file name is the id: a lazy bank cannot see duplicates otherwise
+                raise InputError(f"{path.name}: exercise id {ex.id!r} does not match the file name "
+                                 f"(name the file {ex.id}.toml)")
+            self._ex[eid] = ex
+        return ex
+
+    def __contains__(self, eid: object) -> bool:
+        return eid in self._known
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self._ex)
+        return iter(self._ids)
 
     def __len__(self) -> int:
-        return len(self._ex)
+        return len(self._ids)
+
+    @property
+    def loaded(self) -> list[str]:
+        """The ids whose files have been read so far, in book order."""
+        return [e for e in self._ids if e in self._ex]
+
+    def load_all(self) -> "Bank":
+        """Read (and check) every exercise now: a broken file stops a whole-bank command first."""
+        for eid in self._ids:
+            self[eid]
+        return self
 
     def resolve(self, text: str) -> str:
         """The id meant by ``text``: "ex-2.4", "example-2.17", "e2.17", "exercise 2.4", "2.4".
@@ -238,18 +271,18 @@ class Bank(Mapping):
         c = canonical_id(text)
         cands = c if isinstance(c, list) else [c]
         for cand in cands:
-            if cand in self._ex:
+            if cand in self._known:
                 return cand
         raise InputError(f"no exercise {text!r} (try `robocalc exercise list`)")
 
     def get_exercise(self, text: str) -> Exercise:
-        return self._ex[self.resolve(text)]
+        return self[self.resolve(text)]
 
     def key(self, eid: str) -> dict[str, Any]:
         """{part_id: key value} of an exercise (cached; values as in docs/exercise-format.md)."""
         eid = self.resolve(eid)
         if eid not in self._keys:
-            self._keys[eid] = compute_key(self._ex[eid])
+            self._keys[eid] = compute_key(self[eid])
         return self._keys[eid]
 
     def branch_labels(self, eid: str, part_id: str) -> list[str] | None:
@@ -257,7 +290,7 @@ class Bank(Mapping):
         operation does not return labelled branches)."""
         from robocalc.checker import ops
 
-        ex = self._ex[self.resolve(eid)]
+        ex = self[self.resolve(eid)]
         spec = ex.part(part_id).key_spec
         if "op" not in spec:
             return None
@@ -265,7 +298,7 @@ class Bank(Mapping):
         return ops.branch_labels(spec["op"], args)
 
     def filter(self, chapter: int | None = None, type: str | None = None) -> list[Exercise]:
-        return [e for e in self._ex.values()
+        return [e for e in self.values()
                 if (chapter is None or e.chapter == chapter) and (type is None or e.type == type)]
 
 
@@ -273,20 +306,27 @@ _cache: dict[Path, Bank] = {}
 
 
 def load_bank(root: str | Path | None = None) -> Bank:
-    """All ``*.toml`` under ``root`` (default :func:`default_root`); cached per directory."""
+    """The ``*.toml`` under ``root`` (default :func:`default_root`); cached per directory.
+
+    When every file is named as an id (``ex-2.4.toml``) the bank is lazy: each file is read on
+    first use. Otherwise every file is read now and keyed by the id it declares."""
     root = Path(root) if root is not None else default_root()
     root = root.resolve()
     if root in _cache:
         return _cache[root]
     if not root.is_dir():
         raise InputError(f"exercise directory not found: {root} (set ROBOCALC_EXERCISES)")
-    exercises: dict[str, Exercise] = {}
-    for path in sorted(root.glob("*.toml")):
-        ex = load_exercise(path)
-        if ex.id in exercises:
-            raise InputError(f"{path.name}: duplicate exercise id {ex.id!r}")
-        exercises[ex.id] = ex
-    bank = Bank(exercises, root)
+    paths = sorted(root.glob("*.toml"))
+    if all(_ID_RE.match(p.stem) for p in paths):
+        bank = Bank({}, root, files={p.stem: p for p in paths})
+    else:
+        exercises: dict[str, Exercise] = {}
+        for path in paths:
+            ex = load_exercise(path)
+            if ex.id in exercises:
+                raise InputError(f"{path.name}: duplicate exercise id {ex.id!r}")
+            exercises[ex.id] = ex
+        bank = Bank(exercises, root)
     _cache[root] = bank
     return bank
 

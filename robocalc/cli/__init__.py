@@ -98,9 +98,40 @@ def _command(args: list[str]):
     wanted = COMMAND_INDEX.get(name) if name else None
     _load_commands([wanted] if wanted else COMMAND_MODULES)
     _use_usage_classes(app)
-    root = typer.main.get_command(app)
+    if name is None and _wants_help(args):
+        with _listed_only():
+            root = typer.main.get_command(app)
+    else:
+        root = typer.main.get_command(app)
     _add_shared_help(root)
     return root
+
+
+@contextlib.contextmanager
+def _listed_only():
+    """The root's help lists each command by its name and help text only: the commands'
+    parameters (typer reads every signature and its type hints, a third of ``--help``) are
+    not built for it (issue 9 item 3)."""
+    import copy
+
+    real = typer.main.get_command_from_info
+
+    def listed(command_info, **kw):
+        cb = command_info.callback
+
+        def stub() -> None:
+            pass
+
+        stub.__name__, stub.__qualname__, stub.__doc__ = cb.__name__, cb.__qualname__, cb.__doc__
+        info = copy.copy(command_info)
+        info.callback = stub
+        return real(info, **kw)
+
+    typer.main.get_command_from_info = listed
+    try:
+        yield
+    finally:
+        typer.main.get_command_from_info = real
 
 
 def _add_shared_help(group) -> None:

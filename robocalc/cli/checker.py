@@ -166,7 +166,9 @@ def cmd_grade(
     files = collect(paths)
     if not files:
         raise errors.InputError(t("ck.no_files"))
-    bank = _bank()
+    # the whole bank is graded: every exercise is read (and a broken one stops the run) up front,
+    # before any worker starts, as when the bank was read whole
+    bank = _bank().load_all()
     bar = None
     if sys.stderr.isatty() and not options.current.json:
         from rich.progress import Progress

@@ -104,3 +104,112 @@ def test_help_still_renders_markdown_free_text_and_tracebacks_later():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["True", "rich.markdown", "Traceback"], out.stdout + out.stderr
+
+
+# ---- issue 9 item 3: `check FILE` reads only the exercises the file answers
+
+ONE_EXERCISE = '[answers."ex-2.4"]\na = "[4, 6, 9]"\nb = ["[-145.0, 130.01, 180]", "[35.0, 49.99, 0]"]\n'
+
+_READS = (
+    "import sys, io, json, tomllib\n"
+    "reads = []\n"
+    "real_load = tomllib.load\n"
+    "def load(f, **kw):\n"
+    "    reads.append(getattr(f, 'name', '?'))\n"
+    "    return real_load(f, **kw)\n"
+    "tomllib.load = load\n"
+    "from robocalc.cli import main\n"
+    "from robocalc.checker.bank import load_bank\n"
+    "out, err = io.StringIO(), io.StringIO(); sys.stdout, sys.stderr = out, err\n"
+    "rc = main(sys.argv[1:])\n"
+    "sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__\n"
+    "bank = load_bank()\n"
+    "print(json.dumps([rc, bank.loaded, sorted(r.rsplit('/', 1)[-1] for r in reads"
+    " if str(bank.root) in str(r)), len(bank), err.getvalue()]))\n"
+)
+
+
+def _reads(argv, tmp_path, env=None):
+    import os
+
+    out = subprocess.run([sys.executable, "-c", _READS, *argv], capture_output=True, text=True, check=True,
+                         env={**os.environ, **(env or {})}, cwd=tmp_path)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_check_of_one_exercise_parses_only_that_exercise(tmp_path):
+    f = tmp_path / "one.toml"
+    f.write_text(ONE_EXERCISE, encoding="utf-8")
+    rc, loaded, files, n, err = _reads(["check", str(f)], tmp_path)
+    assert rc == 0, err
+    assert loaded == ["ex-2.4"] and files == ["ex-2.4.toml"]
+    assert n > 50                      # the ids of the whole bank are known (file names)
+
+
+def test_unknown_exercise_is_still_named_with_a_suggestion_without_reading_the_bank(tmp_path):
+    f = tmp_path / "typo.toml"
+    f.write_text(ONE_EXERCISE.replace("ex-2.4", "ex-2.44") + '[answers."2.4"]\na = "[4, 6, 9]"\n',
+                 encoding="utf-8")
+    rc, loaded, files, _, err = _reads(["check", str(f)], tmp_path)
+    assert "ex-2.44" in err and "ex-2.4" in err.split("ex-2.44", 1)[1]     # "did you mean 'ex-2.4'"
+    assert loaded == ["ex-2.4"] and files == ["ex-2.4.toml"]            # "2.4" resolved by name
+
+
+def _small_bank(tmp_path, broken: str | None = None, misnamed: bool = False):
+    from pathlib import Path
+
+    src = Path(__file__).resolve().parents[2] / "robocalc" / "data" / "exercises"
+    bank = tmp_path / "bank"
+    bank.mkdir()
+    for eid in ("ex-2.4", "ex-1.5"):
+        (bank / f"{eid}.toml").write_text((src / f"{eid}.toml").read_text(encoding="utf-8"), encoding="utf-8")
+    if broken:
+        (bank / f"{broken}.toml").write_text("id = [\n", encoding="utf-8")
+    if misnamed:
+        (bank / "ex-1.5.toml").rename(bank / "ex-1.6.toml")
+    return {"ROBOCALC_EXERCISES": str(bank)}
+
+
+def test_lazy_bank_reads_a_broken_exercise_only_when_it_is_used(tmp_path):
+    env = _small_bank(tmp_path, broken="ex-3.1")
+    f = tmp_path / "one.toml"
+    f.write_text(ONE_EXERCISE, encoding="utf-8")
+    rc, loaded, _, n, err = _reads(["check", str(f)], tmp_path, env)
+    assert rc == 0 and loaded == ["ex-2.4"] and n == 3, err
+    # a whole-bank command still stops at the broken file first, with the same message (exit 2)
+    rc, _, _, _, err = _reads(["grade", str(f), "--jobs", "1"], tmp_path, env)
+    assert rc == 2 and "ex-3.1.toml: not valid TOML" in err, err
+    rc, _, _, _, err = _reads(["check", str(f), "--all"], tmp_path, env)
+    assert rc == 2 and "ex-3.1.toml: not valid TOML" in err, err
+
+
+def test_lazy_bank_checks_that_a_file_is_named_by_its_id(tmp_path):
+    env = _small_bank(tmp_path, misnamed=True)       # ex-1.6.toml declares id "ex-1.5"
+    f = tmp_path / "one.toml"
+    f.write_text('[answers."ex-1.6"]\na = 7\n', encoding="utf-8")
+    rc, _, _, _, err = _reads(["check", str(f)], tmp_path, env)
+    assert rc == 2 and "ex-1.6.toml: exercise id 'ex-1.5' does not match the file name" in err, err
+
+
+def test_root_help_builds_no_command_parameters():
+    """The root's --help lists names and help texts: typer builds no command's parameters for it
+    (only the root's shared options), and a command's own help is built in full as before."""
+    code = (
+        "import sys, io, json, typer.main as tm\n"
+        "real = tm.get_params_convertors_ctx_param_name_from_function; seen = []\n"
+        "def spy(f):\n"
+        "    out = real(f); seen.extend(p.name for p in out[0]); return out\n"
+        "tm.get_params_convertors_ctx_param_name_from_function = spy\n"
+        "original = tm.get_command_from_info\n"
+        "from robocalc.cli import main\n"
+        "sys.stdout = io.StringIO(); main(['--help']); root = sys.stdout.getvalue()\n"
+        "n_root = len(seen); sys.stdout = io.StringIO(); main(['rpy', '--help']); rpy = sys.stdout.getvalue()\n"
+        "sys.stdout = sys.__stdout__\n"
+        "print(json.dumps([n_root, len(seen) - n_root, 'rpy' in root and 'check' in root,"
+        " 'Arguments' in rpy and 'matrix' in seen, tm.get_command_from_info is original]))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    n_root, n_rpy, listed, rpy_options, restored = json.loads(out.stdout.strip().splitlines()[-1])
+    assert listed and restored, out.stdout
+    assert n_root < 20, n_root                # the shared options; 150+ with every command's
+    assert n_rpy >= 1 and rpy_options, out.stdout
