@@ -149,6 +149,48 @@ def startup_check_and_help(runs: int = 15) -> None:
 PARTS = ["rotations", "fk", "ik", "checker"]
 
 
+def chapter3(n: int = 10_000, seed: int = 3) -> None:
+    """Issue 10 "Speed": J0 of n Puma configurations against n FK in the same run (goal <= 3), and
+    the symbolic commands of chapter 3 as fresh processes, sympy import included (goal < 3 s each)."""
+    import numpy as np
+
+    from robocalc.core.jacobian import fk_jacobian_batch
+    from robocalc.robots import load_robot
+
+    robot = load_robot("puma560")
+    Q = np.random.default_rng(seed).uniform(-np.pi, np.pi, (n, robot.n))
+    QT = np.ascontiguousarray(Q.T)
+
+    def best(f, runs=5):
+        times = []
+        for _ in range(runs):
+            t0 = time.perf_counter()
+            f()
+            times.append(time.perf_counter() - t0)
+        return min(times)
+
+    t_fk = best(lambda: robot.fk(Q))
+    t_j = best(lambda: fk_jacobian_batch(robot, QT))
+    ratio = t_j / t_fk
+    print(f"chapter 3: Jacobians of {n} Puma 560 configurations (best of 5)")
+    print(f"  fk (N, 6) batch                           {t_fk * 1e3:7.1f} ms")
+    print(f"  J0 (fk_jacobian_batch, T and J together)  {t_j * 1e3:7.1f} ms   "
+          f"({t_j / n * 1e6:.2f} µs a configuration; rtb jacob0 ~180 µs)")
+    print(f"  ratio {ratio:.2f}  (goal <= 3: {'met' if ratio <= 3 else 'NOT met'})")
+    py = sys.executable
+    cases = [("jacobian stanford --symbolic", ["jacobian", "stanford", "--symbolic"]),
+             ("jacobian simple-6r --symbolic", ["jacobian", "simple-6r", "--symbolic"]),
+             ("singularities planar-2r --rows dx,dy", ["singularities", "planar-2r", "--rows", "dx,dy"]),
+             ("singularities planar-3r", ["singularities", "planar-3r"]),
+             ("singularities scara", ["singularities", "scara"]),
+             ("singularities stanford", ["singularities", "stanford"])]
+    print("  symbolic commands, fresh process with the sympy import (best of 3; median in brackets)")
+    for label, argv in cases:
+        t_min, t_med = _time_command([py, "-m", "robocalc", *argv], 3)
+        verdict = "met" if t_min < 3 else "NOT met"
+        print(f"  {label:<40} {t_min:6.2f} s  [{t_med:.2f}]  (goal < 3 s: {verdict})")
+
+
 def main() -> int:
     print("robocalc benchmarks\n")
     startup()
@@ -170,6 +212,11 @@ def main() -> int:
         numeric_ik()
     except Exception as e:
         print(f"[numeric ik] failed: {type(e).__name__}: {e}")
+    print()
+    try:
+        chapter3()
+    except Exception as e:
+        print(f"[chapter 3] failed: {type(e).__name__}: {e}")
     return 0
 
 

@@ -966,6 +966,22 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "jacobian.not_finite": {"en": "the Jacobian entry ({row}, {col}) is not a finite real number at these values",
                             "mk": "елементот ({row}, {col}) на Јакобијанот не е конечен реален број за овие вредности"},
 
+    # ---- singularities (robocalc/core/singularities.py)
+    "singular.always": {"en": "J is singular everywhere with these rows: rank {rank} < {full} for every configuration",
+                        "mk": "J е сингуларна насекаде со овие редови: ранг {rank} < {full} за секоја конфигурација"},
+    "singular.never": {"en": "{form} has no zero for real joint values: with these rows the arm has no singular "
+                             "configuration (Example 3.17 keeps only the rows of the task, e.g. --rows dx,dy)",
+                       "mk": "{form} нема нула за реални вредности на зглобовите: со овие редови раката нема "
+                             "сингуларна конфигурација (Пример 3.17 ги задржува само редовите на задачата, на пр. --rows dx,dy)"},
+    "singular.too_large": {"en": "det J of {n} rows is not expanded symbolically (no block structure): use --rows, "
+                                 "or --at Q for the numbers at a configuration",
+                           "mk": "det J со {n} редови не се пресметува симболички (нема блоковска структура): "
+                                 "користете --rows, или --at Q за бројките при една конфигурација"},
+    "singular.redundant": {"en": "more joints than rows: {k} joint motion(s) move the hand not at all at every "
+                                 "configuration (redundancy)",
+                           "mk": "повеќе зглобови од редови: {k} движење(а) на зглобовите не ја движат раката при "
+                                 "секоја конфигурација (редуваност)"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

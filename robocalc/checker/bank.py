@@ -33,7 +33,8 @@ LANGS = ("en", "mk")
 _PART_FIELDS = {"id", "kind", "prompt", "key", "tolerance", "hints", "labels", "ecf", "points"}
 _EXERCISE_FIELDS = {"id", "number", "type", "chapter", "section", "source", "auto_gradable",
                     "reason", "title", "statement", "given", "notes", "parts"}
-_ID_RE = re.compile(r"^(ex|example)-(\d+)\.(\d+)$")
+#: ex-3.7a, ex-3.7b: the book numbers two exercises 3.7, told apart by a letter
+_ID_RE = re.compile(r"^(ex|example)-(\d+)\.(\d+)([a-z]?)$")
 
 
 @dataclass(frozen=True)
@@ -196,7 +197,7 @@ def _sort_key(eid: str) -> tuple:
     m = _ID_RE.match(eid)
     if not m:
         return (9, 0, 0, eid)
-    return (0 if m.group(1) == "ex" else 1, int(m.group(2)), int(m.group(3)), eid)
+    return (0 if m.group(1) == "ex" else 1, int(m.group(2)), int(m.group(3)), m.group(4), eid)
 
 
 def canonical_id(text: str) -> str | list[str]:
@@ -205,9 +206,9 @@ def canonical_id(text: str) -> str | list[str]:
     for prefix, kind in (("example-", "example"), ("example", "example"), ("ex-", "ex"),
                          ("exercise-", "ex"), ("exercise", "ex"), ("ex", "ex"),
                          ("пример", "example"), ("задача", "ex")):
-        if t.startswith(prefix) and re.fullmatch(r"\d+\.\d+", t[len(prefix):].lstrip("-")):
+        if t.startswith(prefix) and re.fullmatch(r"\d+\.\d+[a-z]?", t[len(prefix):].lstrip("-")):
             return f"{kind}-{t[len(prefix):].lstrip('-')}"
-    if re.fullmatch(r"\d+\.\d+", t):
+    if re.fullmatch(r"\d+\.\d+[a-z]?", t):
         return [f"ex-{t}", f"example-{t}"]
     return t
 
@@ -417,7 +418,7 @@ def validate_exercise(ex: Exercise, *, check_ops: bool = True) -> list[str]:
     else:
         if (m.group(1) == "ex") != (ex.type == "exercise"):
             problems.append(f"id {ex.id!r} does not match type {ex.type!r}")
-        if f"{m.group(2)}.{m.group(3)}" != ex.number:
+        if f"{m.group(2)}.{m.group(3)}{m.group(4)}" != ex.number:
             problems.append(f"id {ex.id!r} does not match number {ex.number!r}")
         if int(m.group(2)) != ex.chapter:
             problems.append(f"chapter {ex.chapter} does not match id {ex.id!r}")

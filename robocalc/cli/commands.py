@@ -19,6 +19,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("ik", ["ik"]),
     ("differential", ["delta"]),                            # Δ (3.56), --apply, --relative-to, --from
     ("jacobian", ["jacobian"]),                             # chapter 3: J of a robot or a mapping
+    ("singularities", ["singularities"]),                   # §3.11: det J = 0 solved, or measures at --at Q
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

@@ -23,7 +23,8 @@ from reference import Rx, Ry, Rz
 ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)]
-                + [f"ex-3.{i}" for i in range(1, 5)] + [f"example-3.{i}" for i in range(5, 11)])
+                + [f"ex-3.{i}" for i in range(1, 5)] + [f"example-3.{i}" for i in range(5, 11)]
+                + ["ex-3.7a", "ex-3.7b", "example-3.17"])
 
 
 @pytest.fixture(scope="module")
@@ -81,7 +82,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-3.10"
+    assert list(bank)[-1] == "example-3.17"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)
@@ -165,7 +166,7 @@ def test_branch_labels_follow_the_core(bank):
 
 def test_figure_only_exercises_say_why(bank):
     manual = {e.id for e in bank.values() if not e.auto_gradable}
-    assert manual == {"ex-1.7", "ex-1.8", "ex-1.10"}
+    assert manual == {"ex-1.7", "ex-1.8", "ex-1.10", "ex-3.7b"}
     for eid in manual:
         assert "figure" in bank[eid].reason and not bank[eid].parts
 

@@ -33,6 +33,7 @@ NAMES = {
     "differential.operator", "differential.rk", "differential.dT", "differential.new_frame",
     "differential.exact_motion", "differential.inverse_frame", "differential.relative",
     "differential.from_change", "differential.from_frames", "differential.from_frames_moving",
+    "singularities.det", "singularities.values", "singularities.rank",
 }
 
 

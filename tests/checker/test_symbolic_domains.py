@@ -34,6 +34,8 @@ AUDIT = {
     ("example-2.26", "b"): "the tip (x, y) is any point of the plane: independent",
     ("example-2.28", "b"): "θ4, θ6: independent",
     ("example-2.29", "a"): "joint angles and link lengths: independent",
+    ("example-3.17", "a"): "θ1, θ2 and the lengths l1, l2 of det J_v: independent",
+    ("ex-3.7a", "a"): "the wrist angles θ4, θ5, θ6 of det J: independent",
 }
 
 #: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)

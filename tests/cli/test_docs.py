@@ -441,7 +441,15 @@ def _check_jacobian_of(out, tmp):
     assert out["value"] == [["-l1S1 - l2S12", "-l2S12"], ["l1C1 + l2C12", "l2C12"]]
 
 
+def _check_singularities_stanford(out, tmp):
+    # the Stanford arm: det J = S2·S5·d3² (block triangular), every family of rank 5
+    assert out["meta"]["det"] == "S2S5d3^2" and out["meta"]["block_triangular"]
+    assert {r["factor"]: r["values"] for r in out["value"]} == {"S2": [0, 180], "S5": [0, 180], "d3^2": [0]}
+    assert {r["rank"] for r in out["value"]} == {5}
+
+
 README_CHECKS = {
+    "robocalc singularities stanford": _check_singularities_stanford,
     "robocalc jacobian simple-6r 20,35,-50,25,40,60 --frame tool": _check_jacobian_tool,
     "robocalc jacobian planar-2r --symbolic --rows dx,dy": _check_jacobian_symbolic,
     "robocalc jacobian --of 'l1*cos(q1) + l2*cos(q1+q2); l1*sin(q1) + l2*sin(q1+q2)' --wrt q1,q2": _check_jacobian_of,

@@ -37,7 +37,7 @@ from robocalc.checker.ops.base import ARG_TYPES, Operation
 from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
-MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential")
+MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "singularities")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
