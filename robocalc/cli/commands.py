@@ -21,6 +21,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("jacobian", ["jacobian"]),                             # chapter 3: J of a robot or a mapping
     ("frame_motion", ["diff-motion"]),                      # §3.9: D = J·D_q -> Δ -> dT -> T_new
     ("rates", ["velocity", "joint-rates"]),                # §3.10
+    ("singularities", ["singularities"]),                   # §3.11: det J = 0 solved, or measures at --at Q
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

@@ -38,6 +38,7 @@ NAMES = {
     "jacobian.of_mapping", "jacobian.robot", "jacobian.robot_symbolic", "jacobian.rates",
     "jacobian.rates_singular", "jacobian.times", "jacobian.swap_blocks",
     "frame_motion.given",
+    "singularities.det", "singularities.values", "singularities.rank",
 }
 
 

@@ -44,6 +44,8 @@ AUDIT = {
     ("example-3.14", "c"): "joint angles and link lengths: independent",
     ("ex-3.6", "a"): "joint angles and link lengths: independent",
     ("ex-3.6", "b"): "joint angles and link lengths (θ2 away from sin θ2 = 0, where J_v⁻¹ does not exist): independent",
+    ("example-3.17", "a"): "θ1, θ2 and the lengths l1, l2 of det J_v: independent",
+    ("ex-3.7a", "a"): "the wrist angles θ4, θ5, θ6 of det J: independent",
 }
 
 #: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)

@@ -463,9 +463,17 @@ def _check_diff_motion(out, tmp):
     assert _close(np.asarray(out["value"]["T_new"]["value"])[:3, 3], [1.84, 3.35, 5.44])
 
 
+def _check_singularities_stanford(out, tmp):
+    # the Stanford arm: det J = S2·S5·d3² (block triangular), every family of rank 5
+    assert out["meta"]["det"] == "S2S5d3^2" and out["meta"]["block_triangular"]
+    assert {r["factor"]: r["values"] for r in out["value"]} == {"S2": [0, 180], "S5": [0, 180], "d3^2": [0]}
+    assert {r["rank"] for r in out["value"]} == {5}
+
+
 README_CHECKS = {
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
     "--T '[0 -1 0 2; 1 0 0 4; 0 0 1 5; 0 0 0 1]' 0.08,-0.04,0.06,0.15,0 --rows dx,dy,dz,δx,δy": _check_diff_motion,
+    "robocalc singularities stanford": _check_singularities_stanford,
     "robocalc jacobian simple-6r 20,35,-50,25,40,60 --frame tool": _check_jacobian_tool,
     "robocalc jacobian planar-2r --symbolic --rows dx,dy": _check_jacobian_symbolic,
     "robocalc jacobian --of 'l1*cos(q1) + l2*cos(q1+q2); l1*sin(q1) + l2*sin(q1+q2)' --wrt q1,q2": _check_jacobian_of,
