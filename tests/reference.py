@@ -167,3 +167,18 @@ def same_output(a: str, b: str) -> bool:
     na, nb = _PRINTED.findall(a), _PRINTED.findall(b)
     return (_PRINTED.sub("#", a) == _PRINTED.sub("#", b) and len(na) == len(nb)
             and all(_printed_close(u, v) for u, v in zip(na, nb)))
+
+
+# Exercise 3.7a (3P3R) as a modified D-H robot file whose ⁰T6 is the printed one (issue 10)
+EX37A = """name = "ex37a"
+convention = "modified"
+base = [[0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]
+joints = [
+  { type = "P", theta = 180, a = 0, alpha = 0, name = "d1" },
+  { type = "P", theta = 90, a = 0, alpha = 90, name = "d2" },
+  { type = "P", theta = 0, a = 0, alpha = 90, name = "d3" },
+  { type = "R", a = 0, alpha = -90, name = "θ4" },
+  { type = "R", a = 0, alpha = 90, name = "θ5" },
+  { type = "R", a = 0, alpha = -90, name = "θ6" },
+]
+"""

@@ -79,20 +79,10 @@ def _parsing():
 
 
 def _typed_values(text: str, types: str, what) -> np.ndarray:
-    """Values of joints/rows typed R (an angle: degrees unless a unit or --rad) or P (a plain number).
+    """Rates or twist entries typed R (°/s unless a unit or --rad) or P, as fk's joint values."""
+    from robocalc.cli.read import typed_values
 
-    The same reading as fk's joint values (later: read.joint_values, when it is shared)."""
-    p = _parsing()
-    s = p.read_input(text)
-    rad = options.current.rad
-    if "P" not in types:
-        out = p.parse_angles(s, rad=rad)
-    elif "R" not in types:
-        out = p.parse_vector(s)
-    else:
-        lengths = p.parse_vector(s)
-        angles = p.parse_angles(s, rad=rad)
-        out = np.where(np.array([c == "R" for c in types]), angles, lengths) if len(angles) == len(types) else angles
+    out = typed_values(text, types)
     if len(out) != len(types):
         raise InputError(note("rates.n_values", what=what, n=len(types), got=len(out)))
     return np.asarray(out, float)

@@ -474,20 +474,26 @@ def read_robot(name: str | None, dh: str | None, convention: str | None, params:
     return r.with_params(**values) if values else r
 
 
-def joint_values(text: str, robot) -> np.ndarray:
-    """Revolute joints as angles (degrees unless a unit or --rad), prismatic as plain lengths."""
+def typed_values(text: str, types: str) -> np.ndarray:
+    """Values typed R (an angle: degrees unless a unit or --rad) or P (a plain number, a length),
+    one per letter of ``types``; the caller checks the count (its message names what they are)."""
     p = parsing()
     s = p.read_input(text)
     rad = options.current.rad
-    types = robot.types
     if "P" not in types:
-        out = p.parse_angles(s, rad=rad)
-    elif "R" not in types:
-        out = p.parse_vector(s)
-    else:
-        lengths = p.parse_vector(s)
-        angles = p.parse_angles(s, rad=rad)
-        out = np.where(np.array([c == "R" for c in types]), angles, lengths) if len(angles) == robot.n else angles
+        return np.asarray(p.parse_angles(s, rad=rad), float)
+    if "R" not in types:
+        return np.asarray(p.parse_vector(s), float)
+    lengths = p.parse_vector(s)
+    angles = p.parse_angles(s, rad=rad)
+    if len(angles) != len(types):
+        return np.asarray(angles, float)
+    return np.where(np.array([c == "R" for c in types]), angles, lengths)
+
+
+def joint_values(text: str, robot) -> np.ndarray:
+    """Revolute joints as angles (degrees unless a unit or --rad), prismatic as plain lengths."""
+    out = typed_values(text, robot.types)
     if len(out) != robot.n:
         fields = {"robot": robot.name, "n": robot.n, "names": ", ".join(robot.joint_names), "got": len(out)}
         raise InputError(note("fk.n_values_1", **fields) if len(out) == 1 else note("fk.n_values", **fields))

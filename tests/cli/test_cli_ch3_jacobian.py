@@ -10,6 +10,7 @@ import sys
 
 import numpy as np
 import pytest
+from reference import EX37A
 
 SIXR = "simple-6r 20,35,-50,25,40,60"
 J0_6R = [[-0.645507, -0.39337, 0.145616, -0.048953, 0.0, 0.0],
@@ -24,19 +25,6 @@ T6J_6R = [[0.606578, 1.640227, 1.017214, 0.259808, 0.0, 0.0],
           [0.91938, -0.321394, -0.321394, -0.321394, 0.866025, 0.0],
           [0.377203, 0.55667, 0.55667, 0.55667, 0.5, 0.0],
           [0.111619, 0.766044, 0.766044, 0.766044, 0.0, 1.0]]
-
-EX37A = """name = "ex37a"
-convention = "modified"
-base = [[0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]
-joints = [
-  { type = "P", theta = 180, a = 0, alpha = 0, name = "d1" },
-  { type = "P", theta = 90, a = 0, alpha = 90, name = "d2" },
-  { type = "P", theta = 0, a = 0, alpha = 90, name = "d3" },
-  { type = "R", a = 0, alpha = -90, name = "θ4" },
-  { type = "R", a = 0, alpha = 90, name = "θ5" },
-  { type = "R", a = 0, alpha = -90, name = "θ6" },
-]
-"""
 
 
 def test_6r_base_frame_matches_jacob0(cli):

@@ -7,19 +7,7 @@ import math
 
 import numpy as np
 import pytest
-
-EX37A = """name = "ex37a"
-convention = "modified"
-base = [[0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]
-joints = [
-  { type = "P", theta = 180, a = 0, alpha = 0, name = "d1" },
-  { type = "P", theta = 90, a = 0, alpha = 90, name = "d2" },
-  { type = "P", theta = 0, a = 0, alpha = 90, name = "d3" },
-  { type = "R", a = 0, alpha = -90, name = "θ4" },
-  { type = "R", a = 0, alpha = 90, name = "θ5" },
-  { type = "R", a = 0, alpha = -90, name = "θ6" },
-]
-"""
+from reference import EX37A
 
 
 def test_example_3_17_symbolic(cli):
