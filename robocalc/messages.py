@@ -882,10 +882,6 @@ CATALOGUE: dict[str, dict[str, str]] = {
                         "mk": "дајте робот (видете 'robocalc robots'), датотека .toml или --dh 'θ d a α; ...'"},
     "read.convention": {"en": "--convention applies to an inline --dh table; a robot file sets its own",
                         "mk": "--convention важи за табела дадена со --dh; датотеката на роботот си ја задава своја"},
-    "read.batch_stdin": {"en": "batch input from stdin larger than {n} bytes",
-                         "mk": "внесот за --batch од стандардниот влез е поголем од {n} бајти"},
-    "read.batch_file": {"en": "batch file '{path}' larger than {n} bytes",
-                        "mk": "датотеката за --batch '{path}' е поголема од {n} бајти"},
     "read.forced": {"en": "--force: {what}", "mk": "--force: {what}"},
     "limit.overflow": {"en": "the numbers overflow (a value is too large for double precision, ~1.8e308): "
                              "use smaller inputs",

@@ -89,7 +89,7 @@ def _typed_values(text: str, types: str, what) -> np.ndarray:
 
 
 def _rows(text: str | None):
-    from robocalc.core.joint_rates import row_indices
+    from robocalc.core.jacobian import row_indices
 
     if text is None or text.strip().lower() == "all":
         return None if text is None else list(range(6))

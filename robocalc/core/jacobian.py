@@ -15,18 +15,22 @@ from dataclasses import dataclass, field
 import numpy as np
 
 
+def _links(robot, q) -> tuple[list, int, bool]:
+    """The A_i of ``q`` (n,) or (N, n) as batches (N, 4, 4), N, and whether ``q`` was one configuration."""
+    q = robot._q(q)
+    single = q.ndim == 1
+    if single:
+        q = q[None]
+    return robot.link_transforms(q), q.shape[0], single
+
+
 def fk_jacobian(robot, q) -> tuple[np.ndarray, np.ndarray]:
     """(T, J) from one pass over the A_i: T = base·A_1⋯A_n·tool and the geometric Jacobian.
 
     ``q`` (radians for R joints, lengths for P) of shape (n,) gives T (4, 4), J (6, n);
     (N, n) gives (N, 4, 4), (N, 6, n).
     """
-    q = robot._q(q)
-    single = q.ndim == 1
-    if single:
-        q = q[None]
-    mats = robot.link_transforms(q)
-    S = q.shape[0]
+    mats, S, single = _links(robot, q)
     F = np.broadcast_to(robot.base if robot.base is not None else np.eye(4), (S, 4, 4))
     axes, origins = [], []
     std = robot.convention == "standard"
@@ -105,12 +109,7 @@ def jacobian_tool(robot, q) -> np.ndarray:
     −n_x p_y − n_y p_x), prismatic [n_z, o_z, a_z, 0, 0, 0] (3.109). Rows: velocity of the hand
     origin and ω, both in hand axes. (n,) -> (6, n), (N, n) -> (N, 6, n).
     """
-    q = robot._q(q)
-    single = q.ndim == 1
-    if single:
-        q = q[None]
-    mats = robot.link_transforms(q)
-    S = q.shape[0]
+    mats, S, single = _links(robot, q)
     F = np.broadcast_to(robot.tool if robot.tool is not None else np.eye(4), (S, 4, 4))
     std = robot.convention == "standard"
     J = np.zeros((S, 6, robot.n))

@@ -29,14 +29,6 @@ def velocity(J, qdot) -> np.ndarray:
     return np.asarray(J, float) @ np.asarray(qdot, float)
 
 
-def row_indices(names) -> list[int]:
-    """Rows picked by name (dx … δz; also vx…, ωx/wx…, rx…, deltax…), as (3.134) deletes rows:
-    :func:`robocalc.core.jacobian.row_indices`, the Jacobian's ``--rows``."""
-    from robocalc.core.jacobian import row_indices as rows
-
-    return rows(names)
-
-
 def conditioning(J) -> tuple[np.ndarray, int, float]:
     """(σ, rank, κ) of J from the shared conditioning measures (:func:`core.jacobian.jacobian_measures`);
     κ = ∞ when the rank drops."""
@@ -250,5 +242,5 @@ def frame_rate(T, twist) -> np.ndarray:
     return dT
 
 
-__all__ = ["velocity", "joint_rates", "JointRates", "row_indices", "default_rows", "conditioning",
+__all__ = ["velocity", "joint_rates", "JointRates", "default_rows", "conditioning",
            "describe_singularity", "differential_ik_6r", "frame_rate", "ROW_NAMES", "NEAR_SINGULAR_COND"]

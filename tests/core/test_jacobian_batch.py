@@ -35,6 +35,20 @@ def test_batch_modified_dh_base_and_tool():
     _check(r, np.random.default_rng(2))
 
 
+def _assert_frames_are_the_running_products(table, q, types, convention):
+    """chain_frames' every frame, for each configuration column of ``q``, against the running
+    products of dh_matrix (2.189)."""
+    R, p = chain_frames(table, q, types, convention)
+    for s in range(q.shape[1]):
+        mats = []
+        for i, (th, d, a, al) in enumerate(table):
+            th, d = (th + q[i, s], d) if types[i] == "R" else (th, d + q[i, s])
+            mats.append(dh_matrix(th, d, a, al, convention))
+        for i, F in enumerate(partial_products(mats), 1):
+            np.testing.assert_allclose(R[i, :, :, s].T, F[:3, :3], atol=1e-14)
+            np.testing.assert_allclose(p[i, :, s], F[:3, 3], atol=1e-14)
+
+
 @pytest.mark.parametrize("convention", ["standard", "modified"])
 def test_chain_frames_are_the_running_products(convention):
     rng = np.random.default_rng(5)
@@ -43,15 +57,7 @@ def test_chain_frames_are_the_running_products(convention):
     table[3, 3] = 0.0
     types = "RPRRP"
     q = rng.uniform(-2, 2, (5, 3))
-    R, p = chain_frames(table, q, types, convention)
-    for s in range(3):
-        mats = []
-        for i, (th, d, a, al) in enumerate(table):
-            th, d = (th + q[i, s], d) if types[i] == "R" else (th, d + q[i, s])
-            mats.append(dh_matrix(th, d, a, al, convention))
-        for i, F in enumerate(partial_products(mats), 1):
-            np.testing.assert_allclose(R[i, :, :, s].T, F[:3, :3], atol=1e-14)
-            np.testing.assert_allclose(p[i, :, s], F[:3, 3], atol=1e-14)
+    _assert_frames_are_the_running_products(table, q, types, convention)
 
 
 @pytest.mark.parametrize("convention", ["standard", "modified"])
@@ -63,12 +69,4 @@ def test_chain_frames_right_angle_twists(convention):
     table[:, 3] = np.radians([90, -90, 0, 180, -90])
     types = "RRPRR"
     q = rng.uniform(-2, 2, (5, 4))
-    R, p = chain_frames(table, q, types, convention)
-    for s in range(4):
-        mats = []
-        for i, (th, d, a, al) in enumerate(table):
-            th, d = (th + q[i, s], d) if types[i] == "R" else (th, d + q[i, s])
-            mats.append(dh_matrix(th, d, a, al, convention))
-        for i, F in enumerate(partial_products(mats), 1):
-            np.testing.assert_allclose(R[i, :, :, s].T, F[:3, :3], atol=1e-14)
-            np.testing.assert_allclose(p[i, :, s], F[:3, 3], atol=1e-14)
+    _assert_frames_are_the_running_products(table, q, types, convention)

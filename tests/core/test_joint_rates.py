@@ -9,7 +9,7 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from robocalc.core import joint_rates as jr
-from robocalc.core.jacobian import fk_jacobian, jacobian
+from robocalc.core.jacobian import fk_jacobian, jacobian, row_indices
 from robocalc.errors import InputError, SingularError
 from robocalc.robots import list_robots, load_robot
 
@@ -113,11 +113,11 @@ def test_default_rows_are_the_rows_the_arm_controls(name, rows):
 
 
 def test_rows_by_name():
-    assert jr.row_indices(["dx", "vy", "δz", "wx"]) == [0, 1, 5, 3]
+    assert row_indices(["dx", "vy", "δz", "wx"]) == [0, 1, 5, 3]
     with pytest.raises(InputError):
-        jr.row_indices(["dq"])
+        row_indices(["dq"])
     with pytest.raises(InputError):
-        jr.row_indices(["dx", "vx"])
+        row_indices(["dx", "vx"])
 
 
 def test_a_dropped_row_the_arm_does_not_follow_is_reported():

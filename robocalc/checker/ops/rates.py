@@ -17,7 +17,7 @@ OPERATIONS, op = table()
 
 
 def _rows(rows: Any) -> list[int]:
-    from robocalc.core.joint_rates import row_indices
+    from robocalc.core.jacobian import row_indices
 
     return list(range(6)) if rows is None else row_indices(rows)
 
