@@ -1090,6 +1090,63 @@ CATALOGUE: dict[str, dict[str, str]] = {
                            "mk": "повеќе зглобови од редови: {k} движење(а) на зглобовите не ја движат раката при "
                                  "секоја конфигурација (редуваност)"},
 
+    # ---- statics and wrenches (robocalc/core/statics.py, wrench.py; issue 11)
+    "statics.j_shape": {"en": "J must be a matrix (m×n), not of shape {shape}",
+                        "mk": "J мора да биде матрица (m×n), а не со димензии {shape}"},
+    "statics.n_values": {"en": "{what}: {n} values needed for a {shape} J, got {got}",
+                         "mk": "{what}: потребни се {n} вредности за J {shape}, дадени се {got}"},
+    "statics.what_wrench": {"en": "the wrench F = [Fx Fy Fz Mx My Mz] (one entry per row of J)",
+                            "mk": "векторот на сили и моменти F = [Fx Fy Fz Mx My Mz] (по една вредност за секој ред на J)"},
+    "statics.what_torques": {"en": "the joint torques τ (one per joint, a column of J)",
+                             "mk": "вртливите моменти τ во зглобовите (по еден за секој зглоб, колона на J)"},
+    "statics.singular": {
+        "en": "singular J: rank {rank} < {full} (§3.11): {cause}; no unique wrench holds these torques "
+              "(JᵀF = τ (4.171) has no inverse here)",
+        "mk": "сингуларен J: ранг {rank} < {full} (§3.11): {cause}; ниеден единствен вектор на сили не ги "
+              "држи овие моменти (JᵀF = τ (4.171) тука нема инверзија)"},
+    "statics.singular_config": {
+        "en": "J has rank {rank} < {full} here (a singular configuration): some wrenches need no joint torque, "
+              "the structure holds them",
+        "mk": "J тука има ранг {rank} < {full} (сингуларна конфигурација): некои сили и моменти не бараат "
+              "вртлив момент во зглобовите, ги држи конструкцијата"},
+    "statics.min_norm": {
+        "en": "{m} wrench rows, {n} joints: F = J(JᵀJ)⁻¹·τ, the smallest wrench that needs these torques; "
+              "any wrench F₀ with JᵀF₀ = 0 may be added (the structure holds it)",
+        "mk": "{m} редови на F, {n} зглобови: F = J(JᵀJ)⁻¹·τ, најмалиот вектор на сили што ги бара овие моменти; "
+              "може да се додаде кој било F₀ со JᵀF₀ = 0 (го држи конструкцијата)"},
+    "statics.least_squares": {
+        "en": "{m} wrench rows, {n} joints (redundant): F = (JJᵀ)⁻¹J·τ, least squares; the rest of τ moves "
+              "the arm without moving the hand",
+        "mk": "{m} редови на F, {n} зглобови (редуваност): F = (JJᵀ)⁻¹J·τ, најмали квадрати; остатокот од τ "
+              "ја движи раката без да го помести нејзиниот крај"},
+    "statics.residual": {"en": "no wrench needs exactly these torques: ‖JᵀF − τ‖ = {residual:.4g}",
+                         "mk": "ниеден вектор на сили не ги бара точно овие моменти: ‖JᵀF − τ‖ = {residual:.4g}"},
+    "statics.near_singular": {"en": "near a singular configuration: condition number {cond:.4g} > {limit:g}; the "
+                                    "wrench is large and sensitive to τ",
+                              "mk": "близу сингуларна конфигурација: условен број {cond:.4g} > {limit:g}; силите "
+                                    "се големи и чувствителни на τ"},
+    "wrench.frame_shape": {"en": "the frame B = [n o a p] must be 4×4 (or 3×4), not {shape}",
+                           "mk": "координатниот систем B = [n o a p] мора да биде 4×4 (или 3×4), а не {shape}"},
+    "wrench.n_values": {"en": "a wrench has 6 values [Fx Fy Fz Mx My Mz], got {got}",
+                        "mk": "векторот на сили и моменти има 6 вредности [Fx Fy Fz Mx My Mz], дадени се {got}"},
+    "wrench.rounded": {"en": "B is orthonormal only to {err:.2g} (‖RᵀR−I‖, det = {det:.6g}): rounded entries, used "
+                             "as given; (4.180) and (ᴮJ)ᵀ differ by the rounding",
+                       "mk": "B е ортонормирана само до {err:.2g} (‖RᵀR−I‖, det = {det:.6g}): заокружени елементи, "
+                             "користени како што се; (4.180) и (ᴮJ)ᵀ се разликуваат за заокружувањето"},
+    "wrench.not_orthonormal": {
+        "en": "B = [n o a p] is not orthonormal (‖RᵀR−I‖ = {err:.3g} > {tol:g}, det = {det:.4g}): it is no frame; "
+              "(4.180) projects on its columns as given, and (ᴮJ)ᵀ is not the same map",
+        "mk": "B = [n o a p] не е ортонормирана (‖RᵀR−I‖ = {err:.3g} > {tol:g}, det = {det:.4g}): не е "
+              "координатен систем; (4.180) проектира на нејзините колони како што се, а (ᴮJ)ᵀ не е истото "
+              "пресликување"},
+    "wrench.left_handed": {"en": "B is left-handed (det R = {det:.4g}, n × o = −a): not a proper frame; the "
+                                 "projection (4.180) still runs",
+                           "mk": "B е левоориентиран (det R = {det:.4g}, n × o = −a): не е правилен координатен "
+                                 "систем; проекцијата (4.180) сепак се пресметува"},
+    "wrench.singular_frame": {"en": "R of B is singular: (ᴮJ)ᵀ has no inverse, so (4.179) cannot be solved for ᴮF",
+                              "mk": "R на B е сингуларна: (ᴮJ)ᵀ нема инверзна матрица, па (4.179) не може да се "
+                                    "реши за ᴮF"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "
