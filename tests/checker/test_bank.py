@@ -24,7 +24,8 @@ ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)]
                 + [f"ex-3.{i}" for i in range(1, 7)] + ["ex-3.7a", "ex-3.7b"]
-                + [f"example-3.{i}" for i in range(1, 18)])
+                + [f"example-3.{i}" for i in range(1, 18)]
+                + ["ex-4.6", "ex-4.8", "example-4.9b", "example-4.11"])
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +83,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-3.17"
+    assert list(bank)[-1] == "example-4.11"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)
@@ -525,7 +526,7 @@ def test_book_answers_reproduce_the_errata(bank):
     # the book's errors this bank encodes, whatever the errata files say
     assert {("example-2.3", "a"), ("example-2.15", "a"), ("example-2.17", "b"), ("example-2.18", "a"),
             ("example-2.19", "b"), ("example-2.20", "d"), ("example-2.25", "a"), ("example-2.27", "a"),
-            ("example-2.28", "b"), ("example-2.29", "a"), ("example-2.29", "b")} == graded
+            ("example-2.28", "b"), ("example-2.29", "a"), ("example-2.29", "b"), ("example-4.11", "a")} == graded
     diff = graded ^ listed
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"

@@ -39,6 +39,9 @@ NAMES = {
     "jacobian.rates_singular", "jacobian.times", "jacobian.swap_blocks",
     "frame_motion.given",
     "singularities.det", "singularities.values", "singularities.rank",
+    "statics.torques", "statics.J_times_F", "statics.robot_jacobian", "statics.robot_torques",
+    "statics.held_wrench", "statics.planar_jacobian",
+    "wrench.in_frame", "wrench.to_reference", "wrench.mistake", "wrench.moment_term",
 }
 
 

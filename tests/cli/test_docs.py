@@ -470,10 +470,34 @@ def _check_singularities_stanford(out, tmp):
     assert {r["rank"] for r in out["value"]} == {5}
 
 
+def _check_statics_411(out, tmp):
+    # Example 4.11: τ_i = 10·J_3i + 20·J_6i (rows 3 and 6 of the printed J), not the book's J·F
+    assert _close(out["value"], [10 * a + 20 * b for a, b in zip([0, -25, 0, 0, 0, 0], [1, 0, 0, 0, -1, 0])])
+    assert out["labels"][2] == "F3"
+
+
+def _check_statics_inverse_48(out, tmp):
+    # exercise 4.8 backwards: the rounded torques hold (10, −2) to their rounding
+    assert _close(out["value"], [10, -2], 1e-3) and out["meta"]["method"] == "least_squares"
+
+
+def _check_wrench_49b(out, tmp):
+    # the second Example 4.9: n = (0,1,0), o = (1,0,0), a = (0,0,1), p = (2,4,7); f = (15,0,0), m = (0,140,0)
+    f, p, m = np.array([15, 0, 0]), np.array([2, 4, 7]), np.array([0, 140, 0])
+    R = np.array([[0, 1, 0], [1, 0, 0], [0, 0, 1]])
+    assert _close(out["value"], list(R.T @ f) + list(R.T @ (np.cross(f, p) + m)))
+    assert _close(out["steps"][1]["value"], [0, 35, 60])
+
+
 README_CHECKS = {
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
     "--T '[0 -1 0 2; 1 0 0 4; 0 0 1 5; 0 0 0 1]' 0.08,-0.04,0.06,0.15,0 --rows dx,dy,dz,δx,δy": _check_diff_motion,
     "robocalc singularities stanford": _check_singularities_stanford,
+    "robocalc statics --jacobian '[-10 0 1 0 0 0; 25 0 0 0 0 0; 0 -25 0 0 0 0; 0 0 0 1 0 1; 0 1 0 0 0 -1; "
+    "1 0 0 0 -1 0]' 0,0,10,0,0,20 --types RRPRRR": _check_statics_411,
+    "robocalc statics planar-3r 135,45,225 --param l1=10,l2=7,l3=4 --rows dx,dy --inverse -76.51,-19.941,-33.941":
+        _check_statics_inverse_48,
+    "robocalc wrench 15,0,0,0,140,0 --to '[0 1 0 2; 1 0 0 4; 0 0 1 7; 0 0 0 1]' --steps": _check_wrench_49b,
     "robocalc jacobian simple-6r 20,35,-50,25,40,60 --frame tool": _check_jacobian_tool,
     "robocalc jacobian planar-2r --symbolic --rows dx,dy": _check_jacobian_symbolic,
     "robocalc jacobian --of 'l1*cos(q1) + l2*cos(q1+q2); l1*sin(q1) + l2*sin(q1+q2)' --wrt q1,q2": _check_jacobian_of,
