@@ -100,6 +100,8 @@ i18n.register({
     "st.types": {"en": "--types needs one letter R or P per column of J ({n}), got '{types}'",
                  "mk": "--types бара по една буква R или P за секоја колона на J ({n}), добиено '{types}'"},
     "st.rows_count": {"en": "--rows names {k} rows, J has {m}", "mk": "--rows именува {k} редови, J има {m}"},
+    "st.types_robot": {"en": "--types is for --jacobian: a robot's joint types come from its table",
+                       "mk": "--types е за --jacobian: типовите на зглобовите на роботската рака се од нејзината табела"},
     "wr.method": {"en": "--method is projection, jacobian or both, not '{method}'",
                   "mk": "--method е projection, jacobian или both, а не '{method}'"},
     "wr.shape": {"en": "FRAME must be a 4×4 frame [n o a p; 0 0 0 1], not {shape}",
@@ -140,7 +142,7 @@ def _torque_labels(types: str | None, n: int) -> list[str]:
 def _simplify(M):
     import sympy
 
-    return M.applyfunc(lambda e: sympy.nsimplify(e) if e.is_Float else sympy.simplify(e))
+    return M.applyfunc(sympy.simplify)
 
 
 # ---------------------------------------------------------------- statics
@@ -270,6 +272,8 @@ def cmd_statics(
     else:
         if robot is None:
             raise InputError(t("st.give"))
+        if types is not None:
+            raise InputError(t("st.types_robot"))
         J, ctx = _robot_J(robot, q, wrench, dh, convention, param, frame or "base", rows, inverse)
     m, n = J.shape
     if inverse is not None:
@@ -293,9 +297,9 @@ def cmd_statics(
     if options.current.exact:
         Je, Fe = _exact_J(ctx), _exact_vector(ctx["wtext"])
         if Je is not None and Fe is not None and len(Fe) == Je.shape[0]:
-            import sympy
+            from robocalc.core.statics import joint_torques_exact
 
-            res.exact = list(_simplify(Je.T * sympy.Matrix(Fe)))
+            res.exact = list(joint_torques_exact(Je, Fe))
     if options.current.steps:
         res.step(t("st.step_J", frame=t(f"st.frame_word_{ctx['frame']}"), rows=" ".join(ctx["rows"])), "matrix", J)
         res.step(t("st.step_JT"), "matrix", J.T)

@@ -111,6 +111,7 @@ def test_statics_lang_mk(cli):
     ("statics planar-3r 10,20,30 1,2,3,4,5,6 --frame spatial", 2),
     ("statics", 2),
     ("statics planar-3r 10,20,30", 2),
+    ("statics planar-3r 10,20,30 1,2 --rows dx,dy --types RRR", 2),
 ])
 def test_statics_errors(cli, line, code):
     r = cli(line)

@@ -199,3 +199,34 @@ def test_agrees_with_modern_robotics_adjoint(seed):
     Fs = np.concatenate([F[3:], F[:3]])
     Fb = mr.Adjoint(T).T @ Fs
     assert np.allclose(wrench.wrench_in_frame(T, F), np.concatenate([Fb[3:], Fb[:3]]), atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["stanford", "puma560", "scara"])
+def test_robot_torques_agree_with_modern_robotics_jacobians(name):
+    """τ = JᵀF with J0 (F at the hand origin, base axes) = J_sᵀ·[m + p×f; f] (MR's space Jacobian,
+    the moment about the base origin), and with Paul's ᵀJ (F in the hand frame) = J_bᵀ·[m; f]."""
+    from robocalc.core.jacobian import fk_jacobian
+    from robocalc.robots import load_robot
+
+    r = load_robot(name)
+    tab = r.numeric_table()
+    T, screws = np.eye(4), []
+    for (th, d, a, al), kind in zip(tab, r.types):          # the zero configuration, screws about z_{i-1}
+        w, p = T[:3, 2], T[:3, 3]
+        screws.append(np.r_[w, -np.cross(w, p)] if kind == "R" else np.r_[0, 0, 0, w])
+        A = np.eye(4)
+        A[:3, :3] = Rz(th) @ Rx(al)
+        A[:3, 3] = [a * np.cos(th), a * np.sin(th), d]
+        T = T @ A
+    S = np.array(screws).T
+    B = mr.Adjoint(mr.TransInv(T)) @ S
+    rng = np.random.default_rng(11)
+    for _ in range(10):
+        q = rng.uniform(-1.2, 1.2, r.n)
+        Te, _ = fk_jacobian(r, q)
+        F = rng.normal(size=6)
+        f, m, p = F[:3], F[3:], Te[:3, 3]
+        tau0 = statics.joint_torques(statics.robot_jacobian(r, q, "base"), F)
+        assert np.allclose(tau0, mr.JacobianSpace(S, q).T @ np.r_[m + np.cross(p, f), f], atol=1e-9)
+        tau_h = statics.joint_torques(statics.robot_jacobian(r, q, "tool"), F)
+        assert np.allclose(tau_h, mr.JacobianBody(B, q).T @ np.r_[m, f], atol=1e-9)
