@@ -114,19 +114,35 @@ def cmd_check(
         emit(Result("table", rows, title=t("ck.title", file=shown), meta=meta))
         _finish(ok, n_bad, len(res.parts), "ck.parts", shown, sub.empty)
         return
+    if not res.parts:
+        _finish(ok, n_bad, len(res.parts), "ck.parts", shown, sub.empty)
+    title = t("ck.title", file=shown) + (f" — {printable(res.student_id)}" if res.student_id != "-" else "")
+    total = t("ck.total", score=_score(res.score), max=_score(res.max_score), pct=_pct(res.score, res.max_score))
+    from robocalc.cli.text_table import print_table
+
+    # to a file or a pipe, the table as rich prints it without importing rich (start-up, issue 9 item 3)
+    plain = [[p.exercise, p.part, status_label(p.verdict.status), _score(p.verdict.score * p.points),
+              printable(p.verdict.message) + (f"\n→ {printable(p.verdict.hint)}" if p.verdict.hint else "")]
+             for p in res.parts]
+    if not print_table(title, [(t("ck.exercise"), "left", "ellipsis", False), (t("ck.part"), "left", "ellipsis", False),
+                               (t("ck.verdict"), "left", "ellipsis", False), (t("ck.score"), "right", "ellipsis", True),
+                               (t("ck.why"), "left", "fold", False)], plain, [total]):
+        _rich_check_table(title, res, total)
+    _finish(ok, n_bad, len(res.parts), "ck.parts")
+
+
+def _rich_check_table(title: str, res, total: str) -> None:
     from rich import box
     from rich.table import Table
     from rich.text import Text
 
+    from robocalc.checker.gradebook import _score, printable
+    from robocalc.checker.verdict import status_label
     from robocalc.cli.output import console
 
     con = console()
-    if not res.parts:
-        _finish(ok, n_bad, len(res.parts), "ck.parts", shown, sub.empty)
     # Text, not str: rich would read "[/]" in a student id as markup (MarkupError, exit 70)
-    tbl = Table(title=Text(t("ck.title", file=shown)
-                           + (f" — {printable(res.student_id)}" if res.student_id != "-" else "")),
-                box=box.SIMPLE_HEAD, show_lines=False)
+    tbl = Table(title=Text(title), box=box.SIMPLE_HEAD, show_lines=False)
     for c, kw in ((t("ck.exercise"), {}), (t("ck.part"), {}), (t("ck.verdict"), {}),
                   (t("ck.score"), {"justify": "right"}), (t("ck.why"), {"overflow": "fold"})):
         tbl.add_column(c, **kw)
@@ -138,8 +154,7 @@ def cmd_check(
         tbl.add_row(Text(p.exercise), Text(p.part), Text(status_label(v.status), style=_STYLE.get(v.status, "")),
                     _score(v.score * p.points), why)
     con.print(tbl)
-    con.print(t("ck.total", score=_score(res.score), max=_score(res.max_score), pct=_pct(res.score, res.max_score)))
-    _finish(ok, n_bad, len(res.parts), "ck.parts")
+    con.print(total)
 
 
 def cmd_grade(
