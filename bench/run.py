@@ -145,51 +145,13 @@ def numeric_ik(n: int = 200, seed: int = 1) -> None:
     for where, split in NUMERIC_IK_PROFILE:
         print(f"    {where}: {split}")
 
-def _cpu_command(argv: list[str], runs: int) -> tuple[float, float]:
-    """Best-of-``runs`` wall time and CPU time (user + system) of a fresh interpreter running
-    ``argv``: the CPU time is what a loaded machine (CI, shared cores) does not inflate."""
-    import resource
-
-    walls, cpus = [], []
-    for _ in range(runs):
-        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t0 = time.perf_counter()
-        subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=dict(os.environ))
-        walls.append(time.perf_counter() - t0)
-        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        cpus.append(r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime)
-    return min(walls), min(cpus)
-
 
 def startup_check_and_help(runs: int = 15) -> None:
-    """Start-up of `robocalc check FILE` and `robocalc --help` beside the same baseline and a
-    calculator command, as ratios of one run (issue 9 item 3: goal <= 1.5 for check and --help,
-    <= 1.3 for the calculator command)."""
-    py = sys.executable
-    sample = str(HERE.parent / "answers" / "samples" / "01-all-right.toml")
-    # measured as an installed robocalc starts, with its bytecode cached: without .pyc files
-    # (PYTHONDONTWRITEBYTECODE in a fresh checkout) every run would compile robocalc's modules
-    no_pyc = os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
-    try:
-        for argv in (["rpy", RPY_MATRIX], ["check", sample], ["--help"]):
-            subprocess.run([py, "-m", "robocalc", *argv], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        _startup_ratios(py, sample, runs)
-    finally:
-        if no_pyc is not None:
-            os.environ["PYTHONDONTWRITEBYTECODE"] = no_pyc
+    """Start-up of `robocalc check FILE`, `robocalc --help` and a calculator command beside the
+    same baseline, as ratios of one interleaved run (issue 9 item 3): bench/startup.py."""
+    import startup as startup_part
 
-
-def _startup_ratios(py: str, sample: str, runs: int) -> None:
-    base_wall, base_cpu = _cpu_command([py, "-c", "import numpy, typer, rich"], runs)
-    print("start-up of check and --help (best of %d runs; wall and CPU time, ratio to the baseline)" % runs)
-    print(f"  {'python -c import numpy, typer, rich':<38} {base_wall * 1e3:7.1f} ms  cpu {base_cpu * 1e3:7.1f} ms")
-    for label, argv, goal in (("robocalc rpy MATRIX", ["rpy", RPY_MATRIX], 1.3),
-                              ("robocalc check SAMPLE", ["check", sample], 1.5),
-                              ("robocalc --help", ["--help"], 1.5)):
-        wall, cpu = _cpu_command([py, "-m", "robocalc", *argv], runs)
-        r_wall, r_cpu = wall / base_wall, cpu / base_cpu
-        print(f"  {label:<38} {wall * 1e3:7.1f} ms  cpu {cpu * 1e3:7.1f} ms  ratio {r_wall:.2f} (cpu {r_cpu:.2f})"
-              f"  goal <= {goal:.2f}: {'met' if max(r_wall, r_cpu) <= goal else 'NOT met'}")
+    startup_part.bench(runs)
 
 
 PARTS = ["rotations", "fk", "batch", "ik", "checker"]

@@ -7,7 +7,6 @@ rerun gives byte-identical output. An unreadable or hostile file becomes an ``in
 
 from __future__ import annotations
 
-import csv
 import io
 import json
 import os
@@ -301,6 +300,8 @@ def csv_text(results: list[dict[str, Any]], columns: list[str]) -> str:
     """One row per submission: student, name, file, status, a score per exercise.part, then a
     status per exercise.part (``<part>:status``: a 0 may be incorrect, invalid, missing or
     undecided), totals; the percent to :data:`PERCENT_DIGITS` decimals."""
+    import csv          # here: `robocalc check` uses this module but writes no CSV (start-up, issue 9 item 3)
+
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["student", "name", "file", "status", *columns, *[f"{c}:status" for c in columns],
@@ -321,6 +322,8 @@ def csv_text(results: list[dict[str, Any]], columns: list[str]) -> str:
 def summary_text(results: list[dict[str, Any]], columns: list[str]) -> str:
     """Item analysis: per exercise.part the mean score, the count of each status and of each
     recognised mistake (answer note ``code``), most frequent first."""
+    import csv
+
     from robocalc.checker.verdict import STATUSES
 
     buf = io.StringIO()

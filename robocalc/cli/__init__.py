@@ -15,6 +15,7 @@ import importlib.util
 import inspect
 import os
 import sys
+import types
 from typing import Optional
 
 import typer
@@ -62,6 +63,17 @@ def _root_signature() -> inspect.Signature:
 
 _root.__signature__ = _root_signature()
 app.callback()(_root)
+
+
+class lazy_module:
+    """A module imported at its first attribute: a command module's core module that only its
+    commands use is not imported by ``robocalc --help`` (issue 9 item 3)."""
+
+    def __init__(self, name: str):
+        self.__name = name
+
+    def __getattr__(self, attr: str):
+        return getattr(importlib.import_module(self.__name), attr)
 
 
 _loaded: set[str] = set()
@@ -408,6 +420,18 @@ def _deferred_class(module: str, name: str) -> type:
     return _DeferredClass(name, (), {"_real": staticmethod(real)})
 
 
+class _StubModule(types.ModuleType):
+    """A stand-in module (see _import_help_formatter): any other name read from it imports the
+    real module, which replaces the stand-in in sys.modules."""
+
+    def __getattr__(self, attr: str):
+        if attr.startswith("__"):           # the import system asks for __path__ and the like
+            raise AttributeError(attr)
+        if sys.modules.get(self.__name__) is self:
+            del sys.modules[self.__name__]
+        return getattr(importlib.import_module(self.__name__), attr)
+
+
 def _import_help_formatter() -> None:
     """typer's help formatter (typer.rich_utils) without rich.markdown and rich.traceback, which
     it imports up front and uses only for markup_mode="markdown" and for pretty tracebacks
@@ -416,12 +440,12 @@ def _import_help_formatter() -> None:
     so any later ``import rich.markdown`` gets the real module."""
     if "typer.rich_utils" in sys.modules:
         return
-    import types
-
     stubs = {}
-    for module, name in (("rich.markdown", "Markdown"), ("rich.traceback", "Traceback")):
+    # fractions (and decimal, which it imports): rich._ratio's Fraction serves only
+    # rich.layout's ratio_resolve, which help never calls
+    for module, name in (("rich.markdown", "Markdown"), ("rich.traceback", "Traceback"), ("fractions", "Fraction")):
         if module not in sys.modules:
-            stub = types.ModuleType(module)
+            stub = _StubModule(module)
             setattr(stub, name, _deferred_class(module, name))
             stubs[module] = stub
     sys.modules.update(stubs)

@@ -12,11 +12,12 @@ from robocalc.cli import options
 from robocalc.cli.output import Result, emit, fmt, fmt_angle, fmt_vec
 from robocalc.cli.read import (CTX, angle, parsing, read, read_matrix, require_rotation, require_transform, scalar,
                                values_from)
-from robocalc.core import coordinates as C
+from robocalc.cli import lazy_module
 from robocalc.core.notes import note
 from robocalc.errors import InputError
 from robocalc.messages import render
 
+C = lazy_module("robocalc.core.coordinates")
 t = i18n.t
 
 i18n.register({

@@ -18,7 +18,6 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, emit
 from robocalc.cli.read import CTX, read, read_matrix, read_transform, vector
-from robocalc.core import differential as df
 from robocalc.core import transforms as tf
 from robocalc.errors import InputError
 
@@ -135,6 +134,7 @@ def _read4(text: str, what: str) -> np.ndarray:
 
 def _rk_steps(r: Result, dv: np.ndarray, rv: np.ndarray) -> df.RotationComparison:
     from robocalc.cli.output import fmt
+    from robocalc.core import differential as df
 
     c = df.compare_rotation(rv)
     r.step(t("dl.trans"), "matrix", df.diff_trans(dv))
@@ -182,6 +182,9 @@ def cmd_delta(
 
 
 def _forward(d_text: str, delta_text: str, apply_to: str | None, relative_to: str | None) -> None:
+    # core.differential (six dataclasses) is loaded by the command, not by `robocalc --help` (issue 9 item 3)
+    from robocalc.core import differential as df
+
     dv, rv = vector(d_text, 3), vector(delta_text, 3)
     Delta = df.delta_operator(dv, rv)
     notes: list = []
@@ -262,6 +265,7 @@ def _exact_relative(value: dict, eT, ed, er) -> None:
 
 def _inverse(from_text: str, args: list[str], dT_text: str | None) -> None:
     from robocalc.cli.output import fmt
+    from robocalc.core import differential as df
 
     notes: list = []
     T1 = read_transform(from_text, notes)

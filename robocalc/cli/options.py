@@ -6,34 +6,46 @@ sub-command, where the root callback reads them into :data:`current`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-
-@dataclass
+# plain classes, not dataclasses: every command imports this module, and making a dataclass
+# costs ~0.7 ms of start-up each (issue 9 item 3)
 class Options:
-    json: bool = False
-    precision: int = 4
-    precision_given: bool = False
-    exact: bool = False
-    steps: bool = False
-    lang: str | None = None
-    rad: bool = False        # bare angles in input, and angles in output, are radians
-    force: bool = False      # go on with a not-quite-orthonormal matrix (book's rounding)
+    """The shared options of one command line (set by the root callback)."""
+
+    _FIELDS = {"json": False, "precision": 4, "precision_given": False, "exact": False, "steps": False,
+               "lang": None,
+               "rad": False,      # bare angles in input, and angles in output, are radians
+               "force": False}    # go on with a not-quite-orthonormal matrix (book's rounding)
+
+    def __init__(self, **values):
+        unknown = set(values) - set(self._FIELDS)
+        if unknown:
+            raise TypeError(f"unknown options: {sorted(unknown)}")
+        for name, default in self._FIELDS.items():
+            setattr(self, name, values.get(name, default))
+
+    def __eq__(self, other):
+        return type(other) is Options and vars(self) == vars(other)
+
+    def __repr__(self) -> str:
+        return "Options(" + ", ".join(f"{k}={v!r}" for k, v in vars(self).items()) + ")"
 
 
 current = Options()
 
 
-
-@dataclass(frozen=True)
 class SharedOption:
     """An option every command takes, anywhere on the line (declared once, in SHARED_OPTIONS)."""
-    flag: str                    # --json
-    dest: str                    # the Options field it sets
-    help: str                    # help text (en)
-    value: type | None = None    # the type of its value (int, str); None for a switch
-    metavar: str = ""
-    limits: tuple[int, int] | None = None
+
+    __slots__ = ("flag", "dest", "help", "value", "metavar", "limits")
+
+    def __init__(self, flag: str, dest: str, help: str, value: type | None = None, metavar: str = "",
+                 limits: tuple[int, int] | None = None):
+        self.flag = flag                  # --json
+        self.dest = dest                  # the Options field it sets
+        self.help = help                  # help text (en)
+        self.value = value                # the type of its value (int, str); None for a switch
+        self.metavar = metavar
+        self.limits = limits
 
     @property
     def takes_value(self) -> bool:

@@ -19,7 +19,6 @@ Any command that reads a value of some kind accepts this JSON (its ``value``) as
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 from typing import Any
@@ -443,6 +442,8 @@ def emit(r: Result) -> None:
     The one way a command prints its result; an overflowed result is refused (exit 6) first."""
     check_finite(r)
     if options.current.json:
+        import json         # here, not at the top: a command without --json does not load it (issue 9 item 3)
+
         sys.stdout.write(json.dumps(to_json_obj(r), ensure_ascii=False) + "\n")
         return
     items = render(r)
@@ -510,6 +511,8 @@ def error_line(message, exit_code: int = 2, *, column: int | None = None, line: 
     from robocalc.messages import render
 
     if options.current.json if as_json is None else as_json:
+        import json
+
         sys.stderr.write(json.dumps(error_json(message, exit_code, column, line), ensure_ascii=False) + "\n")
         return
     sys.stderr.write(f"robocalc: {i18n.t('error')}: {render(message)}\n")

@@ -7,7 +7,6 @@ and the partial products 0T_1, 0T_2 ..., ``--batch`` for many configurations at 
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 from typing import List, Optional
@@ -175,6 +174,8 @@ def cmd_robots(name: Optional[str] = typer.Argument(None, help="A shipped robot 
         notes.append(t("robots.ik", s=r.ik_solver))
     for what, m in (("base", r.base), ("tool", r.tool)):
         if m is not None:
+            import json
+
             notes.append(t("robots.base_tool", what=t(f"fk.{what}"), m=json.dumps(np.round(m, 6).tolist())))
     if r.description:
         notes.insert(0, r.description)
