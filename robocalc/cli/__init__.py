@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import gc
 import importlib
 import importlib.util
 import inspect
@@ -46,6 +47,7 @@ def _root(**values) -> None:
         raise typer.Exit(0)
     options.apply(values)
     i18n.set_lang(options.current.lang)
+    _collect_garbage_again()
 
 
 def _root_signature() -> inspect.Signature:
@@ -457,6 +459,26 @@ def _import_help_formatter() -> None:
         for module, stub in stubs.items():
             if sys.modules.get(module) is stub:
                 del sys.modules[module]
+    _emoji_table_on_demand()
+
+
+def _emoji_table_on_demand() -> None:
+    """rich's emoji replacement imports its table of ~4,000 emoji codes (2.5 ms) at its first
+    call, also for a text with no code in it: it is called here only for a text where its own
+    pattern finds one (the same output: without a match it returns the text as it is)."""
+    for name in ("rich.console", "rich.markup", "rich.emoji"):
+        mod = sys.modules.get(name)
+        real = getattr(mod, "_emoji_replace", None)
+        defaults = getattr(real, "__defaults__", None) or ()
+        pattern = getattr(defaults[-1], "__self__", None) if defaults else None
+        if getattr(real, "robocalc_on_demand", False) or not hasattr(pattern, "search"):
+            continue
+
+        def replace(text, *args, _real=real, _search=pattern.search, **kwargs):
+            return _real(text, *args, **kwargs) if _search(text) else text
+
+        replace.robocalc_on_demand = True
+        setattr(mod, "_emoji_replace", replace)
 
 
 def _wants_help(args: list[str]) -> bool:
@@ -464,8 +486,31 @@ def _wants_help(args: list[str]) -> bool:
     return not words or "--help" in words or "-h" in words
 
 
+#: whether the garbage collector was on when main started (it is off during start-up)
+_gc_was_enabled = False
+
+
+def _collect_garbage_again() -> None:
+    if _gc_was_enabled:
+        gc.enable()
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run robocalc with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
+    global _gc_was_enabled
+
+    # no garbage collection while the command is loaded and its parser built (or the help
+    # printed): start-up makes few cycles, and the collections cost ~3 ms of `--help` (issue 9
+    # item 3); the command itself runs with the collector on again (_root)
+    _gc_was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _main(argv)
+    finally:
+        _collect_garbage_again()
+
+
+def _main(argv: list[str] | None) -> int:
     from robocalc.cli.output import error_line
 
     ClickException, NoArgsIsHelpError, Exit, Abort = _click_exceptions()

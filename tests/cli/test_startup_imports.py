@@ -84,3 +84,35 @@ def test_fraction_stand_in_of_the_help_formatter_is_the_real_class_later():
             "print(type(r.Fraction(1, 3)) is fractions.Fraction, fractions.Fraction(1, 3) + 1)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     assert out.stdout.split() == ["True", "4/3"], out.stdout + out.stderr
+
+
+def test_the_command_runs_with_the_garbage_collector_on_and_main_restores_it():
+    """main turns the collector off for start-up only (loading the command, --help)."""
+    code = ("import gc, sys, io\n"
+            "import robocalc.cli.output as out\n"
+            "from robocalc.cli import main\n"
+            "seen = []\n"
+            "real = out.emit\n"
+            "out.emit = lambda r: (seen.append(gc.isenabled()), real(r))\n"
+            "sys.stdout = io.StringIO()\n"
+            "main(['rpy', '[1 0 0; 0 1 0; 0 0 1]']); main(['--help']); after_help = gc.isenabled()\n"
+            "gc.disable(); main(['--help']); still_off = not gc.isenabled()\n"
+            "sys.stdout = sys.__stdout__\n"
+            "print(seen, after_help, still_off)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert out.stdout.split() == ["[True]", "True", "True"], out.stdout + out.stderr
+
+
+def test_help_loads_the_emoji_table_only_for_a_text_with_an_emoji_code():
+    code = ("import sys, io\n"
+            "from robocalc.cli import main\n"
+            "sys.stdout = io.StringIO(); main(['--help']); n = len(sys.stdout.getvalue())\n"
+            "sys.stdout = sys.__stdout__\n"
+            "before = 'rich._emoji_codes' in sys.modules\n"
+            "from rich.text import Text\n"
+            "import rich.console\n"
+            "con = rich.console.Console(file=io.StringIO()); con.print('a :thumbs_up: b')\n"
+            "print(n > 1000, before, Text.from_markup('a :smile: b').plain == 'a \\U0001F604 b',"
+            " con.file.getvalue() == 'a \\U0001F44D b\\n')\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert out.stdout.split() == ["True", "False", "True", "True"], out.stdout + out.stderr
