@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import gc
 import importlib
 import importlib.util
 import inspect
 import os
 import sys
+import types
 from typing import Optional
 
 import typer
@@ -45,6 +47,7 @@ def _root(**values) -> None:
         raise typer.Exit(0)
     options.apply(values)
     i18n.set_lang(options.current.lang)
+    _collect_garbage_again()
 
 
 def _root_signature() -> inspect.Signature:
@@ -62,6 +65,17 @@ def _root_signature() -> inspect.Signature:
 
 _root.__signature__ = _root_signature()
 app.callback()(_root)
+
+
+class lazy_module:
+    """A module imported at its first attribute: a command module's core module that only its
+    commands use is not imported by ``robocalc --help`` (issue 9 item 3)."""
+
+    def __init__(self, name: str):
+        self.__name = name
+
+    def __getattr__(self, attr: str):
+        return getattr(importlib.import_module(self.__name), attr)
 
 
 _loaded: set[str] = set()
@@ -408,6 +422,18 @@ def _deferred_class(module: str, name: str) -> type:
     return _DeferredClass(name, (), {"_real": staticmethod(real)})
 
 
+class _StubModule(types.ModuleType):
+    """A stand-in module (see _import_help_formatter): any other name read from it imports the
+    real module, which replaces the stand-in in sys.modules."""
+
+    def __getattr__(self, attr: str):
+        if attr.startswith("__"):           # the import system asks for __path__ and the like
+            raise AttributeError(attr)
+        if sys.modules.get(self.__name__) is self:
+            del sys.modules[self.__name__]
+        return getattr(importlib.import_module(self.__name__), attr)
+
+
 def _import_help_formatter() -> None:
     """typer's help formatter (typer.rich_utils) without rich.markdown and rich.traceback, which
     it imports up front and uses only for markup_mode="markdown" and for pretty tracebacks
@@ -416,12 +442,12 @@ def _import_help_formatter() -> None:
     so any later ``import rich.markdown`` gets the real module."""
     if "typer.rich_utils" in sys.modules:
         return
-    import types
-
     stubs = {}
-    for module, name in (("rich.markdown", "Markdown"), ("rich.traceback", "Traceback")):
+    # fractions (and decimal, which it imports): rich._ratio's Fraction serves only
+    # rich.layout's ratio_resolve, which help never calls
+    for module, name in (("rich.markdown", "Markdown"), ("rich.traceback", "Traceback"), ("fractions", "Fraction")):
         if module not in sys.modules:
-            stub = types.ModuleType(module)
+            stub = _StubModule(module)
             setattr(stub, name, _deferred_class(module, name))
             stubs[module] = stub
     sys.modules.update(stubs)
@@ -433,6 +459,26 @@ def _import_help_formatter() -> None:
         for module, stub in stubs.items():
             if sys.modules.get(module) is stub:
                 del sys.modules[module]
+    _emoji_table_on_demand()
+
+
+def _emoji_table_on_demand() -> None:
+    """rich's emoji replacement imports its table of ~4,000 emoji codes (2.5 ms) at its first
+    call, also for a text with no code in it: it is called here only for a text where its own
+    pattern finds one (the same output: without a match it returns the text as it is)."""
+    for name in ("rich.console", "rich.markup", "rich.emoji"):
+        mod = sys.modules.get(name)
+        real = getattr(mod, "_emoji_replace", None)
+        defaults = getattr(real, "__defaults__", None) or ()
+        pattern = getattr(defaults[-1], "__self__", None) if defaults else None
+        if getattr(real, "robocalc_on_demand", False) or not hasattr(pattern, "search"):
+            continue
+
+        def replace(text, *args, _real=real, _search=pattern.search, **kwargs):
+            return _real(text, *args, **kwargs) if _search(text) else text
+
+        replace.robocalc_on_demand = True
+        setattr(mod, "_emoji_replace", replace)
 
 
 def _wants_help(args: list[str]) -> bool:
@@ -440,8 +486,31 @@ def _wants_help(args: list[str]) -> bool:
     return not words or "--help" in words or "-h" in words
 
 
+#: whether the garbage collector was on when main started (it is off during start-up)
+_gc_was_enabled = False
+
+
+def _collect_garbage_again() -> None:
+    if _gc_was_enabled:
+        gc.enable()
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run robocalc with ``argv`` (default ``sys.argv[1:]``); return the exit code."""
+    global _gc_was_enabled
+
+    # no garbage collection while the command is loaded and its parser built (or the help
+    # printed): start-up makes few cycles, and the collections cost ~3 ms of `--help` (issue 9
+    # item 3); the command itself runs with the collector on again (_root)
+    _gc_was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _main(argv)
+    finally:
+        _collect_garbage_again()
+
+
+def _main(argv: list[str] | None) -> int:
     from robocalc.cli.output import error_line
 
     ClickException, NoArgsIsHelpError, Exit, Abort = _click_exceptions()
