@@ -372,11 +372,15 @@ def load_submission(path: str, bank=None) -> Submission:
 
 @contextlib.contextmanager
 def deadline(seconds: float = ANSWER_SECONDS) -> Iterator[None]:
-    """Raise :class:`LimitError` if the block runs longer than ``seconds`` (main thread, POSIX):
-    :func:`robocalc.errors.time_limit`, with the checker's message."""
+    """Raise :class:`LimitError` if the block uses more than ``seconds`` of CPU time (main
+    thread, POSIX): :func:`robocalc.errors.time_limit`, with the checker's message.
+
+    CPU time, not wall-clock: a verdict must not depend on how loaded the machine is (a class
+    graded with ``--jobs`` beside other work gets the verdicts it gets alone).
+    """
     from robocalc.errors import time_limit
 
-    with time_limit(seconds, lambda: LimitError(i18n.t("ans.time", s=seconds))):
+    with time_limit(seconds, lambda: LimitError(i18n.t("ans.time", s=seconds)), cpu=True):
         yield
 
 

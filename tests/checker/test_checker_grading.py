@@ -119,6 +119,16 @@ def test_time_bound_on_an_answer():
     assert time.monotonic() - t0 < 2
 
 
+def test_time_bound_counts_cpu_time_not_waiting():
+    """A loaded machine must not change a verdict: the bound is the answer's CPU time."""
+    import time
+
+    from robocalc.checker.answers import deadline
+
+    with deadline(0.2):
+        time.sleep(0.4)          # waiting (as under load) is not work: no LimitError
+
+
 # ---------------------------------------------------------------- through the CLI
 
 def write(tmp_path, answers, name="a.toml", student=None):
