@@ -55,95 +55,10 @@ def startup(runs: int = 15) -> None:
     print("  " + (probe.stderr.strip().splitlines() or ["?"])[-1])
 
 
-# issue 9 item 2: roboticstoolbox's figures on the same kind of poses of the 6R arm, as quoted
-# in the issue (measured by its author, not here): one solution a pose from its random restarts
-RTB_IK_LM_CPP_MS = 0.08
-RTB_IKINE_LM_MS, RTB_IKINE_LM_SUCCESS = 4.2, 0.985
+def numeric_ik() -> None:
+    """Numeric IK of the 6R arm beside roboticstoolbox's figures (issue 9 item 2): bench/numeric_ik.py."""
+    importlib.import_module("numeric_ik").bench()
 
-
-# where numeric IK's time goes (issue 9 item 2), profiled on 64 poses of simple-6r, CPU time,
-# 2026-12-17. A pose alone runs ~35 Levenberg–Marquardt steps on its 64 starts (~1,200
-# start-steps), each step ~200 numpy calls on arrays of <= 64 rows: per-call overhead, not
-# arithmetic, sets the time (~550 us a step), and the step count is set by the starts stuck in
-# local minima, stopped at step 40 (every earlier stopping rule tried — progress ratios over 3-8
-# steps, cutoffs at 20-25 — lost closed-form branches on 200 poses). In a batch the calls are
-# shared by 64 poses and the ~1,200 start-steps a pose cost ~3.5 us each in arithmetic: 0.5 ms a
-# pose would need ~8x fewer start-steps (fewer starts or steps), which loses branches too.
-NUMERIC_IK_PROFILE = [
-    ("a pose alone", "FK + Jacobian + error 42 %, 6x6 solve 18 %, accept/stop rules 17 %, "
-                     "normal equations 10 %, retiring rows 8 %"),
-    ("in a batch  ", "normal equations 32 %, FK + Jacobian + error 24 %, accept/stop rules 18 %, "
-                     "6x6 solve 11 %, retiring rows 6 %"),
-]
-
-
-def _cpu(f, runs: int):
-    """Best-of-``runs`` CPU time (process_time: other jobs on the machine do not count) and f's value."""
-    best, out = float("inf"), None
-    for _ in range(runs):
-        t0 = time.process_time()
-        out = f()
-        best = min(best, time.process_time() - t0)
-    return best, out
-
-
-def numeric_ik(n: int = 200, seed: int = 1) -> None:
-    """Numeric IK of the 6R arm (simple-6r) on ``n`` seeded reachable poses: median CPU ms a pose
-    alone (`ik --method numeric`, best of 3), CPU ms a pose in a batch (`ik --batch`, best of 2),
-    success at 1e-10, and how many of the closed form's branches the 64 starts find, beside
-    roboticstoolbox's; then where the time goes."""
-    import numpy as np
-
-    from robocalc.core.ik import solve_ik_batch, solve_ik_report, solve_ik_reports
-    from robocalc.robots import load_robot
-
-    robot = load_robot("simple-6r")
-    Q = np.random.default_rng(seed).uniform(-np.pi, np.pi, (n, robot.n))
-    T = robot.fk(Q)
-    solve_ik_report(robot, T[0], method="numeric")              # warm-up
-    alone, reps = [], []
-    for Ti in T:
-        t, rep = _cpu(lambda: solve_ik_report(robot, Ti, method="numeric"), 3)
-        alone.append(t)
-        reps.append(rep)
-    t, together = _cpu(lambda: solve_ik_reports(robot, list(T), method="numeric"), 2)
-    per_batch = t / n
-    same = all(not isinstance(b, Exception) and [s.values.tolist() for s in a.solutions]
-               == [s.values.tolist() for s in b.solutions] for a, b in zip(reps, together))
-
-    def ok(rep) -> bool:
-        return bool(rep.solutions) and all(s.meta["residual_position"] <= 1e-10
-                                           and s.meta["residual_orientation"] <= 1e-10 for s in rep.solutions)
-
-    success = sum(ok(r) for r in reps) / n
-    b = solve_ik_batch(robot, T)
-    rev = np.array([j.revolute for j in robot.joints])
-    want = found = 0
-    for k, rep in enumerate(reps):
-        for q in b.q[k][b.valid[k]]:
-            want += 1
-            found += any(np.max(np.abs(np.where(rev, (s.values - q + np.pi) % (2 * np.pi) - np.pi,
-                                                s.values - q))) < 1e-6 for s in rep.solutions)
-    analytic = statistics.median(_cpu(lambda: solve_ik_report(robot, Ti, method="analytic"), 3)[0] for Ti in T[:50])
-    single = statistics.median(alone) * 1e3
-    print(f"numeric IK, simple-6r, {n} seeded reachable poses, 64 starts, residual <= 1e-10 (CPU time)")
-    print(f"  robocalc, a pose alone (ik --method numeric)  median {single:7.2f} ms/pose   "
-          f"(goal <= 2: {'met' if single <= 2 else 'NOT met'}; a closed-form report of the same "
-          f"pose: {analytic * 1e3:.2f} ms)")
-    print(f"  robocalc, poses together (ik --batch)          {per_batch * 1e3:7.2f} ms/pose   "
-          f"(goal <= 0.5: {'met' if per_batch * 1e3 <= 0.5 else 'NOT met'}; same solutions as alone: {same})")
-    print(f"  success {success:.1%}; {found}/{want} closed-form branches found "
-          f"({sum(len(r.solutions) for r in reps) / n:.2f} solutions/pose)")
-    print(f"  roboticstoolbox, quoted in issue 9 (not measured here), one solution a pose:")
-    print(f"    C++ ik_LM      {RTB_IK_LM_CPP_MS:7.2f} ms/pose   ratio robocalc/rtb: alone {single / RTB_IK_LM_CPP_MS:.0f}x,"
-          f" batch {per_batch * 1e3 / RTB_IK_LM_CPP_MS:.0f}x")
-    print(f"    Python ikine_LM {RTB_IKINE_LM_MS:6.2f} ms/pose at {RTB_IKINE_LM_SUCCESS:.1%} success   ratio: alone "
-          f"{single / RTB_IKINE_LM_MS:.2f}x, batch {per_batch * 1e3 / RTB_IKINE_LM_MS:.2f}x")
-    print("  where the time goes (profiled 2026-12-17, see the comment at NUMERIC_IK_PROFILE in bench/run.py):")
-    print("    ~35 steps a pose (starts stuck in local minima run to step 40), ~1,200 start-steps, ~200 numpy")
-    print("    calls a step: alone per-call overhead sets the time, in a batch ~3.5 us of arithmetic a start-step")
-    for where, split in NUMERIC_IK_PROFILE:
-        print(f"    {where}: {split}")
 
 def _cpu_command(argv: list[str], runs: int) -> tuple[float, float]:
     """Best-of-``runs`` wall time and CPU time (user + system) of a fresh interpreter running

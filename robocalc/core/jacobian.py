@@ -61,38 +61,100 @@ def fk_jacobian(robot, q) -> tuple[np.ndarray, np.ndarray]:
     return Te, J
 
 
+class BatchChain:
+    """The pose and geometric Jacobian of one robot for S configurations, batch axis last.
+
+    Made once per robot (the numeric IK calls it every step): each link's constant part is a
+    4×4 matrix C_i, since A_i(q) = Rot(z,q)·C_i with C_i = A_i(0) (2.189: Rot(z,θ₀+q) =
+    Rot(z,q)·Rot(z,θ₀)), Trans(0,0,q)·C_i for a prismatic joint (it commutes with Rot(z,θ₀));
+    in modified D-H Rot(z,q) and Trans(0,0,q) commute with Trans(0,0,d) and come last,
+    A_i = C_i·Rot(z,q). A frame is stored as its rows (x, y, z, o) by sample, (3, S, 4); its
+    (x, y) and (z, o) column pairs read as complex numbers, so F·Rot(z,q), which takes
+    x + iy to (x + iy)·e^{−iq}, is one complex product for the whole batch (z + io is
+    multiplied by 1), and F·C_i is one (3S, 4)·(4, 4) product: two numpy calls a link.
+
+    Batch independence: the complex product is elementwise, and BLAS's dgemm computes each
+    row of a (M, 4)·(4, 4) product alike for any M ≥ 2 (numpy hands M = 1 to dgemv, which
+    rounds differently; M = 3S ≥ 3 here), so a configuration's numbers do not depend on the
+    batch it is in.
+    """
+
+    def __init__(self, robot):
+        from robocalc.core.dh import dh_matrix
+
+        self.n = robot.n
+        self.std = robot.convention == "standard"
+        self.rev = [t == "R" for t in robot.types]
+        self.C = [np.ascontiguousarray(dh_matrix(th, d, a, al, robot.convention))
+                  for th, d, a, al in robot.numeric_table()]
+        B = np.eye(4) if robot.base is None else np.asarray(robot.base, dtype=float)
+        self.frame0 = B[:3, None, :].copy()                # (3, 1, 4): rows of the base frame
+        self.tool = None if robot.tool is None else np.asarray(robot.tool, dtype=float)
+
+    def frames(self, q: np.ndarray) -> np.ndarray:
+        """Frames 0…n (n+1, 3, S, 4): ``F[i, k, s]`` is row k of [x y z o] of frame i (2.190)."""
+        n, S = q.shape
+        F = np.empty((n + 1, 3, S, 4))
+        F[0] = self.frame0
+        # e^{−iq} for each revolute joint beside a 1 for the (z, o) pair, (n, S, 2) complex
+        E = np.empty((n, S, 2), dtype=complex)
+        Er = E.view(float)
+        np.cos(q, out=Er[..., 0])
+        np.sin(q, out=Er[..., 1])
+        np.negative(Er[..., 1], out=Er[..., 1])
+        Er[..., 2], Er[..., 3] = 1.0, 0.0
+        Fc = F.view(complex)
+        G = np.empty((3, S, 4))
+        Gc, G2 = G.view(complex), G.reshape(3 * S, 4)
+        for i in range(n):
+            if self.std:                       # F_i = F_(i−1)·Rot(z,q)·C_i
+                self._joint(F[i], Fc[i], E[i], q[i], i, G, Gc)
+                np.matmul(G2, self.C[i], out=F[i + 1].reshape(3 * S, 4))
+            else:                              # F_i = F_(i−1)·C_i·Rot(z,q)
+                np.matmul(F[i].reshape(3 * S, 4), self.C[i], out=G2)
+                self._joint(G, Gc, E[i], q[i], i, F[i + 1], Fc[i + 1])
+        return F
+
+    def _joint(self, F, Fc, E, q, i, out, outc):
+        """out = F·Rot(z,q) (revolute) or F·Trans(0,0,q) (prismatic: o + q·z)."""
+        if self.rev[i]:
+            np.multiply(Fc, E, out=outc)
+        else:
+            out[...] = F
+            out[..., 3] += q * F[..., 2]
+
+    def __call__(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """R (3, 3, S) by columns, origin p (3, S) and J (6, n, S) of configurations q (n, S)."""
+        q = np.asarray(q, dtype=float)
+        n, S = q.shape
+        F = self.frames(q)
+        Fe = F[n] if self.tool is None else (F[n].reshape(3 * S, 4) @ self.tool).reshape(3, S, 4)
+        R, pe = Fe[..., :3].transpose(2, 0, 1), Fe[..., 3]
+        # joint i turns about z_(i-1) through O_(i-1) (2.189); modified D-H: about z_i through O_i
+        Fk = F[:n] if self.std else F[1:]
+        Z = Fk[..., 2]
+        r = pe - Fk[..., 3]
+        J = np.empty((6, n, S))
+        # z × r for every joint at once, by components
+        for c, (a, b) in enumerate(((1, 2), (2, 0), (0, 1))):
+            np.multiply(Z[:, a], r[:, b], out=J[c])
+            J[c] -= Z[:, b] * r[:, a]
+        J[3:] = Z.transpose(1, 0, 2)
+        for i, rev in enumerate(self.rev):
+            if not rev:
+                J[:3, i] = Z[i]
+                J[3:, i] = 0.0
+        return R, pe, J
+
+
 def fk_jacobian_batch(robot, q) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`fk_jacobian` for many configurations, batch axis last (the numeric IK's layout).
 
     ``q`` (n, S) gives the hand's rotation R (3, 3, S) with ``R[c]`` its c-th column (n, o, a),
-    its origin p (3, S) and J (6, n, S), from :func:`robocalc.core.dh.chain_frames`.
+    its origin p (3, S) and J (6, n, S), from :class:`BatchChain` (a caller iterating on one
+    robot makes that once and calls it).
     """
-    from robocalc.core.dh import chain_frames
-
-    q = np.asarray(q, dtype=float)
-    n, S = q.shape
-    F, O = chain_frames(robot.numeric_table(), q, robot.types, robot.convention, robot.base)
-    R, pe = F[n], O[n]
-    if robot.tool is not None:
-        t = robot.tool
-        pe = pe + R[0] * t[0, 3] + R[1] * t[1, 3] + R[2] * t[2, 3]
-        R = np.stack([R[0] * t[0, c] + R[1] * t[1, c] + R[2] * t[2, c] for c in range(3)])
-    # joint i turns about z_(i-1) through O_(i-1) (2.189); modified D-H: about z_i through O_i
-    Z, P = (F[:n, 2], O[:n]) if robot.convention == "standard" else (F[1:, 2], O[1:])
-    r = pe - P
-    J = np.empty((6, n, S))
-    # z × r for every joint at once, written out by components as in fk_jacobian
-    zx, zy, zz = Z[:, 0], Z[:, 1], Z[:, 2]
-    rx, ry, rz = r[:, 0], r[:, 1], r[:, 2]
-    np.subtract(zy * rz, zz * ry, out=J[0])
-    np.subtract(zz * rx, zx * rz, out=J[1])
-    np.subtract(zx * ry, zy * rx, out=J[2])
-    J[3:] = Z.transpose(1, 0, 2)
-    for i, t in enumerate(robot.types):
-        if t != "R":
-            J[:3, i] = Z[i]
-            J[3:, i] = 0.0
-    return R, pe, J
+    return BatchChain(robot)(q)
 
 
 # ---------------------------------------------------------------- other frames (§3.8), measures
@@ -257,6 +319,6 @@ def jacobian(robot, q) -> np.ndarray:
     return fk_jacobian(robot, q)[1]
 
 
-__all__ = ["jacobian", "fk_jacobian", "fk_jacobian_batch", "jacobian_tool", "change_frame", "spatial_from_base",
+__all__ = ["jacobian", "fk_jacobian", "fk_jacobian_batch", "BatchChain", "jacobian_tool", "change_frame", "spatial_from_base",
            "jacobian_in",
            "JacobianMeasures", "jacobian_measures", "row_indices", "ROW_NAMES", "FRAMES"]

@@ -231,3 +231,42 @@ def test_normal_equations_are_the_same_numbers_in_a_long_batch():
     alone = np.concatenate([_normal(J[..., s:s + 1]) for s in range(0, 1500, 7)], axis=-1)
     assert np.array_equal(long[..., ::7], alone)
     np.testing.assert_allclose(long.transpose(2, 0, 1), J.transpose(2, 1, 0) @ J.transpose(2, 0, 1), atol=1e-12)
+
+
+# ---- issue 9 item 2 (speed): a faster solver finds what the 64 starts found before
+
+def _solution_set_differences(found, before, revolute):
+    """(solutions of ``before`` missing in ``found``, solutions of ``found`` not in ``before``),
+    equal within 1e-6 with R joints mod 360°."""
+    def has(qs, q):
+        return any(_same_branch(np.asarray(x), np.asarray(q), revolute) for x in qs)
+    return [q for q in before if not has(found, q)], [q for q in found if not has(before, q)]
+
+
+def test_the_solution_sets_of_200_poses_are_those_of_the_solver_before_the_speed_work():
+    # tests/data/numeric_ik_simple6r.json: what solve_numeric returned for these 200 poses
+    # before issue 9 item 2 (commit 1dd4501); every branch still found, and nothing else
+    import json
+    from pathlib import Path
+
+    from robocalc.core.ik.numeric import solve_many
+
+    data = json.loads((Path(__file__).parent.parent / "data" / "numeric_ik_simple6r.json").read_text())
+    r = load_robot("simple-6r")
+    rev = np.array([j.revolute for j in r.joints])
+    T = r.fk(np.array(data["q"]))
+    missing, extra = [], []
+    for k, (now, before) in enumerate(zip(solve_many(r, T), data["solutions"])):
+        assert not isinstance(now, NoSolutionError), k
+        m, e = _solution_set_differences([q for q, _ in now], before, rev)
+        missing += [(k, q) for q in m]
+        extra += [(k, q) for q in e]
+    assert sum(len(b) for b in data["solutions"]) == 1379
+    assert not missing and not extra
+
+
+def test_the_solution_set_comparison_can_fail():
+    rev = np.array([True, False])
+    assert _solution_set_differences([np.array([0.1, 1.0])], [[0.1 + 2 * np.pi, 1.0 + 1e-9]], rev) == ([], [])
+    m, e = _solution_set_differences([np.array([0.1, 1.0])], [[0.1, 1.0 + 1e-5]], rev)
+    assert len(m) == len(e) == 1

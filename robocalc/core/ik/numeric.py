@@ -4,13 +4,17 @@ Used where no closed form exists (the book, §2.9: "numerical methods are used")
 starts of a pose — and in :func:`solve_many` those of many poses — iterate together, batch axis
 last, so that numpy works on a few long arrays instead of many tiny ones. The pose and the
 geometric Jacobian (rows dx dy dz δx δy δz) come from one pass over the chain
-(:func:`robocalc.core.jacobian.fk_jacobian_batch`). A start leaves the batch when it converges,
-stalls or sits in a local minimum, and when it has come within :data:`NEAR` of a solution
-another start already reached. Every converged start is wrapped, fitted into the joint limits
-and kept when distinct, in the order of the starts.
+(:class:`robocalc.core.jacobian.BatchChain`, two numpy calls a link). A start leaves the batch
+when it converges, stalls or sits in a local minimum (:data:`LOCAL_MIN`), and when it has come
+within :data:`NEAR` of a solution another start already reached. Every converged start is
+wrapped, fitted into the joint limits and kept when distinct, in the order of the starts.
 
 Every step is elementwise over the rows, so a pose's solutions do not depend on which other
 poses share the batch nor on the chunk size.
+
+Speed (issue 9 item 2, ``make bench``): a step costs ~100 numpy calls whatever the number of
+rows, so a pose alone is bound by call overhead times its ~30 steps; in a batch the arithmetic
+of ~1,300 start-steps a pose bounds it (cos/sin, JᵀJ and the 6×6 solve lead).
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ import numpy as np
 from robocalc.core import solutions
 from robocalc.core.axis_angle import rotation_vector
 from robocalc.core.ik._common import scale as _scale
-from robocalc.core.jacobian import fk_jacobian, fk_jacobian_batch
+from robocalc.core.jacobian import BatchChain, fk_jacobian, fk_jacobian_batch
 from robocalc.core.notes import note
 from robocalc.errors import NoSolutionError
 
@@ -32,6 +36,13 @@ CONVERGED = (RES_TOL * 1e-2) ** 2     # squared error at which a start stops
 # ends there: it is the solution distinct() would merge it into
 NEAR = 1e-6
 _NEAR_COST = 1e-16
+# a start whose squared error is still at least this after so many steps sits in a local
+# minimum: it stops. The step-20 rule only for a whole pose and as many joints as its 6 error
+# rows: on 200 poses each of simple-6r and puma560 no start it stops would have reached a
+# solution that no other start reaches; where the solutions form a continuum (a point target,
+# a redundant or planar arm) a start can crawl along it and arrive late, and is left to step 40
+LOCAL_MIN = {20: 1e-1, 40: 1e-6}
+LOCAL_MIN_CONTINUUM = {40: 1e-6}
 CHUNK_ROWS = 4096    # starts (poses × seeds) iterated together by solve_many; no effect on results
 
 _ROWS = {"pose": [0, 1, 2, 3, 4, 5], "xyz": [0, 1, 2], "xy": [0, 1], "xyphi": [0, 1, 5]}
@@ -42,32 +53,37 @@ def _error(R: np.ndarray, p: np.ndarray, Rt: np.ndarray, pt: np.ndarray, mode: s
     """Error rows (m, S) of hand (R (3, 3, S) by columns, p (3, S)) against the target.
 
     Position: p_t − p. Orientation: the rotation vector of Rt·Rᵀ (2.60)–(2.63), from its skew
-    part ½·Σ r_c × t_c over the columns and its trace.
+    part ½·Σ r_c × t_c over the columns and its trace, both read off X = Σ_c r_c·t_cᵀ.
     """
     ep = pt - p
     if mode == "xyz":
         return ep
     if mode == "xy":
         return ep[:2]
-    v = R[:, _I1] * Rt[:, _I2] - R[:, _I2] * Rt[:, _I1]
-    w = 0.5 * v.sum(axis=0)
-    # trace(Rt·Rᵀ) by two sums of 3: numpy sums 8 or more contiguous numbers pairwise, which
-    # would make a row alone (S = 1) round differently from the same row in a batch
-    c = 0.5 * ((R * Rt).sum(axis=0).sum(axis=0) - 1.0)
-    s = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
+    S = max(R.shape[-1], Rt.shape[-1])
+    # X[k, l] = Σ_c R[k, c]·Rt[l, c]; the sum over the outer axis adds the 3 columns in order,
+    # whatever S: a row alone rounds as in a batch
+    X = (R[:, :, None] * Rt[:, None]).sum(axis=0).reshape(9, S)
+    w = X[[5, 6, 1]] - X[[7, 2, 3]]            # 2·Σ r_c × t_c: X[1,2] − X[2,1], …
+    w *= 0.5
+    c = X[0] + X[4] + X[8]
+    c -= 1.0
+    c *= 0.5
+    s = np.sqrt(np.einsum("kr,kr->r", w, w))
     th = np.arctan2(s, c)
-    tiny = s < 1e-300
-    eo = w * np.where(tiny, 1.0, th / np.where(tiny, 1.0, s))
+    e = np.empty((6, S))
+    e[:3] = ep
+    np.multiply(w, np.divide(th, s, out=np.ones(S), where=s >= 1e-300), out=e[3:])
     hard = (c < 0) & (s < 1e-3)
-    if np.any(hard):
+    if hard.any():
         # near 180° the skew part vanishes: the axis comes from the symmetric part
         k = np.nonzero(hard)[0]
         Rtk = np.broadcast_to(Rt, R.shape)[..., k]
         Re = np.einsum("cis,cjs->sij", Rtk, R[..., k])
-        eo[:, k] = rotation_vector(Re).T
+        e[3:, k] = rotation_vector(Re).T
     if mode == "xyphi":
-        return np.concatenate([ep[:2], eo[2:3]])
-    return np.concatenate([ep, eo])
+        return e[[0, 1, 5]]
+    return e
 
 
 def _limits(robot):
@@ -92,42 +108,66 @@ def seeds(robot, count: int, rng_seed: int = 0, q0=None) -> np.ndarray:
     return np.vstack([first[None], rest])
 
 
-def _solve_spd(A: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """x with A·x = g for a batch of symmetric positive definite systems, A (n, n, S), g (n, S).
+def _solve_spd(M: np.ndarray) -> np.ndarray:
+    """x with A·x = g for a batch of symmetric positive definite systems, M = [A g] (n, n+1, S).
 
     Gaussian elimination without pivoting (A is damped, so its pivots are positive), written
-    over the batch: np.linalg.solve costs ~2 µs a 6×6 system, this a few numpy calls in all.
+    over the batch and in place: np.linalg.solve costs ~0.5 µs a 6×6 system (LAPACK called per
+    system), this ~30 numpy calls in all. The back substitution goes by columns (x_k, then its
+    share taken from the rows above), so that it needs no sums over the rows.
     """
-    n = A.shape[0]
-    M = np.concatenate([A, g[:, None]], axis=1)
+    n = M.shape[0]
     for k in range(n - 1):
         f = M[k + 1:, k] / M[k, k]
         M[k + 1:, k + 1:] -= f[:, None] * M[k, None, k + 1:]
-    x = np.empty_like(g)
-    for k in range(n - 1, -1, -1):
-        r = M[k, n]
-        if k < n - 1:
-            r = r - (M[k, k + 1:n] * x[k + 1:]).sum(axis=0)
-        x[k] = r / M[k, k]
-    return x
+    b = M[:, n]
+    for k in range(n - 1, 0, -1):
+        b[k] /= M[k, k]
+        b[:k] -= M[:k, k] * b[k]
+    b[0] /= M[0, 0]
+    return b
 
 
-def _normal(J: np.ndarray) -> np.ndarray:
+def _normal(J: np.ndarray, out=None) -> np.ndarray:
     """JᵀJ (n, n, S) of J (m, n, S), each entry summed over the m rows in order.
 
-    On a long batch only the upper triangle is computed and mirrored (the (m, n, n, S) product
-    of the short form is ~7 MB at 4096 rows); both forms give the same numbers, so a row's
-    result does not depend on the batch it is in.
+    einsum sums over m in order for every S, so a row's result does not depend on the batch
+    it is in (a test checks it).
     """
-    m, n, S = J.shape
-    if S < 1024:
-        return (J[:, :, None] * J[:, None]).sum(axis=0)
-    A = np.empty((n, n, S))
-    for i in range(n):
-        r = (J[:, i, None] * J[:, i:]).sum(axis=0)
-        A[i, i:] = r
-        A[i + 1:, i] = r[1:]
-    return A
+    return np.einsum("kir,kjr->ijr", J, J, out=out)
+
+
+class _Found:
+    """The solutions reached so far, by pose, for the NEAR rule: a table padded with NaN, each
+    solution beside the number of the start that reached it."""
+
+    def __init__(self, n_pose: int, rev: np.ndarray):
+        self.q = np.full((n_pose, 4, len(rev)), np.nan)
+        self.start = np.full((n_pose, 4), -1)
+        self.count = np.zeros(n_pose, dtype=int)
+        # d − P·rint(d/P) wraps an R joint's difference (P = 360°) and leaves a P joint's
+        self.period = np.where(rev, 2 * math.pi, 0.0)
+        self.inv_period = np.where(rev, 1 / (2 * math.pi), 0.0)
+
+    def add(self, poses, starts, qs) -> None:
+        for p, k, q in zip(poses.tolist(), starts.tolist(), qs):
+            c = self.count[p]
+            if c == self.q.shape[1]:
+                self.q = np.concatenate([self.q, np.full_like(self.q, np.nan)], axis=1)
+                self.start = np.concatenate([self.start, np.full_like(self.start, -1)], axis=1)
+            self.q[p, c], self.start[p, c] = q, k
+            self.count[p] = c + 1
+
+    def first(self, poses: np.ndarray, qs: np.ndarray) -> np.ndarray:
+        """Per row of qs (K, n): the lowest start number whose solution of the row's pose lies
+        within NEAR of it in every joint (mod 360° for R), or −1."""
+        w = int(self.count[poses].max())
+        d = qs[:, None] - self.q[poses, :w]
+        d -= self.period * np.rint(d * self.inv_period)
+        hit = (np.abs(d) <= NEAR).all(axis=-1)
+        big = np.iinfo(self.start.dtype).max
+        k = np.where(hit, self.start[poses, :w], big).min(axis=-1, initial=big)
+        return np.where(k == big, -1, k)
 
 
 class _Run:
@@ -141,6 +181,7 @@ class _Run:
 
     def __init__(self, robot, Rt, pt, mode, max_iter, pose=None, starts=None, tol=None):
         self.robot, self.mode, self.max_iter = robot, mode, max_iter
+        self.chain = BatchChain(robot)
         lo, hi = _limits(robot)
         rev = np.array([j.revolute for j in robot.joints])
         # only prismatic limits are enforced while iterating: clamping angles stalls the
@@ -152,12 +193,20 @@ class _Run:
         self.Rt, self.pt = Rt, pt
         self.pose, self.starts, self.tol = pose, starts, tol
 
-    def _eval(self, q, Rt, pt):
-        R, p, J = fk_jacobian_batch(self.robot, q)
+    def _eval(self, q, Rt, pt, out):
+        """Write a candidate's state into ``out`` (rows of :meth:`run`'s Z) for rows q (n, S)."""
+        n, m = q.shape[0], len(self.rows)
+        R, p, J = self.chain(q)
         e = _error(R, p, Rt, pt, self.mode)
         if self.mode != "pose":
             J = J[self.rows]
-        return e, J
+        out[n:n + m] = e
+        # the normal equations JᵀJ·δ = Jᵀe (augmented, row i = [(JᵀJ)_i, (Jᵀe)_i]) rather than J:
+        # a rejected step retries with a larger λ from them, and einsum writes them in place
+        M = out[n + m:-1].reshape(n, n + 1, -1)
+        _normal(J, out=M[:, :n])
+        np.einsum("kir,kr->ir", J, e, out=M[:, n])
+        np.einsum("kr,kr->r", e, e, out=out[-1])
 
     def run(self, q):
         """Iterate every row of q (S, n) to its end; returns q (n, S), e (m, S) and, per row,
@@ -166,80 +215,86 @@ class _Run:
         for i, a, b in self.clip:
             q[i] = np.clip(q[i], a, b)
         n, S = q.shape
+        m = len(self.rows)
+        # a row's whole state in one array, so that a step's accept/reject and the retiring of
+        # rows are one numpy call each: q | e | [JᵀJ Jᵀe] | cost, then λ and the rejected-step count
+        jm, jc = n + m, n + m + n * (n + 1)
+        jl, js = jc + 1, jc + 2
+        Z = np.empty((jc + 3, S))
+        Z[:n] = q
+        Rt, pt = self.Rt, self.pt
+        self._eval(q, Rt, pt, Z[:jl])
+        Z[jl], Z[js] = 1e-3, 0.0
+        out = np.empty_like(Z)                    # every row's final state
         ended_at = np.full(S, -1)
         ids = np.arange(S)
         per_row = self.Rt.shape[-1] > 1
-        Rt, pt = self.Rt, self.pt
-        e, J = self._eval(q, Rt, pt)
-        m = e.shape[0]
-        # a row's whole state (q, e, J, cost) in one array: a step's accept/reject and the
-        # retiring of rows are then one numpy call each, not one per piece
-        Z = np.concatenate([q, e, J.reshape(m * n, S), (e * e).sum(axis=0)[None]])
-        jz = n + m + m * n
-        Q, E = q.copy(), e.copy()
-        lam = np.full(S, 1e-3)
-        stall = np.zeros(S, dtype=int)
-        # for NEAR: the solutions found so far, by pose (NaN: none yet); rows are pose-major
         track = self.pose is not None
         if track:
-            n_pose = int(self.pose[-1]) + 1 if S else 0
-            k_start = S // max(n_pose, 1)
-            found = np.full((n_pose, k_start, n), np.nan)
+            k_start = S // max(int(self.pose[-1]) + 1 if S else 0, 1)
+            found = _Found(int(self.pose[-1]) + 1 if S else 0, self.rev)
             pose = self.pose
+        Zn = np.empty((jl, S))
+        # rows that ended stay in the arrays, frozen, until a quarter of them has: dropping
+        # them copies the whole state, which would cost more than their share of the steps
+        live = np.ones(S, dtype=bool)
+        n_live = S
+        local_min = LOCAL_MIN if self.mode == "pose" and m == n else LOCAL_MIN_CONTINUUM
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             for it in range(1, self.max_iter + 1):
                 s_ = Z.shape[1]
-                q, e, J, cost = Z[:n], Z[n:n + m], Z[n + m:jz].reshape(m, n, s_), Z[jz]
-                A = _normal(J)
-                g = (J * e[:, None]).sum(axis=0)
-                diag = A.reshape(n * n, -1)[:: n + 1]
+                lam, stall, cost = Z[jl], Z[js], Z[jc]
+                M = Z[jm:jc].reshape(n, n + 1, s_).copy()
+                diag = M.reshape(n * (n + 1), s_)[:: n + 2]
                 diag += lam * (diag + 1e-9)
-                qn = q + _solve_spd(A, g)
+                np.add(Z[:n], _solve_spd(M), out=Zn[:n])
                 for i, a, b in self.clip:
-                    qn[i] = np.clip(qn[i], a, b)
-                en, Jn = self._eval(qn, Rt, pt)
-                cn = (en * en).sum(axis=0)
-                better = cn < cost
-                Z = np.where(better, np.concatenate([qn, en, Jn.reshape(m * n, s_), cn[None]]), Z)
-                cost = Z[jz]
-                lam = np.where(better, np.maximum(lam / 3, 1e-12), lam * 4)
-                stall = np.where(better, 0, stall + 1)
+                    np.clip(Zn[i], a, b, out=Zn[i])
+                self._eval(Zn[:n], Rt, pt, Zn)
+                better = Zn[jc] < cost
+                better &= live
+                np.copyto(Z[:jl], Zn, where=better)
+                np.maximum(np.where(better, lam / 3, lam * 4), 1e-12, out=lam)
+                np.copyto(stall, np.where(better, 0.0, stall + 1.0))
                 done = (cost < CONVERGED) | (stall > 8) | (lam > 1e8)
-                if it == 40:
-                    # a start still far off after 40 steps sits in a local minimum: stop it
-                    done |= cost >= 1e-6
+                if it in local_min:
+                    done |= cost >= local_min[it]
                 if it == self.max_iter:
                     done[:] = True
+                done &= live
                 if track:
-                    near = ~done & (cost < _NEAR_COST)
-                    if np.any(near):
+                    near = cost < _NEAR_COST
+                    near &= live
+                    near &= ~done
+                    if near.any():
                         k = np.nonzero(near)[0]
-                        d = Z[:n, k].T[:, None] - found[pose[k]]
-                        d = np.where(self.rev, solutions.wrap_angle(d), d)
-                        hit = np.all(np.abs(d) <= NEAR, axis=-1)
-                        first = np.argmax(hit, axis=-1)
-                        ok = hit[np.arange(len(k)), first]
-                        if np.any(ok):
+                        first = found.first(pose[k], Z[:n, k].T)
+                        ok = first >= 0
+                        if ok.any():
                             done[k[ok]] = True
                             ended_at[ids[k[ok]]] = pose[k[ok]] * k_start + first[ok]
-                if not np.any(done):
+                if not done.any():
                     continue
                 gi = ids[done]
                 Zd = Z[:, done]
-                Q[:, gi], E[:, gi] = Zd[:n], Zd[n:n + m]
+                out[:, gi] = Zd
                 if track:
-                    good = self._accepted(Zd[n:n + m]) & (ended_at[gi] < 0)
-                    gk = gi[good]
-                    found[pose[done][good], self.starts[gk]] = Zd[:n, good].T
-                keep = ~done
-                if not np.any(keep):
+                    good = self._accepted(Zd[n:jm]) & (ended_at[gi] < 0)
+                    found.add(pose[done][good], self.starts[gi[good]], Zd[:n, good].T)
+                live &= ~done
+                n_live = np.count_nonzero(live)
+                if n_live == 0:
                     break
-                Z, lam, stall, ids = Z[:, keep], lam[keep], stall[keep], ids[keep]
+                if 4 * n_live > 3 * s_:
+                    continue
+                keep = live
+                Z, ids, live = Z[:, keep], ids[keep], live[keep]
+                Zn = np.empty((jl, n_live))
                 if track:
                     pose = pose[keep]
                 if per_row:
                     Rt, pt = Rt[..., keep], pt[:, keep]
-        return Q, E, ended_at
+        return out[:n], out[n:jm], ended_at
 
     def _accepted(self, e):
         res = _residuals(e, self.mode)
