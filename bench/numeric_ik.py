@@ -4,8 +4,8 @@ roboticstoolbox's published figures, and where the floor of a numpy solver lies.
 Measured in one run: a pose alone (`ik --method numeric`) and poses together (`ik --batch`),
 success at residual 1e-10, the closed form's branches found; then the solver's own counts
 (Levenberg–Marquardt steps a pose alone, start-steps a pose in a batch) and the cost of one
-step, set against the cost of one numpy call on 64 numbers (alone: call overhead bounds the
-time) and of the arithmetic of one start-step (batch: arithmetic bounds it).
+step, set against the fixed cost of a step of one start (alone: numpy's per-call overhead
+bounds the time) and the arithmetic of one start-step (batch: arithmetic bounds it).
 """
 
 from __future__ import annotations
@@ -30,32 +30,41 @@ def _cpu(f, runs: int):
 
 
 def _counting(numeric):
-    """Patch the solver to count its steps (evaluations) and the rows they carry; returns the
-    counter and the function that undoes the patch."""
-    count = {"steps": 0, "rows": 0}
-    original = numeric._Run._eval
+    """Patch the solver to count its steps (evaluations), the rows they carry and the CPU time
+    of its iterations; returns the counter and the function that undoes the patch."""
+    count = {"steps": 0, "rows": 0, "cpu": 0.0}
+    original, original_run = numeric._Run._eval, numeric._Run.run
 
     def counted(self, q, *args):
         count["steps"] += 1
         count["rows"] += q.shape[1]
         return original(self, q, *args)
 
-    numeric._Run._eval = counted
-    return count, lambda: setattr(numeric._Run, "_eval", original)
+    def timed(self, q):
+        t0 = time.process_time()
+        try:
+            return original_run(self, q)
+        finally:
+            count["cpu"] += time.process_time() - t0
+
+    numeric._Run._eval, numeric._Run.run = counted, timed
+
+    def undo():
+        numeric._Run._eval, numeric._Run.run = original, original_run
+
+    return count, undo
 
 
 def _floors():
-    """CPU µs of one numpy call on 64 numbers, and of the arithmetic one start-step needs at
-    the batch's 4096 rows (JᵀJ, cos and sin of 6 joints: the least of it)."""
+    """CPU µs of the arithmetic of one start-step at the batch's 4096 rows that no numpy
+    formulation avoids: JᵀJ (an einsum) and the cos and sin of 6 joints."""
     import numpy as np
 
-    a, b = np.random.default_rng(0).random((2, 64))
-    t_call = _cpu(lambda: [np.add(a, b) for _ in range(1000)], 5)[0] / 1000
     J = np.random.default_rng(1).random((6, 6, 4096))
     q = np.random.default_rng(2).random((6, 4096))
     t_jj = _cpu(lambda: np.einsum("kir,kjr->ijr", J, J), 5)[0] / 4096
     t_trig = _cpu(lambda: (np.cos(q), np.sin(q)), 5)[0] / 4096
-    return t_call * 1e6, t_jj * 1e6, t_trig * 1e6
+    return t_jj * 1e6, t_trig * 1e6
 
 
 def bench(n: int = 200, seed: int = 1) -> None:
@@ -104,10 +113,14 @@ def bench(n: int = 200, seed: int = 1) -> None:
         count["rows"] = 0
         numeric.solve_many(robot, T)
         rows = count["rows"] / n
+        # the fixed cost of a step: one start, so no arithmetic to speak of, only numpy's calls
+        count["steps"], count["cpu"] = 0, 0.0
+        numeric.solve_many(robot, T[:50], n_seeds=1, chunk_rows=1)
+        step_one_us = count["cpu"] * 1e6 / count["steps"]
     finally:
         undo()
     mean_steps = statistics.mean(steps)
-    t_call, t_jj, t_trig = _floors()
+    t_jj, t_trig = _floors()
     step_us = statistics.mean(alone) * 1e6 / mean_steps
     start_step_us = per_batch * 1e6 / rows
 
@@ -125,14 +138,12 @@ def bench(n: int = 200, seed: int = 1) -> None:
     print(f"    Python ikine_LM {RTB_IKINE_LM_MS:6.2f} ms/pose at {RTB_IKINE_LM_SUCCESS:.1%} success   ratio: alone "
           f"{single / RTB_IKINE_LM_MS:.2f}x, batch {per_batch * 1e3 / RTB_IKINE_LM_MS:.2f}x")
     print("  where the floor is (same run):")
-    print(f"    alone: {mean_steps:.1f} steps a pose (median {statistics.median(steps):.0f}; every start's "
-          f"steps are iterated together), {step_us:.0f} us a step = {step_us / t_call:.0f} numpy calls "
-          f"on 64 numbers ({t_call:.2f} us each);")
-    print(f"      2 ms a pose would need <= {2000 / mean_steps:.0f} us a step, "
-          f"{2000 / mean_steps / t_call:.0f} such calls for pose, Jacobian, error, 6x6 solve and the "
-          f"stopping rules")
-    print(f"    batch: {rows:.0f} start-steps a pose (rows carried, retired ones included), "
-          f"{start_step_us:.2f} us each; of that the arithmetic of JtJ alone is {t_jj:.2f} us and "
-          f"cos/sin of 6 joints {t_trig:.2f} us;")
-    print(f"      0.5 ms a pose would need {500 / rows:.2f} us a start-step, or fewer start-steps "
-          f"(starts stopped sooner lose branches: see LOCAL_MIN in robocalc/core/ik/numeric.py)")
+    print(f"    alone: {mean_steps:.1f} steps a pose (median {statistics.median(steps):.0f}; the 64 starts step "
+          f"together), {step_us:.0f} us a step; a step of 1 start costs {step_one_us:.0f} us (numpy's")
+    print(f"      per-call cost of its ~100 calls: pose, Jacobian, error, 6x6 solve, stopping rules), so "
+          f"{mean_steps:.0f} steps cost >= {mean_steps * step_one_us / 1e3:.1f} ms whatever the arithmetic; "
+          f"2 ms needs <= {2000 / mean_steps:.0f} us a step")
+    print(f"    batch: {rows:.0f} start-steps a pose (ended rows carried until a quarter has ended), "
+          f"{start_step_us:.2f} us each; JtJ alone costs {t_jj:.2f} us of it and cos/sin {t_trig:.2f} us;")
+    print(f"      0.5 ms a pose needs {500 / rows:.2f} us a start-step, or fewer start-steps "
+          f"(stopping starts sooner lost branches: LOCAL_MIN in robocalc/core/ik/numeric.py)")

@@ -132,7 +132,7 @@ class BatchChain:
         R, pe = Fe[..., :3].transpose(2, 0, 1), Fe[..., 3]
         # joint i turns about z_(i-1) through O_(i-1) (2.189); modified D-H: about z_i through O_i
         Fk = F[:n] if self.std else F[1:]
-        Z = Fk[..., 2]
+        Z = np.ascontiguousarray(Fk[..., 2])     # the products below run faster on it
         r = pe - Fk[..., 3]
         J = np.empty((6, n, S))
         # z × r for every joint at once, by components

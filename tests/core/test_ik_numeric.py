@@ -270,3 +270,12 @@ def test_the_solution_set_comparison_can_fail():
     assert _solution_set_differences([np.array([0.1, 1.0])], [[0.1 + 2 * np.pi, 1.0 + 1e-9]], rev) == ([], [])
     m, e = _solution_set_differences([np.array([0.1, 1.0])], [[0.1, 1.0 + 1e-5]], rev)
     assert len(m) == len(e) == 1
+
+
+def test_lm_from_no_start_returns_nothing():
+    from robocalc.core.ik.numeric import lm
+
+    r = load_robot("simple-6r")
+    for mode in ("pose", "xyz"):
+        q, res = lm(r, r.fk(np.zeros(6)), np.zeros((0, 6)), mode)
+        assert q.shape == (0, 6) and res.shape == (0, 2)

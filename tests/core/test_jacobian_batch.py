@@ -70,3 +70,21 @@ def test_chain_frames_right_angle_twists(convention):
     types = "RRPRR"
     q = rng.uniform(-2, 2, (5, 4))
     _assert_frames_are_the_running_products(table, q, types, convention)
+
+
+@pytest.mark.parametrize("name", ["simple-6r", "stanford"])
+def test_batch_chain_gives_a_configuration_the_same_bits_alone_and_in_a_batch(name):
+    # issue 9 item 2: numeric IK promises results independent of the batch; BatchChain's dgemm
+    # and complex products must round a configuration alike whatever S
+    from robocalc.core.jacobian import BatchChain
+
+    robot = load_robot(name)
+    Q = np.array([random_q(robot, np.random.default_rng(3)) for _ in range(37)]).T
+    chain = BatchChain(robot)
+    R, p, J = chain(Q)
+    for s in (0, 1, 17, 36):
+        Rs, ps, Js = chain(Q[:, s:s + 1])
+        assert np.array_equal(Rs[..., 0], R[..., s]) and np.array_equal(ps[:, 0], p[:, s])
+        assert np.array_equal(Js[..., 0], J[..., s])
+    R0, p0, J0 = chain(Q[:, :0])
+    assert R0.shape == (3, 3, 0) and p0.shape == (3, 0) and J0.shape == (6, robot.n, 0)

@@ -38,15 +38,15 @@ NEAR = 1e-6
 _NEAR_COST = 1e-16
 # a start whose squared error is still at least this after so many steps sits in a local
 # minimum: it stops. The step-20 rule only for a whole pose and as many joints as its 6 error
-# rows: on 200 poses each of simple-6r and puma560 no start it stops would have reached a
-# solution that no other start reaches; where the solutions form a continuum (a point target,
+# rows: on 200 poses each of simple-6r and puma560, and on 200 and 300 more held out, no start
+# it stops would have reached a solution that no other start reaches (a rule at steps 25 and 30
+# too lost one on the held-out poses); where the solutions form a continuum (a point target,
 # a redundant or planar arm) a start can crawl along it and arrive late, and is left to step 40
 LOCAL_MIN = {20: 1e-1, 40: 1e-6}
 LOCAL_MIN_CONTINUUM = {40: 1e-6}
 CHUNK_ROWS = 4096    # starts (poses × seeds) iterated together by solve_many; no effect on results
 
 _ROWS = {"pose": [0, 1, 2, 3, 4, 5], "xyz": [0, 1, 2], "xy": [0, 1], "xyphi": [0, 1, 5]}
-_I1, _I2 = [1, 2, 0], [2, 0, 1]
 
 
 def _error(R: np.ndarray, p: np.ndarray, Rt: np.ndarray, pt: np.ndarray, mode: str) -> np.ndarray:
@@ -60,7 +60,7 @@ def _error(R: np.ndarray, p: np.ndarray, Rt: np.ndarray, pt: np.ndarray, mode: s
         return ep
     if mode == "xy":
         return ep[:2]
-    S = max(R.shape[-1], Rt.shape[-1])
+    S = np.broadcast_shapes(R.shape, Rt.shape)[-1]
     # X[k, l] = Σ_c R[k, c]·Rt[l, c]; the sum over the outer axis adds the 3 columns in order,
     # whatever S: a row alone rounds as in a batch
     X = (R[:, :, None] * Rt[:, None]).sum(axis=0).reshape(9, S)
@@ -216,6 +216,8 @@ class _Run:
             q[i] = np.clip(q[i], a, b)
         n, S = q.shape
         m = len(self.rows)
+        if S == 0:
+            return q, np.zeros((m, 0)), np.full(0, -1)
         # a row's whole state in one array, so that a step's accept/reject and the retiring of
         # rows are one numpy call each: q | e | [JᵀJ Jᵀe] | cost, then λ and the rejected-step count
         jm, jc = n + m, n + m + n * (n + 1)
