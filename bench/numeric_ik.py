@@ -140,7 +140,7 @@ def bench(n: int = 200, seed: int = 1) -> None:
     print("  where the floor is (same run):")
     print(f"    alone: {mean_steps:.1f} steps a pose (median {statistics.median(steps):.0f}; the 64 starts step "
           f"together), {step_us:.0f} us a step; a step of 1 start costs {step_one_us:.0f} us (numpy's")
-    print(f"      per-call cost of its ~100 calls: pose, Jacobian, error, 6x6 solve, stopping rules), so "
+    print(f"      per-call cost of its 100-odd calls: pose, Jacobian, error, 6x6 solve, stopping rules), so "
           f"{mean_steps:.0f} steps cost >= {mean_steps * step_one_us / 1e3:.1f} ms whatever the arithmetic; "
           f"2 ms needs <= {2000 / mean_steps:.0f} us a step")
     print(f"    batch: {rows:.0f} start-steps a pose (ended rows carried until a quarter has ended), "

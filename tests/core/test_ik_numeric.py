@@ -279,3 +279,30 @@ def test_lm_from_no_start_returns_nothing():
     for mode in ("pose", "xyz"):
         q, res = lm(r, r.fk(np.zeros(6)), np.zeros((0, 6)), mode)
         assert q.shape == (0, 6) and res.shape == (0, 2)
+
+
+def test_fit_limits_many_is_the_joint_by_joint_rule():
+    # all joints fitted together (issue 9 item 2) must give what the rule says joint by joint:
+    # an R joint wrapped to (−180°, 180°], then the first of 0, +360°, −360°, +720°, −720° that
+    # lands in its limits; a P joint must lie in its limits as it is
+    from robocalc.core.ik.numeric import fit_limits_many
+    from robocalc.core.solutions import wrap_angle
+
+    for name in ("puma560", "stanford", "scara", "simple-6r"):
+        r = load_robot(name)
+        Q = np.random.default_rng(5).uniform(-9, 9, (300, r.n))
+        F, ok = fit_limits_many(r, Q)
+        for q, f, k in zip(Q, F, ok):
+            fits = True
+            for i, j in enumerate(r.joints):
+                v = wrap_angle(q[i]) if j.revolute else q[i]
+                if j.limits is not None:
+                    lo, hi = j.limits
+                    shifts = [v + 2 * math.pi * s for s in ((0, 1, -1, 2, -2) if j.revolute else (0,))]
+                    inside = [w for w in shifts if lo - 1e-12 <= w <= hi + 1e-12]
+                    fits &= bool(inside)
+                    v = inside[0] if inside else v
+                if fits:
+                    assert f[i] == v
+            assert k == fits
+        assert 0 < ok.sum() < len(Q) or name == "simple-6r"

@@ -203,6 +203,7 @@ class _Run:
         out[n:n + m] = e
         # the normal equations JᵀJ·δ = Jᵀe (augmented, row i = [(JᵀJ)_i, (Jᵀe)_i]) rather than J:
         # a rejected step retries with a larger λ from them, and einsum writes them in place
+        # (``out`` is whole rows of a C-ordered array, so this reshape is a view, not a copy)
         M = out[n + m:-1].reshape(n, n + 1, -1)
         _normal(J, out=M[:, :n])
         np.einsum("kir,kr->ir", J, e, out=M[:, n])
@@ -336,25 +337,33 @@ def fit_limits(robot, q: np.ndarray) -> np.ndarray | None:
 
 
 def fit_limits_many(robot, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`fit_limits` for rows Q (K, n): the fitted rows and which of them fit."""
+    """:func:`fit_limits` for rows Q (K, n): the fitted rows and which of them fit.
+
+    All R joints are wrapped, and all limited ones shifted, together (a report fits each of
+    its solutions, so this runs often on a few rows).
+    """
     Q = np.array(Q, dtype=float)
     ok = np.ones(len(Q), dtype=bool)
-    for i, j in enumerate(robot.joints):
-        if j.revolute:
-            Q[:, i] = solutions.wrap_angle(Q[:, i])
-        if j.limits is None:
-            continue
-        lo, hi = j.limits
-        if j.revolute:
-            v, fits = Q[:, i].copy(), np.zeros(len(Q), dtype=bool)
-            for k in (-2, 2, -1, 1, 0):        # the first of 0, 1, −1, 2, −2 that fits wins
-                w = Q[:, i] + 2 * math.pi * k
-                f = (lo - 1e-12 <= w) & (w <= hi + 1e-12)
-                v, fits = np.where(f, w, v), fits | f
-            Q[:, i] = v
-            ok &= fits
-        else:
-            ok &= (lo - 1e-12 <= Q[:, i]) & (Q[:, i] <= hi + 1e-12)
+    joints = robot.joints
+    rev = [i for i, j in enumerate(joints) if j.revolute]
+    if rev:
+        Q[:, rev] = solutions.wrap_angle(Q[:, rev])
+    lim = [i for i in rev if joints[i].limits is not None]
+    if lim:
+        lo = np.array([joints[i].limits[0] for i in lim]) - 1e-12
+        hi = np.array([joints[i].limits[1] for i in lim]) + 1e-12
+        V = Q[:, lim]
+        fits = np.zeros(V.shape, dtype=bool)
+        for k in (-2, 2, -1, 1, 0):            # the first of 0, 1, −1, 2, −2 that fits wins
+            W = Q[:, lim] + 2 * math.pi * k
+            f = (lo <= W) & (W <= hi)
+            V, fits = np.where(f, W, V), fits | f
+        Q[:, lim] = V
+        ok &= fits.all(axis=1)
+    for i, j in enumerate(joints):
+        if not j.revolute and j.limits is not None:
+            lo_i, hi_i = j.limits
+            ok &= (lo_i - 1e-12 <= Q[:, i]) & (Q[:, i] <= hi_i + 1e-12)
     return Q, ok
 
 
