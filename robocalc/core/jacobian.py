@@ -76,7 +76,8 @@ class BatchChain:
     Batch independence: the complex product is elementwise, and BLAS's dgemm computes each
     row of a (M, 4)·(4, 4) product alike for any M ≥ 2 (numpy hands M = 1 to dgemv, which
     rounds differently; M = 3S ≥ 3 here), so a configuration's numbers do not depend on the
-    batch it is in.
+    batch it is in — to the bit with the OpenBLAS this was measured on; another CPU's kernels
+    may differ in the last bit between a block's rows and its tail, which the tests allow.
     """
 
     def __init__(self, robot):

@@ -203,7 +203,11 @@ def test_solve_ik_reports_are_the_reports_alone():
         alone = solve_ik_report(r, target)
         assert rep.method == alone.method == "numeric"
         assert [str(n) for n in rep.notes] == [str(n) for n in alone.notes]
-        assert [s.values.tolist() for s in rep.solutions] == [s.values.tolist() for s in alone.solutions]
+        # the same solutions; to rounding, since another CPU's BLAS may round a batch's
+        # rows differently in the last bits (identical bits on this machine's)
+        assert len(rep.solutions) == len(alone.solutions)
+        for a, b in zip(rep.solutions, alone.solutions):
+            np.testing.assert_allclose(a.values, b.values, rtol=0, atol=1e-12)
 
 
 def test_fit_limits_many_is_fit_limits_row_by_row():

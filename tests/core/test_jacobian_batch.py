@@ -73,7 +73,7 @@ def test_chain_frames_right_angle_twists(convention):
 
 
 @pytest.mark.parametrize("name", ["simple-6r", "stanford"])
-def test_batch_chain_gives_a_configuration_the_same_bits_alone_and_in_a_batch(name):
+def test_batch_chain_gives_a_configuration_the_same_numbers_alone_and_in_a_batch(name):
     # issue 9 item 2: numeric IK promises results independent of the batch; BatchChain's dgemm
     # and complex products must round a configuration alike whatever S
     from robocalc.core.jacobian import BatchChain
@@ -84,7 +84,9 @@ def test_batch_chain_gives_a_configuration_the_same_bits_alone_and_in_a_batch(na
     R, p, J = chain(Q)
     for s in (0, 1, 17, 36):
         Rs, ps, Js = chain(Q[:, s:s + 1])
-        assert np.array_equal(Rs[..., 0], R[..., s]) and np.array_equal(ps[:, 0], p[:, s])
-        assert np.array_equal(Js[..., 0], J[..., s])
+        # bit-identical with this machine's BLAS; another CPU's dgemm may round the rows of
+        # a long product differently in the last bit, so the test allows rounding only
+        for a, b in ((Rs[..., 0], R[..., s]), (ps[:, 0], p[:, s]), (Js[..., 0], J[..., s])):
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-13)
     R0, p0, J0 = chain(Q[:, :0])
     assert R0.shape == (3, 3, 0) and p0.shape == (3, 0) and J0.shape == (6, robot.n, 0)
