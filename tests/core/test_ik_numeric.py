@@ -203,7 +203,11 @@ def test_solve_ik_reports_are_the_reports_alone():
         alone = solve_ik_report(r, target)
         assert rep.method == alone.method == "numeric"
         assert [str(n) for n in rep.notes] == [str(n) for n in alone.notes]
-        assert [s.values.tolist() for s in rep.solutions] == [s.values.tolist() for s in alone.solutions]
+        # the same solutions; to rounding, since another CPU's BLAS may round a batch's
+        # rows differently in the last bits (identical bits on this machine's)
+        assert len(rep.solutions) == len(alone.solutions)
+        for a, b in zip(rep.solutions, alone.solutions):
+            np.testing.assert_allclose(a.values, b.values, rtol=0, atol=1e-12)
 
 
 def test_fit_limits_many_is_fit_limits_row_by_row():
@@ -231,3 +235,78 @@ def test_normal_equations_are_the_same_numbers_in_a_long_batch():
     alone = np.concatenate([_normal(J[..., s:s + 1]) for s in range(0, 1500, 7)], axis=-1)
     assert np.array_equal(long[..., ::7], alone)
     np.testing.assert_allclose(long.transpose(2, 0, 1), J.transpose(2, 1, 0) @ J.transpose(2, 0, 1), atol=1e-12)
+
+
+# ---- issue 9 item 2 (speed): a faster solver finds what the 64 starts found before
+
+def _solution_set_differences(found, before, revolute):
+    """(solutions of ``before`` missing in ``found``, solutions of ``found`` not in ``before``),
+    equal within 1e-6 with R joints mod 360°."""
+    def has(qs, q):
+        return any(_same_branch(np.asarray(x), np.asarray(q), revolute) for x in qs)
+    return [q for q in before if not has(found, q)], [q for q in found if not has(before, q)]
+
+
+def test_the_solution_sets_of_200_poses_are_those_of_the_solver_before_the_speed_work():
+    # tests/data/numeric_ik_simple6r.json: what solve_numeric returned for these 200 poses
+    # before issue 9 item 2 (commit 1dd4501); every branch still found, and nothing else
+    import json
+    from pathlib import Path
+
+    from robocalc.core.ik.numeric import solve_many
+
+    data = json.loads((Path(__file__).parent.parent / "data" / "numeric_ik_simple6r.json").read_text())
+    r = load_robot("simple-6r")
+    rev = np.array([j.revolute for j in r.joints])
+    T = r.fk(np.array(data["q"]))
+    missing, extra = [], []
+    for k, (now, before) in enumerate(zip(solve_many(r, T), data["solutions"])):
+        assert not isinstance(now, NoSolutionError), k
+        m, e = _solution_set_differences([q for q, _ in now], before, rev)
+        missing += [(k, q) for q in m]
+        extra += [(k, q) for q in e]
+    assert sum(len(b) for b in data["solutions"]) == 1379
+    assert not missing and not extra
+
+
+def test_the_solution_set_comparison_can_fail():
+    rev = np.array([True, False])
+    assert _solution_set_differences([np.array([0.1, 1.0])], [[0.1 + 2 * np.pi, 1.0 + 1e-9]], rev) == ([], [])
+    m, e = _solution_set_differences([np.array([0.1, 1.0])], [[0.1, 1.0 + 1e-5]], rev)
+    assert len(m) == len(e) == 1
+
+
+def test_lm_from_no_start_returns_nothing():
+    from robocalc.core.ik.numeric import lm
+
+    r = load_robot("simple-6r")
+    for mode in ("pose", "xyz"):
+        q, res = lm(r, r.fk(np.zeros(6)), np.zeros((0, 6)), mode)
+        assert q.shape == (0, 6) and res.shape == (0, 2)
+
+
+def test_fit_limits_many_is_the_joint_by_joint_rule():
+    # all joints fitted together (issue 9 item 2) must give what the rule says joint by joint:
+    # an R joint wrapped to (−180°, 180°], then the first of 0, +360°, −360°, +720°, −720° that
+    # lands in its limits; a P joint must lie in its limits as it is
+    from robocalc.core.ik.numeric import fit_limits_many
+    from robocalc.core.solutions import wrap_angle
+
+    for name in ("puma560", "stanford", "scara", "simple-6r"):
+        r = load_robot(name)
+        Q = np.random.default_rng(5).uniform(-9, 9, (300, r.n))
+        F, ok = fit_limits_many(r, Q)
+        for q, f, k in zip(Q, F, ok):
+            fits = True
+            for i, j in enumerate(r.joints):
+                v = wrap_angle(q[i]) if j.revolute else q[i]
+                if j.limits is not None:
+                    lo, hi = j.limits
+                    shifts = [v + 2 * math.pi * s for s in ((0, 1, -1, 2, -2) if j.revolute else (0,))]
+                    inside = [w for w in shifts if lo - 1e-12 <= w <= hi + 1e-12]
+                    fits &= bool(inside)
+                    v = inside[0] if inside else v
+                if fits:
+                    assert f[i] == v
+            assert k == fits
+        assert 0 < ok.sum() < len(Q) or name == "simple-6r"

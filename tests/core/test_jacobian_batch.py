@@ -70,3 +70,23 @@ def test_chain_frames_right_angle_twists(convention):
     types = "RRPRR"
     q = rng.uniform(-2, 2, (5, 4))
     _assert_frames_are_the_running_products(table, q, types, convention)
+
+
+@pytest.mark.parametrize("name", ["simple-6r", "stanford"])
+def test_batch_chain_gives_a_configuration_the_same_numbers_alone_and_in_a_batch(name):
+    # issue 9 item 2: numeric IK promises results independent of the batch; BatchChain's dgemm
+    # and complex products must round a configuration alike whatever S
+    from robocalc.core.jacobian import BatchChain
+
+    robot = load_robot(name)
+    Q = np.array([random_q(robot, np.random.default_rng(3)) for _ in range(37)]).T
+    chain = BatchChain(robot)
+    R, p, J = chain(Q)
+    for s in (0, 1, 17, 36):
+        Rs, ps, Js = chain(Q[:, s:s + 1])
+        # bit-identical with this machine's BLAS; another CPU's dgemm may round the rows of
+        # a long product differently in the last bit, so the test allows rounding only
+        for a, b in ((Rs[..., 0], R[..., s]), (ps[:, 0], p[:, s]), (Js[..., 0], J[..., s])):
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-13)
+    R0, p0, J0 = chain(Q[:, :0])
+    assert R0.shape == (3, 3, 0) and p0.shape == (3, 0) and J0.shape == (6, robot.n, 0)
