@@ -1090,6 +1090,58 @@ CATALOGUE: dict[str, dict[str, str]] = {
                            "mk": "повеќе зглобови од редови: {k} движење(а) на зглобовите не ја движат раката при "
                                  "секоја конфигурација (редуваност)"},
 
+    # ---- dynamics from D-H (robocalc/robots.py links, core/dynamics.py, newton_euler.py, simulate.py; issue 11)
+    "robots.vector3": {"en": "{what}: expected a list of 3 numbers", "mk": "{what}: се очекува листа од 3 броја"},
+    "robots.inertia_form": {"en": "{what}: expected [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] or a 3x3 list",
+                            "mk": "{what}: се очекува [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] или листа 3x3"},
+    "robots.inertia_symmetric": {"en": "{what}: the inertia matrix must be symmetric",
+                                 "mk": "{what}: матрицата на инерција мора да биде симетрична"},
+    "robots.links_count": {"en": "'links' must have one table per joint ({n}), got {got}",
+                           "mk": "'links' мора да има по една табела за секој зглоб ({n}), дадени се {got}"},
+    "robots.link_form": {"en": "link {i}: expected a table like {{mass = 1, com = [0, 0, 0]}}",
+                         "mk": "крак {i}: се очекува табела како {{mass = 1, com = [0, 0, 0]}}"},
+    "robots.link_unknown_keys": {"en": "link {i}: unknown key(s) {keys}", "mk": "крак {i}: непознати клучеви {keys}"},
+    "robots.link_entry": {"en": "link {i} {entry}", "mk": "крак {i} {entry}"},
+    "robots.link_about": {"en": "link {i}: about must be \"centroid\" or \"frame\", not {about!r}",
+                          "mk": "крак {i}: about мора да биде \"centroid\" или \"frame\", а не {about!r}"},
+    "robots.link_negative": {"en": "link {i}: {entry} must not be negative", "mk": "крак {i}: {entry} не смее да биде негативна"},
+    "robots.link_inertia_physical": {
+        "en": "link {i}: not a physical inertia tensor (a principal moment is negative)",
+        "mk": "крак {i}: не е физички тензор на инерција (главен момент е негативен)"},
+    "dynamics.no_links": {"en": "{robot} has no inertial data (masses, centres of mass, inertias): add [[links]] "
+                                "to its robot file (format in robocalc/robots.py)",
+                          "mk": "{robot} нема инерциски податоци (маси, тежишта, инерции): додајте [[links]] во "
+                                "датотеката на роботот (форматот е во robocalc/robots.py)"},
+    "dynamics.no_value": {"en": "{robot} has no value for {names}: give it with --param {first}=...",
+                          "mk": "{robot} нема вредност за {names}: задајте ја со --param {first}=..."},
+    "dynamics.convention": {"en": "the dynamics use the book's standard D-H (Paul's frames at the distal ends); "
+                                  "{robot} is in the modified convention",
+                            "mk": "динамиката ја користи стандардната D-H конвенција од книгата (Паулови "
+                                  "координатни системи на крајот од краците); {robot} е во модифицираната"},
+    "dynamics.u_zero_prismatic": {
+        "en": "U{i}{j}{k} = 0 identically: joint {p} is prismatic and Q_trans·A·Q = 0, so ∂U{i}{p}/∂q vanishes "
+              "for every later joint (example 4.6)",
+        "mk": "U{i}{j}{k} = 0 идентично: зглобот {p} е транслаторен и Q_trans·A·Q = 0, па ∂U{i}{p}/∂q е нула за "
+              "секој следен зглоб (пример 4.6)"},
+    "dynamics.u_zero_later": {"en": "U{i}{j} = 0 for j > i (4.78): link {i} does not move with joint {j}",
+                              "mk": "U{i}{j} = 0 за j > i (4.78): кракот {i} не се движи со зглобот {j}"},
+    "dynamics.motor_model": {"en": "actuators: the book's diagonal model (4.115), G²·J_m·q̈_i added to τ_i",
+                             "mk": "актуатори: моделот од книгата (4.115), G²·J_m·q̈_i се додава на τ_i"},
+    "dynamics.not_pd": {"en": "M(q) is not positive definite here (smallest eigenvalue {value}): check the masses "
+                              "and inertias",
+                        "mk": "M(q) тука не е позитивно определена (најмала сопствена вредност {value}): проверете "
+                              "ги масите и инерциите"},
+    "dynamics.n_values": {"en": "{what}: {robot} has {n} joints ({names}), got {got} values",
+                          "mk": "{what}: {robot} има {n} зглобови ({names}), дадени се {got} вредности"},
+    "dynamics.state_parts": {"en": "--at takes Q;DQ;DDQ (or 3n values: q, q̇, q̈ one after the other), got {got} values",
+                             "mk": "--at прима Q;DQ;DDQ (или 3n вредности: q, q̇, q̈ една по друга), дадени се {got} вредности"},
+    "dynamics.state_parts_forward": {"en": "--at with --forward takes Q;DQ (or 2n values), got {got} values",
+                                     "mk": "--at со --forward прима Q;DQ (или 2n вредности), дадени се {got} вредности"},
+    "simulate.diverged": {"en": "the simulation left the finite numbers at step {k}: use a smaller --dt",
+                          "mk": "симулацијата излезе од конечните броеви во чекорот {k}: користете помал --dt"},
+    "simulate.steps": {"en": "at most {n} steps", "mk": "најмногу {n} чекори"},
+    "simulate.dt": {"en": "--dt must be positive and finite", "mk": "--dt мора да биде позитивен и конечен"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

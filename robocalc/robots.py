@@ -23,6 +23,23 @@ Optional per joint: ``offset`` (θ = q + offset for R, degrees; d = q + offset f
 ``limits`` ([lo, hi], degrees for R). Optional ``base``/``tool``: a 4x4 list of rows, or a
 list of elementary motions ``[["rotz", 90], ["trans", 0, 0, 0.1]]`` (post-multiplied).
 A number written as text (``"pi/2"``, ``"sqrt(3)/2"``) goes through the safe parser.
+
+Dynamics (§4.4, optional; every field may be left out, a file without them is a kinematic model)::
+
+    gravity = [0, 0, -9.81]          # g in base coordinates (default [0, 0, -9.81]); (4.110)
+    [[links]]                        # one table per joint, in order, in link frame i (the frame
+    mass = 17.4                      #   at the link's distal end, Paul's convention)
+    com = [-0.3638, 0.006, 0.2275]   # r̄_i, the centre of mass in frame i
+    inertia = [0.13, 0.524, 0.539, 0, 0, 0]   # [Ixx, Iyy, Izz, Ixy, Iyz, Ixz], or a 3x3 list
+    about = "centroid"               # the tensor about the CoM (products −∫xy dm, roboticstoolbox);
+                                     # "frame": the book's (4.87) moments about the frame axes,
+                                     # products ∫xy dm without a minus sign
+    motor_inertia = 200e-6           # J_m of the actuator (default 0)
+    gear_ratio = 107.815             # G: the actuator adds G²·J_m·q̈_i to τ_i (4.115), default 1
+
+An inertial entry (and a gravity component) may be an expression of names, ``"m1"``,
+``"-l1/2"``, ``"m1*l1^2/12"``, read by the safe parser; the names get values in ``[params]`` or
+``--param`` and stay symbols in ``robocalc dynamics --symbolic``.
 """
 
 from __future__ import annotations
@@ -36,7 +53,7 @@ import numpy as np
 
 from robocalc.core.dh import SNAP
 from robocalc.core.notes import note
-from robocalc.core.robot import _SYMBOL, MAX_JOINTS, Joint, Robot, Value, _is_var
+from robocalc.core.robot import _SYMBOL, MAX_JOINTS, Joint, LinkInertia, Robot, Value, _is_var
 from robocalc.core.transforms import rot
 from robocalc.errors import InputError, LimitError
 
@@ -112,6 +129,114 @@ def _angle_rad(x: Any, what: str) -> Value:
 
 
 _JOINT_KEYS = {"type", "theta", "d", "a", "alpha", "offset", "name", "limits"}
+_LINK_KEYS = {"mass", "com", "inertia", "about", "motor_inertia", "gear_ratio"}
+
+
+class Expression:
+    """An inertial entry with names (``m1*l1^2/12``): the safe parser's AST, evaluated with the
+    robot's params or turned into sympy; what the core's ``Expr`` asks for."""
+
+    __slots__ = ("node", "text", "symbols")
+
+    def __init__(self, node, text: str):
+        from robocalc import parsing
+
+        self.node = node
+        self.text = text
+        self.symbols = frozenset(parsing.free_symbols(node))
+
+    def value(self, env: dict) -> float:
+        from robocalc import parsing
+
+        return float(parsing.evaluate(self.node, env))
+
+    def to_sympy(self):
+        from robocalc import parsing
+
+        return parsing.to_sympy(self.node)
+
+    def __repr__(self) -> str:
+        return f"Expression({self.text!r})"
+
+
+def _expr(x: Any, what) -> Any:
+    """An inertial entry: a number, or text read by the safe parser (a number, or an expression
+    of names kept as its AST)."""
+    if isinstance(x, str):
+        from robocalc import parsing
+
+        node = parsing.parse_expression(x)
+        if not parsing.free_symbols(node):
+            return _num(float(parsing.evaluate(node)), what)
+        return Expression(node, x)
+    return _num(x, what)
+
+
+def _triple(x: Any, what) -> tuple:
+    if not isinstance(x, list) or len(x) != 3:
+        raise InputError(note("robots.vector3", what=what))
+    return tuple(_expr(v, what) for v in x)
+
+
+def _inertia6(x: Any, what) -> tuple:
+    """[Ixx, Iyy, Izz, Ixy, Iyz, Ixz], or a symmetric 3x3 list of rows."""
+    if isinstance(x, list) and len(x) == 3 and all(isinstance(r, list) and len(r) == 3 for r in x):
+        m = [[_expr(v, what) for v in r] for r in x]
+        for a, b in ((0, 1), (1, 2), (0, 2)):
+            if isinstance(m[a][b], float) and isinstance(m[b][a], float) and abs(m[a][b] - m[b][a]) > 1e-12:
+                raise InputError(note("robots.inertia_symmetric", what=what))
+        return (m[0][0], m[1][1], m[2][2], m[0][1], m[1][2], m[0][2])
+    if not isinstance(x, list) or len(x) != 6:
+        raise InputError(note("robots.inertia_form", what=what))
+    return tuple(_expr(v, what) for v in x)
+
+
+def _links(data: dict, n: int) -> list | None:
+    rows = data.get("links")
+    if rows is None:
+        return None
+    if not isinstance(rows, list) or len(rows) != n:
+        raise InputError(note("robots.links_count", n=n, got=len(rows) if isinstance(rows, list) else 0))
+    out = []
+    for i, row in enumerate(rows, 1):
+        if not isinstance(row, dict):
+            raise InputError(note("robots.link_form", i=i))
+        extra = set(row) - _LINK_KEYS
+        if extra:
+            raise InputError(note("robots.link_unknown_keys", i=i, keys=", ".join(sorted(extra))))
+
+        def w(entry: str):
+            return note("robots.link_entry", i=i, entry=entry)
+
+        about = str(row.get("about", "centroid")).strip().lower()
+        if about not in ("centroid", "frame"):
+            raise InputError(note("robots.link_about", i=i, about=about))
+        link = LinkInertia(mass=_expr(row.get("mass", 0), w("mass")),
+                           com=_triple(row.get("com", [0, 0, 0]), w("com")),
+                           inertia=_inertia6(row.get("inertia", [0, 0, 0, 0, 0, 0]), w("inertia")),
+                           about=about,
+                           motor_inertia=_expr(row.get("motor_inertia", 0), w("motor_inertia")),
+                           gear_ratio=_expr(row.get("gear_ratio", 1), w("gear_ratio")))
+        if isinstance(link.mass, float) and link.mass < 0:
+            raise InputError(note("robots.link_negative", i=i, entry="mass"))
+        if isinstance(link.motor_inertia, float) and link.motor_inertia < 0:
+            raise InputError(note("robots.link_negative", i=i, entry="motor_inertia"))
+        if about == "centroid" and all(isinstance(v, float) for v in link.inertia):
+            xx, yy, zz, xy, yz, xz = link.inertia
+            ev = np.linalg.eigvalsh(np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]]))
+            # a principal moment is never negative (the triangle inequality is not asked: published
+            # models keep only the moment that matters, e.g. the Puma's link 1)
+            if ev[0] < -1e-12:
+                raise InputError(note("robots.link_inertia_physical", i=i))
+        out.append(link)
+    return out
+
+
+def _gravity(data: dict):
+    g = data.get("gravity")
+    if g is None:
+        return None
+    return _triple(g, "gravity")
 
 
 def robot_from_dict(data: dict, *, source: str = "") -> Robot:
@@ -198,6 +323,8 @@ def robot_from_dict(data: dict, *, source: str = "") -> Robot:
         aliases=[str(a) for a in data.get("aliases", []) or []],
         notes=[str(a) for a in data.get("notes", []) or []],
         source=source,
+        links=_links(data, len(joints)),
+        gravity=_gravity(data),
     )
 
 

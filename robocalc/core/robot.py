@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field, replace
-from typing import Union
+from typing import Any, Union
 
 import numpy as np
 
@@ -22,6 +22,13 @@ from robocalc.core.notes import note
 from robocalc.errors import InputError, LimitError
 
 Value = Union[float, str]
+#: an inertial entry: a number, or an expression object with ``.symbols`` (a set of names),
+#: ``.value(env) -> float`` and ``.to_sympy()`` (robocalc.robots.Expression wraps the safe parser's
+#: AST of ``-l1/2``; the core never parses text)
+Expr = Any
+
+#: gravity in base coordinates when a robot file gives none: z0 up, 9.81 m/s²
+DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
 
 MAX_JOINTS = 32
 
@@ -61,6 +68,36 @@ class Joint:
         return self.type == "R"
 
 
+@dataclass
+class LinkInertia:
+    """Inertial data of link i (§4.4), in link frame i (Paul: the frame at the link's distal end).
+
+    ``com`` is r̄_i; ``inertia`` [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]: with ``about="centroid"`` the
+    inertia tensor about the CoM (products are tensor entries, −∫xy dm, as roboticstoolbox), with
+    ``about="frame"`` the book's (4.87): moments about the frame-i axes and products ∫xy dm
+    without a minus sign. ``motor_inertia`` J_m and ``gear_ratio`` G give the book's diagonal
+    actuator term G²·J_m·q̈_i (4.115). Entries are numbers or parsed expressions (``m1*l1^2/12``).
+    """
+
+    mass: Expr = 0.0
+    com: tuple = (0.0, 0.0, 0.0)
+    inertia: tuple = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    about: str = "centroid"
+    motor_inertia: Expr = 0.0
+    gear_ratio: Expr = 1.0
+
+    def entries(self) -> list:
+        """Every entry, for the symbols they use."""
+        return [self.mass, *self.com, *self.inertia, self.motor_inertia, self.gear_ratio]
+
+
+def expr_symbols(v: Expr) -> set[str]:
+    """The names an inertial entry uses (none for a number)."""
+    if isinstance(v, (int, float)):
+        return set()
+    return set(v.symbols)
+
+
 @dataclass(eq=False)
 class Robot:
     """A serial arm: D-H joints, convention, base/tool, IK solver name, symbolic-length values.
@@ -82,6 +119,10 @@ class Robot:
     aliases: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     source: str = ""
+    #: per-link inertial data (§4.4), one per joint, or None (a kinematic model only)
+    links: list | None = None
+    #: gravity [gx, gy, gz] in base coordinates (the book's g = [gx gy gz 0]ᵀ of (4.110))
+    gravity: tuple | None = None
 
     def __post_init__(self) -> None:
         self.convention = check_convention(self.convention)
@@ -100,6 +141,10 @@ class Robot:
         clash = sorted(self.symbols() & set(names))
         if clash:
             raise InputError(note("robot.length_is_joint", name=clash[0]))
+        if self.links is not None and len(self.links) != len(self.joints):
+            # a sub-chain (dataclasses.replace with some joints, as ᵀJ's ^{i-1}T_n) is kinematic
+            # only; robots.py refuses a file whose [[links]] do not match its joints
+            self.links = None
         self._numeric: np.ndarray | None = None
 
     # ------------------------------------------------------------ description
@@ -130,9 +175,23 @@ class Robot:
     def missing_params(self) -> list[str]:
         return sorted(s for s in self.symbols() if s not in self.params)
 
+    def inertial_symbols(self) -> set[str]:
+        """Names used by the inertial entries and the gravity vector (§4.4)."""
+        out: set[str] = set()
+        for link in self.links or []:
+            for v in link.entries():
+                out |= expr_symbols(v)
+        for v in self.gravity or ():
+            out |= expr_symbols(v)
+        return out
+
+    @property
+    def has_dynamics(self) -> bool:
+        return self.links is not None
+
     def with_params(self, **values: float) -> "Robot":
         """A copy with (some) symbols given numeric values (lengths; named angles in radians)."""
-        unknown = sorted(set(values) - self.symbols())
+        unknown = sorted(set(values) - self.symbols() - self.inertial_symbols())
         if unknown:
             known = ", ".join(sorted(self.symbols()))
             names = ", ".join(unknown)

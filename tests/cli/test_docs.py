@@ -470,10 +470,59 @@ def _check_singularities_stanford(out, tmp):
     assert {r["rank"] for r in out["value"]} == {5}
 
 
+def _tau_2r(q, dq, ddq, m1=1.0, m2=1.0, l1=1.0, l2=1.0, g=9.81):
+    """Example 4.4 (4.59)/(4.60): uniform rods, written out by hand (route A)."""
+    c1, c2, c12, s2 = math.cos(q[0]), math.cos(q[1]), math.cos(q[0] + q[1]), math.sin(q[1])
+    M = np.array([[m1 * l1**2 / 3 + m2 * (l1**2 + l2**2 / 3 + l1 * l2 * c2), m2 * (l2**2 / 3 + l1 * l2 * c2 / 2)],
+                  [m2 * (l2**2 / 3 + l1 * l2 * c2 / 2), m2 * l2**2 / 3]])
+    h = m2 * l1 * l2 * s2
+    V = np.array([-h * dq[0] * dq[1] - h / 2 * dq[1] ** 2, h / 2 * dq[0] ** 2])
+    G = np.array([(m1 / 2 + m2) * g * l1 * c1 + m2 * g * l2 * c12 / 2, m2 * g * l2 * c12 / 2])
+    return M, V, G
+
+
+def _check_dynamics_symbolic(out, tmp):
+    # example 4.7 at l1 = l2 = l is example 4.4: D11 = (m1/3 + 4m2/3 + m2C2)l² once l1 = l2
+    import sympy
+
+    rows = {r["term"]: r["sympy"] for r in out["value"]}
+    l, m1, m2, q2 = sympy.symbols("l m1 m2 θ2")
+    D11 = sympy.sympify(rows["D11"]).subs({"l1": l, "l2": l})
+    assert sympy.simplify(D11 - (m1 * l**2 / 3 + 4 * m2 * l**2 / 3 + m2 * l**2 * sympy.cos(q2))) == 0
+    assert rows["D111"] == "0" and rows["D222"] == "0"
+
+
+def _check_dynamics_at(out, tmp):
+    q, dq, ddq = [D(30), D(45)], [D(10), 0.0], [0.0, 0.0]
+    M, V, G = _tau_2r(q, dq, ddq)
+    assert _close(out["value"], M @ ddq + V + G, 1e-12)
+    assert _close(out["meta"]["M"], M, 1e-12) and _close(out["meta"]["G"], G, 1e-12)
+
+
+def _check_dynamics_forward(out, tmp):
+    M, V, G = _tau_2r([D(30), D(45)], [0.0, 0.0], [0.0, 0.0])
+    assert _close(out["meta"]["ddq_si"], np.linalg.solve(M, -G), 1e-10)
+
+
+def _check_dynamics_check(out, tmp):
+    assert all(out["meta"]["passed"].values()) and out["meta"]["route_difference"] < 1e-9
+
+
+def _check_simulate(out, tmp):
+    # the free 2R arm from rest at q = 0: it falls (θ1 goes negative) and keeps its energy
+    assert out["meta"]["relative_drift"] < 1e-5
+    assert out["value"][0]["E"] == 0 and out["value"][-1]["q1"] < 0
+
+
 README_CHECKS = {
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
     "--T '[0 -1 0 2; 1 0 0 4; 0 0 1 5; 0 0 0 1]' 0.08,-0.04,0.06,0.15,0 --rows dx,dy,dz,δx,δy": _check_diff_motion,
     "robocalc singularities stanford": _check_singularities_stanford,
+    "robocalc dynamics planar-2r": _check_dynamics_symbolic,
+    "robocalc dynamics planar-2r --at '30,45;10,0;0,0'": _check_dynamics_at,
+    "robocalc dynamics planar-2r --at '30,45;0,0' --forward 0,0": _check_dynamics_forward,
+    "robocalc dynamics puma560 --check": _check_dynamics_check,
+    "robocalc simulate planar-2r --duration 1 --samples 6": _check_simulate,
     "robocalc jacobian simple-6r 20,35,-50,25,40,60 --frame tool": _check_jacobian_tool,
     "robocalc jacobian planar-2r --symbolic --rows dx,dy": _check_jacobian_symbolic,
     "robocalc jacobian --of 'l1*cos(q1) + l2*cos(q1+q2); l1*sin(q1) + l2*sin(q1+q2)' --wrt q1,q2": _check_jacobian_of,
