@@ -24,7 +24,8 @@ ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)]
                 + [f"ex-3.{i}" for i in range(1, 7)] + ["ex-3.7a", "ex-3.7b"]
-                + [f"example-3.{i}" for i in range(1, 18)])
+                + [f"example-3.{i}" for i in range(1, 18)]
+                + [f"example-4.{i}" for i in range(5, 8)])
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +83,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-3.17"
+    assert list(bank)[-1] == "example-4.7"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)

@@ -39,6 +39,7 @@ NAMES = {
     "jacobian.rates_singular", "jacobian.times", "jacobian.swap_blocks",
     "frame_motion.given",
     "singularities.det", "singularities.values", "singularities.rank",
+    "dynamics.u", "dynamics.d_terms", "dynamics.tau",
 }
 
 

@@ -46,6 +46,15 @@ AUDIT = {
     ("ex-3.6", "b"): "joint angles and link lengths (θ2 away from sin θ2 = 0, where J_v⁻¹ does not exist): independent",
     ("example-3.17", "a"): "θ1, θ2 and the lengths l1, l2 of det J_v: independent",
     ("ex-3.7a", "a"): "the wrist angles θ4, θ5, θ6 of det J: independent",
+    ("example-4.5", "a"): "SCARA joint values θ1, θ2, d3, θ4 and lengths d1, a1, a2, d4 of U43: independent",
+    ("example-4.5", "b"): "SCARA joint values and lengths of U44: independent",
+    ("example-4.6", "a"): "SCARA joint values and lengths (U434 is identically zero): independent",
+    ("example-4.7", "a"): "θ1, θ2, l and the masses m1, m2 of [D_ij]: independent",
+    ("example-4.7", "b"): "θ1, θ2, l, m1, m2 of [D_1jk]: independent",
+    ("example-4.7", "c"): "θ1, θ2, l, m1, m2 of [D_2jk]: independent",
+    ("example-4.7", "d"): "θ1, θ2, l, m1, m2 and g of [D1; D2]: independent",
+    ("example-4.7", "e"): "q, q̇, q̈ of a state, l, m1, m2, g of τ1: independent (a state is any q, q̇, q̈)",
+    ("example-4.7", "f"): "q, q̇, q̈, l, m1, m2, g of τ2: independent",
 }
 
 #: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)

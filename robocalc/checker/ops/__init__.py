@@ -14,7 +14,9 @@ symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach o
 :mod:`.differential` (§3.3–3.5: Δ, dT, ᵀΔ and their inverse problems), :mod:`.jacobian` (§3.2,
 §3.7: Jacobian of a mapping, J of a robot, E_R, D = J·D_q),
 :mod:`.frame_motion` (§3.9: D = J·D_q → Δ → dT → T_new),
-:mod:`.rates` (§3.10: velocities, joint rates, the inverse Jacobian, example 3.16).
+:mod:`.rates` (§3.10: velocities, joint rates, the inverse Jacobian, example 3.16),
+:mod:`.singularities` (§3.11: det J, its families, the rank there),
+:mod:`.dynamics` (§4.4: U_ij, U_ijk, the Uicker–Paul D-terms and τ, examples 4.5–4.7).
 Adding an operation is adding a function to one of them; a new topic is one more name in
 :data:`MODULES`.
 
@@ -41,7 +43,7 @@ from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
 MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "jacobian",
-           "frame_motion", "rates", "singularities")
+           "frame_motion", "rates", "singularities", "dynamics")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
