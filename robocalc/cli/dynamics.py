@@ -80,6 +80,7 @@ i18n.register({
                        "(нумерички), или помалку симболи (--param)"},
     "dyn.give_robot": {"en": "give a robot (robocalc dynamics ROBOT [--at Q;DQ;DDQ])",
                        "mk": "дадете роботска рака (robocalc dynamics ROBOT [--at Q;DQ;DDQ])"},
+    "dyn.inverse_needs_at": {"en": "--inverse needs the state: --at Q;DQ;DDQ", "mk": "--inverse бара состојба: --at Q;DQ;DDQ"},
     "dyn.forward_needs_at": {"en": "--forward TAU needs the state: --at Q;DQ", "mk": "--forward TAU бара состојба: --at Q;DQ"},
     "dyn.what_q": {"en": "q", "mk": "q"},
     "dyn.what_dq": {"en": "q̇", "mk": "q̇"},
@@ -97,6 +98,7 @@ i18n.register({
     "sim.units": {"en": "q in {u}, q̇ in {w} for R joints", "mk": "q во {u}, q̇ во {w} за ротациските зглобови"},
     "sim.steps_or_duration": {"en": "give --steps-count or --duration, not both",
                               "mk": "дадете --steps-count или --duration, не двете"},
+    "sim.duration": {"en": "--duration must be positive and finite", "mk": "--duration мора да биде позитивно и конечно"},
     "sim.give_robot": {"en": "give a robot (robocalc simulate ROBOT [--q0 Q] [--tau TAU])",
                        "mk": "дадете роботска рака (robocalc simulate ROBOT [--q0 Q] [--tau TAU])"},
 })
@@ -367,6 +369,8 @@ def cmd_dynamics(
         _numeric_ready(r)
         _inverse(r, at)
         return
+    if inverse:
+        raise InputError(t("dyn.inverse_needs_at"))
     _symbolic(r, set(read_params(param)))
 
 
@@ -391,6 +395,8 @@ def cmd_simulate(
         raise InputError(t("sim.steps_or_duration"))
     if not (math.isfinite(dt) and dt > 0):
         raise InputError(note("simulate.dt"))
+    if duration is not None and not (math.isfinite(duration) and duration > 0):
+        raise InputError(t("sim.duration"))
     k = steps_count if steps_count is not None else max(1, int(round((1.0 if duration is None else duration) / dt)))
     q = joint_values(q0, r) if q0 else np.zeros(r.n)
     dq = _rates(dq0, r) if dq0 else np.zeros(r.n)

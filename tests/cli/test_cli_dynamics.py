@@ -168,6 +168,8 @@ def test_macedonian(cli):
     ("dynamics planar-2r --forward 1,2", 2, "--forward TAU needs"),
     ("dynamics planar-2r --at '30,45;0,0' --forward 1,2,3", 2, "τ: planar-2r has 2 joints"),
     ("dynamics", 2, "give a robot"),
+    ("dynamics planar-2r --inverse", 2, "--inverse needs the state"),
+    ("simulate planar-2r --duration -1", 2, "--duration must be positive"),
     ("simulate planar-2r --dt 0", 2, "--dt must be positive"),
     ("simulate planar-2r --dt 0.01 --steps-count 5 --duration 1", 2, "not both"),
     ("simulate planar-2r --steps-count 300000", 6, "at most"),
