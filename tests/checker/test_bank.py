@@ -25,7 +25,7 @@ EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in rang
                 + [f"example-2.{i}" for i in range(1, 30)]
                 + [f"ex-3.{i}" for i in range(1, 7)] + ["ex-3.7a", "ex-3.7b"]
                 + [f"example-3.{i}" for i in range(1, 18)]
-                + ["ex-4.6", "ex-4.8", "example-4.9b", "example-4.11"])
+                + ["ex-4.6", "ex-4.8"] + [f"example-4.{i}" for i in range(5, 8)] + ["example-4.9b", "example-4.11"])
 
 
 @pytest.fixture(scope="module")

@@ -42,6 +42,7 @@ NAMES = {
     "statics.torques", "statics.J_times_F", "statics.robot_jacobian", "statics.robot_torques",
     "statics.held_wrench", "statics.planar_jacobian",
     "wrench.in_frame", "wrench.to_reference", "wrench.mistake", "wrench.moment_term",
+    "dynamics.u", "dynamics.d_terms", "dynamics.tau",
 }
 
 

@@ -44,6 +44,11 @@ NUMERIC_LINES = [
     ["statics", "planar-3r", "135,45,225", "--param", "l1=10,l2=7,l3=4", "--rows", "dx,dy", "--inverse", "-76.5,-19.9,-33.9"],
     ["wrench", "10,20,15,20,40,10", "--to", "[0 -0.707 0.707 3; 1 0 0 2.5; 0 0.707 0.707 6; 0 0 0 1]", "--method", "both",
      "--steps"],
+    ["dynamics", "planar-2r", "--at", "30,45;10,0;0,0", "--steps"],
+    ["dynamics", "puma560", "--at", "10,20,30,40,50,60;1,2,3,4,5,6;0,0,0,0,0,0"],
+    ["dynamics", "planar-2r", "--at", "30,45;0,0", "--forward", "1,2"],
+    ["dynamics", "puma560", "--check"],
+    ["simulate", "planar-2r", "--steps-count", "5"],
 ]
 
 
