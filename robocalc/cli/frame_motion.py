@@ -111,6 +111,46 @@ def _exact(J_text: str, T_text: str, dq_text: str, idx: list[int], recipe: str):
     qe = sp.Matrix(list(parsing.parse_matrix_exact(read(dq_text))))
     if Je.shape[0] != len(idx) or Je.shape[1] != qe.shape[0] or Te.shape != (4, 4):
         return None
+    return _exact_pipeline(Je, Te, qe, idx, recipe, sp.nsimplify)
+
+
+def _exact_dq(text: str, robot):
+    """D_q as sympy numbers: R entries radians (a unit is converted), P entries lengths; None when
+    not exact-able (--exact is best effort)."""
+    from robocalc import parsing
+    from robocalc.parsing.expr import parse_rows
+    from robocalc.parsing.values import _angle, _as_vector, _exact, _grid
+
+    try:
+        nodes = _as_vector(_grid(parse_rows(parsing.read_input(text), angle=True)))
+        dq = [_angle(x, True, True) if j.revolute else _exact(x) for x, j in zip(nodes, robot.joints)]
+    except Exception:  # noqa: BLE001 - --exact is best effort; the numeric answer stands
+        return None
+    return dq if len(dq) == robot.n else None
+
+
+def _exact_robot(robot, q_text: str, dq_text: str, idx: list[int], recipe: str):
+    """The robot form exactly: J0 (§3.7) and T = FK(q) at exact q (√, π kept), exact D_q, then the
+    same pipeline as a given J; None when q or D_q is not exact-able."""
+    import sympy as sp
+
+    from robocalc.cli.read import joint_values_exact
+    from robocalc.core import symbolic
+    from robocalc.core.symbolic_jacobian import symbolic_jacobian
+
+    qe = joint_values_exact(q_text, robot)
+    dqe = _exact_dq(dq_text, robot)
+    if qe is None or dqe is None:
+        return None
+    J = symbolic_jacobian(robot, params=robot.params).xreplace(dict(zip(symbolic.joint_symbols(robot), qe)))
+    J = J.applyfunc(sp.expand).extract(idx, list(range(robot.n)))
+    return _exact_pipeline(J, symbolic.exact_fk(robot, qe), sp.Matrix(dqe), idx, recipe, sp.expand)
+
+
+def _exact_pipeline(Je, Te, qe, idx: list[int], recipe: str, tidy):
+    """D = J·D_q (rows ``idx`` of 6) into Δ (3.56), dT = Δ·T (3.54), T_new = T + dT (3.62)."""
+    import sympy as sp
+
     J6 = sp.zeros(6, Je.shape[1])
     for k, i in enumerate(idx):
         J6[i, :] = Je[k, :]
@@ -119,10 +159,10 @@ def _exact(J_text: str, T_text: str, dq_text: str, idx: list[int], recipe: str):
         S = sp.eye(6)
         S[0:3, 3:6] = sp.Matrix([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]])
         J6 = S * J6
-    D = J6 * qe
+    D = (J6 * qe).applyfunc(tidy)
     Delta = sp.Matrix([[0, -D[5], D[4], D[0]], [D[5], 0, -D[3], D[1]], [-D[4], D[3], 0, D[2]], [0, 0, 0, 0]])
-    dT = (Delta * Te).applyfunc(sp.nsimplify)
-    return D, Delta, dT, Te + dT
+    dT = (Delta * Te).applyfunc(tidy)
+    return D, Delta, dT, (Te + dT).applyfunc(tidy)
 
 
 def _emit(fm, *, robot=None, q=None, labels_cols: list[str], exact=None) -> None:
@@ -231,7 +271,8 @@ def cmd_diff_motion(
     q = joint_values(args[1], robot)
     dq = _dq(args[2], robot.types)
     fm = core.robot_frame_motion(robot, q, dq, recipe=recipe, rows=row_list, tol=_tol(args[2]))
-    _emit(fm, robot=robot, q=q, labels_cols=list(robot.joint_names))
+    ex = _exact_robot(robot, args[1], args[2], fm.rows, recipe) if options.current.exact else None
+    _emit(fm, robot=robot, q=q, labels_cols=list(robot.joint_names), exact=ex)
 
 
 def register(app: typer.Typer) -> None:

@@ -122,3 +122,24 @@ def test_exercise_3_5_grades_both_readings_and_names_the_exact_one(cli, tmp_path
     assert "code" not in rows["a"] and "point-velocity" in rows["b"]["message"]
     # the book's and the exact T_new are told apart (they differ by δ × p = (0.05, −0.0866, 0))
     assert rows["b"]["code"] == "accepted"
+
+
+@pytest.mark.parametrize("line", [
+    "diff-motion planar-2r 30,60 0.01,0.02 --param l1=1,l2=1",
+    "diff-motion planar-2r 30,60 0.01,0.02 --param l1=1,l2=1 --recipe exact",
+    "diff-motion scara 90,-60,0,30 0.025,-0.02,0.235,0.015 --param a1=10 --param a2=10 --param d1=0 "
+    "--param d4=0 --rows dx,dy,dz,δz",
+])
+def test_robot_form_exact_is_exact_and_agrees_with_the_numbers(cli, line):
+    # issue 10 item 1: the robot form of diff-motion had no exact view (--exact printed decimals only)
+    import sympy
+
+    o = ok(cli(line + " --exact --json"))
+    for key in ("D", "Delta", "dT", "T_new"):
+        ex = o["value"][key].get("exact")
+        assert ex is not None, key
+        num = np.array(sympy.Matrix(ex).evalf(), dtype=float).reshape(np.shape(val(o, key)))
+        assert np.allclose(num, val(o, key), atol=1e-12), key
+    assert any("sqrt(3)" in str(e) for e in np.ravel(o["value"]["T_new"]["exact"]))
+    r = cli(line + " --exact")
+    assert r.code == 0 and "√3" in r.out
