@@ -229,7 +229,8 @@ def chapter3(n: int = 10_000, seed: int = 3) -> None:
              ("singularities planar-2r --rows dx,dy", ["singularities", "planar-2r", "--rows", "dx,dy"]),
              ("singularities planar-3r", ["singularities", "planar-3r"]),
              ("singularities scara", ["singularities", "scara"]),
-             ("singularities stanford", ["singularities", "stanford"])]
+             ("singularities stanford", ["singularities", "stanford"]),
+             ("singularities simple-6r", ["singularities", "simple-6r"])]
     print("  symbolic commands, fresh process with the sympy import (best of 3; median in brackets)")
     for label, argv in cases:
         t_min, t_med = _time_command([py, "-m", "robocalc", *argv], 3)

@@ -1089,6 +1089,11 @@ CATALOGUE: dict[str, dict[str, str]] = {
                                  "configuration (redundancy)",
                            "mk": "повеќе зглобови од редови: {k} движење(а) на зглобовите не ја движат раката при "
                                  "секоја конфигурација (редуваност)"},
+    "singular.mid_frame": {"en": "det J computed from J in frame {{{k}}} about its origin: det(blockdiag(R, R)·"
+                                 "[[I, [r]×], [0, I]]) = 1, so the det is J0's, with entries in fewer joints",
+                           "mk": "det J пресметана од J во координатниот систем {{{k}}} околу неговиот почеток: "
+                                 "det(blockdiag(R, R)·[[I, [r]×], [0, I]]) = 1, па детерминантата е онаа на J0, "
+                                 "со елементи во помалку зглобови"},
 
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {

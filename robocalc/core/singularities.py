@@ -125,7 +125,7 @@ def _det_square(J):
     from robocalc.core.symbolic_jacobian import MAX_FULL_DET, symbolic_det
 
     n = J.shape[0]
-    block = n == 6 and (J[:3, 3:].is_zero_matrix or J[3:, :3].is_zero_matrix)
+    block = _block_triangular(J)
     if block or n <= MAX_FULL_DET:
         parts = [J[:3, :3], J[3:, 3:]] if block else [J]
         d = sympy.Mul(*[_poly_det(M) for M in parts])
@@ -156,7 +156,49 @@ def _det_square(J):
             continue
         sign = (-1) ** (sum(S) + sum(rows))
         total += sign * a * one(J.extract(list(range(k, n)), rest))
-    return sympy.factor(sympy.trigsimp(sympy.expand(total))), True
+    return sympy.factor(sympy.trigsimp(sympy.expand(total))), False
+
+
+def _block_triangular(J) -> bool:
+    return J.shape == (6, 6) and (J[:3, 3:].is_zero_matrix or J[3:, :3].is_zero_matrix)
+
+
+def frame_jacobian(robot, k: int, *, params: dict | None = None):
+    """The 6×n Jacobian of a standard D-H arm in frame {k} about its origin o_k, [v; ω]:
+    blockdiag(ᵏR₀, ᵏR₀)·[[I, [p − o_k]×], [0, I]]·J0 (a change of frame (3.111) and of reference
+    point, both of det 1), so det = det J0 (§3.11). Column i uses only ^{i-1}T_k or ᵏT_{i-1}, the
+    joints between axis i and frame k: for the 6R arm of Example 2.24 its det factorises in ~1 s
+    where J0's takes ~10 s. Base and tool do not change it."""
+    from dataclasses import replace
+
+    import sympy
+
+    from robocalc.core.symbolic import symbolic_fk
+    from robocalc.core.symbolic_jacobian import _simplify
+
+    def chain(joints):
+        if not joints:
+            return sympy.eye(4)
+        return symbolic_fk(replace(robot, joints=list(joints), base=None, tool=None), params=params)
+
+    z = sympy.Matrix([0, 0, 1])
+    J = sympy.zeros(6, robot.n)
+    for i, j in enumerate(robot.joints):          # joint i+1 turns about z_i
+        if i <= k:
+            M = chain(robot.joints[i:k])          # ^{i}T_k: axis z_i and o_k − o_i in frame k
+            R, p = M[:3, :3], M[:3, 3]
+            w, v = R.T * z, R.T * sympy.Matrix([-p[1], p[0], 0])
+        else:
+            M = chain(robot.joints[k:i])          # ᵏT_i
+            R, p = M[:3, :3], M[:3, 3]
+            w = R[:, 2]
+            v = p.cross(w)
+        if not j.revolute:
+            v, w = w, sympy.zeros(3, 1)
+        for r in range(3):
+            J[r, i] = _simplify(v[r])
+            J[3 + r, i] = _simplify(w[r])
+    return J
 
 
 def _minors_gcd(J):
@@ -301,7 +343,16 @@ def symbolic_singularities(robot, *, rows=None, params: dict | None = None, seed
     minors = []
     if m == n:
         form = "det J"
-        d, block = _det_square(J)
+        Jd = J
+        if sorted(idx) == list(range(6)) and n == 6 and robot.convention == "standard" and not _block_triangular(J):
+            # no wrist partition: det J from J in a middle frame (same det, entries in fewer joints)
+            Jd = frame_jacobian(robot, robot.n // 2, params=params)
+            notes.append(note("singular.mid_frame", k=robot.n // 2))
+        d, block = _det_square(Jd)
+        if Jd is not J and d is not None:
+            from sympy.combinatorics import Permutation
+
+            d = d * Permutation(idx).signature()     # the rows in the order asked: a swap flips the sign
         if d is None:
             raise _too_large(n)
     else:
@@ -388,5 +439,5 @@ def singularity_at(robot, q, *, rows=None) -> SingularityAt:
     return SingularityAt(J, idx, meas, null, weakest, notes)
 
 
-__all__ = ["Family", "SymbolicSingularities", "symbolic_singularities", "SingularityAt", "singularity_at",
+__all__ = ["Family", "SymbolicSingularities", "symbolic_singularities", "frame_jacobian", "SingularityAt", "singularity_at",
            "task_rows", "zero_rows_symbolic"]

@@ -71,3 +71,35 @@ def test_errors_and_deadline(cli, monkeypatch):
     monkeypatch.setenv("ROBOCALC_EXACT_SECONDS", "0.01")
     r = cli("singularities puma560")
     assert r.code == 6 and "--at" in r.err
+
+
+def test_simple_6r_det_from_a_middle_frame_not_a_false_block_claim(cli):
+    # issue 10 item 1: simple-6r took ~10 s (a Laplace expansion of J0) and said "J is block
+    # triangular" although its wrist is offset (a4 ≠ 0); det is now taken in frame {3} (det 1 change)
+    out = cli("singularities simple-6r --param a2=1,a3=0.8,a4=0.3 --json").json
+    assert not out["meta"]["block_triangular"]
+    assert any("frame {3}" in n for n in out["notes"])
+    assert not any("block triangular" in n for n in out["notes"])
+    rng = np.random.default_rng(7)
+    for _ in range(3):
+        q = rng.uniform(-180, 180, 6)
+        at = cli(f"singularities simple-6r --param a2=1,a3=0.8,a4=0.3 --at {','.join(map(str, q))} --json").json
+        t = np.radians(q)
+        expect = 0.8 * np.sin(t[2]) * np.sin(t[4]) * (np.cos(t[1]) + 0.8 * np.cos(t[1] + t[2])
+                                                       + 0.3 * np.cos(t[1] + t[2] + t[3]))
+        assert at["meta"]["det"] == pytest.approx(expect, abs=1e-9)
+    fams = {r["factor"]: r for r in out["value"] if r["kind"] in ("joint", "surface")}
+    assert fams["S3"]["values"] == [0, 180] and fams["S5"]["values"] == [0, 180]
+    assert all(r["rank"] == 5 for r in fams.values())
+
+
+def test_simple_6r_rows_in_another_order_flip_the_sign_of_det(cli):
+    # [ω; v] (as modern_robotics orders them) is three row swaps: det changes sign (ch3-review.md 8)
+    rows = "--rows δx,δy,δz,dx,dy,dz --param a2=1,a3=0.8,a4=0.3"
+    out = cli(f"singularities simple-6r {rows} --json")
+    assert out.code == 0, out.err
+    q = "17,-40,65,20,35,-50"
+    at = cli(f"singularities simple-6r {rows} --at {q} --json").json
+    base = cli(f"singularities simple-6r --param a2=1,a3=0.8,a4=0.3 --at {q} --json").json
+    assert at["meta"]["det"] == pytest.approx(-base["meta"]["det"], abs=1e-12) and abs(at["meta"]["det"]) > 1e-3
+    assert out.json["meta"]["det"].startswith("-")

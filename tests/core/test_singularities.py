@@ -108,3 +108,23 @@ def test_numeric_path_does_not_import_sympy():
             "print(rc, 'sympy' in sys.modules)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip().splitlines()[-1] == "0 False"
+
+
+
+@pytest.mark.parametrize("name", ["simple-6r", "puma560", "stanford"])
+def test_frame_jacobian_has_the_det_of_J0_in_every_frame(name):
+    # det(blockdiag(R, R)·[[I, [r]×], [0, I]]) = 1: the frame-{k} Jacobian keeps det J0 (§3.11)
+    from robocalc.core.singularities import frame_jacobian
+    from robocalc.core.symbolic import joint_symbols
+
+    robot = load_robot(name)
+    rng = np.random.default_rng(11)
+    qs = joint_symbols(robot)
+    for k in (0, 3, 6):
+        f = sympy.lambdify(qs, frame_jacobian(robot, k, params=robot.params), "numpy")
+        for _ in range(3):
+            q = rng.uniform(-np.pi, np.pi, 6)
+            q[[i for i, j in enumerate(robot.joints) if not j.revolute]] = rng.uniform(0.3, 1.0)
+            d = np.linalg.det(np.array(f(*q), dtype=float))
+            assert d == pytest.approx(np.linalg.det(jacobian(robot, q)), abs=1e-9)
+            assert abs(d) > 1e-6                      # not trivially 0 = 0
