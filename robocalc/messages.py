@@ -988,10 +988,14 @@ CATALOGUE: dict[str, dict[str, str]] = {
                              "mk": "со --dh дајте ги само вредностите и брзините на зглобовите"},
     "rates.give_values": {"en": "give the joint values of {robot} ({names}) and the rates",
                           "mk": "дајте ги вредностите на зглобовите на {robot} ({names}) и брзините"},
-    "rates.no_exact": {"en": "--exact is not offered for velocities and joint rates (numeric commands; the symbolic "
-                             "J is 'robocalc jacobian ROBOT --symbolic')",
-                       "mk": "--exact не е достапно за брзини (нумерички команди; симболичкиот J е "
-                             "'robocalc jacobian ROBOT --symbolic')"},
+    "rates.no_exact_damped": {"en": "--exact is not offered with --damped or --damping (λ comes from the numbers: "
+                                    "a numeric method)",
+                              "mk": "--exact не е достапно со --damped или --damping (λ доаѓа од бројките: "
+                                    "нумерички метод)"},
+    "rates.no_exact_equations": {"en": "--exact is not offered with --method equations (example 3.16's equations "
+                                       "are evaluated in numbers; --method jacobian gives the exact J⁻¹·[v; ω])",
+                                 "mk": "--exact не е достапно со --method equations (равенките од примерот 3.16 се "
+                                       "пресметуваат со бројки; --method jacobian дава точно J⁻¹·[v; ω])"},
     "rates.equations_frame": {"en": "--method equations takes the twist in the base frame (--frame base)",
                               "mk": "--method equations ја зема просторната брзина во основниот систем (--frame base)"},
     "rates.method": {"en": "--method is jacobian or equations, not {method!r}",

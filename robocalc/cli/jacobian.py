@@ -234,11 +234,11 @@ def _numeric(robot, qtext: str, frame: str, rows: list[str], analytic: str | Non
             res.step(t("jac.E_R_at", angles=", ".join(f"{n} = {fmt_joint(a, True)}" for n, a in zip(names, angles))),
                      "matrix", E)
     if options.current.exact and analytic is None:
-        res.exact = _exact(robot, qtext, frame, idx)
+        res.exact = exact_jacobian(robot, qtext, frame, idx)
     emit(res)
 
 
-def _exact(robot, qtext: str, frame: str, idx: list[int]):
+def exact_jacobian(robot, qtext: str, frame: str, idx: list[int]):
     """J with exact joint values (√, π kept); None when the values are not exact-able."""
     import sympy
 

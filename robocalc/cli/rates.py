@@ -65,6 +65,12 @@ i18n.register({
     "rates.step_dT": {"en": "dT/dt: ṅ = ω×n, ȯ = ω×o, ȧ = ω×a, ṗ = v", "mk": "dT/dt: ṅ = ω×n, ȯ = ω×o, ȧ = ω×a, ṗ = v"},
     "rates.default_rows": {"en": "rows kept: {rows} (3.134), the ones {robot} controls; choose others with --rows",
                            "mk": "задржани редови: {rows} (3.134), оние што {robot} ги управува; други со --rows"},
+    "rates.equation_order": {"en": "the order of example 3.16: (3.122) θ̇1; (3.124) θ̇2 + θ̇3 + θ̇4; (3.126) θ̇3; "
+                                    "(3.128), the differential of the S2 equation (3.127), gives θ̇2 (the book says "
+                                    "θ̇4); θ̇4 = (θ̇2 + θ̇3 + θ̇4) − θ̇2 − θ̇3; (3.130) θ̇5; (3.132) θ̇6",
+                              "mk": "редоследот од примерот 3.16: (3.122) θ̇1; (3.124) θ̇2 + θ̇3 + θ̇4; (3.126) θ̇3; "
+                                    "(3.128), диференцијалот на равенката за S2 (3.127), дава θ̇2 (во книгата: "
+                                    "θ̇4); θ̇4 = (θ̇2 + θ̇3 + θ̇4) − θ̇2 − θ̇3; (3.130) θ̇5; (3.132) θ̇6"},
     "rates.check_equations": {"en": "example 3.16's equations and J⁻¹·[v; ω] agree to {d}",
                               "mk": "равенките од примерот 3.16 и J⁻¹·[v; ω] се совпаѓаат до {d}"},
 })
@@ -113,9 +119,40 @@ def _robot(robot, q, third, dh, convention, param):
 
 
 def _common_checks(frame: str) -> str:
-    if options.current.exact:
-        raise InputError(note("rates.no_exact"))
     return frame.strip().lower()
+
+
+def _exact_J(r, qtext: str, frame: str):
+    """J in ``frame`` at exact q (√, π kept; as ``jacobian --exact``), or None when not exact-able."""
+    from robocalc.cli.jacobian import exact_jacobian
+
+    return exact_jacobian(r, qtext, frame, list(range(6)))
+
+
+def _exact_values(text: str, types: str):
+    """Rates typed as joint values (R: °/s unless --rad or a unit, P: length/s) as sympy numbers in
+    rad/s and length/s; None when not exact-able (--exact is best effort)."""
+    from types import SimpleNamespace
+
+    from robocalc.cli.read import joint_values_exact
+
+    fake = SimpleNamespace(joints=[SimpleNamespace(revolute=c == "R") for c in types], n=len(types))
+    return joint_values_exact(text, fake)
+
+
+def _exact_shown(values, rev):
+    """Exact rates as shown: revolute entries in °/s unless --rad."""
+    import sympy
+
+    k = sympy.Integer(1) if options.current.rad else 180 / sympy.pi
+    return [sympy.simplify(v * k) if rv else sympy.simplify(v) for v, rv in zip(values, rev)]
+
+
+def _algebraic(M) -> bool:
+    """No sin/cos left (angles like 30°, not 167.028°): an exact inverse stays small."""
+    import sympy
+
+    return not any(e.has(sympy.sin, sympy.cos, sympy.tan) for e in M)
 
 
 _STEP_J = {"base": "rates.step_J", "tool": "rates.step_J_tool", "spatial": "rates.step_J_spatial"}
@@ -189,6 +226,13 @@ def cmd_velocity(
     res = Result("vector", shown[keep], title=t("rates.velocity_title", robot=r.name),
                  labels=[ROW_LABELS[i] for i in keep], notes=[*_frame_notes(frame), t("rates.units_v", w=_angle_unit())],
                  meta=meta)
+    if options.current.exact:
+        import sympy
+
+        Je, qe = _exact_J(r, qtext, frame), _exact_values(rtext, r.types)
+        if Je is not None and qe is not None:
+            tw_e = Je * sympy.Matrix(qe)
+            res.exact = [e for i, e in enumerate(_exact_shown(list(tw_e), TWIST_REV)) if i in keep]
     if options.current.steps:
         res.step(t(_STEP_J[frame]), "matrix", J)
         res.step(t("rates.step_qdot_si"), "vector", qd, labels=[_dotted(n) for n in r.joint_names])
@@ -244,8 +288,12 @@ def cmd_joint_rates(
     if meth == "equations":
         if frame != "base":
             raise InputError(note("rates.equations_frame"))
+        if options.current.exact:
+            raise InputError(note("rates.no_exact_equations"))
         _by_equations(r, qv, T, J, x, labels, rev)
         return
+    if options.current.exact and (damped or damping is not None):
+        raise InputError(note("rates.no_exact_damped"))
     sol = joint_rates(J, x, keep, damped=damped, damping=damping, joint_names=r.joint_names, asked_all=count == 6)
     notes.extend(sol.notes)
     notes.append(t("rates.units_q", w=_angle_unit()))
@@ -256,6 +304,8 @@ def cmd_joint_rates(
             "residual": sol.residual}
     res = Result("vector", _shown(sol.qdot, rev), title=t("rates.rates_title", robot=r.name), labels=labels,
                  notes=notes, meta=meta)
+    if options.current.exact:
+        res.exact = _exact_rates(r, qtext, frame, ttext, keep, count, sol.method, rev)
     if options.current.steps:
         res.step(t(_STEP_J[frame]), "matrix", J)
         res.step(t("rates.step_rows", rows=", ".join(ROW_NAMES[i] for i in keep)), "matrix", sol.J)
@@ -266,6 +316,35 @@ def cmd_joint_rates(
         res.step(t("rates.step_qdot_si"), "vector", sol.qdot, labels=labels)
         res.step(t("rates.step_achieved"), "vector", _shown(sol.achieved, TWIST_REV), labels=list(ROW_LABELS))
     emit(res)
+
+
+def _exact_rates(r, qtext, frame, ttext, keep, count, method, rev):
+    """q̇ exactly by the formula the numbers used: J⁻¹, Jᵀ(JJᵀ)⁻¹ or (JᵀJ)⁻¹Jᵀ of the kept rows;
+    None when J or the twist is not exact-able or J keeps sin/cos of awkward angles."""
+    import sympy
+
+    Je = _exact_J(r, qtext, frame)
+    types = "PPPRRR" if count == 6 else "".join("R" if TWIST_REV[i] else "P" for i in keep)
+    xe = _exact_values(ttext, types)
+    if Je is None or xe is None:
+        return None
+    x6 = list(xe) if count == 6 else [0] * 6
+    if count != 6:
+        for i, v in zip(keep, xe):
+            x6[i] = v
+    Jr = Je.extract(keep, list(range(r.n)))
+    if not _algebraic(Jr):
+        return None
+    xr = sympy.Matrix([x6[i] for i in keep])
+    if method == "inverse":
+        qd = Jr.LUsolve(xr)
+    elif method == "right_pseudo":
+        qd = Jr.T * (Jr * Jr.T).LUsolve(xr)
+    elif method == "left_pseudo":
+        qd = (Jr.T * Jr).LUsolve(Jr.T * xr)
+    else:
+        return None
+    return _exact_shown([sympy.radsimp(sympy.simplify(e)) for e in qd], rev)
 
 
 def _by_equations(r, qv, T, J, x, labels, rev) -> None:
@@ -288,6 +367,7 @@ def _by_equations(r, qv, T, J, x, labels, rev) -> None:
     res = Result("vector", _shown(qd, rev), title=t("rates.equations_title", robot=r.name), labels=labels,
                  notes=notes, meta=meta)
     if options.current.steps:
+        res.notes.insert(0, t("rates.equation_order"))
         res.step(t("rates.step_T"), "transform", T)
         res.step(t("rates.step_dT"), "matrix", dT)
         res.step(t("rates.step_qdot_si"), "vector", qd, labels=labels)

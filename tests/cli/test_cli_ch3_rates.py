@@ -163,7 +163,8 @@ def test_near_singular_warns(cli):
 # ---------------------------------------------------------------- options, errors, languages
 
 @pytest.mark.parametrize("line,code", [
-    ("velocity planar-2r 30,45 10,20 --exact", "rates.no_exact"),
+    ("joint-rates planar-2r 30,45 0.1,0.2 --damped --exact", "rates.no_exact_damped"),
+    ("joint-rates simple-6r 20,35,-50,25,40,60 1,2,3,4,5,6 --method equations --exact", "rates.no_exact_equations"),
     ("joint-rates planar-2r 30,45 0.1,0.2 --frame hand", "jacobian.unknown_frame"),
     ("joint-rates simple-6r 20,35,-50,25,40,60 1,2,3,4,5,6 --frame tool --method equations", "rates.equations_frame"),
     ("joint-rates planar-2r 30,45 0.1,0.2 --method equations", "rates.equations_robot"),
@@ -210,3 +211,30 @@ def test_rates_commands_are_numeric_without_sympy(argv):
             "print(json.dumps([rc, 'sympy' in sys.modules]))\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert json.loads(out.stdout.strip().splitlines()[-1]) == [0, False]
+
+
+@pytest.mark.parametrize("line", [
+    "velocity spherical 60,45,0.25 0.06rad,0.02rad,0.05",                         # example 3.13
+    "velocity planar-2r 30,45 10,20 --param l1=1,l2=1 --frame tool",
+    "joint-rates planar-2r 30,60 1,1 --param l1=1,l2=1",                           # square J_v (3.134)
+    "joint-rates planar-3r 30,60,30 1,1 --rows dx,dy",                             # Jᵀ(JJᵀ)⁻¹
+    "joint-rates simple-6r 30,30,-60,0,90,0 0.1,0,0,0,0,1",
+])
+def test_exact_rates_are_exact_and_agree_with_the_numbers(cli, line):
+    # issue 10 item 1: velocity and joint-rates refused --exact (exit 2)
+    import sympy
+
+    out = _ok(cli(line + " --exact --json"))
+    ex = out.get("exact")
+    assert ex is not None and len(ex) == len(out["value"])
+    assert np.allclose([float(sympy.sympify(e)) for e in ex], out["value"], atol=1e-10)
+    assert any("sqrt" in str(e) for e in ex)
+    text = cli(line + " --exact")
+    assert text.code == 0 and "√" in text.out
+
+
+def test_exact_rates_of_awkward_angles_stay_numbers(cli):
+    # exercise 3.6's 167.028° leaves cos/sin in J: no exact inverse, the numbers stand
+    out = _ok(cli("joint-rates planar-2r 167.028deg,-156.44deg -0.332732,0.692329 --param l1=0.5,l2=0.3 "
+                  "--rad --exact --json"))
+    assert out.get("exact") is None and np.allclose(out["value"], [1, 3], atol=1e-5)
