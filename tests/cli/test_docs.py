@@ -470,6 +470,43 @@ def _check_singularities_stanford(out, tmp):
     assert {r["rank"] for r in out["value"]} == {5}
 
 
+def _check_delta_relative(out, tmp):
+    # Example 3.9: ᵀΔ = T⁻¹·Δ·T with Δ of (3.56) written out here and numpy's inverse
+    T = trans(6, 4, 8)
+    D = np.array([[0, 0, 0, 0], [0, 0, -0.02, 0.08], [0, 0.02, 0, 0.04], [0, 0, 0, 0]])
+    assert _close(out["value"]["T_Delta"]["value"], np.linalg.inv(T) @ D @ T)
+    assert _close(out["value"]["T_d"]["value"], [0, -0.08, 0.12])
+    assert _close(out["value"]["T_delta"]["value"], [0.02, 0, 0])
+
+
+def _check_delta_from_misprint(out, tmp):
+    # exercise 3.2: the printed dn_z = −0.00515 makes Δ = dT·T⁻¹ non-skew; d, δ are Example 3.6's
+    assert _close(out["value"]["d"]["value"], [0.02, 0.06, 0.04], 1e-4)
+    assert _close(out["value"]["delta"]["value"], [0.01, 0.05, 0.03], 1e-4)
+    assert out["value"]["skew_residual"]["value"] > 5e-3
+    assert any("dn_z" in n and "0.00515" in n for n in out["notes"])
+
+
+def _check_jacobian_analytic(out, tmp):
+    # J_A (3.37): the derivative of (p, ZYZ angles of FK) by central differences, angles from the
+    # matrix by atan2 as (2.112) on the θ > 0 branch the command reports
+    from robocalc.robots import load_robot
+
+    robot = load_robot("stanford")
+    q0 = np.array([D(30), D(30), 0.5, D(10), D(60), D(20)])
+
+    def pose(q):
+        T = robot.fk(q)
+        n, o, a = T[:3, 0], T[:3, 1], T[:3, 2]
+        ang = [math.atan2(a[1], a[0]), math.atan2(math.hypot(a[0], a[1]), a[2]), math.atan2(o[2], -n[2])]
+        return np.r_[T[:3, 3], ang]
+
+    h = 1e-6
+    fd = np.column_stack([(pose(q0 + h * e) - pose(q0 - h * e)) / (2 * h) for e in np.eye(6)])
+    assert _close(out["value"], fd, 1e-6)
+    assert _close(out["meta"]["analytic"]["angles"], np.degrees(pose(q0)[3:]), 1e-9)
+
+
 README_CHECKS = {
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
     "--T '[0 -1 0 2; 1 0 0 4; 0 0 1 5; 0 0 0 1]' 0.08,-0.04,0.06,0.15,0 --rows dx,dy,dz,δx,δy": _check_diff_motion,
@@ -517,6 +554,10 @@ README_CHECKS = {
         _check_ik_rrr_numeric,
     "robocalc ik --dh 'θ1* 0 1 0; θ2* 0 1 0' --xy 1.2,0.5": _check_ik_inline_dh,
     "robocalc delta 0,0.08,0.04 0.02,0,0 --apply '[1 0 0 6; 0 1 0 4; 0 0 1 8; 0 0 0 1]'": _check_delta_apply,
+    "robocalc delta 0,0.08,0.04 0.02,0,0 --relative-to '[1 0 0 6; 0 1 0 4; 0 0 1 8; 0 0 0 1]'": _check_delta_relative,
+    "robocalc delta --from '[0 -1 0 0; 0.515 0 0.857 5; -0.857 0 0.515 3; 0 0 0 1]' --dT '[-0.0583 0 0.00004 0.02; "
+    "0.00857 -0.03 -0.00515 0.03; -0.00515 0.05 0.00857 0.09; 0 0 0 0]'": _check_delta_from_misprint,
+    "robocalc jacobian stanford 30,30,0.5,10,60,20 --analytic zyz": _check_jacobian_analytic,
     "robocalc velocity spherical 60,45,0.25 0.06rad,0.02rad,0.05": _check_velocity_spherical,
     "robocalc joint-rates planar-2r 167.028deg,-156.44deg -0.332732,0.692329 --param l1=0.5,l2=0.3 --rad":
         _check_joint_rates_2r,
