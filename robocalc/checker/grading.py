@@ -240,7 +240,9 @@ def _accepted_reading(ex, part, val, ctx, bank_mod) -> Verdict | None:
     for name, alt in _accepted(bank_mod, ex, part).items():
         v = compare(part.kind, val, alt, ctx)
         if v.ok:
-            v.message += " " + i18n.t("grd.accepted", name=name)
+            # the reading in the user's language when the bank gives label = {en, mk}
+            label = _lang_text(((part.options.get("accept_any_of") or {}).get(name) or {}).get("label")) or name
+            v.message += " " + i18n.t("grd.accepted", name=label)
             v.code = "accepted"
             return v
     return None

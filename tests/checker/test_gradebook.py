@@ -191,7 +191,14 @@ def test_default_assignment_is_what_the_batch_answered(cli, tmp_path):
     exercises = {c.rsplit(".", 1)[0] for c in parts}
     assert "example-2.17" in exercises and "ex-2.7" not in exercises
     right = next(row for row in rows if row["file"].endswith("01-all-right.toml"))
-    assert right["status"] == "correct" and right["percent"] == "100"
+    # 01 answers chapters 1–2 only: every part it answers scores, the chapter-3 columns the
+    # samples 07–08 bring into the assignment are missing for it (issue 10 item 2)
+    answered = {"ex-1.2", "ex-2.4", "example-2.17"}
+    mine = [c for c in parts if ":" not in c and c.rsplit(".", 1)[0] in answered]
+    assert mine and all(right[c] == "1" for c in mine)
+    ch3 = [c for c in parts if ":" not in c and c.startswith(("ex-3.", "example-3."))]
+    assert ch3 and all(right[f"{c}:status"] == "missing" for c in ch3)
+    assert right["status"] == "partial"
     # --exercises narrows it, and 'all' is the whole bank
     r = cli(f"grade answers/samples/01-all-right.toml --out {out} --exercises 2.4,example-2.17 --jobs 1")
     assert r.code == 0
