@@ -102,6 +102,14 @@ def symbolic_det(J):
         return None
 
     def one(M):
+        from robocalc.core.singularities import _joints_in, _poly_det
+
+        # sin, cos as polynomial variables reduced modulo S² + C² = 1: the Stanford wrist in 0.04 s
+        # instead of trigsimp's 0.8 s; kept when its factors hold one joint each (else trigsimp,
+        # which factorises the Puma's shoulder term)
+        d = _poly_det(M)
+        if all(len(_joints_in(a)) <= 1 for a in sympy.Mul.make_args(d)):
+            return d
         return sympy.factor(sympy.trigsimp(sympy.expand(M.det(method="berkowitz"))))
 
     if n == 6 and (J[:3, 3:].is_zero_matrix or J[3:, :3].is_zero_matrix):
