@@ -18,11 +18,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 RPY_MATRIX = "[0.354 -0.573 0.739; 0.612 0.739 0.281; -0.707 0.354 0.612]"
-SAMPLE = str(ROOT / "answers" / "samples" / "01-all-right.toml")
+SAMPLE = str(ROOT / "tests" / "data" / "check-chapter2.toml")
 
 #: (label, robocalc arguments, goal as a ratio to the baseline)
 CASES = [("robocalc rpy MATRIX", ["rpy", RPY_MATRIX], 1.3),
-         ("robocalc check SAMPLE", ["check", SAMPLE], 1.5),
+         ("robocalc check FILE (ch. 1–2)", ["check", SAMPLE], 1.5),
          ("robocalc --help", ["--help"], 1.5)]
 
 

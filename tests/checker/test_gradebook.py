@@ -191,7 +191,11 @@ def test_default_assignment_is_what_the_batch_answered(cli, tmp_path):
     exercises = {c.rsplit(".", 1)[0] for c in parts}
     assert "example-2.17" in exercises and "ex-2.7" not in exercises
     right = next(row for row in rows if row["file"].endswith("01-all-right.toml"))
-    assert right["status"] == "correct" and right["percent"] == "100"
+    # 01 answers every exercise the other samples answer (chapters 1–3): every column scores
+    mine = [c for c in parts if ":" not in c]
+    assert mine and all(right[c] == "1" for c in mine), [c for c in mine if right[c] != "1"]
+    assert any(c.startswith(("ex-3.", "example-3.")) for c in mine)
+    assert right["status"] == "correct"
     # --exercises narrows it, and 'all' is the whole bank
     r = cli(f"grade answers/samples/01-all-right.toml --out {out} --exercises 2.4,example-2.17 --jobs 1")
     assert r.code == 0

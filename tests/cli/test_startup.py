@@ -77,7 +77,7 @@ def test_numeric_commands_do_not_import_sympy_or_other_command_modules(argv):
 
 DEFERRED = ("rich.markdown", "rich.syntax", "rich.traceback", "pygments", "markdown_it",
             "multiprocessing", "concurrent.futures")
-SAMPLE = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "answers" / "samples" / "01-all-right.toml")
+SAMPLE = str(__import__("pathlib").Path(__file__).resolve().parents[2] / "tests" / "data" / "check-chapter2.toml")
 
 
 @pytest.mark.parametrize("argv", [["check", SAMPLE], ["--help"], ["check", "--help"], ["rpy", "--help"]],

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-SAMPLE = str(ROOT / "answers" / "samples" / "01-all-right.toml")
+SAMPLE = str(ROOT / "tests" / "data" / "check-chapter2.toml")
 
 # the probe itself imports neither json nor anything it asks about (ast reads its arguments)
 _PROBE = (
