@@ -1090,6 +1090,33 @@ CATALOGUE: dict[str, dict[str, str]] = {
                            "mk": "повеќе зглобови од редови: {k} движење(а) на зглобовите не ја движат раката при "
                                  "секоја конфигурација (редуваност)"},
 
+    # ---- Lagrangian dynamics from energies (robocalc/core/lagrange.py, dynamic_model.py, energy.py; issue 11)
+    "lagrange.not_quadratic": {"en": "K is not a quadratic form ½q̇ᵀMq̇ in the rates: M is its Hessian, and V is what is left of τ − Mq̈ − G",
+                               "mk": "K не е квадратна форма ½q̇ᵀMq̇ во брзините: M е нејзиниот Хесијан, а V е остатокот од τ − Mq̈ − G"},
+    "lagrange.rates_in_M": {"en": "M or G depends on the rates: K or P is not of the form the standard model (4.67) assumes",
+                            "mk": "M или G зависи од брзините: K или P не се од обликот што го претпоставува стандардниот модел (4.67)"},
+    "lagrange.split": {"en": "unknown Coriolis split {given!r}: use one of {known}",
+                       "mk": "непозната поделба на Кориолисовите членови {given!r}: користете една од {known}"},
+    "lagrange.pd_drawn": {"en": "M > 0 checked at {n} seeded points, with {names} drawn in [{lo}, {hi}] (give them with --at for your values)",
+                          "mk": "M > 0 е проверена во {n} точки, со {names} избрани во [{lo}, {hi}] (задајте ги со --at за ваши вредности)"},
+    "lagrange.bounds_depend": {"en": "where λ_min and λ_max are extreme depends on the parameters: no closed form (give them with --at)",
+                               "mk": "каде λ_min и λ_max се екстремни зависи од параметрите: нема затворен облик (задајте ги со --at)"},
+    "lagrange.kc1_values": {"en": "the C_kij share no one parameter factor: give {names} with --at for k_c1",
+                            "mk": "C_kij немаат заеднички параметарски множител: задајте {names} со --at за k_c1"},
+    "energy.gravity": {"en": "unknown gravity direction {given!r}: use one of {known}",
+                       "mk": "непознат правец на гравитацијата {given!r}: користете еден од {known}"},
+    "energy.rotor": {"en": "unknown rotor model {given!r}: use one of {known}",
+                     "mk": "непознат модел на роторот {given!r}: користете еден од {known}"},
+    "energy.joint": {"en": "a joint is R or P, not {given!r}", "mk": "зглобот е R или P, не {given!r}"},
+    "energy.body": {"en": "unknown body {given!r}: use one of {known}",
+                    "mk": "непознато тело {given!r}: користете едно од {known}"},
+    "energy.q_count": {"en": "the description has {n} links but {k} coordinates are named",
+                       "mk": "описот има {n} сегменти, а се именувани {k} координати"},
+    "energy.link_joint": {"en": "link {i} starts with its joint, R or P, not {word!r}",
+                          "mk": "сегментот {i} почнува со зглобот, R или P, не {word!r}"},
+    "energy.link_word": {"en": "link {i}: {word!r} is not KEY=VALUE (keys: {keys}) or a body ({bodies})",
+                         "mk": "сегмент {i}: {word!r} не е КЛУЧ=ВРЕДНОСТ (клучеви: {keys}) или тело ({bodies})"},
+
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

@@ -182,3 +182,39 @@ joints = [
   { type = "R", a = 0, alpha = -90, name = "θ6" },
 ]
 """
+
+
+# ---------------------------------------------------------------- chapter 4, route A (issue 11)
+
+def _ch4_refs() -> dict:
+    import json
+    from pathlib import Path
+
+    return json.loads((Path(__file__).resolve().parent / "data" / "ch4_lagrange_refs.json").read_text(encoding="utf-8"))
+
+
+#: the ch4 digest's reference expressions (sympy syntax, q1/dq1/ddq1), computed there independently
+CH4 = _ch4_refs()
+
+
+def equivalent(a, b, rename=None, n=16, seed=3) -> bool:
+    """robocalc's own equivalence of two expressions: both read by the safe parser and evaluated at
+    seeded points; ``rename`` maps names of ``b`` onto names of ``a`` (a reference's q1 that is x)."""
+    from robocalc import parsing
+
+    na = parsing.parse_expression(str(a), shorthand=True)
+    nb = parsing.parse_expression(str(b), shorthand=True)
+    rename = rename or {}
+    rng = np.random.default_rng(seed)
+    env = {}
+    for name in sorted(parsing.free_symbols(na) | {rename.get(s, s) for s in parsing.free_symbols(nb)}):
+        angle = name.startswith("theta") and "d" not in name[5:]
+        env[name] = rng.uniform(-math.pi, math.pi, n) if angle else \
+            rng.uniform(0.2, 2.0, n) * (1 if name[0] in "mlgIJk" else rng.choice([-1, 1], n))
+    envb = dict(env)
+    for s, t in rename.items():
+        if t in env:
+            envb[s] = env[t]
+    va = np.broadcast_to(parsing.evaluate(na, env), (n,))
+    vb = np.broadcast_to(parsing.evaluate(nb, envb), (n,))
+    return bool(np.allclose(va, vb, rtol=1e-9, atol=1e-9))
