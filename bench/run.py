@@ -192,7 +192,7 @@ def _startup_ratios(py: str, sample: str, runs: int) -> None:
               f"  goal <= {goal:.2f}: {'met' if max(r_wall, r_cpu) <= goal else 'NOT met'}")
 
 
-PARTS = ["rotations", "fk", "batch", "ik", "checker"]
+PARTS = ["rotations", "fk", "batch", "ik", "checker", "lagrange"]
 
 
 def chapter3(n: int = 10_000, seed: int = 3) -> None:

@@ -24,7 +24,9 @@ ROOT = Path(__file__).resolve().parents[2]
 EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in range(1, 8)]
                 + [f"example-2.{i}" for i in range(1, 30)]
                 + [f"ex-3.{i}" for i in range(1, 7)] + ["ex-3.7a", "ex-3.7b"]
-                + [f"example-3.{i}" for i in range(1, 18)])
+                + [f"example-3.{i}" for i in range(1, 18)]
+                + [f"ex-4.{i}" for i in (1, 2, 3, 4, 5, 7, 10)]      # no exercise 4.9 in the book
+                + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)])
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +84,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-3.17"
+    assert list(bank)[-1] == "example-4.10"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)
@@ -168,7 +170,7 @@ def test_branch_labels_follow_the_core(bank):
 
 def test_figure_only_exercises_say_why(bank):
     manual = {e.id for e in bank.values() if not e.auto_gradable}
-    assert manual == {"ex-1.7", "ex-1.8", "ex-1.10", "ex-3.7b"}
+    assert manual == {"ex-1.7", "ex-1.8", "ex-1.10", "ex-3.7b", "ex-4.7"}
     for eid in manual:
         assert "figure" in bank[eid].reason and not bank[eid].parts
 
@@ -525,7 +527,9 @@ def test_book_answers_reproduce_the_errata(bank):
     # the book's errors this bank encodes, whatever the errata files say
     assert {("example-2.3", "a"), ("example-2.15", "a"), ("example-2.17", "b"), ("example-2.18", "a"),
             ("example-2.19", "b"), ("example-2.20", "d"), ("example-2.25", "a"), ("example-2.27", "a"),
-            ("example-2.28", "b"), ("example-2.29", "a"), ("example-2.29", "b")} == graded
+            ("example-2.28", "b"), ("example-2.29", "a"), ("example-2.29", "b"),
+            # chapter 4 (route A): 4.2's missing Coriolis/centrifugal terms, 4.8's element-wise "bounds"
+            ("example-4.2", "a"), ("example-4.2", "b"), ("example-4.8", "a"), ("example-4.8", "b")} == graded
     diff = graded ^ listed
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"

@@ -39,6 +39,8 @@ NAMES = {
     "jacobian.rates_singular", "jacobian.times", "jacobian.swap_blocks",
     "frame_motion.given",
     "singularities.det", "singularities.values", "singularities.rank",
+    "lagrange.tau", "lagrange.M", "lagrange.G", "lagrange.M_of_tau", "lagrange.mu", "lagrange.mu_elementwise",
+    "lagrange.Ck", "lagrange.kc1",
 }
 
 

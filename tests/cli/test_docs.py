@@ -470,7 +470,20 @@ def _check_singularities_stanford(out, tmp):
     assert {r["rank"] for r in out["value"]} == {5}
 
 
+def _check_lagrange_bounds(out, tmp):
+    # Example 4.8 done right: μ = (tr0 ∓ √(tr0² − 4det0))/2 of M(θ2 = 0), evaluated here at m = l = 1
+    # (3 ∓ 2√2, not the book's 1 and 5); k_c1 = 4m2l1l2 (4.156)
+    from reference import equivalent
+
+    b = out["meta"]["bounds"]
+    tr0, det0 = "m1*l1^2 + m2*(l1 + l2)^2 + m2*l2^2", "m1*m2*l1^2*l2^2"
+    assert equivalent(b["mu1"], f"({tr0} - sqrt(({tr0})^2 - 4*{det0}))/2")
+    assert equivalent(b["mu2"], f"({tr0} + sqrt(({tr0})^2 - 4*{det0}))/2")
+    assert b["at_min"] == {"theta2": 0.0} and equivalent(b["kc1"], "4*m2*l1*l2")
+
+
 README_CHECKS = {
+    "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
     "--T '[0 -1 0 2; 1 0 0 4; 0 0 1 5; 0 0 0 1]' 0.08,-0.04,0.06,0.15,0 --rows dx,dy,dz,δx,δy": _check_diff_motion,
     "robocalc singularities stanford": _check_singularities_stanford,

@@ -14,7 +14,8 @@ symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach o
 :mod:`.differential` (§3.3–3.5: Δ, dT, ᵀΔ and their inverse problems), :mod:`.jacobian` (§3.2,
 §3.7: Jacobian of a mapping, J of a robot, E_R, D = J·D_q),
 :mod:`.frame_motion` (§3.9: D = J·D_q → Δ → dT → T_new),
-:mod:`.rates` (§3.10: velocities, joint rates, the inverse Jacobian, example 3.16).
+:mod:`.rates` (§3.10: velocities, joint rates, the inverse Jacobian, example 3.16),
+:mod:`.singularities` (§3.11), :mod:`.lagrange` (§4.2–4.5: τ, M, G from energies or links, μ₁/μ₂, k_c1).
 Adding an operation is adding a function to one of them; a new topic is one more name in
 :data:`MODULES`.
 
@@ -41,7 +42,7 @@ from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
 MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "jacobian",
-           "frame_motion", "rates", "singularities")
+           "frame_motion", "rates", "singularities", "lagrange")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
