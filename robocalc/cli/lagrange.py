@@ -10,7 +10,6 @@ bounded by the time limit of ``--symbolic`` (exit 6).
 
 from __future__ import annotations
 
-import math
 import os
 from typing import List, Optional
 
@@ -89,6 +88,8 @@ i18n.register({
     "lag.q_name": {"en": "{name!r} is not a coordinate name", "mk": "{name!r} не е име на координата"},
     "lag.no_rates": {"en": "K has none of the rates {names}: write q̇ as dq1 (or qd1), q̈ as ddq1",
                      "mk": "K нема ниту една од брзините {names}: пишувајте q̇ како dq1 (или qd1), q̈ како ddq1"},
+    "lag.range_needed": {"en": "{name} is a length in M or C: give its range for --bounds, e.g. --range {name}=0.2:1.5",
+                         "mk": "{name} е должина во M или C: задајте го нејзиниот опсег за --bounds, на пр. --range {name}=0.2:1.5"},
     "lag.at_syntax": {"en": "--at takes name=value pairs, not {part!r}", "mk": "--at прима парови име=вредност, не {part!r}"},
     "lag.at_unknown": {"en": "--at names {name!r}, which is not in the model ({known})",
                        "mk": "--at именува {name!r}, што не е во моделот ({known})"},
@@ -283,10 +284,16 @@ def _run(K_text, P_text, qtext, links_text, gravity, rotor, at, split, check, bo
     if bounds_:
         from robocalc.core import dynamic_model as dm
 
+        # a length has no natural range: the bounds over it are the user's to give
+        inMC = {s.name for e in [*model.M, *model.C] for s in e.free_symbols} & {s.name for s in model.q}
+        for c in sorted(inMC):
+            if c not in ranges and not _is_angle(c, model):
+                raise InputError(t("lag.range_needed", name=c))
         b = dm.bounds(model, values=values, ranges=ranges)
 
         def where(at):
-            return ", ".join(f"{nt.shown.get(k, k)} = {fmt_joint(v, True)}" for k, v in at.items()) or "—"
+            return ", ".join(f"{nt.shown.get(k, k)} = {fmt_joint(v, _is_angle(k, model))}"
+                             for k, v in at.items()) or "—"
         brows = {}
         if b.mu1 is not None:
             brows["μ₁"] = fmt(b.mu1)

@@ -131,7 +131,8 @@ def _nice(x: float):
     k = round(x / (math.pi / 12))
     if abs(x - k * math.pi / 12) < 1e-5:
         return sympy.pi * k / 12
-    return sympy.Float(x)
+    r = sympy.Rational(x).limit_denominator(1000)          # a length's range end: 0.5, 1.5
+    return r if abs(float(r) - x) < 1e-6 else sympy.Float(x)
 
 
 @dataclass
@@ -184,17 +185,7 @@ def bounds(model: Model, *, values: dict | None = None, ranges: dict | None = No
     same = all(all(abs(f[1][s] - found[0][1][s]) < 1e-4 and abs(f[3][s] - found[0][3][s]) < 1e-4 for s in inM)
                for f in found)
     e1 = e2 = tr = det = None
-    if same and M.shape[0] <= 2:
-        def closed(at, sign):
-            Mq = M.xreplace({sympy.Symbol(s): _nice(v) for s, v in at.items()}).applyfunc(simplify)
-            if Mq.shape[0] == 1:
-                return simplify(Mq[0, 0]), None, None
-            tr = sympy.factor_terms(simplify(Mq.trace()))
-            det = sympy.factor(simplify(Mq.det()))
-            return tr / 2 + sign * sympy.sqrt(tr ** 2 - 4 * det) / 2, tr, det
-        e1, tr, det = closed(found[0][1], -1)
-        e2 = closed(found[0][3], 1)[0]
-    elif same and M.is_diagonal():
+    if same and M.is_diagonal():
         # a diagonal M (example 4.9): μ is the diagonal entry that is extreme at every parameter set
         def pick(at, col):
             Mq = M.xreplace({sympy.Symbol(s): _nice(v) for s, v in at.items()})
@@ -204,6 +195,16 @@ def bounds(model: Model, *, values: dict | None = None, ranges: dict | None = No
                     return simplify(e)
             return None
         e1, e2 = pick(found[0][1], 0), pick(found[0][3], 2)
+    elif same and M.shape[0] <= 2:
+        def closed(at, sign):
+            Mq = M.xreplace({sympy.Symbol(s): _nice(v) for s, v in at.items()}).applyfunc(simplify)
+            if Mq.shape[0] == 1:
+                return simplify(Mq[0, 0]), None, None
+            tr = sympy.factor_terms(simplify(Mq.trace()))
+            det = sympy.factor(simplify(Mq.det()))
+            return tr / 2 + sign * sympy.sqrt(tr ** 2 - 4 * det) / 2, tr, det
+        e1, tr, det = closed(found[0][1], -1)
+        e2 = closed(found[0][3], 1)[0]
     elif not same:
         notes.append(note("lagrange.bounds_depend"))
     snap = {k2: {s: float(_nice(v)) for s, v in found[0][k2].items()} for k2 in (1, 3)}
@@ -320,8 +321,8 @@ def kc1_of(Ck, Vin, qs, dq, *, values: dict | None = None, ranges: dict | None =
 def _round(x: float):
     import sympy
 
-    r = sympy.nsimplify(x, tolerance=1e-9, rational=True)
-    return r if abs(float(r) - x) < 1e-9 else sympy.Float(x)
+    r = sympy.Rational(x).limit_denominator(1000)
+    return r if abs(float(r) - x) < 1e-9 else sympy.Float(x, 8)
 
 
 __all__ = ["parameters", "Checks", "check", "Bounds", "bounds", "elementwise", "Kc1", "kc1", "kc1_of", "ck_from_c", "PARAM_RANGE"]

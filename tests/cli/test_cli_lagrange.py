@@ -153,3 +153,14 @@ def test_time_limit_is_exit_6(cli, monkeypatch):
 def test_macedonian_title_and_notes(cli):
     r = cli("lagrange --links 'R l=l1 m=m1 rod; R l=l2 m=m2 rod' --lang mk")
     assert r.code == 0 and "равенки на движењето" in r.out and "Кориолисовите" in r.out
+
+
+def test_bounds_over_a_length_need_its_range(cli):
+    """A prismatic coordinate has no natural range: --bounds over r asked for one (it used r ∈ [−π, π]
+    and printed r in degrees)."""
+    line = "lagrange --K 'm*(dr^2 + r^2*dq1^2)/2' --P 'm*g*r*sin(q1)' --q q1,r --bounds"
+    r = cli(line)
+    assert r.code == 2 and "--range r=" in r.err
+    m = run(cli, line + " --range r=0.5:2")
+    assert equivalent(m["bounds"]["mu1"], "m/4") and equivalent(m["bounds"]["mu2"], "4*m")
+    assert m["bounds"]["at_min"] == {"r": 0.5} and m["bounds"]["at_max"] == {"r": 2.0}
