@@ -24,6 +24,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("singularities", ["singularities"]),                   # §3.11: det J = 0 solved, or measures at --at Q
     ("statics", ["statics", "wrench"]),                     # §4.5–4.6: τ = JᵀF, a wrench in another frame
     ("dynamics", ["dynamics", "simulate"]),                 # §4.4: D-H dynamics (Uicker–Paul), Newton–Euler, simulation
+    ("lagrange", ["lagrange"]),                             # §4.2–4.5: τ, M, V, G, C from K and P (route A)
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

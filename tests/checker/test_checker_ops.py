@@ -43,6 +43,8 @@ NAMES = {
     "statics.held_wrench", "statics.planar_jacobian",
     "wrench.in_frame", "wrench.to_reference", "wrench.mistake", "wrench.moment_term",
     "dynamics.u", "dynamics.d_terms", "dynamics.tau",
+    "lagrange.tau", "lagrange.M", "lagrange.G", "lagrange.M_of_tau", "lagrange.mu", "lagrange.mu_elementwise",
+    "lagrange.Ck", "lagrange.kc1",
 }
 
 
