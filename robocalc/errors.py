@@ -130,6 +130,10 @@ class SingularError(RobocalcError):
 
 # ---------------------------------------------------------------- the one time bound
 
+#: a time bound's signal repeats this often after the bound, until the block has stopped
+RETRY_SECONDS = 0.05
+
+
 class _Timeout(BaseException):
     """Raised by the timer's signal inside a :func:`time_limit` block. Not an Exception, so that no
     ``except Exception`` inside the block (sympy has some) swallows it."""
@@ -166,19 +170,27 @@ def time_limit(seconds: float | None, error, *, cpu: bool = False):
             raise error() from None
         return
 
+    ended = []
+
     def on_alarm(signum, frame):
-        raise _Timeout()
+        if not ended:
+            raise _Timeout()
 
     clock = time.process_time if cpu else time.monotonic
     start = clock()
     old = signal.signal(signum, on_alarm)
-    signal.setitimer(timer, seconds)
+    # the timer repeats: a signal that arrives while Python runs a __del__ or a weakref
+    # callback (sympy's caches have some) raises there, where the exception is only
+    # reported and dropped; the next one, RETRY_SECONDS later, stops the block
+    signal.setitimer(timer, seconds, RETRY_SECONDS)
     try:
         yield
     except _Timeout:
+        ended.append(True)
         raise error() from None
     finally:
+        ended.append(True)
         signal.setitimer(timer, 0)
         signal.signal(signum, old)
         if outer:
-            signal.setitimer(timer, max(outer - (clock() - start), 1e-3))
+            signal.setitimer(timer, max(outer - (clock() - start), 1e-3), RETRY_SECONDS)
