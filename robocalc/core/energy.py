@@ -1,4 +1,8 @@
-"""K and P of a planar serial arm from a description of its links (§4.2, (4.70)–(4.74)).
+"""K and P of a serial arm from a description of its links (§4.2, (4.70)–(4.74), (4.110)).
+
+Planar arms: :func:`energies` from a short text (below). Spatial arms: :func:`robot_energies`
+from a robot file's [[links]] (mass, CoM r̄_i in frame i, inertia), through the frames ⁰T_i and
+not the D-terms of route B, so the two routes stay independent.
 
 Each link: a revolute joint (angle q relative to the previous link, plus an offset) or a
 prismatic one (slide q along the current direction: a moving base is a first P joint along x),
@@ -182,4 +186,95 @@ def read_links(text: str, qnames: list[str] | None = None, *, expr, angle, name)
     return out
 
 
-__all__ = ["Link", "energies", "read_links", "BODIES", "GRAVITY", "ROTORS"]
+def _plain(e, rename: dict):
+    """The robot's real symbols as the parser's plain ones (route A's coordinates and names)."""
+    import sympy
+
+    return e.xreplace({s: rename.get(s.name, sympy.Symbol(s.name)) for s in e.free_symbols})
+
+
+def coordinate_names(robot) -> list[str]:
+    """The coordinates of route A for a robot's joints: θ1 -> theta1, d3 -> d3 (the parser's names)."""
+    import re
+
+    out = []
+    for i, j in enumerate(robot.joints, 1):
+        m = re.fullmatch(r"θ(\d*)", j.name)
+        out.append(f"theta{m.group(1) or i}" if m else j.name)
+    return out
+
+
+def robot_energies(robot, names: list[str] | None = None, *, params: dict | None = None,
+                   motors: bool = True):
+    """(K, P, M) of a robot file's arm, planar or spatial, from its [[links]] (§4.2–4.4):
+
+        K = ½ Σ_i (m_i v_ciᵀ v_ci + ω_iᵀ I_ci ω_i) + ½ Σ_i G_i² J_mi q̇_i²     (4.70), (4.74), (4.92)
+        P = −Σ_i m_i gᵀ ⁰T_i r̄_i                                            (4.110)
+
+    with the CoM velocity v_ci = ∂(⁰T_i r̄_i)/∂q · q̇ and ω_i (in frame i) = Σ_{j ≤ i, R} R_iᵀ z_{j-1} q̇_j:
+    K = ½ q̇ᵀ M q̇ with M built entry by entry (kept short before K is formed). Coordinates
+    ``names`` (default :func:`coordinate_names`); ``params``: values of some of the file's names, the
+    others stay symbols. Paul's standard D-H frames, the base included (gravity is in base axes)."""
+    import sympy
+
+    from robocalc.core.dynamics import _need_links, _sym_entry
+    from robocalc.core.lagrange import coordinate_symbols, simplify
+    from robocalc.core.robot import DEFAULT_GRAVITY
+    from robocalc.core.symbolic import _A, _exact_transform, _rows, joint_symbols
+    from robocalc.errors import InputError
+
+    _need_links(robot)
+    params = params or {}
+    names = list(names) if names is not None else coordinate_names(robot)
+    if len(names) != robot.n:
+        raise InputError(note("energy.q_count", n=robot.n, k=len(names)))
+    n = robot.n
+    q, dq, _ = coordinate_symbols(names)
+    rename = {s.name: x for s, x in zip(joint_symbols(robot), q)}
+    T = _exact_transform(robot.base) if robot.base is not None else sympy.eye(4)
+    T = _plain(T, rename)
+    zs = []                                  # z_{i-1} in base axes
+    M = sympy.zeros(n, n)
+    P = sympy.Integer(0)
+    g = sympy.Matrix([_plain(sympy.sympify(_sym_entry(v, params)), rename)
+                      for v in (robot.gravity or DEFAULT_GRAVITY)])
+    for i, (row, link) in enumerate(zip(_rows(robot, params), robot.links)):
+        zs.append(T[:3, 2])
+        T = (T * _plain(_A(*row, "standard"), rename)).applyfunc(simplify)
+        m = _plain(sympy.sympify(_sym_entry(link.mass, params)), rename)
+        c = sympy.Matrix([_plain(sympy.sympify(_sym_entry(v, params)), rename) for v in link.com])
+        I6 = [_plain(sympy.sympify(_sym_entry(v, params)), rename) for v in link.inertia]
+        Ic = _centroidal(m, c, I6, link.about)
+        R = T[:3, :3]
+        pc = (R * c + T[:3, 3]).applyfunc(simplify)
+        Jv = pc.jacobian(q).applyfunc(simplify)
+        Jw = sympy.zeros(3, n)
+        for j in range(i + 1):
+            if robot.joints[j].revolute:
+                Jw[:, j] = (R.T * zs[j]).applyfunc(simplify)
+        M += m * Jv.T * Jv + Jw.T * Ic * Jw
+        P -= m * (g.T * pc)[0, 0]
+    if motors:
+        for i, link in enumerate(robot.links):
+            M[i, i] += _plain(sympy.sympify(_sym_entry(link.gear_ratio, params) ** 2
+                                            * _sym_entry(link.motor_inertia, params)), rename)
+    M = M.applyfunc(simplify)
+    qd = sympy.Matrix(dq)
+    K = sympy.expand((qd.T * M * qd)[0, 0] / 2)
+    return K, simplify(P), M
+
+
+def _centroidal(m, c, I6, about: str):
+    """The tensor about the CoM in frame-i axes: as given (``centroid``), or from the book's (4.87)
+    moments about the frame axes, Jxx = ∫(y² + z²)dm and products ∫xy dm (``frame``): I_O has
+    −∫xy dm off the diagonal, then the parallel-axis theorem back to the CoM."""
+    import sympy
+
+    xx, yy, zz, xy, yz, xz = I6
+    if about == "frame":
+        IO = sympy.Matrix([[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]])
+        return IO - m * ((c.T * c)[0, 0] * sympy.eye(3) - c * c.T)
+    return sympy.Matrix([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+
+
+__all__ = ["Link", "energies", "read_links", "robot_energies", "coordinate_names", "BODIES", "GRAVITY", "ROTORS"]
