@@ -1233,6 +1233,14 @@ CATALOGUE: dict[str, dict[str, str]] = {
                           "mk": "сегментот {i} почнува со зглобот, R или P, не {word!r}"},
     "energy.link_word": {"en": "link {i}: {word!r} is not KEY=VALUE (keys: {keys}) or a body ({bodies})",
                          "mk": "сегмент {i}: {word!r} не е КЛУЧ=ВРЕДНОСТ (клучеви: {keys}) или тело ({bodies})"},
+    "energy.robot": {"en": "K and P from the links of {robot} through its frames: K = ½Σ(m_i v_ciᵀv_ci + ω_iᵀI_ciω_i) "
+                           "(4.70), (4.74) with the actuators' ½G²J_m q̇_i² (4.92), P = −Σm_i gᵀ ⁰T_i r̄_i (4.110), "
+                           "g = {g} from the file",
+                     "mk": "K и P од сегментите на {robot} преку нивните координатни системи: K = ½Σ(m_i v_ciᵀv_ci + "
+                           "ω_iᵀI_ciω_i) (4.70), (4.74) со ½G²J_m q̇_i² на погоните (4.92), P = −Σm_i gᵀ ⁰T_i r̄_i "
+                           "(4.110), g = {g} од датотеката"},
+    "energy.robot_alone": {"en": "--robot gives K and P itself: leave out --K, --P and --links",
+                           "mk": "--robot сам ги дава K и P: изоставете ги --K, --P и --links"},
 
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {

@@ -3,8 +3,8 @@
 ``robocalc lagrange --K EXPR --P EXPR --q q1,q2`` gives τ_i = d/dt ∂L/∂q̇_i − ∂L/∂q_i (4.3) and the
 standard form τ = M(q)q̈ + V(q, q̇) + G(q) (4.67): M (Hessian of K in q̇, (4.89)), V (4.132), G
 (4.133), C by Christoffel symbols (4.155), in the book's notation (C1, S12, θ̇1). ``--links`` builds
-K and P of a planar arm from its links; ``--check`` the properties of M and C (§4.5), ``--bounds``
-μ₁, μ₂ over the joint range (4.135) and k_c1 (4.156); ``--at`` numbers. Symbolic by nature:
+K and P of a planar arm from its links, ``--robot`` of any arm from a robot file's [[links]];
+``--check`` the properties of M and C (§4.5), ``--bounds`` μ₁, μ₂ over the joint range (4.135) and k_c1 (4.156); ``--at`` numbers. Symbolic by nature:
 bounded by the time limit of ``--symbolic`` (exit 6).
 """
 
@@ -83,7 +83,10 @@ i18n.register({
     "lag.at_units": {"en": "angles in degrees unless --rad or a unit; rates in rad/s, accelerations in rad/s²",
                      "mk": "аглите во степени освен со --rad или единица; брзините во rad/s, забрзувањата во rad/s²"},
     # errors
-    "lag.need_energy": {"en": "give --K and --P (expressions), or --links", "mk": "задајте --K и --P (изрази), или --links"},
+    "lag.need_energy": {"en": "give --K and --P (expressions), or --links, or --robot",
+                        "mk": "задајте --K и --P (изрази), или --links, или --robot"},
+    "lag.param_robot": {"en": "--param gives a value to a name of the robot file: use it with --robot (--at for --K/--P/--links)",
+                        "mk": "--param дава вредност на име од датотеката на роботот: користете го со --robot (--at за --K/--P/--links)"},
     "lag.need_q": {"en": "give the coordinates with --q, e.g. --q q1,q2", "mk": "задајте ги координатите со --q, на пр. --q q1,q2"},
     "lag.q_name": {"en": "{name!r} is not a coordinate name", "mk": "{name!r} не е име на координата"},
     "lag.no_rates": {"en": "K has none of the rates {names}: write q̇ as dq1 (or qd1), q̈ as ddq1",
@@ -217,7 +220,8 @@ def _plain_mat(M) -> list[list[str]]:
     return [[str(M[i, j]) for j in range(M.shape[1])] for i in range(M.shape[0])]
 
 
-def _run(K_text, P_text, qtext, links_text, gravity, rotor, at, split, check, bounds_, range_) -> None:
+def _run(K_text, P_text, qtext, links_text, gravity, rotor, at, split, check, bounds_, range_,
+         robot_text=None, param=None) -> None:
     import sympy
 
     from robocalc.core import lagrange as lg
@@ -228,7 +232,22 @@ def _run(K_text, P_text, qtext, links_text, gravity, rotor, at, split, check, bo
     notes: list = []
     K = _expr(K_text) if K_text is not None else sympy.Integer(0)
     P = _expr(P_text) if P_text is not None else sympy.Integer(0)
-    if links_text is not None:
+    if robot_text is not None:
+        from robocalc.cli.read import read_params, read_robot
+        from robocalc.core.energy import coordinate_names, robot_energies
+        from robocalc.core.notes import note
+        from robocalc.core.robot import DEFAULT_GRAVITY
+
+        if K_text is not None or P_text is not None or links_text is not None:
+            raise InputError(note("energy.robot_alone"))
+        r = read_robot(robot_text, None, None, param)
+        given = {k: v for k, v in r.params.items() if k in read_params(param, r.angle_symbols())}
+        qnames = qnames or coordinate_names(r)
+        K, P, _ = robot_energies(r, qnames, params=given)
+        gtext = ", ".join(fmt(v) if isinstance(v, (int, float)) else str(getattr(v, "text", v))
+                          for v in (r.gravity or DEFAULT_GRAVITY))
+        notes.append(note("energy.robot", robot=r.name, g=f"[{gtext}]"))
+    elif links_text is not None:
         from robocalc.core.energy import energies
 
         links = _links(links_text, qnames)
@@ -238,6 +257,8 @@ def _run(K_text, P_text, qtext, links_text, gravity, rotor, at, split, check, bo
         notes.append(t("lag.links", links=links_text.strip(), gravity=gravity, rotor=rotor))
     elif K_text is None or P_text is None:
         raise InputError(t("lag.need_energy"))
+    if param and robot_text is None:
+        raise InputError(t("lag.param_robot"))
     if not qnames:
         raise InputError(t("lag.need_q"))
     _, dq, _ = lg.coordinate_symbols(qnames)
@@ -262,6 +283,8 @@ def _run(K_text, P_text, qtext, links_text, gravity, rotor, at, split, check, bo
             "G": [str(e) for e in model.G], "C": _plain_mat(model.C), "Ck": [_plain_mat(c) for c in model.Ck],
             "split": split.strip().lower(), "D": {k: str(v) for k, v in d3.items()},
             "quadratic": model.quadratic}
+    if robot_text is not None:
+        meta["robot"] = r.name
     values, shown = _values(at, model, nt) if at else ({}, [])
     ranges, rshown = _ranges(range_, model) if range_ else ({}, [])
     if check:
@@ -375,6 +398,9 @@ def cmd_lagrange(
                                                                "(bodies point (default), rod, or lc=.. I=..; offset=90, mm= motor mass, Jm= rotor inertia; P for a slide/moving base)."),
     gravity: str = typer.Option("-y", "--gravity", help="With --links: gravity along -y (default), +y, -x, +x, or none (a horizontal plane)."),
     rotor: str = typer.Option("book", "--rotor", help="With --links: rotor inertia Jm as ½Jm q̇_i² (book, (4.92)) or at the link's absolute speed (exact)."),
+    robot: Optional[str] = typer.Option(None, "--robot", help="K and P from a robot file's [[links]] (mass, CoM, inertia; planar or spatial), "
+                                                               "e.g. --robot planar-2r or --robot arm.toml."),
+    param: Optional[List[str]] = typer.Option(None, "--param", help="With --robot: a value for a name of the file (a length, a mass, g), e.g. --param g=9.81; the others stay symbols."),
     at: Optional[List[str]] = typer.Option(None, "--at", help="Values: parameters, coordinates (degrees unless --rad), rates, e.g. --at m1=1,l1=1,q2=30."),
     split: str = typer.Option("paul", "--split", help="Coriolis split of the D-terms (4.62): paul (D_ijk = D_ikj, default) or book ((4.61): all in D_ijk, j < k)."),
     check: bool = typer.Option(False, "--check", help="Properties of M and C (§4.5): M = Mᵀ, M > 0, Ṁ − 2C skew (4.151), (4.152), C(q,0) = 0."),
@@ -383,7 +409,7 @@ def cmd_lagrange(
 ) -> None:
     """Lagrangian dynamics from energies (4.3): τ, M(q), V, G(q), C (Christoffel), D-terms (4.62)."""
     with _deadline():
-        _run(K, P, q, links, gravity, rotor, at, split, check, bounds, range_)
+        _run(K, P, q, links, gravity, rotor, at, split, check, bounds, range_, robot, param)
 
 
 def register(app: typer.Typer) -> None:

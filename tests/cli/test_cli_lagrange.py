@@ -164,3 +164,76 @@ def test_bounds_over_a_length_need_its_range(cli):
     m = run(cli, line + " --range r=0.5:2")
     assert equivalent(m["bounds"]["mu1"], "m/4") and equivalent(m["bounds"]["mu2"], "4*m")
     assert m["bounds"]["at_min"] == {"r": 0.5} and m["bounds"]["at_max"] == {"r": 2.0}
+
+
+# ---------------------------------------------------------------- --robot: K and P from a robot file's [[links]]
+
+SPATIAL_2R = """
+name = "spatial-2r"
+joints = [{ type = "R", d = "l1", alpha = 90 }, { type = "R", a = "l2" }]
+gravity = [0, 0, "-g"]
+[params]
+l1 = 0.5
+l2 = 0.7
+m2 = 1.5
+g = 9.81
+[[links]]
+mass = 2.0
+com = [0, -0.2, 0]
+inertia = [0.05, 0.02, 0.04, 0, 0, 0]
+[[links]]
+mass = "m2"
+com = ["-l2/2", 0, 0.05]
+inertia = [0.01, "m2*l2^2/12", "m2*l2^2/12", 0, 0, 0.002]
+"""
+
+
+def test_robot_planar_2r_is_example_4_4_and_the_links_description(cli):
+    m = run(cli, "lagrange --robot planar-2r")
+    ref = REFS["4.4"]
+    assert equivalent(m["tau"][0], ref["tau1"]) and equivalent(m["tau"][1], ref["tau2"])
+    links = run(cli, "lagrange --links 'R l=l1 m=m1 rod; R l=l2 m=m2 rod'")
+    assert all(equivalent(a, b) for a, b in zip(m["tau"], links["tau"]))
+    assert m["coordinates"] == ["theta1", "theta2"]
+    r = cli("lagrange --robot planar-2r --steps")
+    assert r.code == 0 and "K (kinetic energy)" in r.out and "P (potential energy)" in r.out
+    assert "P = −Σm_i gᵀ ⁰T_i r̄_i (4.110), g = [0, -g, 0]" in r.out
+
+
+def test_robot_spatial_file_equals_dynamics_at_a_state(cli, tmp_path):
+    """A spatial arm (α1 = 90°, off-axis CoMs, a product of inertia): route A on the file's K and P
+    gives route B's (and Newton–Euler's) τ of `robocalc dynamics` at the same state."""
+    path = tmp_path / "arm.toml"
+    path.write_text(SPATIAL_2R, encoding="utf-8")
+    state = "q1=0.5,q2=-0.8,dq1=0.5,dq2=-1,ddq1=0.2,ddq2=0.3"
+    m = run(cli, f"lagrange --robot {path} --rad --at l1=0.5,l2=0.7,m2=1.5,g=9.81,{state}")
+    d = cli(f"dynamics {path} --rad --at '0.5,-0.8;0.5,-1;0.2,0.3' --json")
+    assert d.code == 0, d.err
+    np.testing.assert_allclose(m["tau_at"], d.json["meta"]["tau"], atol=1e-12)
+    np.testing.assert_allclose(m["M_at"], d.json["meta"]["M"], atol=1e-12)
+    # --param gives a name its value, the others stay symbols
+    p = run(cli, f"lagrange --robot {path} --param g=9.81")
+    assert "g" in m["P"] and "g" not in p["P"] and "m2" in p["P"]
+
+
+@pytest.mark.parametrize("line,needle", [
+    ("lagrange --robot planar-2r --K 'm*dq1^2/2'", "leave out --K"),
+    ("lagrange --robot planar-2r --links 'R l=1'", "leave out --K"),
+    ("lagrange --robot stanford", "stanford"),
+    ("lagrange --robot planar-2r --q q1", "coordinates"),
+    ("lagrange --links 'R l=l1 m=m1' --param g=9.81", "use it with --robot"),
+])
+def test_robot_errors_are_one_line_exit_2(cli, line, needle):
+    r = cli(line)
+    assert r.code == 2 and needle in r.err and "Traceback" not in r.err, r.err
+
+
+def test_robot_time_limit_is_exit_6(cli, monkeypatch):
+    monkeypatch.setenv("ROBOCALC_EXACT_SECONDS", "0.01")
+    r = cli("lagrange --robot puma560")
+    assert r.code == 6 and "took longer than" in r.err
+
+
+def test_robot_note_in_macedonian(cli):
+    r = cli("lagrange --robot planar-2r --lang mk")
+    assert r.code == 0 and "K и P од сегментите на planar-2r" in r.out

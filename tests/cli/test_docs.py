@@ -580,8 +580,22 @@ def _check_lagrange_bounds(out, tmp):
     assert b["at_min"] == {"theta2": 0.0} and equivalent(b["kc1"], "4*m2*l1*l2")
 
 
+
+def _check_lagrange_robot(out, tmp):
+    # K of the file's uniform rods through the frames is example 4.4's: M11 = m1l1²/3 + m2(l1² + l2²/3
+    # + l1l2C2), M12 = m2(l2²/3 + l1l2C2/2), M22 = m2l2²/3; G2 = m2gl2C12/2
+    from reference import equivalent
+
+    m = out["meta"]
+    M = [["m1*l1^2/3 + m2*(l1^2 + l2^2/3 + l1*l2*cos(q2))", "m2*(l2^2/3 + l1*l2*cos(q2)/2)"],
+         ["m2*(l2^2/3 + l1*l2*cos(q2)/2)", "m2*l2^2/3"]]
+    assert all(equivalent(m["M"][i][j], M[i][j]) for i in range(2) for j in range(2))
+    assert equivalent(m["G"][1], "m2*g*l2*cos(q1 + q2)/2")
+    assert equivalent(m["K"], f"(({M[0][0]})*dq1^2 + 2*({M[0][1]})*dq1*dq2 + ({M[1][1]})*dq2^2)/2")
+
 README_CHECKS = {
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
+    "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
     "--T '[0 -1 0 2; 1 0 0 4; 0 0 1 5; 0 0 0 1]' 0.08,-0.04,0.06,0.15,0 --rows dx,dy,dz,δx,δy": _check_diff_motion,
     "robocalc singularities stanford": _check_singularities_stanford,
