@@ -370,25 +370,35 @@ i18n.register({
 EXACT_SECONDS = 10.0
 
 
-def _exact_deadline(args: list[str]):
-    """The time bound of a command line with ``--exact`` or ``--symbolic``: exit 6 with what to
-    do instead (issue 9 item 7); :func:`robocalc.errors.time_limit`, as the checker's."""
-    words = args[:args.index("--")] if "--" in args else args
-    flag = "--symbolic" if "--symbolic" in words else "--exact" if "--exact" in words else None
-    if flag is None:
-        return contextlib.nullcontext()
+def exact_seconds() -> float:
+    """The CPU bound of symbolic work: ROBOCALC_EXACT_SECONDS, else :data:`EXACT_SECONDS`."""
     try:
-        seconds = float(os.environ.get("ROBOCALC_EXACT_SECONDS", EXACT_SECONDS))
+        return float(os.environ.get("ROBOCALC_EXACT_SECONDS", EXACT_SECONDS))
     except ValueError:
-        seconds = EXACT_SECONDS
-    key = "cli.symbolic_time" if flag == "--symbolic" else "cli.exact_time"
-    # CPU time: a loaded machine must not stop an ordinary --exact command
+        return EXACT_SECONDS
+
+
+def symbolic_deadline(key: str):
+    """The time bound of a command's symbolic work, exit 6 with the catalogue text ``key``
+    (fields: ``s``, the bound), which says what to do instead: :func:`robocalc.errors.time_limit`
+    on CPU time — a loaded machine must not stop an ordinary command."""
+    seconds = exact_seconds()
+
     def error():
         from robocalc.cli.output import fmt_sig
 
         return errors.LimitError(i18n.t(key, s=fmt_sig(seconds, 3)))
 
     return errors.time_limit(seconds, error, cpu=True)
+
+
+def _exact_deadline(args: list[str]):
+    """The time bound of a command line with ``--exact`` or ``--symbolic`` (issue 9 item 7)."""
+    words = args[:args.index("--")] if "--" in args else args
+    flag = "--symbolic" if "--symbolic" in words else "--exact" if "--exact" in words else None
+    if flag is None:
+        return contextlib.nullcontext()
+    return symbolic_deadline("cli.symbolic_time" if flag == "--symbolic" else "cli.exact_time")
 
 
 def _drop_stdout() -> None:

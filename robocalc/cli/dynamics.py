@@ -14,7 +14,6 @@ with --rad); lengths, masses and τ in the robot file's units (SI for the shippe
 from __future__ import annotations
 
 import math
-import os
 from typing import List, Optional
 
 import numpy as np
@@ -257,13 +256,9 @@ def _check(r, at: str | None) -> None:
 # ---------------------------------------------------------------- symbols
 
 def _deadline():
-    from robocalc import cli, errors
+    from robocalc.cli import symbolic_deadline
 
-    try:
-        seconds = float(os.environ.get("ROBOCALC_EXACT_SECONDS", cli.EXACT_SECONDS))
-    except ValueError:
-        seconds = cli.EXACT_SECONDS
-    return errors.time_limit(seconds, lambda: errors.LimitError(t("dyn.time", s=fmt_sig(seconds, 3))), cpu=True)
+    return symbolic_deadline("dyn.time")
 
 
 def _idx(*k) -> str:

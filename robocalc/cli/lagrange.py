@@ -10,7 +10,6 @@ bounded by the time limit of ``--symbolic`` (exit 6).
 
 from __future__ import annotations
 
-import os
 from typing import List, Optional
 
 import typer
@@ -105,14 +104,9 @@ i18n.register({
 })
 
 def _deadline():
-    from robocalc import cli, errors
-    from robocalc.cli.output import fmt_sig
+    from robocalc.cli import symbolic_deadline
 
-    try:
-        seconds = float(os.environ.get("ROBOCALC_EXACT_SECONDS", cli.EXACT_SECONDS))
-    except ValueError:
-        seconds = cli.EXACT_SECONDS
-    return errors.time_limit(seconds, lambda: errors.LimitError(t("lag.time", s=fmt_sig(seconds, 3))), cpu=True)
+    return symbolic_deadline("lag.time")
 
 
 def _expr(text: str):

@@ -10,7 +10,6 @@ the hand. ``--at`` never imports sympy.
 from __future__ import annotations
 
 import math
-import os
 from typing import List, Optional
 
 import typer
@@ -77,14 +76,9 @@ def _split(text: str | None) -> list[str]:
 
 
 def _deadline():
-    from robocalc import cli, errors
-    from robocalc.cli.output import fmt_sig
+    from robocalc.cli import symbolic_deadline
 
-    try:
-        seconds = float(os.environ.get("ROBOCALC_EXACT_SECONDS", cli.EXACT_SECONDS))
-    except ValueError:
-        seconds = cli.EXACT_SECONDS
-    return errors.time_limit(seconds, lambda: errors.LimitError(t("sing.time", s=fmt_sig(seconds, 3))), cpu=True)
+    return symbolic_deadline("sing.time")
 
 
 # ---------------------------------------------------------------- numbers at a configuration
