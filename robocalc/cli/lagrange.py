@@ -90,6 +90,12 @@ i18n.register({
                      "mk": "K нема ниту една од брзините {names}: пишувајте q̇ како dq1 (или qd1), q̈ како ddq1"},
     "lag.range_needed": {"en": "{name} is a length in M or C: give its range for --bounds, e.g. --range {name}=0.2:1.5",
                          "mk": "{name} е должина во M или C: задајте го нејзиниот опсег за --bounds, на пр. --range {name}=0.2:1.5"},
+    "lag.q_twice": {"en": "--q names {name!r} twice: each coordinate once", "mk": "--q го именува {name!r} двапати: секоја координата еднаш"},
+    "lag.P_rates": {"en": "P must be a function of the coordinates only, P(q) (4.133); it has {names}",
+                    "mk": "P мора да зависи само од координатите, P(q) (4.133); содржи {names}"},
+    "lag.K_acc": {"en": "K(q, q̇) has no accelerations; it has {names}", "mk": "K(q, q̇) нема забрзувања; содржи {names}"},
+    "lag.range_unknown": {"en": "--range names {name!r}, which is not a coordinate of the model ({known})",
+                          "mk": "--range именува {name!r}, што не е координата на моделот ({known})"},
     "lag.at_syntax": {"en": "--at takes name=value pairs, not {part!r}", "mk": "--at прима парови име=вредност, не {part!r}"},
     "lag.at_unknown": {"en": "--at names {name!r}, which is not in the model ({known})",
                        "mk": "--at именува {name!r}, што не е во моделот ({known})"},
@@ -187,8 +193,15 @@ def _ranges(items, model) -> tuple[dict, list[str]]:
     from robocalc import parsing
 
     out, shown = {}, []
+    known = {s.name for s in model.q}   # a joint range: the bounds do not range over parameters
     for name, val in _pairs(items, "range"):
         c = _coord(name)
+        if c not in known:
+            from robocalc.core.lagrange import display_names
+
+            shown_known = display_names([s.name for s in model.q])
+            raise InputError(t("lag.range_unknown", name=name,
+                               known=", ".join(shown_known.get(k, k) for k in sorted(known))))
         if ":" not in val:
             raise InputError(t("lag.range_syntax", part=f"{name}={val}"))
         lo, hi = val.split(":", 1)
@@ -240,10 +253,17 @@ def _run(K_text, P_text, qtext, links_text, gravity, rotor, at, split, check, bo
         raise InputError(t("lag.need_energy"))
     if not qnames:
         raise InputError(t("lag.need_q"))
-    _, dq, _ = lg.coordinate_symbols(qnames)
+    for i, c in enumerate(qnames):
+        if c in qnames[:i]:
+            raise InputError(t("lag.q_twice", name=lg.display_names([c])[c]))
+    _, dq, ddq = lg.coordinate_symbols(qnames)
+    nt = lg.Notation(qnames, prec, exact)
+    # τ = d/dt ∂L/∂q̇ − ∂L/∂q (4.3) with G = ∂P/∂q (4.133) holds for K(q, q̇) and P(q) only
+    for E, bad, key in ((K, ddq, "lag.K_acc"), (P, dq + ddq, "lag.P_rates")):
+        if [v for v in bad if E.has(v)]:
+            raise InputError(t(key, names=", ".join(nt.shown.get(v.name, v.name) for v in bad if E.has(v))))
     if not any(K.has(v) for v in dq):
         raise InputError(t("lag.no_rates", names=", ".join(s.name for s in dq)))
-    nt = lg.Notation(qnames, prec, exact)
     model = lg.lagrange(K, P, qnames)
     n = len(qnames)
     D = lg.d_terms(model, split.strip().lower())
