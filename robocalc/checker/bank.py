@@ -86,6 +86,7 @@ class Exercise:
     auto_gradable: bool = True
     reason: str = ""
     notes: dict[str, str] = field(default_factory=dict)
+    reasons: dict[str, str] = field(default_factory=dict)   # reason by language (reason: its en text)
     source: str = ""
     path: str = ""
 
@@ -176,7 +177,8 @@ def exercise_from_dict(data: dict, path: str = "") -> Exercise:
         given=dict(data.get("given", {})),
         parts=tuple(_part_from_dict(p, where) for p in parts),
         auto_gradable=bool(data.get("auto_gradable", True)),
-        reason=str(data.get("reason", "")),
+        reason=_lang_dict(data.get("reason"), "reason", where, required=False).get("en", ""),
+        reasons=_lang_dict(data.get("reason"), "reason", where, required=False),
         notes=_lang_dict(data.get("notes"), "notes", where, required=False),
         source=str(data.get("source", "")),
         path=path,

@@ -323,7 +323,7 @@ def grade_submission(sub: Submission, bank, *, exercise: str | None = None,
         ex = bank[eid]
         if not ex.auto_gradable:
             if exercise is not None or (eid in sub.answers and answered_only):
-                res.warnings.append(i18n.t("grd.not_gradable", eid=eid, reason=ex.reason))
+                res.warnings.append(i18n.t("grd.not_gradable", eid=eid, reason=ex.text("reasons", i18n.get_lang())))
             continue
         res.parts.extend(grade_exercise(ex, sub.answers.get(eid, {}), bank, time_limit=time_limit))
     return res

@@ -99,6 +99,12 @@ i18n.register({
     "sim.steps_or_duration": {"en": "give --steps-count or --duration, not both",
                               "mk": "дадете --steps-count или --duration, не двете"},
     "sim.duration": {"en": "--duration must be positive and finite", "mk": "--duration мора да биде позитивно и конечно"},
+    "dyn.no_exact": {"en": "--exact is not offered with {what} (a numeric method: floating point); the D-terms in symbols are "
+                           "robocalc dynamics ROBOT --symbolic",
+                     "mk": "--exact не е достапно со {what} (нумерички метод: бројки со подвижна запирка); D-членовите во "
+                           "симболи се robocalc dynamics ROBOT --symbolic"},
+    "sim.samples": {"en": "--samples must be at least 2 (the first and the last state are always rows), got {n}",
+                    "mk": "--samples мора да биде најмалку 2 (првата и последната состојба се секогаш редови), дадено {n}"},
     "sim.give_robot": {"en": "give a robot (robocalc simulate ROBOT [--q0 Q] [--tau TAU])",
                        "mk": "дадете роботска рака (robocalc simulate ROBOT [--q0 Q] [--tau TAU])"},
 })
@@ -355,6 +361,9 @@ def cmd_dynamics(
 ) -> None:
     """Dynamics from D-H and pseudo-inertia (§4.4): D-terms in symbols, or τ, M, V, G at --at."""
     r = _robot(robot, param, "dyn.give_robot")
+    numeric = check or forward is not None or (at is not None and not symbolic)
+    if numeric and options.current.exact:       # the numbers would be floats all the same
+        raise InputError(t("dyn.no_exact", what="--check" if check else "--forward" if forward is not None else "--at"))
     if check:
         _numeric_ready(r)
         _check(r, at)
@@ -390,6 +399,10 @@ def cmd_simulate(
     from robocalc.core.simulate import simulate
 
     r = _robot(robot, param, "sim.give_robot")
+    if options.current.exact:
+        raise InputError(t("dyn.no_exact", what="simulate"))
+    if samples < 2:
+        raise InputError(t("sim.samples", n=samples))
     _numeric_ready(r)
     if steps_count is not None and duration is not None:
         raise InputError(t("sim.steps_or_duration"))

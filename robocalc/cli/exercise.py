@@ -209,7 +209,7 @@ def cmd_show(
     if key and _txt(ex.notes):          # notes discuss the answers: shown with the key only
         notes.append(_one_line(_txt(ex.notes)))
     if not ex.auto_gradable:
-        notes.append(t("exr.not_gradable", reason=ex.reason))
+        notes.append(t("exr.not_gradable", reason=_txt(ex.reasons)))
     head = f"{ex.id} — {_txt(ex.title)} ({_type_name(ex.type)} {ex.number}, §{ex.section})"
     emit(Result("record", value, title=head, notes=notes,
                 meta={"id": ex.id, "number": ex.number, "type": ex.type, "chapter": ex.chapter,
@@ -236,7 +236,7 @@ def template_text(exercises, lang: str | None = None) -> str:
     for ex in exercises:
         lines.append(f"# {ex.id}: {_txt(ex.title, lang)}")
         if not ex.auto_gradable or not ex.parts:
-            lines.append(f"# {t('exr.template.no_parts', reason=ex.reason)}")
+            lines.append(f"# {t('exr.template.no_parts', reason=_txt(ex.reasons))}")
             lines.append("")
             continue
         lines.append(f"[answers.{_q(ex.id)}]")
