@@ -534,3 +534,16 @@ def test_book_answers_reproduce_the_errata(bank):
     diff = graded ^ listed
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"
+
+
+def test_every_reason_for_hand_grading_is_in_english_and_macedonian():
+    """`exercise show --lang mk` of an exercise graded by hand says why in Macedonian too."""
+    import tomllib
+
+    missing = []
+    for p in sorted((ROOT / "exercises").glob("*.toml")):
+        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        reason = data.get("reason")
+        if reason is not None and not (isinstance(reason, dict) and reason.get("en") and reason.get("mk")):
+            missing.append(p.name)
+    assert missing == []
