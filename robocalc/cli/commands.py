@@ -22,9 +22,9 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("frame_motion", ["diff-motion"]),                      # §3.9: D = J·D_q -> Δ -> dT -> T_new
     ("rates", ["velocity", "joint-rates"]),                # §3.10
     ("singularities", ["singularities"]),                   # §3.11: det J = 0 solved, or measures at --at Q
-    ("statics", ["statics", "wrench"]),                     # §4.5–4.6: τ = JᵀF, a wrench in another frame
-    ("dynamics", ["dynamics", "simulate"]),                 # §4.4: D-H dynamics (Uicker–Paul), Newton–Euler, simulation
     ("lagrange", ["lagrange"]),                             # §4.2–4.5: τ, M, V, G, C from K and P (route A)
+    ("dynamics", ["dynamics", "simulate"]),                 # §4.4: D-H dynamics (Uicker–Paul), Newton–Euler, simulation
+    ("statics", ["statics", "wrench"]),                     # §4.5–4.6: τ = JᵀF, a wrench in another frame
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]
