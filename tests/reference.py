@@ -218,3 +218,20 @@ def equivalent(a, b, rename=None, n=16, seed=3) -> bool:
     va = np.broadcast_to(parsing.evaluate(na, env), (n,))
     vb = np.broadcast_to(parsing.evaluate(nb, envb), (n,))
     return bool(np.allclose(va, vb, rtol=1e-9, atol=1e-9))
+
+
+#: example 4.7's links in the robot TOML format: the book's pseudo-inertias (4.124) given as moments
+#: about the frame axes (Jxx = 0, Jyy = Jzz = ml²/3), r̄ = [−l/2, 0, 0], actuator inertias I1act, I2act
+EX47_LINKS_TOML = """[[links]]
+mass = "m1"
+com = ["-l/2", 0, 0]
+inertia = [0, "m1*l^2/3", "m1*l^2/3", 0, 0, 0]
+about = "frame"
+motor_inertia = "I1act"
+[[links]]
+mass = "m2"
+com = ["-l/2", 0, 0]
+inertia = [0, "m2*l^2/3", "m2*l^2/3", 0, 0, 0]
+about = "frame"
+motor_inertia = "I2act"
+"""

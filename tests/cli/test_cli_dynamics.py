@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from reference import EX47_LINKS_TOML
 
 EX47 = '''
 name = "example-4.7"
@@ -16,20 +17,7 @@ joints = [
   { type = "R", d = 0, a = "l", alpha = 0 },
 ]
 # example 4.7: the pseudo-inertia (4.124) given the book's way, moments about the frame axes
-[[links]]
-mass = "m1"
-com = ["-l/2", 0, 0]
-inertia = [0, "m1*l^2/3", "m1*l^2/3", 0, 0, 0]
-about = "frame"
-motor_inertia = "I1act"
-
-[[links]]
-mass = "m2"
-com = ["-l/2", 0, 0]
-inertia = [0, "m2*l^2/3", "m2*l^2/3", 0, 0, 0]
-about = "frame"
-motor_inertia = "I2act"
-'''
+''' + EX47_LINKS_TOML
 
 # ch4.md, example 4.7 (4.126)–(4.128), as sympy text (this test's own reference, read by sympy)
 BOOK_47 = {

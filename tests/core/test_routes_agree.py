@@ -17,6 +17,7 @@ from robocalc.core import energy
 from robocalc.core import lagrange as lg
 from robocalc.core import newton_euler as ne
 from robocalc.robots import load_robot, robot_from_dict
+from reference import EX47_LINKS_TOML
 
 PLANAR_3R = """
 name = "planar-3r-links"
@@ -81,19 +82,7 @@ m2 = 0.8
 I1act = 0.02
 I2act = 0.01
 g = 9.81
-[[links]]
-mass = "m1"
-com = ["-l/2", 0, 0]
-inertia = [0, "m1*l^2/3", "m1*l^2/3", 0, 0, 0]
-about = "frame"
-motor_inertia = "I1act"
-[[links]]
-mass = "m2"
-com = ["-l/2", 0, 0]
-inertia = [0, "m2*l^2/3", "m2*l^2/3", 0, 0, 0]
-about = "frame"
-motor_inertia = "I2act"
-"""
+""" + EX47_LINKS_TOML
 EXAMPLE_4_7_LINKS = [energy.Link("R", "theta1"), energy.Link("R", "theta2")]
 
 
