@@ -142,9 +142,8 @@ def _symbolic(robot, given_names: set[str], rows: list[str]) -> None:
         det_text = book_text(s.det, robot, exact=exact, precision=prec)
         table = []
         for f in s.families:
-            ftext = book_text(f.factor, robot, exact=exact, precision=prec)
-            if f.power > 1:
-                ftext = f"({ftext})^{f.power}" if len(ftext) > 3 else f"{ftext}^{f.power}"
+            # the power printed as the det is (d3², not d3^2)
+            ftext = book_text(f.factor ** f.power, robot, exact=exact, precision=prec)
             row = {"factor": ftext, "kind": f.kind}
             if f.kind == "joint":
                 j = robot.joints[f.joint]

@@ -19,6 +19,8 @@ from typing import Any
 
 from robocalc.core.robot import Robot, _SYMBOL
 
+_SUPERSCRIPT = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
+
 
 def _as_sympy(v: Any):
     """A number or sympy object as sympy; never text (text goes through robocalc.parsing)."""
@@ -351,6 +353,9 @@ def _printer_class():
                 return f"√{inner}" if b.is_Atom else f"√({inner})"
             if e == -1:
                 return f"1/{self._wrap(b)}"
+            if e.is_Integer and e > 1:
+                # l1²m2, not l1^2m2: the exponent must not read as running into the next factor
+                return self._wrap(b) + str(int(e)).translate(_SUPERSCRIPT)
             return f"{self._wrap(b)}^{self._print(e)}"
 
         def _print_Pi(self, expr):

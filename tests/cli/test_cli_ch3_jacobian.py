@@ -119,7 +119,7 @@ def test_examples_3_11_and_3_12_dets(cli):
     assert cyl["meta"]["det"] == "r"
     assert cyl["value"][0] == ["Cα", "-rSα", "0"]
     sph = cli("jacobian --of 'r*sin(β)*cos(γ); r*sin(β)*sin(γ); r*cos(β)' --wrt r,β,γ --json").json
-    assert sph["meta"]["det"] == "r^2Sβ"                 # r² sin β (3.88)
+    assert sph["meta"]["det"] == "r²Sβ"                  # r² sin β (3.88)
 
 
 def test_example_3_13_spherical_numbers(cli):

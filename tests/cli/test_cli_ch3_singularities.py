@@ -61,7 +61,7 @@ def test_exercise_3_7a_det_is_minus_sin_theta5(cli, tmp_path):
 
 def test_stanford_block_and_steps(cli):
     out = cli("singularities stanford --steps --json").json
-    assert out["meta"]["det"] == "S2S5d3^2"
+    assert out["meta"]["det"] == "S2S5d3²"
     assert out["steps"][0]["value"][2] == ["0", "-S2d3", "C2", "0", "0", "0"]
 
 

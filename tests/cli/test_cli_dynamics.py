@@ -60,7 +60,7 @@ def test_symbolic_steps_show_u_matrices_and_pseudo_inertias(cli):
     U21 = out["steps"][titles.index("U21 = ∂⁰T2/∂q1 (4.102)")]["value"]
     assert U21[0] == ["-S12", "-C12", "0", "-l1S1 - l2S12"]           # (4.123)
     J1 = out["steps"][titles.index("J1: pseudo-inertia of link 1 (4.87)")]["value"]
-    assert J1[0] == ["(1/3)·l1^2m1", "0", "0", "-(1/2)·l1m1"]           # (4.124)
+    assert J1[0] == ["(1/3)·l1²m1", "0", "0", "-(1/2)·l1m1"]           # (4.124)
 
 
 def test_param_substitutes_in_symbols(cli):

@@ -43,7 +43,7 @@ def test_example_4_3_text_json_and_steps(cli):
     assert r.code == 0
     for label in ("L = K − P (4.4)", "∂L/∂θ̇1", "d/dt ∂L/∂θ̇1", "∂L/∂θ2", "C_1 = [c_ij1] (4.154)", "D-terms (4.62)"):
         assert label in r.out, label
-    assert "(l1^2m1 + l1^2m2 + l2^2m2 + 2l1l2m2C2)θ̈1" in r.out and "gl2m2C12" in r.out
+    assert "(l1²m1 + l1²m2 + l2²m2 + 2l1l2m2C2)θ̈1" in r.out and "gl2m2C12" in r.out
 
 
 def test_example_4_4_from_links_and_the_book_split(cli):

@@ -465,8 +465,8 @@ def _check_diff_motion(out, tmp):
 
 def _check_singularities_stanford(out, tmp):
     # the Stanford arm: det J = S2·S5·d3² (block triangular), every family of rank 5
-    assert out["meta"]["det"] == "S2S5d3^2" and out["meta"]["block_triangular"]
-    assert {r["factor"]: r["values"] for r in out["value"]} == {"S2": [0, 180], "S5": [0, 180], "d3^2": [0]}
+    assert out["meta"]["det"] == "S2S5d3²" and out["meta"]["block_triangular"]
+    assert {r["factor"]: r["values"] for r in out["value"]} == {"S2": [0, 180], "S5": [0, 180], "d3²": [0]}
     assert {r["rank"] for r in out["value"]} == {5}
 
 

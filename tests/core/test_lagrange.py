@@ -259,5 +259,5 @@ def test_notation_prints_the_books_form():
     m = _m43()
     nt = lg.Notation(["theta1", "theta2"], exact=True)
     t2 = nt.equation(m.tau[1], m.ddq)
-    assert t2.startswith("(l2^2m2 + l1l2m2C2)θ̈1") and "C12" in t2 and "S2θ̇1^2" in t2
+    assert t2.startswith("(l2²m2 + l1l2m2C2)θ̈1") and "C12" in t2 and "S2θ̇1²" in t2
     assert nt.text(m.C[0, 1]) == "-l1l2m2S2(θ̇1 + θ̇2)"
