@@ -236,14 +236,14 @@ def robot_energies(robot, names: list[str] | None = None, *, params: dict | None
     zs = []                                  # z_{i-1} in base axes
     M = sympy.zeros(n, n)
     P = sympy.Integer(0)
-    g = sympy.Matrix([_plain(sympy.sympify(_sym_entry(v, params)), rename)
+    g = sympy.Matrix([_plain(_sym_entry(v, params), rename)
                       for v in (robot.gravity or DEFAULT_GRAVITY)])
     for i, (row, link) in enumerate(zip(_rows(robot, params), robot.links)):
         zs.append(T[:3, 2])
         T = (T * _plain(_A(*row, "standard"), rename)).applyfunc(simplify)
-        m = _plain(sympy.sympify(_sym_entry(link.mass, params)), rename)
-        c = sympy.Matrix([_plain(sympy.sympify(_sym_entry(v, params)), rename) for v in link.com])
-        I6 = [_plain(sympy.sympify(_sym_entry(v, params)), rename) for v in link.inertia]
+        m = _plain(_sym_entry(link.mass, params), rename)
+        c = sympy.Matrix([_plain(_sym_entry(v, params), rename) for v in link.com])
+        I6 = [_plain(_sym_entry(v, params), rename) for v in link.inertia]
         Ic = _centroidal(m, c, I6, link.about)
         R = T[:3, :3]
         pc = (R * c + T[:3, 3]).applyfunc(simplify)
@@ -256,8 +256,8 @@ def robot_energies(robot, names: list[str] | None = None, *, params: dict | None
         P -= m * (g.T * pc)[0, 0]
     if motors:
         for i, link in enumerate(robot.links):
-            M[i, i] += _plain(sympy.sympify(_sym_entry(link.gear_ratio, params) ** 2
-                                            * _sym_entry(link.motor_inertia, params)), rename)
+            M[i, i] += _plain(_sym_entry(link.gear_ratio, params) ** 2
+                                 * _sym_entry(link.motor_inertia, params), rename)
     M = M.applyfunc(simplify)
     qd = sympy.Matrix(dq)
     K = sympy.expand((qd.T * M * qd)[0, 0] / 2)

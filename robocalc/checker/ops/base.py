@@ -44,3 +44,15 @@ ARG_TYPES: dict[str, Callable[[Any], Any]] = {
     "str": _unwrap(str), "bool": _unwrap(bool), "any": _unwrap(lambda v: v), "raw": lambda v: v,
     "int": _unwrap(lambda v: int(scalar(v))), "strings": _unwrap(lambda v: [str(x) for x in v]),
 }
+
+
+def canonical_names(expr):
+    """A sympy expression or matrix with the parser's canonical symbol names (θ5 -> theta5,
+    L2 -> l2), so that a key reads back through the checker's parser."""
+    import sympy
+
+    from robocalc.parsing.shorthand import canonical
+
+    subs = {s: sympy.Symbol(c, real=True) for s in expr.free_symbols
+            if isinstance(c := canonical(s.name), str) and c != s.name}
+    return expr.xreplace(subs)

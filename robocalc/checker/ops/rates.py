@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from robocalc.checker.ops.base import table
+from robocalc.checker.ops.base import canonical_names, table
 from robocalc.checker.ops.robots import joint_values
 from robocalc.errors import InputError
 
@@ -70,7 +70,6 @@ def _jacobian_symbolic(robot, rows=None):
     import sympy
 
     from robocalc.core import symbolic
-    from robocalc.parsing.shorthand import canonical
 
     if robot.base is not None:
         raise InputError(f"{robot.name}: the symbolic J here starts at the base frame (no base transform)")
@@ -90,9 +89,7 @@ def _jacobian_symbolic(robot, rows=None):
             frame = frame * A
     J = Jv.col_join(Jw)
     M = sympy.Matrix([[sympy.simplify(J[r, c]) for c in range(robot.n)] for r in keep])
-    subs = {s: sympy.Symbol(c, real=True) for s in M.free_symbols
-            if isinstance(c := canonical(s.name), str) and c != s.name}
-    return [[str(e) for e in row] for row in M.xreplace(subs).tolist()]
+    return [[str(e) for e in row] for row in canonical_names(M).tolist()]
 
 
 @op("rates.differential_ik_6r", robot="robot", q="raw", twist="vector")

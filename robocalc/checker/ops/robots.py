@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from robocalc.checker.ops.base import table
+from robocalc.checker.ops.base import canonical_names, table
 from robocalc.checker.values import Computed, _unwrap, angle, matrix, scalar
 from robocalc.errors import InputError
 
@@ -54,17 +54,9 @@ def _lengths(params: Any) -> dict[str, float]:
 
 def _canonical_symbols(M):
     """sympy matrix -> rows of text with the parser's canonical names (θ1 -> theta1, L2 -> l2)."""
-    import sympy
-
     from robocalc.core.symbolic import sympy_matrix_text
-    from robocalc.parsing.shorthand import canonical
 
-    subs = {}
-    for s in M.free_symbols:
-        c = canonical(s.name)
-        if isinstance(c, str) and c != s.name:
-            subs[s] = sympy.Symbol(c, real=True)
-    return sympy_matrix_text(M.xreplace(subs))
+    return sympy_matrix_text(canonical_names(M))
 
 
 def _angle_text(rad: float) -> str:

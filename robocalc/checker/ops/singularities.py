@@ -3,7 +3,7 @@ the rank of J there (Example 3.17, exercise 3.7a), each a call of robocalc.core.
 
 from __future__ import annotations
 
-from robocalc.checker.ops.base import table
+from robocalc.checker.ops.base import canonical_names, table
 from robocalc.errors import InputError
 
 OPERATIONS, op = table()
@@ -17,16 +17,7 @@ def _rows(rows):
 
 def _canonical(expr):
     """A sympy expression as calculator text with the parser's canonical names (θ5 -> theta5)."""
-    import sympy
-
-    from robocalc.parsing.shorthand import canonical
-
-    subs = {}
-    for s in expr.free_symbols:
-        c = canonical(s.name)
-        if isinstance(c, str) and c != s.name:
-            subs[s] = sympy.Symbol(c, real=True)
-    return str(expr.xreplace(subs))
+    return str(canonical_names(expr))
 
 
 def _analysis(robot, rows, params):
