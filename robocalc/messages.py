@@ -1242,6 +1242,9 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "energy.robot_alone": {"en": "--robot gives K and P itself: leave out --K, --P and --links",
                            "mk": "--robot сам ги дава K и P: изоставете ги --K, --P и --links"},
 
+    # ---- trajectories: joint space (robocalc/core/trajectory.py, joint_polynomials.py; issue 12)
+    "traj.zero_duration": {"en": "the motion takes no time: t_f must differ from t_0",
+                           "mk": "движењето не трае: t_f мора да се разликува од t_0"},
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

@@ -25,6 +25,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("lagrange", ["lagrange"]),                             # §4.2–4.5: τ, M, V, G, C from K and P (route A)
     ("dynamics", ["dynamics", "simulate"]),                 # §4.4: D-H dynamics (Uicker–Paul), Newton–Euler, simulation
     ("statics", ["statics", "wrench"]),                     # §4.5–4.6: τ = JᵀF, a wrench in another frame
+    ("trajectory", ["traj"]),                               # chapter 5: traj poly / linear / cubic / … / line / taylor
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

@@ -127,7 +127,8 @@ def to_json_obj(r: Result) -> dict[str, Any]:
     if r.labels:
         obj["labels"] = list(r.labels)
     obj["notes"] = [_text(n) for n in r.notes]
-    obj["meta"] = _plain(r.meta, digits)
+    # keys with a leading underscore are for the renderer (objects), not for scripts
+    obj["meta"] = _plain({k: v for k, v in r.meta.items() if not k.startswith("_")}, digits)
     if opts.exact and r.exact is not None:
         obj["exact"] = _exact_text(r.exact)
     if opts.steps and r.steps:
@@ -262,13 +263,30 @@ def _align_decimals(column: list[str]) -> list[str]:
 # Renderables are plain (text, style) lines, except tables: rich is imported only for those.
 _Line = tuple  # (text, style)
 
+#: kind -> renderer (Result -> renderables) for a kind that its command module draws itself
+#: (``trajectory``: robocalc/cli/trajectory.py); the JSON of such a result is still to_json_obj's
+RENDERERS: dict[str, Any] = {}
+
+
+def text_of(x: Any) -> Any:
+    """A title or note as shown (a core Note rendered in the current language)."""
+    return _text(x)
+
+
+def table_renderables(title: str, columns: list[str], rows: list[list[Any]]) -> list[Any]:
+    """A table (numbers through fmt) as renderables: the one table of ``kind == "table"``."""
+    return _renderables(Result("table", [dict(zip(columns, row)) for row in rows], title=title,
+                               meta={"columns": columns}))
+
 
 def _renderables(r: Result, depth: int = 0) -> list[Any]:
     import numpy as np
 
     out: list[Any] = []
     title = _text(r.title)
-    if r.kind in ("matrix", "transform", "rotation"):
+    if r.kind in RENDERERS:
+        out.extend(RENDERERS[r.kind](r))
+    elif r.kind in ("matrix", "transform", "rotation"):
         if title:
             out.append((title, "bold"))
         out.extend((line, "") for line in matrix_lines(_matrix_rows(r.value, r.exact)))

@@ -593,7 +593,15 @@ def _check_lagrange_robot(out, tmp):
     assert equivalent(m["G"][1], "m2*g*l2*cos(q1 + q2)/2")
     assert equivalent(m["K"], f"(({M[0][0]})*dq1^2 + 2*({M[0][1]})*dq1*dq2 + ({M[1][1]})*dq2^2)/2")
 
+def _check_traj_linear(out, tmp):
+    # example 5.1: q = 3t + 15, so q(2), q(4), q(6), q(8) = 21, 27, 33, 39 and q̇ = 3
+    s = out["value"]["samples"]
+    assert s["t"] == [2, 4, 6, 8]
+    assert np.allclose(s["q"]["q"], [15 + 3 * t for t in s["t"]]) and np.allclose(s["q"]["dq"], 3)
+
+
 README_CHECKS = {
+    "robocalc traj linear 15 45 --tf 10 --at 2,4,6,8": _check_traj_linear,
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
