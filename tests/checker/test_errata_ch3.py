@@ -6,13 +6,8 @@ errors are in formulas and prose, not in printed numbers)."""
 
 from __future__ import annotations
 
-import re
-from pathlib import Path
-
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
-ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
+from errata_check import assert_complete, book_parts, entry, show_it
 
 # ch3.md §6 (and ch3-review.md) item -> a pattern of its errata heading
 ITEMS = {
@@ -33,25 +28,9 @@ ITEMS = {
 }
 
 
-def _entry(pattern: str) -> str:
-    m = re.search(pattern, ERRATA, re.M)
-    assert m, pattern
-    end = ERRATA.find("\n##", m.end())
-    return ERRATA[m.start(): end if end > 0 else None]
-
-
-def _show_it(entry: str) -> str:
-    m = re.search(r"^- \*\*Show it\*\*: `robocalc ([^`]+)`", entry, re.M)
-    assert m, entry[:80]
-    return m.group(1)
-
-
 @pytest.mark.parametrize("item", list(ITEMS))
 def test_every_digest_item_has_an_entry_with_evidence_and_a_command(item):
-    e = _entry(ITEMS[item])
-    for field in ("**Book**", "**Correct**", "**Evidence**", "**Show it**", "**Key**"):
-        assert f"- {field}" in e, (item, field)
-    assert _show_it(e)
+    assert_complete(entry(ITEMS[item]), item)
 
 
 # what each command shows, in its JSON (a number or a named note), as the entry says
@@ -75,15 +54,14 @@ CLAIMS = {
 
 @pytest.mark.parametrize("item", list(CLAIMS))
 def test_the_command_of_each_entry_shows_it(cli, item):
-    line = _show_it(_entry(ITEMS[item]))
+    line = show_it(entry(ITEMS[item]))
     r = cli(line + " --json")
     assert r.code == 0, (line, r.err)
     assert CLAIMS[item](r.json), line
 
 
 def test_the_books_printed_chapter_3_answers_grade_correct(cli):
-    r = cli("check answers/book.toml --json")
-    parts = [x for x in r.json["value"] if re.match(r"(ex|example)-3\.", x["exercise"])]
+    parts = book_parts(cli, 3)
     answered = {x["exercise"] for x in parts if x["status"] != "missing"}
     # every worked example that prints an answer (3.16 prints formulas only)
     assert answered == {f"example-3.{i}" for i in range(1, 18) if i != 16}

@@ -7,13 +7,11 @@ exactly 4.2, 4.8 and 4.11."""
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import pytest
+from errata_check import assert_complete, book_parts, chapter, entry, first_seed_line, headings
 
-ROOT = Path(__file__).resolve().parents[2]
-ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
-CH4 = ERRATA[ERRATA.index("\n## Chapter 4\n"):]
+CH4 = chapter(4)
 
 # ch4.md §6 item -> a pattern of its errata heading
 ITEMS = {
@@ -37,28 +35,22 @@ ITEMS = {
 
 
 def _entry(pattern: str) -> str:
-    m = re.search(pattern, CH4, re.M)
-    assert m, pattern
-    end = CH4.find("\n###", m.end())
-    return CH4[m.start(): end if end > 0 else None]
+    return entry(pattern, CH4)
 
 
 @pytest.mark.parametrize("item", list(ITEMS))
 def test_every_digest_item_has_an_entry_with_evidence_and_a_command(item):
-    e = _entry(ITEMS[item])
-    for field in ("**Book**", "**Correct**", "**Evidence**", "**Show it**", "**Key**"):
-        assert f"- {field}" in e, (item, field)
-    assert re.search(r"^- \*\*Show it\*\*: `robocalc [^`]+`", e, re.M), item
+    assert_complete(_entry(ITEMS[item]), item)
 
 
 def test_the_entries_go_in_the_order_of_the_book():
     """By the first seed line each entry's Book field cites; the numbering, chapter-wide, is last."""
-    heads = re.findall(r"^### .*$", CH4, re.M)
+    heads = headings(CH4)
     firsts = []
     for h in heads[:-1]:
-        book = re.search(r"^- \*\*Book\*\* \(seed lines? (\d+)", _entry(re.escape(h)), re.M)
-        assert book, h
-        firsts.append(int(book.group(1)))
+        first = first_seed_line(_entry(re.escape(h)))
+        assert first, h
+        firsts.append(first)
     assert firsts == sorted(firsts), list(zip(firsts, heads))
     assert heads[-1].startswith("### Chapter 4 numbering")
 
@@ -68,7 +60,7 @@ def _anchor(heading: str) -> str:
 
 
 def test_4_117_is_told_once_and_the_other_entry_refers_to_it():
-    anchors = {_anchor(h[4:]) for h in re.findall(r"^### .*$", CH4, re.M)}
+    anchors = {_anchor(h[4:]) for h in headings(CH4)}
     typos, d_ijk = _entry(ITEMS["6 (4.114)"]), _entry(ITEMS["5 (4.117)"])
     links = re.findall(r"\]\(#([^)]+)\)", typos + d_ijk)
     assert len(links) == 2 and set(links) <= anchors, links
@@ -76,8 +68,7 @@ def test_4_117_is_told_once_and_the_other_entry_refers_to_it():
 
 
 def test_the_books_wrong_chapter_4_answers_are_4_2_4_8_4_11(cli):
-    r = cli("check answers/book.toml --json")
-    parts = [x for x in r.json["value"] if re.match(r"(ex|example)-4\.", x["exercise"])]
+    parts = book_parts(cli, 4)
     wrong = {(x["exercise"], x["part"]) for x in parts if x["status"] not in ("correct", "missing")}
     assert wrong == {("example-4.2", "a"), ("example-4.2", "b"), ("example-4.8", "a"), ("example-4.8", "b"),
                      ("example-4.11", "a")}
