@@ -520,6 +520,28 @@ def main(argv: list[str] | None = None) -> int:
         _collect_garbage_again()
 
 
+_SHELLS = ("bash", "zsh", "fish", "powershell", "pwsh")
+
+
+def _completion_for_named_shell(args: list[str]) -> int | None:
+    """``--show-completion SHELL`` / ``--install-completion SHELL``: typer's options are switches
+    that detect the shell from the parent process, so a named shell was ignored (and detection
+    fails where no shell is a parent: a CI runner, a service); the name given wins."""
+    if len(args) != 2 or args[0] not in ("--show-completion", "--install-completion") \
+            or args[1] not in _SHELLS:
+        return None
+    from typer._completion_shared import get_completion_script, install
+
+    if args[0] == "--show-completion":
+        sys.stdout.write(get_completion_script(prog_name="robocalc", complete_var="_ROBOCALC_COMPLETE",
+                                               shell=args[1]) + "\n")
+        return 0
+    shell, path = install(shell=args[1], prog_name="robocalc", complete_var="_ROBOCALC_COMPLETE")
+    sys.stdout.write(f"{shell} completion installed in {path}\nCompletion will take effect once you "
+                     "restart the terminal\n")
+    return 0
+
+
 def _main(argv: list[str] | None) -> int:
     from robocalc.cli.output import error_line
 
@@ -533,6 +555,9 @@ def _main(argv: list[str] | None) -> int:
 
         sys.stdout.write(f"robocalc {__version__}\n")
         return 0
+    shell_script = _completion_for_named_shell(args)
+    if shell_script is not None:
+        return shell_script
     args = options.hoist_global_flags(args)
     _early_lang(args)
     # --json is known before click parses, so that a usage error is JSON too

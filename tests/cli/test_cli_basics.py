@@ -1,5 +1,7 @@
 """The command-line frame itself: help, version, usage errors, global flags anywhere."""
 
+import pytest
+
 from robocalc.cli.options import hoist_global_flags
 
 
@@ -137,6 +139,18 @@ def test_shell_completion_is_offered(cli):
     assert "--install-completion" in r.out and "--show-completion" in r.out
     r = cli("--show-completion bash")
     assert r.code == 0 and "_ROBOCALC_COMPLETE" in r.out and "complete " in r.out
+
+
+@pytest.mark.parametrize("shell,marker", [("bash", "complete "), ("zsh", "#compdef robocalc"),
+                                          ("fish", "complete --command robocalc")])
+def test_a_named_shell_is_used_where_none_can_be_detected(cli, monkeypatch, shell, marker):
+    """Typer's --show-completion detects the parent shell and ignored the name typed: where no
+    shell is a parent (a CI runner, `cmd &` detached) it printed "Shell  not supported"."""
+    import typer._completion_shared as shared
+
+    monkeypatch.setattr(shared, "_get_shell_name", lambda: None)
+    r = cli(f"--show-completion {shell}")
+    assert r.code == 0 and "_ROBOCALC_COMPLETE" in r.out and marker in r.out, (r.out[:200], r.err)
 
 
 def test_shell_completion_completes_commands(cli, monkeypatch):
