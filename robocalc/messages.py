@@ -1245,6 +1245,25 @@ CATALOGUE: dict[str, dict[str, str]] = {
     # ---- trajectories: joint space (robocalc/core/trajectory.py, joint_polynomials.py; issue 12)
     "traj.zero_duration": {"en": "the motion takes no time: t_f must differ from t_0",
                            "mk": "движењето не трае: t_f мора да се разликува од t_0"},
+    # ---- workspace (robocalc/core/workspace.py; issue 12, chapter 1 §1.12)
+    "workspace.no_joint": {"en": "no joint named {names}: the joints are {known}",
+                           "mk": "нема зглоб со име {names}: зглобовите се {known}"},
+    "workspace.bad_range": {"en": "the range of {joint} must be finite, low to high",
+                            "mk": "опсегот на {joint} мора да е конечен, од помала кон поголема вредност"},
+    "workspace.method": {"en": "unknown sampling {given!r}: use one of {known}",
+                         "mk": "непознато земање примероци {given!r}: користете едно од {known}"},
+    "workspace.samples": {"en": "--samples must be between 1 and {n}, not {got}",
+                          "mk": "--samples мора да е меѓу 1 и {n}, а не {got}"},
+    "workspace.full_turn": {"en": "no limits in the robot file for {names}: sampled over a full turn (−180° to 180°)",
+                            "mk": "нема граници во датотеката на роботот за {names}: земени се во цел круг (од −180° до 180°)"},
+    "workspace.prismatic_default": {"en": "no limits in the robot file for the prismatic {joint}: sampled over the default range [{lo:g}, {hi:g}] (give another with --range {joint}=LO:HI)",
+                                    "mk": "нема граници во датотеката на роботот за транслациониот {joint}: земен е во стандардниот опсег [{lo:g}, {hi:g}] (друг задајте со --range {joint}=LO:HI)"},
+    "workspace.still": {"en": "the tip does not depend on {names} (a wrist without a tool offset): on the grid they are held at the middle of their ranges",
+                        "mk": "врвот не зависи од {names} (дланка без поместување на алатот): на мрежата се држат на средината на опсегот"},
+    "workspace.no_motion": {"en": "no joint moves the tip: the workspace is one point",
+                            "mk": "ниту еден зглоб не го поместува врвот: работниот простор е една точка"},
+    "workspace.annulus": {"en": "planar arm of revolute joints without limits: the reach from the first axis is exactly the annulus [{lo:.6g}, {hi:.6g}] = [max(0, 2·max aᵢ − Σaᵢ), Σaᵢ] (§1.12)",
+                          "mk": "рамнинска рака со ротациони зглобови без граници: досегот од првата оска е точно прстенот [{lo:.6g}, {hi:.6g}] = [max(0, 2·max aᵢ − Σaᵢ), Σaᵢ] (§1.12)"},
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

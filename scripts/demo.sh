@@ -22,6 +22,16 @@ show fk stanford 30,60,0.8,40,50,20
 show ik planar-2r --xy 1.2,0.5
 
 echo
+echo "== Plots (one of each kind, into $OUT/; docs/commands/ch5-plots.md) =="
+# joint trajectory: q, q̇, q̈ against t (other trajectory commands draw the same kind of plot)
+show traj linear 15 45 --tf 10 --plot "$OUT/traj-linear.png"
+# workspace: the tips of the Puma 560 over its joint limits (exercise 1.10)
+show workspace puma560 --samples 20000 --plot "$OUT/workspace-puma560.png"
+# workspace in the terminal: a planar arm and its annulus (§1.12)
+show workspace planar-2r --param l1=3,l2=1 --samples 3000 --plot -
+# ---- Cartesian path plot (chapter 5, traj line/taylor): its line goes here ----
+
+echo
 echo "== Grading the bundled answer files (answers/samples/) =="
 "$RC" grade answers/samples --out "$OUT/gradebook.csv" --jsonl "$OUT/gradebook.jsonl" \
       --reports "$OUT/reports" --summary "$OUT/summary.csv"

@@ -26,6 +26,7 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("dynamics", ["dynamics", "simulate"]),                 # §4.4: D-H dynamics (Uicker–Paul), Newton–Euler, simulation
     ("statics", ["statics", "wrench"]),                     # §4.5–4.6: τ = JᵀF, a wrench in another frame
     ("trajectory", ["traj"]),                               # chapter 5: traj poly / linear / cubic / … / line / taylor
+    ("workspace", ["workspace"]),                           # §1.12: reach of an arm over its joint limits, --plot
     ("exercise", ["exercise"]),                             # exercise list / show / template
     ("checker", ["check", "grade", "key"]),
 ]

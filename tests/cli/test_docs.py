@@ -600,7 +600,30 @@ def _check_traj_linear(out, tmp):
     assert np.allclose(s["q"]["q"], [15 + 3 * t for t in s["t"]]) and np.allclose(s["q"]["dq"], 3)
 
 
+def _check_workspace_annulus(out, tmp):
+    # §1.12: a 2-link arm without limits reaches exactly |l1 − l2| ≤ r ≤ l1 + l2 (here [2, 4]); the
+    # grid of 21 values a joint holds θ2 = 0 and ±180°, so the sampled figures meet the bounds
+    v = out["value"]
+    assert v["annulus"] == [2, 4] and v["planar"]
+    assert np.allclose(v["reach"]["axis"], [2, 4], atol=1e-12) and v["reach"]["z"] == [0, 0]
+
+
+def _check_workspace_puma_plot(out, tmp):
+    # the tip (wrist centre) of the Puma stays within d3 ≤ r and |tip − shoulder| ≤ √(d3² + (a2 + √(a3² + d4²))²)
+    import struct
+
+    d1, a2, d3, a3, d4 = 0.67183, 0.4318, 0.15005, 0.0203, 0.4318
+    reach = math.hypot(d3, a2 + math.hypot(a3, d4))
+    v = out["value"]
+    assert v["reach"]["axis"][0] >= d3 - 1e-9 and v["reach"]["axis"][1] <= reach + 1e-9
+    assert v["reach"]["z"][1] <= d1 + reach + 1e-9 and v["samples"] == 20000
+    data = (tmp / "ws.png").read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", data[16:24]) == (1300, 460)
+
+
 README_CHECKS = {
+    "robocalc workspace planar-2r --param l1=3,l2=1 --grid --samples 441": _check_workspace_annulus,
+    "robocalc workspace puma560 --samples 20000 --plot /tmp/ws.png": _check_workspace_puma_plot,
     "robocalc traj linear 15 45 --tf 10 --at 2,4,6,8": _check_traj_linear,
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,
