@@ -55,7 +55,7 @@ TIME = typer.Option("local", "--time", metavar="local|global",
                     help="Write the polynomials in local time τ = t − t_i (the book's) or global t.")
 PLOT = typer.Option(None, "--plot", metavar="FILE",
                     help="Draw q, q̇, q̈ against t into FILE.png or FILE.svg ('-': in the terminal); "
-                         "needs the plot extra: pip install 'robocalc[plot]'.")
+                         "needs the plot extra: pip install 'robocalc\\[plot]'.")
 
 
 def register(app: typer.Typer) -> None:

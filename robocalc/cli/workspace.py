@@ -126,7 +126,7 @@ def cmd_workspace(
                                                     "degrees for R unless --rad); repeatable."),
     plot: Optional[str] = typer.Option(None, "--plot", metavar="FILE",
                                        help="Scatter of the tip positions into FILE.png or FILE.svg ('-': in the "
-                                            "terminal); needs the plot extra: pip install 'robocalc[plot]'."),
+                                            "terminal); needs the plot extra: pip install 'robocalc\\[plot]'."),
     dh: Optional[str] = typer.Option(None, "--dh", help="Inline D-H table 'θ d a α; ...' as fk takes it."),
     param: Optional[List[str]] = typer.Option(None, "--param", help="Value of a symbolic length, e.g. --param l2=0.5 (repeatable)."),
     convention: Optional[str] = typer.Option(None, "--convention", help="For --dh: standard (default) or modified (Craig)."),

@@ -143,3 +143,10 @@ def test_workspace_exercises_point_to_the_command_and_stay_hand_graded(cli, numb
     assert "robocalc workspace puma560 --plot ws.png" in notes and "auto-gradable" in notes
     mk = " ".join(cli(f"exercise show {number} --key --json --lang mk").json["notes"])
     assert "robocalc workspace puma560 --plot ws.png" in mk and "рачно" in mk
+
+
+@pytest.mark.parametrize("line", ["workspace --help", "traj linear --help"])
+def test_help_names_the_plot_extra(cli, line):
+    # regression: rich read "[plot]" in the option help as markup and printed pip install 'robocalc'
+    r = cli(line)
+    assert r.code == 0 and "robocalc[plot]" in r.out, r.out
