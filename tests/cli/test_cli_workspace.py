@@ -150,3 +150,10 @@ def test_help_names_the_plot_extra(cli, line):
     # regression: rich read "[plot]" in the option help as markup and printed pip install 'robocalc'
     r = cli(line)
     assert r.code == 0 and "robocalc[plot]" in r.out, r.out
+
+
+def test_terminal_plot_title_is_in_the_language_asked(cli):
+    r = cli("workspace planar-2r --samples 200 --plot - --lang mk")
+    assert r.out.splitlines()[0].startswith("работен простор на planar-2r")
+    r = cli("traj linear 15 45 --tf 10 --plot - --lang mk")
+    assert r.out.splitlines()[0].startswith("линеарна траекторија")

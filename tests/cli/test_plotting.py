@@ -161,3 +161,31 @@ def test_colour_marks_each_series_and_the_legend():
     assert "\033[34m" in text and "q1" in text.splitlines()[-1] and "q2" in text.splitlines()[-1]
     plain = "\n".join(textplot.render_figure(fig))
     assert "\033[" not in plain
+
+
+from hypothesis import given, strategies as st  # noqa: E402
+
+
+@given(st.floats(0, 1), st.floats(0, 1), st.floats(0, 1), st.floats(0, 1))
+def test_a_segment_is_an_unbroken_run_of_dots_between_its_ends(x0, y0, x1, y1):
+    cv = textplot.Canvas(12, 4, (0, 1), (0, 1))
+    cv.line([x0, x1], [y0, y1])
+    dots = set(cv.dots)
+    a, b = cv.dot(x0, y0), cv.dot(x1, y1)
+    assert a in dots and b in dots
+    # 8-connected: every dot but the ends has a neighbour on each side along the walk
+    walk = textplot._bresenham(a, b)
+    assert set(walk) == dots
+    assert all(max(abs(p[0] - q[0]), abs(p[1] - q[1])) == 1 for p, q in zip(walk, walk[1:]))
+
+
+def test_limits_are_dotted_lines_in_the_terminal_too():
+    tr = _two_segments()
+    fig = plotting.joint_trajectory_figure([tr], ["q"], limits={"dq": 25})
+    panel = fig.panels[1]
+    xr = (0.0, 4.0)
+    lines = textplot.render_panel(panel, width=40, height=8, xlim=xr)
+    # the window takes in the band ±25: its top and bottom labels are the limits
+    assert lines[0].lstrip().startswith("25") and lines[7].lstrip().startswith("-25")
+    top = lines[0].split("┤", 1)[1]
+    assert sum(1 for ch in top if textplot.dots_of(ch)) >= 40 // 3      # the dotted +25 line
