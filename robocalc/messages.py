@@ -1245,6 +1245,55 @@ CATALOGUE: dict[str, dict[str, str]] = {
     # ---- trajectories: joint space (robocalc/core/trajectory.py, joint_polynomials.py; issue 12)
     "traj.zero_duration": {"en": "the motion takes no time: t_f must differ from t_0",
                            "mk": "движењето не трае: t_f мора да се разликува од t_0"},
+    # ---- trajectories: Cartesian paths and Taylor's algorithm (robocalc/core/cartesian_path.py, taylor.py; issue 12)
+    "cart.unknown_scaling": {"en": "unknown time scaling {got!r}: use one of {known}",
+                             "mk": "непознато временско скалирање {got!r}: користете едно од {known}"},
+    "cart.unknown_method": {"en": "unknown method {got!r}: use one of {known}",
+                            "mk": "непознат метод {got!r}: користете еден од {known}"},
+    "cart.bad_segments": {"en": "the number of segments must be between 1 and {max}, not {n}",
+                          "mk": "бројот на сегменти мора да е меѓу 1 и {max}, а не {n}"},
+    "cart.bad_time": {"en": "a time step needs Δt > 0 and t_f > 0 (got Δt = {dt:.6g}, t_f = {tf:.6g})",
+                      "mk": "временскиот чекор бара Δt > 0 и t_f > 0 (дадено Δt = {dt:.6g}, t_f = {tf:.6g})"},
+    "cart.target_shape": {"en": "a point of the path is x,y or x,y,z or a 4x4 pose, not shape {shape}",
+                          "mk": "точка од патот е x,y или x,y,z или положба 4x4, а не облик {shape}"},
+    "cart.mixed_targets": {"en": "the start and the end must be of one kind (two points or two poses)",
+                           "mk": "почетокот и крајот мора да се од ист вид (две точки или две положби)"},
+    "cart.arc_collinear": {"en": "the three points of the arc lie on one line: no circle passes through them",
+                           "mk": "трите точки на лакот лежат на една права: низ нив не минува кружница"},
+    "cart.bad_branch": {"en": "branch {k} does not exist: the start has {n} IK solution(s)",
+                        "mk": "гранката {k} не постои: почетокот има {n} решение(ија) на инверзната кинематика"},
+    "cart.out_of_reach": {"en": "the point is out of reach", "mk": "точката е надвор од дофатот"},
+    "cart.unreachable": {"en": "{n} of {total} points are outside the workspace (no IK solution): points {points}",
+                         "mk": "{n} од {total} точки се надвор од работниот простор (нема решение на инверзната "
+                               "кинематика): точки {points}"},
+    "cart.jump": {"en": "joint jump at point {i}: {joint} steps {step:deg} (more than {limit:deg}); "
+                        "condition of J {cond:.3g}, manipulability {w:.3g}",
+                  "mk": "скок во зглобот во точката {i}: {joint} се менува за {step:deg} (повеќе од {limit:deg}); "
+                        "условеност на J {cond:.3g}, манипулабилност {w:.3g}"},
+    "cart.near_singular": {"en": "near a singularity (condition of J above {limit:.3g}) at points {points}",
+                           "mk": "близу сингуларитет (условеност на J над {limit:.3g}) во точките {points}"},
+    "cart.nothing_reachable": {"en": "none of the {n} points of the path is reachable",
+                               "mk": "ниту една од {n}-те точки на патот не е достижна"},
+    "cart.differential_singular": {"en": "not reached: J is singular at point {i}",
+                                   "mk": "не е достигната: J е сингуларна во точката {i}"},
+    "cart.differential_stopped": {"en": "the differential method stops at point {i}: J is singular there (D_q = J⁻¹D "
+                                        "does not exist)",
+                                  "mk": "диференцијалниот метод застанува во точката {i}: таму J е сингуларна "
+                                        "(D_q = J⁻¹D не постои)"},
+    "taylor.bad_eps": {"en": "the tolerance ε must be a positive number, not {eps:.6g}",
+                       "mk": "толеранцијата ε мора да е позитивен број, а не {eps:.6g}"},
+    "taylor.bad_depth": {"en": "the recursion depth must be between 0 and {max}, not {depth}",
+                         "mk": "длабочината на рекурзијата мора да е меѓу 0 и {max}, а не {depth}"},
+    "taylor.end_unreachable": {"en": "the end of the line cannot be reached on the start's branch",
+                               "mk": "крајот на правата не може да се достигне во гранката на почетокот"},
+    "taylor.midpoint_unreachable": {"en": "the Cartesian midpoint at s = {s:.6g} is out of reach: its segment is "
+                                          "not subdivided",
+                                    "mk": "Декартовата средна точка при s = {s:.6g} е надвор од дофатот: нејзиниот "
+                                          "сегмент не се дели"},
+    "taylor.depth_limit": {"en": "the depth limit {depth} stopped {n} segment(s) still above ε = {eps:.6g} "
+                                 "(largest deviation {worst:.4g})",
+                           "mk": "границата на длабочината {depth} запре {n} сегмент(и) сѐ уште над ε = {eps:.6g} "
+                                 "(најголемо отстапување {worst:.4g})"},
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

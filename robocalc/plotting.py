@@ -59,3 +59,35 @@ def plot_joint_trajectories(path: str, trajs: Sequence[Any], names: Sequence[str
     fig.savefig(target)
     plt.close(fig)
     return str(target)
+
+
+def plot_cartesian_path(path: str, planned: Any, reached: Any, title: Any = "") -> str:
+    """The tip's Cartesian path (FK of the joint values, markers) against the planned line or arc
+    (dashed), in the plane for (N, 2) points, in 3-D for (N, 3) (§5.6, example 5.7)."""
+    target = _target(path)
+    plt = _pyplot()
+    P = np.asarray(planned, dtype=float)
+    Q = np.asarray(reached, dtype=float)
+    if P.shape[1] == 2:
+        fig, ax = plt.subplots(figsize=(6, 5))
+        ax.plot(P[:, 0], P[:, 1], "--", color="0.5", label="planned")
+        ax.plot(Q[:, 0], Q[:, 1], "o-", markersize=3, label="FK(q)")
+        ax.set_xlabel("x")
+        ax.set_ylabel("y")
+        ax.set_aspect("equal", adjustable="datalim")
+    else:
+        fig = plt.figure(figsize=(6, 5))
+        ax = fig.add_subplot(projection="3d")
+        ax.plot(P[:, 0], P[:, 1], P[:, 2], "--", color="0.5", label="planned")
+        ax.plot(Q[:, 0], Q[:, 1], Q[:, 2], "o-", markersize=3, label="FK(q)")
+        ax.set_xlabel("x")
+        ax.set_ylabel("y")
+        ax.set_zlabel("z")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    if title:
+        ax.set_title(str(title), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(target)
+    plt.close(fig)
+    return str(target)

@@ -600,8 +600,27 @@ def _check_traj_linear(out, tmp):
     assert np.allclose(s["q"]["q"], [15 + 3 * t for t in s["t"]]) and np.allclose(s["q"]["dq"], 3)
 
 
+def _check_traj_line(out, tmp):
+    # example 5.7, table 5.2 corrected: both elbow branches, θ at x = 0 (row 6) and FK on the line
+    first, second = out["value"]
+    cols = first["value"]["columns"]
+    row6 = [b["value"]["rows"][5] for b in (first, second)]
+    assert np.allclose([r[cols.index("θ1")] for r in row6], [43.08, 136.92], atol=0.011)
+    assert np.allclose([r[cols.index("θ2")] for r in row6], [93.84, -93.84], atol=0.011)
+    assert max(first["value"]["max_deviation"], second["value"]["max_deviation"]) < 1e-12
+
+
+def _check_traj_taylor(out, tmp):
+    # ch5.md §3.8: ε = 0.01 m needs 16 segments; first level 0.566 m, second 0.220 m
+    v = out["value"]
+    assert v["segments"] == 16 and not v["depth_limit_reached"]
+    assert np.allclose(v["levels"][:2], [0.5658, 0.2201], atol=6e-4)
+
+
 README_CHECKS = {
     "robocalc traj linear 15 45 --tf 10 --at 2,4,6,8": _check_traj_linear,
+    "robocalc traj line planar-2r 1.366,1.366 -1.366,1.366 --segments 10 --branch all": _check_traj_line,
+    "robocalc traj taylor planar-2r 1.366,1.366 -1.366,1.366 --eps 0.01": _check_traj_taylor,
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
