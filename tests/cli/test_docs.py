@@ -619,12 +619,29 @@ def _check_workspace_puma_plot(out, tmp):
     assert v["reach"]["z"][1] <= d1 + reach + 1e-9 and v["samples"] == 20000
     data = (tmp / "ws.png").read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", data[16:24]) == (1300, 460)
+def _check_traj_line(out, tmp):
+    # example 5.7, table 5.2 corrected: both elbow branches, θ at x = 0 (row 6) and FK on the line
+    first, second = out["value"]
+    cols = first["value"]["columns"]
+    row6 = [b["value"]["rows"][5] for b in (first, second)]
+    assert np.allclose([r[cols.index("θ1")] for r in row6], [43.08, 136.92], atol=0.011)
+    assert np.allclose([r[cols.index("θ2")] for r in row6], [93.84, -93.84], atol=0.011)
+    assert max(first["value"]["max_deviation"], second["value"]["max_deviation"]) < 1e-12
+
+
+def _check_traj_taylor(out, tmp):
+    # ch5.md §3.8: ε = 0.01 m needs 16 segments; first level 0.566 m, second 0.220 m
+    v = out["value"]
+    assert v["segments"] == 16 and not v["depth_limit_reached"]
+    assert np.allclose(v["levels"][:2], [0.5658, 0.2201], atol=6e-4)
 
 
 README_CHECKS = {
     "robocalc workspace planar-2r --param l1=3,l2=1 --grid --samples 441": _check_workspace_annulus,
     "robocalc workspace puma560 --samples 20000 --plot /tmp/ws.png": _check_workspace_puma_plot,
     "robocalc traj linear 15 45 --tf 10 --at 2,4,6,8": _check_traj_linear,
+    "robocalc traj line planar-2r 1.366,1.366 -1.366,1.366 --segments 10 --branch all": _check_traj_line,
+    "robocalc traj taylor planar-2r 1.366,1.366 -1.366,1.366 --eps 0.01": _check_traj_taylor,
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
