@@ -1245,6 +1245,63 @@ CATALOGUE: dict[str, dict[str, str]] = {
     # ---- trajectories: joint space (robocalc/core/trajectory.py, joint_polynomials.py; issue 12)
     "traj.zero_duration": {"en": "the motion takes no time: t_f must differ from t_0",
                            "mk": "движењето не трае: t_f мора да се разликува од t_0"},
+    # ---- trajectories: LSPB and synchronised joints (robocalc/core/lspb.py, joint_sync.py; issue 12)
+    "lspb.one_of": {"en": "give exactly one of the cruise velocity ω (--omega), the blend time t_b (--tb) or the "
+                          "blend acceleration a (--acc)",
+                    "mk": "задајте точно едно од: брзината на линеарниот сегмент ω (--omega), времето на "
+                          "спојување t_b (--tb) или забрзувањето на спојувањето a (--acc)"},
+    "lspb.bad_tf": {"en": "t_f must be positive (the motion starts at t = 0), not {tf}",
+                    "mk": "t_f мора да е позитивно (движењето почнува при t = 0), а не {tf}"},
+    "lspb.no_motion": {"en": "q_i = q_f = {q}: there is no motion to plan",
+                       "mk": "q_i = q_f = {q}: нема движење за планирање"},
+    "lspb.bad_omega": {"en": "ω = {omega} is no valid cruise velocity: it needs the sign of q_f − q_i and "
+                             "|q_f − q_i|/t_f < |ω| ≤ 2|q_f − q_i|/t_f, here ω in ({lo}, {hi}] (0 < t_b ≤ t_f/2)",
+                       "mk": "ω = {omega} не е дозволена брзина на линеарниот сегмент: треба знакот на q_f − q_i и "
+                             "|q_f − q_i|/t_f < |ω| ≤ 2|q_f − q_i|/t_f, тука ω во ({lo}, {hi}] (0 < t_b ≤ t_f/2)"},
+    "lspb.bad_tb": {"en": "t_b = {tb} is no valid blend time: it needs 0 < t_b ≤ t_f/2 = {hi}",
+                    "mk": "t_b = {tb} не е дозволено време на спојување: треба 0 < t_b ≤ t_f/2 = {hi}"},
+    "lspb.bad_acc": {"en": "a = {acc} is too small a blend acceleration: it needs a ≥ 4|q_f − q_i|/t_f² = {lo}",
+                     "mk": "a = {acc} е премало забрзување на спојувањето: треба a ≥ 4|q_f − q_i|/t_f² = {lo}"},
+    "lspb.bad_max_acc": {"en": "the acceleration limit must be positive, not {limit}",
+                         "mk": "границата на забрзувањето мора да е позитивна, а не {limit}"},
+    "lspb.acc_limit": {"en": "the blend acceleration |q̈| = {acc} exceeds the limit {limit}: no such LSPB; with this "
+                             "limit the motion needs t_f ≥ {tf_min} (t_b = t_f/2)",
+                       "mk": "забрзувањето на спојувањето |q̈| = {acc} ја надминува границата {limit}: нема таква "
+                             "траекторија; со оваа граница движењето бара t_f ≥ {tf_min} (t_b = t_f/2)"},
+    "lspb.no_linear": {"en": "t_b = t_f/2 = {tb}: the two blends meet, there is no linear segment "
+                             "(a triangular velocity profile)",
+                       "mk": "t_b = t_f/2 = {tb}: двете спојувања се допираат, нема линеарен сегмент "
+                             "(триаголен профил на брзината)"},
+    "lspb.inexact_root": {"en": "a square root is irrational here: the coefficients are decimals, not fractions",
+                          "mk": "тука квадратниот корен е ирационален: коефициентите се децимални, а не дропки"},
+    "lspb.via_count": {"en": "LSPB through via points needs the start, at least one via point and the goal, "
+                             "not {n} point(s)",
+                       "mk": "LSPB низ меѓуточки бара почетна точка, барем една меѓуточка и крајна точка, "
+                             "а не {n} точка(и)"},
+    "lspb.via_durations": {"en": "{n} segment durations are needed (one between each two points), got {got}",
+                           "mk": "потребни се {n} времиња на сегментите (по едно меѓу секои две точки), дадени се {got}"},
+    "lspb.via_accs": {"en": "give one blend acceleration, or one per point ({n}), not {got}",
+                      "mk": "задајте едно забрзување на спојувањата или по едно за секоја точка ({n}), а не {got}"},
+    "lspb.via_bad_duration": {"en": "segment {k}: its duration must be positive, not {td}",
+                              "mk": "сегмент {k}: времето мора да е позитивно, а не {td}"},
+    "lspb.via_bad_acc": {"en": "point {k}: the blend acceleration |q̈| must be positive, not {acc}",
+                         "mk": "точка {k}: забрзувањето на спојувањето |q̈| мора да е позитивно, а не {acc}"},
+    "lspb.via_acc_small": {"en": "point {k}: the blend acceleration {acc} is too small for its segment: "
+                                 "it needs |q̈| ≥ {lo}",
+                           "mk": "точка {k}: забрзувањето на спојувањето {acc} е премало за нејзиниот сегмент: "
+                                 "треба |q̈| ≥ {lo}"},
+    "lspb.via_overlap": {"en": "segment {k}: the blends overlap (linear time {t} < 0): raise the blend "
+                               "accelerations or lengthen the segment",
+                         "mk": "сегмент {k}: спојувањата се преклопуваат (време на линеарниот дел {t} < 0): "
+                               "зголемете ги забрзувањата на спојувањата или продолжете го сегментот"},
+    "lspb.via_acc_limit": {"en": "point {k}: the blend acceleration {acc} exceeds the limit {limit}",
+                           "mk": "точка {k}: забрзувањето на спојувањето {acc} ја надминува границата {limit}"},
+    "sync.lengths": {"en": "the start has {n} joint values and the goal {m}",
+                     "mk": "почетокот има {n} вредности на зглобови, а целта {m}"},
+    "sync.bad_vmax": {"en": "the speed limit must be positive, not {v}",
+                      "mk": "границата на брзината мора да е позитивна, а не {v}"},
+    "sync.no_motion": {"en": "no joint moves: there is no motion to plan",
+                       "mk": "ниту еден зглоб не се движи: нема движење за планирање"},
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

@@ -27,7 +27,8 @@ EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in rang
                 + [f"example-3.{i}" for i in range(1, 18)]
                 + ["ex-4.6", "ex-4.8"] + [f"example-4.{i}" for i in range(5, 8)] + ["example-4.9b", "example-4.11"]
                 + [f"ex-4.{i}" for i in (1, 2, 3, 4, 5, 7, 10)]      # no exercise 4.9 in the book
-                + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)])
+                + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)]
+                + ["ex-5.9", "example-5.0", "example-5.6"])          # example-5.0: the unnumbered one of §5.4
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +86,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-4.11"
+    assert list(bank)[-1] == "example-5.6"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)
@@ -530,7 +531,9 @@ def test_book_answers_reproduce_the_errata(bank):
             ("example-2.19", "b"), ("example-2.20", "d"), ("example-2.25", "a"), ("example-2.27", "a"),
             ("example-2.28", "b"), ("example-2.29", "a"), ("example-2.29", "b"), ("example-4.11", "a"),
             # chapter 4 (route A): 4.2's missing Coriolis/centrifugal terms, 4.8's element-wise "bounds"
-            ("example-4.2", "a"), ("example-4.2", "b"), ("example-4.8", "a"), ("example-4.8", "b")} == graded
+            ("example-4.2", "a"), ("example-4.2", "b"), ("example-4.8", "a"), ("example-4.8", "b"),
+            # chapter 5: (5.123)'s q̇₃ = 10(5 − t) of example 5.6
+            ("example-5.6", "k")} == graded
     diff = graded ^ listed
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"

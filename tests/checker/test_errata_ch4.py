@@ -13,7 +13,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
-CH4 = ERRATA[ERRATA.index("\n## Chapter 4\n"):]
+CH4 = ERRATA[ERRATA.index("\n## Chapter 4\n"):].split("\n## Chapter 5\n")[0]      # up to chapter 5, if any
 
 # ch4.md §6 item -> a pattern of its errata heading
 ITEMS = {

@@ -93,6 +93,9 @@ AUDIT = {
     ("ex-4.5", "e"): "x0, θ and their rates at one instant, m, l, g: independent",
     ("ex-4.10", "a"): "joint angles, link and motor masses, lengths, CoM offsets, inertias, g: independent",
     ("ex-4.10", "b"): "joint angles, link and motor masses, lengths, CoM offsets, inertias, g: independent",
+    **{("example-5.6", p): "t: one variable (an LSPB segment's polynomial in global time)" for p in "defghijkl"},
+    ("ex-5.9", "a"): "d = θ_f − θ_0: one variable",
+    ("ex-5.9", "b"): "d = θ_f − θ_0: one variable",
 }
 
 #: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)

@@ -600,8 +600,36 @@ def _check_traj_linear(out, tmp):
     assert np.allclose(s["q"]["q"], [15 + 3 * t for t in s["t"]]) and np.allclose(s["q"]["dq"], 3)
 
 
+def _check_traj_lspb(out, tmp):
+    # example 5.6: t_b = (q_i − q_f + ωt_f)/ω = (10 − 60 + 60)/10 = 1, a = ω/t_b, q_A = q_i + ωt_b/2,
+    # q_B = q_f − ωt_b/2; the right blend's q̇ = (ω/t_b)(t_f − t) (not the printed 10(5 − t))
+    m = out["meta"]["lspb"]
+    assert m["tb"] == [1] and m["acc"] == [10] and m["qA"] == [15] and m["qB"] == [55]
+    right = out["steps"][-1]["value"]
+    assert right["q̇"].startswith("10(6 - t)")
+    s = out["value"]["samples"]
+    assert np.isclose(s["q"]["q"][-1], 60) and np.allclose([s["q"]["dq"][0], s["q"]["dq"][-1]], 0)
+
+
+def _check_traj_lspb_via(out, tmp):
+    # Craig §7.3: the first blend t_1 = t_d − √(t_d² − 2Δ/θ̈) from rest, θ̇_12 = Δ/(t_d − t_1/2)
+    m = out["meta"]["lspb_via"]
+    t1 = 2 - math.sqrt(4 - 2 * 25 / 80)
+    assert np.isclose(m["blend_times"][0], t1) and np.isclose(m["velocities"][0], 25 / (2 - t1 / 2))
+    assert np.isclose(m["velocities"][1], (25 - 35) / 2)              # an inner segment: Δ/t_d
+
+
+def _check_traj_sync(out, tmp):
+    # §5.4: |Δα| = 20, |Δβ| = 50 at 10°/s: 2 s and 5 s; normalised T = 5, α at 20/5 = 4, β at 10
+    m = out["meta"]["sync"]
+    assert m["unnormalised"]["durations"] == [2, 5] and m["normalised"] == {"T": 5, "speeds": [4, 10]}
+
+
 README_CHECKS = {
     "robocalc traj linear 15 45 --tf 10 --at 2,4,6,8": _check_traj_linear,
+    "robocalc traj lspb 10 60 --tf 6 --omega 10 --steps": _check_traj_lspb,
+    "robocalc traj lspb 10 60 --via 35,25 --durations 2,2,2 --acc 80": _check_traj_lspb_via,
+    "robocalc traj sync 40,-30 60,20 --vmax 10 --names α,β": _check_traj_sync,
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "
