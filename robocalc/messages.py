@@ -1300,6 +1300,10 @@ CATALOGUE: dict[str, dict[str, str]] = {
                      "mk": "почетокот има {n} вредности на зглобови, а целта {m}"},
     "sync.bad_vmax": {"en": "the speed limit must be positive, not {v}",
                       "mk": "границата на брзината мора да е позитивна, а не {v}"},
+    "sync.bad_tb": {"en": "t_b = {tb} is no valid blend time here: every moving joint must reach v_max, "
+                          "0 < t_b ≤ min|Δq_i|/v_max = {hi}",
+                    "mk": "t_b = {tb} тука не е дозволено време на спојување: секој зглоб што се движи мора да "
+                          "ја достигне v_max, 0 < t_b ≤ min|Δq_i|/v_max = {hi}"},
     "sync.no_motion": {"en": "no joint moves: there is no motion to plan",
                        "mk": "ниту еден зглоб не се движи: нема движење за планирање"},
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)

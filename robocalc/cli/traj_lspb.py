@@ -57,6 +57,7 @@ i18n.register({
                          "--omega и --tb не важат"},
     "tl.via_one_joint": {"en": "--via plans one joint: give QI and QF as single values",
                          "mk": "--via планира еден зглоб: задајте QI и QF како по една вредност"},
+    "tl.one_value": {"en": "{opt} takes one value, not {n}", "mk": "{opt} прима една вредност, а не {n}"},
     "tl.needs_tf": {"en": "--tf is needed (the motion lasts from t = 0 to t_f)",
                     "mk": "потребно е --tf (движењето трае од t = 0 до t_f)"},
     "tl.durations_tf": {"en": "give --durations or --tf, not both", "mk": "задајте --durations или --tf, не двете"},
@@ -80,6 +81,12 @@ i18n.register({
                       "mk": "нормализирано (сите зглобови тргнуваат и запираат заедно)"},
     "ts.unnormalised": {"en": "unnormalised (every joint at the limit, each stops when it arrives)",
                         "mk": "ненормализирано (секој зглоб со максималната брзина, запира кога ќе стигне)"},
+    "ts.lspb": {"en": "LSPB profiles with t_b = {tb}", "mk": "LSPB профили со t_b = {tb}"},
+    "ts.no_line_tb": {"en": "normalised: T = max|Δq_i|/v_max + t_b = {T}; {items}",
+                      "mk": "нормализирано: T = max|Δq_i|/v_max + t_b = {T}; {items}"},
+    "ts.durations_tb": {"en": "unnormalised durations |Δq_i|/v_max + t_b", "mk": "ненормализирани времиња |Δq_i|/v_max + t_b"},
+    "ts.T_tb": {"en": "T = max|Δq_i|/v_max + t_b", "mk": "T = max|Δq_i|/v_max + t_b"},
+    "ts.speeds_tb": {"en": "normalised cruise velocities Δq_i/(T − t_b)", "mk": "нормализирани брзини на линеарните делови Δq_i/(T − t_b)"},
     "ts.un_line": {"en": "unnormalised: {items}", "mk": "ненормализирано: {items}"},
     "ts.un_item": {"en": "{joint} done after {t}", "mk": "{joint} завршува по {t}"},
     "ts.no_line": {"en": "normalised: T = max|Δq_i|/v_max = {T}; {items}",
@@ -102,8 +109,8 @@ def _shown(x: Any) -> str:
     return fmt(float(x))
 
 
-def _json(x: Any) -> Any:
-    """A JSON value: a float, with the exact text beside it where robocalc kept a Fraction."""
+def _json(x: Any) -> float:
+    """A JSON number (a Fraction's exact text goes in meta.lspb.exact with --exact)."""
     return float(x)
 
 
@@ -191,7 +198,7 @@ def register(traj_app: typer.Typer) -> None:
         exact = options.current.exact
         lim = _values(max_acc, exact)
         if lim is not None and len(lim) != 1:
-            raise InputError(i18n.t("tl.via_acc"))
+            raise InputError(i18n.t("tl.one_value", opt="--max-acc", n=len(lim)))
         limit = lim[0] if lim else None
         if via is not None:
             _via(qi, qf, tf, omega, tb, acc, limit, via, durations, exact, samples, at, time, plot)
@@ -233,6 +240,9 @@ def register(traj_app: typer.Typer) -> None:
                                                "normalised one; both timings are always shown."),
         names: Optional[str] = typer.Option(None, "--names", metavar="N1,N2,…",
                                             help="Names of the joints, e.g. α,β (default q1, q2, …)."),
+        tb: Optional[str] = typer.Option(None, "--tb", metavar="TB",
+                                         help="LSPB profiles with this blend time instead of linear ones "
+                                              "(§5.5.5): each joint cruises at most at V."),
         samples: int = SAMPLES, at: Optional[str] = AT, time: str = TIME, plot: Optional[str] = PLOT,
     ) -> None:
         """Synchronised joint motion with a speed limit (§5.4): unnormalised and normalised timings."""
@@ -241,25 +251,33 @@ def register(traj_app: typer.Typer) -> None:
         exact = options.current.exact
         a, b, v = _values(q0, exact), _values(qf, exact), _values(vmax, exact)
         if len(v) != 1:
-            raise InputError(i18n.t("ts.names", n=len(v), m=1))
-        s = synchronise(a, b, v[0], exact=exact)
+            raise InputError(i18n.t("tl.one_value", opt="--vmax", n=len(v)))
+        blend = _values(tb, exact)
+        if blend is not None and len(blend) != 1:
+            raise InputError(i18n.t("tl.one_value", opt="--tb", n=len(blend)))
+        s = synchronise(a, b, v[0], exact=exact, tb=blend[0] if blend else None)
         n = len(a)
         labels = [x.strip() for x in names.split(",")] if names else [f"q{i + 1}" for i in range(n)]
         if len(labels) != n:
             raise InputError(i18n.t("ts.names", n=len(labels), m=n))
         un = i18n.t("ts.un_line", items=", ".join(i18n.t("ts.un_item", joint=j, t=_shown(t))
                                                  for j, t in zip(labels, s.durations)))
-        no = i18n.t("ts.no_line", T=_shown(s.T), items=", ".join(i18n.t("ts.no_item", joint=j, v=_shown(abs(x)))
+        no = i18n.t("ts.no_line_tb" if blend else "ts.no_line", T=_shown(s.T), items=", ".join(i18n.t("ts.no_item", joint=j, v=_shown(abs(x)))
                                                                for j, x in zip(labels, s.speeds)))
         steps = [Result("vector", [float(d) for d in s.deltas], title=i18n.t("ts.delta"), labels=labels),
-                 Result("vector", [float(d) for d in s.durations], title=i18n.t("ts.durations"), labels=labels),
-                 Result("scalar", float(s.T), title=i18n.t("ts.T")),
-                 Result("vector", [float(d) for d in s.speeds], title=i18n.t("ts.speeds"), labels=labels)]
+                 Result("vector", [float(d) for d in s.durations],
+                        title=i18n.t("ts.durations_tb" if blend else "ts.durations"), labels=labels),
+                 Result("scalar", float(s.T), title=i18n.t("ts.T_tb" if blend else "ts.T")),
+                 Result("vector", [float(d) for d in s.speeds], title=i18n.t("ts.speeds_tb" if blend else "ts.speeds"),
+                        labels=labels)]
         meta = {"sync": {"names": labels, "deltas": [float(d) for d in s.deltas],
                          "unnormalised": {"durations": [float(d) for d in s.durations]},
                          "normalised": {"T": float(s.T), "speeds": [float(d) for d in s.speeds]},
-                         "shown": "unnormalised" if unnormalised else "normalised"}}
+                         "shown": "unnormalised" if unnormalised else "normalised",
+                         "profile": "lspb" if blend else "linear"} | ({"tb": float(blend[0])} if blend else {})}
         which = i18n.t("ts.unnormalised" if unnormalised else "ts.normalised")
+        if blend:
+            which += ", " + i18n.t("ts.lspb", tb=_shown(blend[0]))
         emit_trajectories(s.unnormalised if unnormalised else s.normalised,
                           i18n.t("ts.title", v=_shown(v[0]), which=which), names=labels, samples=samples, at=at,
                           time=time, plot=plot, notes=[un, no], steps=steps, meta=meta)

@@ -73,11 +73,20 @@ def test_triangular_profile_is_a_note(cli):
     ("traj lspb 10 60 --via 30 --tf 4 --acc 50 --max-acc 40", 4, "exceeds the limit"),
     ("traj sync 40,-30 60,20 --vmax 0", 3, "positive"),
     ("traj sync 40,-30 60 --vmax 10", 2, "joint values"),
+    ("traj sync 40,-30 60,20 --vmax 10,5", 2, "--vmax takes one value, not 2"),
+    ("traj lspb 10 60 --tf 6 --omega 10 --max-acc 9,8", 2, "--max-acc takes one value, not 2"),
 ])
 def test_bad_input_is_one_line_and_an_exit_code(cli, line, code, text):
     r = cli(line)
     assert r.code == code, (r.out, r.err)
     assert r.err.count("\n") == 1 and "Traceback" not in r.err and text in r.err, r.err
+
+
+def test_steps_in_macedonian(cli):
+    r = cli("traj lspb 10 60 --tf 6 --omega 10 --steps --lang mk --samples 2")
+    assert r.code == 0, r.err
+    assert "забрзување на спојувањето a = ω/t_b (5.74): 10" in r.out and "десно спојување" in r.out
+    assert "10(6 - t)" in r.out
 
 
 def test_invalid_omega_in_macedonian(cli):
@@ -111,6 +120,16 @@ def test_section_5_4_sync(cli):
     assert un["q"] == [50, 60] and un["dq"] == [10, 0]
     mk = cli("traj sync 40,-30 60,20 --vmax 10 --lang mk")
     assert "нормализирано" in mk.out
+
+
+def test_sync_lspb_profiles(cli):
+    r = cli("traj sync 40,-30 60,20 --vmax 10 --tb 1 --json --at 0.5,3")
+    assert r.code == 0, r.err
+    m = r.json["meta"]["sync"]
+    assert m["profile"] == "lspb" and m["unnormalised"]["durations"] == [3, 6] and m["normalised"]["T"] == 6
+    assert r.json["value"]["samples"]["q2"]["dq"] == [5, 10]
+    r = cli("traj sync 40,-30 60,20 --vmax 10 --tb 3")
+    assert r.code == 3 and "min|Δq_i|/v_max = 2" in r.err
 
 
 def test_plot(cli, tmp_path):

@@ -253,3 +253,16 @@ def test_sync_bad_input():
         synchronise([1, 2], [1, 2], 5)
     with pytest.raises(InputError):
         synchronise([1, 2], [1], 5)
+
+
+def test_sync_with_lspb_profiles():
+    s = synchronise([40, -30, 5], [60, 20, 5], 10, exact=True, tb=1)
+    assert s.durations == [3, 6, 0] and s.T == 6 and s.speeds == [4, 10, 0]
+    for tr, q in zip(s.normalised, (60, 20, 5)):
+        assert float(tr.evaluate(6)) == q and abs(float(tr.evaluate(6, 1))) < 1e-12 and not tr.jumps(1)
+        assert np.all(np.abs(tr.evaluate(np.linspace(0, 6, 61), 1)) <= 10 + 1e-12)
+    un = s.unnormalised[0]                       # α at v_max: arrives at 3 and waits
+    assert float(un.evaluate(1.5, 1)) == 10 and float(un.evaluate(4)) == 60 and not un.jumps(1)
+    with pytest.raises(InvalidValueError) as e:
+        synchronise([40, -30], [60, 20], 10, tb=3)      # α cannot reach 10°/s with t_b = 3
+    assert e.value.note.code == "sync.bad_tb"
