@@ -153,7 +153,10 @@ def lspb(qi: Any, qf: Any, tf: Any, *, omega: Any = None, tb: Any = None, acc: A
             notes.append(note("lspb.inexact_root"))
         b = tf / 2 - root / (2 * a)
         w = d / (tf - b)
-    a = w / b                                  # signed: the left blend's q̈ (5.103)
+    if not exact and b != tf / 2 and abs(b - tf / 2) <= 1e-12 * tf:
+        b = tf / 2                             # ω = 2Δ/t_f typed as a rounded decimal: the triangle
+        w = d / (tf - b)
+    a = w / b                                  # signed: the left blend's q̈ (5.74)
     if limit is not None and abs(a) > limit:
         # with |q̈| ≤ A the fastest rest-to-rest motion is the triangle t_b = t_f/2: t_f ≥ 2√(|Δ|/A)
         raise NoSolutionError(note("lspb.acc_limit", acc=_txt(abs(a)), limit=_txt(limit),

@@ -266,3 +266,12 @@ def test_sync_with_lspb_profiles():
     with pytest.raises(InvalidValueError) as e:
         synchronise([40, -30], [60, 20], 10, tb=3)      # α cannot reach 10°/s with t_b = 3
     assert e.value.note.code == "sync.bad_tb"
+
+
+def test_a_rounded_triangular_omega_is_the_triangle_not_overlapping_blends():
+    # ω = 2Δ/t_f = 6.666666666666666 for Δ = 3, t_f = 0.9: (5.114) gives t_b = 0.45000000000000007 > t_f/2
+    assert (0 - 3 + 2 * 3 / 0.9 * 0.9) / (2 * 3 / 0.9) > 0.45
+    tr = lspb(0, 3, 0.9, omega=2 * 3 / 0.9)
+    assert tr.meta["tb"] == 0.45 and len(tr.segments) == 2
+    assert [n.code for n in tr.meta["notes"]] == ["lspb.no_linear"]
+    assert tr.segments[0].t1 == tr.segments[1].t0 and not tr.jumps(0)

@@ -35,15 +35,22 @@ def _trajectory(qi, qf, tf, omega=None, tb=None, acc=None):
 
 
 def _poly(coeffs, var: str = "t") -> str:
-    """Ascending exact coefficients as calculator text: ``5*t^2 + 10``."""
+    """Ascending exact coefficients as calculator text, highest power first: ``5*t^2 + 10``,
+    ``-5*t^2 + 60*t - 120``, ``(49/24)*t^2``."""
     terms = []
-    for i, c in enumerate(coeffs):
-        c = Fraction(c)
+    for i in range(len(coeffs) - 1, -1, -1):
+        c = Fraction(coeffs[i])
         if c == 0:
             continue
-        body = f"({c.numerator}/{c.denominator})" if c.denominator != 1 else f"({c.numerator})"
-        terms.append(body if i == 0 else f"{body}*{var}" + (f"^{i}" if i > 1 else ""))
-    return " + ".join(terms) or "0"
+        m = abs(c)
+        mag = str(m.numerator) if m.denominator == 1 else f"({m.numerator}/{m.denominator})"
+        power = "" if i == 0 else var + (f"^{i}" if i > 1 else "")
+        body = mag if not power else (power if m == 1 else f"{mag}*{power}")
+        terms.append(("-" if c < 0 else "+", body))
+    if not terms:
+        return "0"
+    out = ("-" if terms[0][0] == "-" else "") + terms[0][1]
+    return out + "".join(f" {sign} {body}" for sign, body in terms[1:])
 
 
 @op("lspb.value", qi="scalar", qf="scalar", tf="scalar", which="str", omega="scalar?", tb="scalar?",
@@ -75,8 +82,7 @@ def _per_delta(tf, tb, which):
     coefficient."""
     if which not in ("omega", "acc"):
         raise InputError(f"which is omega or acc, not {which!r}")
-    c = _trajectory(0, 1, tf, tb=tb).meta[which]
-    return f"({c.numerator}/{c.denominator})*d" if c.denominator != 1 else f"({c.numerator})*d"
+    return _poly([0, _trajectory(0, 1, tf, tb=tb).meta[which]], "d")
 
 
 @op("lspb.tb_valid", tf="scalar", tb="scalar")
