@@ -28,7 +28,7 @@ EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in rang
                 + ["ex-4.6", "ex-4.8"] + [f"example-4.{i}" for i in range(5, 8)] + ["example-4.9b", "example-4.11"]
                 + [f"ex-4.{i}" for i in (1, 2, 3, 4, 5, 7, 10)]      # no exercise 4.9 in the book
                 + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)]
-                + ["ex-5.7", "example-5.7"])
+                + ["ex-5.7", "ex-5.9", "example-5.0", "example-5.6", "example-5.7"])   # example-5.0: the unnumbered one of §5.4
 
 
 @pytest.fixture(scope="module")
@@ -533,7 +533,9 @@ def test_book_answers_reproduce_the_errata(bank):
             # chapter 4 (route A): 4.2's missing Coriolis/centrifugal terms, 4.8's element-wise "bounds"
             ("example-4.2", "a"), ("example-4.2", "b"), ("example-4.8", "a"), ("example-4.8", "b"),
             # chapter 5: table 5.2's angle columns (a joint-space cubic across two elbow branches)
-            ("example-5.7", "b")} == graded
+            ("example-5.7", "b"),
+            # chapter 5: (5.123)'s q̇₃ = 10(5 − t) of example 5.6
+            ("example-5.6", "k")} == graded
     diff = graded ^ listed
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"

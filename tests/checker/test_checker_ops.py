@@ -46,6 +46,7 @@ NAMES = {
     "lagrange.tau", "lagrange.M", "lagrange.G", "lagrange.M_of_tau", "lagrange.mu", "lagrange.mu_elementwise",
     "lagrange.Ck", "lagrange.kc1",
     "cartesian.line_points", "cartesian.line_joints", "cartesian.joint_cubic_deviation", "cartesian.midpoint",
+    "lspb.value", "lspb.segment", "lspb.per_delta", "lspb.tb_valid", "sync.durations", "sync.T", "sync.speeds",
 }
 
 
