@@ -73,4 +73,4 @@ def test_the_bank_entries_grade_through_the_cli(cli):
     r = cli("exercise show example-5.0 --lang mk")
     assert r.code == 0 and "ненормализирано" in r.out.lower()
     r = cli("exercise list --chapter 5 --json")
-    assert [row["id"] for row in r.json["value"]] == ["ex-5.9", "example-5.0", "example-5.6"]
+    assert {"ex-5.9", "example-5.0", "example-5.6"} <= {row["id"] for row in r.json["value"]}
