@@ -1245,6 +1245,32 @@ CATALOGUE: dict[str, dict[str, str]] = {
     # ---- trajectories: joint space (robocalc/core/trajectory.py, joint_polynomials.py; issue 12)
     "traj.zero_duration": {"en": "the motion takes no time: t_f must differ from t_0",
                            "mk": "движењето не трае: t_f мора да се разликува од t_0"},
+    # ---- trajectories: boundary conditions and one polynomial per joint (core/boundary_conditions.py,
+    # joint_polynomials.py; issue 12 items 1-2)
+    "bc.no_conditions": {"en": "no boundary conditions given", "mk": "не се дадени гранични услови"},
+    "bc.bad_order": {"en": "a derivative order and a degree are whole numbers ≥ 0",
+                     "mk": "редот на изводот и степенот се цели броеви ≥ 0"},
+    "bc.none": {"en": "no polynomial up to degree {degree} meets the conditions (two of them contradict each other)",
+                "mk": "ниеден полином до степен {degree} не ги исполнува условите (два од нив си противречат)"},
+    "bc.impossible": {"en": "impossible at degree {degree}: rank A = {rank}, rank [A|b] = {rank_aug}, so A·a = b has no solution",
+                      "mk": "невозможно со степен {degree}: rank A = {rank}, rank [A|b] = {rank_aug}, па A·a = b нема решение"},
+    "bc.constant_derivative": {"en": "a polynomial of degree {degree} has a constant {what} = {term}",
+                               "mk": "полином од степен {degree} има константно {what} = {term}"},
+    "bc.zero_derivative": {"en": "a polynomial of degree {degree} has {what} ≡ 0",
+                           "mk": "полином од степен {degree} има {what} ≡ 0"},
+    "bc.forced": {"en": "{given} force {what} = {forced}, but the data ask for {value}",
+                  "mk": "{given} наметнуваат {what} = {forced}, а податоците бараат {value}"},
+    "bc.minimum_is": {"en": "the lowest degree that meets all the conditions is {degree}",
+                      "mk": "најнискиот степен што ги исполнува сите услови е {degree}"},
+    "bc.not_unique": {"en": "not unique at degree {degree}: rank A = {rank} < {n} coefficients, {free} free "
+                            "direction(s); the polynomial shown sets them to 0",
+                      "mk": "не е единствен со степен {degree}: rank A = {rank} < {n} коефициенти, {free} слободни "
+                            "насоки; прикажаниот полином ги става на 0"},
+    "bc.symbolic_generic": {"en": "the symbols are taken as generic (every pivot of the elimination non-zero, e.g. t_f ≠ t_i)",
+                            "mk": "симболите се земаат општо (секој пивот на елиминацијата е ненулти, на пр. t_f ≠ t_i)"},
+    "traj.bad_bound": {"en": "the bound {what} must be positive", "mk": "границата {what} мора да е позитивна"},
+    "traj.no_motion": {"en": "q_f = q_0: the joint does not move, any duration keeps q̈ = 0",
+                       "mk": "q_f = q_0: зглобот не се движи, секое времетраење дава q̈ = 0"},
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

@@ -63,9 +63,12 @@ def shift_coeffs(coeffs: Sequence[Any], t0: Any) -> list[Any]:
 def polyval_ascending(coeffs: Sequence[float], x: Any) -> np.ndarray:
     """Horner's rule on ascending coefficients, vectorised over x."""
     x = np.asarray(x, dtype=float)
-    y = np.zeros_like(x)
-    for c in reversed([float(c) for c in coeffs]):
-        y = y * x + c
+    cs = [float(c) for c in coeffs] or [0.0]
+    y = np.full(x.shape, cs[-1])
+    for c in reversed(cs[:-1]):
+        # in place: no temporary per coefficient (10⁶ samples at numpy.polyval's speed, bench/trajectory.py)
+        y *= x
+        y += c
     return y
 
 
@@ -95,7 +98,8 @@ class Segment:
 
     def value(self, t: Any, order: int = 0) -> np.ndarray:
         """q⁽ᵒʳᵈᵉʳ⁾ at global times t (no range check: a segment extends as a polynomial)."""
-        return polyval_ascending(self.coefficients(order), np.asarray(t, dtype=float) - self.t0)
+        t = np.asarray(t, dtype=float)
+        return polyval_ascending(self.coefficients(order), t - self.t0 if self.t0 else t)
 
     def global_coeffs(self) -> np.ndarray:
         """Ascending coefficients in global time t."""

@@ -27,7 +27,9 @@ EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in rang
                 + [f"example-3.{i}" for i in range(1, 18)]
                 + ["ex-4.6", "ex-4.8"] + [f"example-4.{i}" for i in range(5, 8)] + ["example-4.9b", "example-4.11"]
                 + [f"ex-4.{i}" for i in (1, 2, 3, 4, 5, 7, 10)]      # no exercise 4.9 in the book
-                + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)])
+                + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)]
+                + [f"ex-5.{i}" for i in (1, 2, 3, 5, 6, 8)]            # one polynomial per joint (§5.5)
+                + [f"example-5.{i}" for i in (1, 2, 4)])
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +87,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-4.11"
+    assert list(bank)[-1] == "example-5.4"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)

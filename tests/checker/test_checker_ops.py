@@ -45,6 +45,8 @@ NAMES = {
     "dynamics.u", "dynamics.d_terms", "dynamics.tau",
     "lagrange.tau", "lagrange.M", "lagrange.G", "lagrange.M_of_tau", "lagrange.mu", "lagrange.mu_elementwise",
     "lagrange.Ck", "lagrange.kc1",
+    "traj.linear", "traj.cubic", "traj.quintic", "traj.poly", "traj.poly_possible", "traj.poly_degree",
+    "traj.peak", "traj.cubic_min_duration",
 }
 
 

@@ -14,6 +14,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
 CH4 = ERRATA[ERRATA.index("\n## Chapter 4\n"):]
+CH4 = CH4[:CH4.index("\n## Chapter 5\n")] if "\n## Chapter 5\n" in CH4 else CH4   # chapter 5 follows
 
 # ch4.md §6 item -> a pattern of its errata heading
 ITEMS = {

@@ -93,6 +93,9 @@ AUDIT = {
     ("ex-4.5", "e"): "x0, θ and their rates at one instant, m, l, g: independent",
     ("ex-4.10", "a"): "joint angles, link and motor masses, lengths, CoM offsets, inertias, g: independent",
     ("ex-4.10", "b"): "joint angles, link and motor masses, lengths, CoM offsets, inertias, g: independent",
+    ("ex-5.6", "a"): "θ0, θf and the bound θ̈max > 0: independent",
+    ("ex-5.8", "a"): "q_i, q_f, q̇_i, q̇_f and t_i < t_f (disjoint ranges): independent",
+    ("ex-5.8", "b"): "q_i, q_f, q̇_i, q̇_f and t_i < t_f (disjoint ranges): independent",
 }
 
 #: answers that agree with the key only on the declared domain (right), and ones that do not (wrong)

@@ -600,8 +600,51 @@ def _check_traj_linear(out, tmp):
     assert np.allclose(s["q"]["q"], [15 + 3 * t for t in s["t"]]) and np.allclose(s["q"]["dq"], 3)
 
 
+def _check_traj_poly(out, tmp):
+    # exercise 5.1: five conditions, degree 4, q = 4t³ − 3t⁴; the rank test fails up to degree 3
+    seg = out["value"]["joints"][0]["segments"][0]
+    assert seg["degree"] == 4 and np.allclose(seg["coeffs"], [0, 0, 0, 4, -3])
+    assert [t["consistent"] for t in out["meta"]["tries"]] == [False] * 4 + [True]
+
+
+def _check_traj_poly_degree(out, tmp):
+    # exercise 5.2: a quadratic cannot meet the four conditions (rank 3, augmented 4); the cubic can
+    m = out["meta"]
+    assert m["possible"] is False and (m["rank"], m["rank_aug"]) == (3, 4) and m["minimum"] == 3
+    assert np.allclose(m["minimum_coeffs"], [1, 1, -3, 4 / 3])
+
+
+def _check_traj_cubic_58(out, tmp):
+    # exercise 5.8: the ends are met (q, q̇ at t = 2 and 3), and the global form is the digest's
+    seg = out["value"]["joints"][0]["segments"][0]
+    assert np.allclose(seg["coeffs_global"], [1530, -1940, 810, -110])
+    c = seg["coeffs_global"]
+    q = lambda t: sum(a * t ** i for i, a in enumerate(c))
+    dq = lambda t: sum(i * a * t ** (i - 1) for i, a in enumerate(c) if i)
+    assert np.allclose([q(2), q(3), dq(2), dq(3)], [10, 30, -20, -50])
+
+
+def _check_traj_cubic_max_acc(out, tmp):
+    # exercise 5.6: t_f = √(6·90/100); at that duration max |q̈| = 6Δ/t_f² is the bound itself
+    assert np.isclose(out["meta"]["duration"], math.sqrt(5.4))
+    assert np.isclose(abs(out["value"]["joints"][0]["extremes"]["ddq"][0][1]), 100)
+
+
+def _check_traj_quintic_55(out, tmp):
+    # exercise 5.5: (5.26) exactly, and the end conditions hold in the samples
+    seg = out["value"]["joints"][0]["segments"][0]
+    assert seg["exact"] == ["0", "0", "5", "190/9", "-100/9", "40/27"]
+    s = out["value"]["samples"]["q"]
+    assert np.allclose([s["q"][0], s["q"][-1], s["ddq"][0], s["ddq"][-1]], [0, 75, 10, -10])
+
+
 README_CHECKS = {
     "robocalc traj linear 15 45 --tf 10 --at 2,4,6,8": _check_traj_linear,
+    "robocalc traj poly 'q(0)=0' 'q(1)=1' 'dq(0)=0' 'dq(1)=0' 'ddq(0)=0' --steps": _check_traj_poly,
+    "robocalc traj poly 'q(0)=1' 'dq(0)=1' 'dq(1)=-1' 'ddq(1)=2' --degree 2": _check_traj_poly_degree,
+    "robocalc traj cubic 10 30 --t0 2 --tf 3 --v0 -20 --vf -50 --time global": _check_traj_cubic_58,
+    "robocalc traj cubic 0 90 --max-acc 100": _check_traj_cubic_max_acc,
+    "robocalc traj quintic 0 75 --tf 3 --a0 10 --af -10 --exact": _check_traj_quintic_55,
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,
     "robocalc diff-motion --jacobian '[3 0 0 0 0; -2 0 1 0 0; 0 4 0 0 0; 0 1 0 1 0; -1 0 0 0 1]' "

@@ -18,7 +18,8 @@ symbolic FK; the ``robot`` argument type), :mod:`.workspace` (chapter 1: reach o
 :mod:`.singularities` (§3.11: det J, its families, the rank there),
 :mod:`.statics` (§4.5–4.6: τ = JᵀF, the wrench torques hold, a wrench in another frame),
 :mod:`.dynamics` (§4.4: U_ij, U_ijk, the Uicker–Paul D-terms and τ, examples 4.5–4.7),
-:mod:`.lagrange` (§4.2–4.5: τ, M, G from energies or links, μ₁/μ₂, k_c1).
+:mod:`.lagrange` (§4.2–4.5: τ, M, G from energies or links, μ₁/μ₂, k_c1),
+:mod:`.joint_trajectory` (§5.5: polynomials from boundary conditions, cubic, quintic; exercises 5.1–5.8).
 Adding an operation is adding a function to one of them; a new topic is one more name in
 :data:`MODULES`.
 
@@ -45,7 +46,8 @@ from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
 MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "jacobian",
-           "frame_motion", "rates", "singularities", "statics", "dynamics", "lagrange")
+           "frame_motion", "rates", "singularities", "statics", "dynamics", "lagrange",
+           "joint_trajectory")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
