@@ -64,6 +64,8 @@ i18n.register({
                        "mk": "t_f > {tf} дава |q̈| < q̈max (задача 5.6; max |q̈| = 6|Δ|/t_f² на двата краја)"},
     "tp.tf_or_acc": {"en": "give the duration --tf or the bound --max-acc (not both)",
                      "mk": "дадете го времетраењето --tf или границата --max-acc (не двете)"},
+    "tp.symbolic_no_numbers": {"en": "a polynomial with symbols has no numbers to sample or plot: drop {opt} (or give numbers)",
+                               "mk": "полином со симболи нема броеви за примероци или графикон: тргнете го {opt} (или дадете броеви)"},
     "tp.symbolic_title": {"en": "{what} (symbolic)", "mk": "{what} (симболички)"},
     "tp.joints_differ": {"en": "{a} has {n} joint values and {b} has {m}",
                          "mk": "{a} има {n} вредности на зглобови, а {b} има {m}"},
@@ -362,6 +364,7 @@ def _register_polynomials(traj_app: typer.Typer) -> None:
         key = "tp.poly" if degree is None else "tp.poly_requested"
         title = i18n.t(key, degree=res.degree)
         if res.trajectory is None:
+            _refuse_numbers(at, plot)
             emit_symbolic(res.coeffs, res.t0, title, time=time, notes=res.notes, steps=steps, meta=meta)
             return
         emit_trajectories([res.trajectory], title, samples=samples, at=at, time=time, plot=plot,
@@ -388,6 +391,7 @@ def _register_polynomials(traj_app: typer.Typer) -> None:
         exact = options.current.exact
         raw = {"q0": q0, "qf": qf, "v0": v0, "vf": vf}
         if any(_is_symbolic(datum(x)) for x in [*raw.values(), t0, tf or "0", max_acc or "1"]):
+            _refuse_numbers(at, plot)
             _cubic_symbolic(q0, qf, tf, t0, v0, vf, max_acc, time)
             return
         v = joint_lists(raw, exact)
@@ -426,6 +430,7 @@ def _register_polynomials(traj_app: typer.Typer) -> None:
         exact = options.current.exact
         raw = {"q0": q0, "qf": qf, "v0": v0, "vf": vf, "a0": a0, "af": af}
         if any(_is_symbolic(datum(x)) for x in [*raw.values(), t0, tf]):
+            _refuse_numbers(at, plot)
             d = {k: datum(x) for k, x in raw.items()}
             T0, TF = datum(t0), datum(tf)
             co = J.quintic_coeffs(d["q0"], d["qf"], TF - T0, d["v0"], d["vf"], d["a0"], d["af"])
@@ -436,6 +441,12 @@ def _register_polynomials(traj_app: typer.Typer) -> None:
         trajs = [J.quintic(a, b, TF, T0, c, d, e, f, exact=exact)
                  for a, b, c, d, e, f in zip(v["q0"], v["qf"], v["v0"], v["vf"], v["a0"], v["af"])]
         emit_trajectories(trajs, i18n.t("tp.quintic"), samples=samples, at=at, time=time, plot=plot)
+
+
+def _refuse_numbers(at, plot) -> None:
+    """--at and --plot need numbers: with symbols they are refused, not ignored."""
+    if at or plot:
+        raise InputError(i18n.t("tp.symbolic_no_numbers", opt="--at" if at else "--plot"))
 
 
 def _cubic_symbolic(q0, qf, tf, t0, v0, vf, max_acc, time) -> None:

@@ -192,6 +192,7 @@ def _solve_float(conds: Sequence[Condition], degree: int, t0: float, scale: floa
     tol = 1e-10 * max(1.0, S.max() if S.size else 1.0)
     rank = int(np.sum(S > tol))
     x, *_ = np.linalg.lstsq(M, y, rcond=None)
+    x = x + np.linalg.lstsq(M, y - M @ x, rcond=None)[0]     # one refinement step: 0.1 stays 0.1
     resid = float(np.linalg.norm(M @ x - y))
     ok = resid <= 1e-9 * max(1.0, float(np.linalg.norm(y)))
     rank_aug = rank if ok else rank + 1

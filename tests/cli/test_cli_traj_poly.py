@@ -135,6 +135,9 @@ def test_mk_titles(cli):
     ("traj cubic 0 1 --max-acc 0", 3),
     ("traj cubic 0 1 --tf 0", 3),
     ("traj quintic 0 1 --tf 0", 3),
+    ("traj poly q(0)=qi q(1)=qf --at 0.5", 2),         # symbols have no numbers: refused, not ignored
+    ("traj cubic qi qf --tf T --plot x.png", 2),
+    ("traj quintic qi qf --tf T --at 1", 2),
 ])
 def test_bad_input_is_one_line_and_an_exit_code(cli, line, code):
     r = cli(line)
@@ -161,3 +164,9 @@ def test_numeric_traj_commands_do_not_import_sympy(argv):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     rc, sympy_loaded = json.loads(out.stdout.strip().splitlines()[-1])
     assert rc == 0 and not sympy_loaded, out.stderr
+
+
+def test_float_data_keep_their_digits(cli):
+    # normalised time and one refinement step: q(0) = 0.1 is 0.1, not 0.0999999999999994
+    seg = _seg(cli("traj poly q(0)=0.1 q(1)=pi/2 --json"))
+    assert seg["coeffs"][0] == 0.1 and abs(seg["coeffs"][1] - (np.pi / 2 - 0.1)) < 1e-15

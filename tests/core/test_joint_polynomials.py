@@ -89,3 +89,17 @@ def test_degenerate_data_are_refused_with_a_note(call):
     with pytest.raises(InvalidValueError) as e:
         call()
     assert e.value.note is not None
+
+
+def test_segment_values_match_numpy_polyval_for_arrays_and_scalars():
+    # Horner in place (core.trajectory.polyval_ascending): the same numbers as numpy, any shape
+    from robocalc.core.trajectory import Segment, polyval_ascending
+
+    rng = np.random.default_rng(12)
+    c = rng.normal(size=6)
+    t = rng.uniform(-2, 3, size=(4, 5))
+    assert np.allclose(polyval_ascending(c, t), np.polyval(c[::-1], t), rtol=1e-13, atol=1e-13)
+    assert float(polyval_ascending(c, 0.7)) == pytest.approx(np.polyval(c[::-1], 0.7), rel=1e-13)
+    assert polyval_ascending([], np.ones(3)).tolist() == [0, 0, 0]
+    seg = Segment(2.0, 3.0, c)
+    assert np.allclose(seg.value(t), np.polyval(c[::-1], t - 2.0)) and np.ndim(seg.value(2.5)) == 0
