@@ -182,6 +182,14 @@ def _is_symbolic(*values) -> bool:
     return any(hasattr(v, "free_symbols") and v.free_symbols for v in values)
 
 
+def _has_symbols(texts) -> bool:
+    """Whether any joint value of these arguments (``15,0`` is two) names a symbol."""
+    from robocalc.cli.read import split_top
+
+    return any(_is_symbolic(datum(p)) for text in texts
+               for p in split_top(str(text).strip().strip("[]"), ", ") if p.strip())
+
+
 # ---------------------------------------------------------------- symbolic output
 
 def _sym_text(e) -> str:
@@ -390,7 +398,7 @@ def _register_polynomials(traj_app: typer.Typer) -> None:
             raise InputError(i18n.t("tp.tf_or_acc"))
         exact = options.current.exact
         raw = {"q0": q0, "qf": qf, "v0": v0, "vf": vf}
-        if any(_is_symbolic(datum(x)) for x in [*raw.values(), t0, tf or "0", max_acc or "1"]):
+        if _has_symbols([*raw.values(), t0, tf or "0", max_acc or "1"]):
             _refuse_numbers(at, plot)
             _cubic_symbolic(q0, qf, tf, t0, v0, vf, max_acc, time)
             return
@@ -429,7 +437,7 @@ def _register_polynomials(traj_app: typer.Typer) -> None:
 
         exact = options.current.exact
         raw = {"q0": q0, "qf": qf, "v0": v0, "vf": vf, "a0": a0, "af": af}
-        if any(_is_symbolic(datum(x)) for x in [*raw.values(), t0, tf]):
+        if _has_symbols([*raw.values(), t0, tf]):
             _refuse_numbers(at, plot)
             d = {k: datum(x) for k, x in raw.items()}
             T0, TF = datum(t0), datum(tf)

@@ -170,3 +170,16 @@ def test_float_data_keep_their_digits(cli):
     # normalised time and one refinement step: q(0) = 0.1 is 0.1, not 0.0999999999999994
     seg = _seg(cli("traj poly q(0)=0.1 q(1)=pi/2 --json"))
     assert seg["coeffs"][0] == 0.1 and abs(seg["coeffs"][1] - (np.pi / 2 - 0.1)) < 1e-15
+
+
+def test_several_joints_at_once(cli):
+    # regression: the symbol test read "15,0" as one number (exit 2)
+    j = cli("traj cubic 15,0 45,90 --tf 10 --json").json["value"]["joints"]
+    assert [x["name"] for x in j] == ["q1", "q2"]
+    assert np.allclose(j[1]["segments"][0]["coeffs"], [0, 0, 2.7, -0.18])
+    j = cli("traj quintic 5,0 -5,10 --tf 1 --json").json["value"]["joints"]
+    assert np.allclose(j[0]["segments"][0]["coeffs"], [5, 0, 0, -100, 150, -60])
+    # --max-acc: one duration for all, the slowest joint's, so every joint stays within the bound
+    r = cli("traj cubic 0,0 90,10 --max-acc 100 --json")
+    assert r.json["meta"]["duration"] == pytest.approx(np.sqrt(5.4))
+    assert all(abs(x["extremes"]["ddq"][0][1]) <= 100 + 1e-9 for x in r.json["value"]["joints"])
