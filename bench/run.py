@@ -68,7 +68,7 @@ def startup_check_and_help(runs: int = 15) -> None:
     startup_part.bench(runs)
 
 
-PARTS = ["rotations", "fk", "batch", "ik", "checker", "ch4_statics", "dynamics", "lagrange", "plots", "cartesian_path", "traj_lspb"]
+PARTS = ["rotations", "fk", "batch", "ik", "checker", "ch4_statics", "dynamics", "lagrange", "trajectory", "traj_lspb", "cartesian_path", "plots"]
 
 
 def chapter3(n: int = 10_000, seed: int = 3) -> None:

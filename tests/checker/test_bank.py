@@ -28,6 +28,8 @@ EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in rang
                 + ["ex-4.6", "ex-4.8"] + [f"example-4.{i}" for i in range(5, 8)] + ["example-4.9b", "example-4.11"]
                 + [f"ex-4.{i}" for i in (1, 2, 3, 4, 5, 7, 10)]      # no exercise 4.9 in the book
                 + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)]
+                + [f"ex-5.{i}" for i in (1, 2, 3, 5, 6, 8)]            # one polynomial per joint (§5.5)
+                + [f"example-5.{i}" for i in (1, 2, 4)]
                 + ["ex-5.7", "ex-5.9", "example-5.0", "example-5.6", "example-5.7"])   # example-5.0: the unnumbered one of §5.4
 
 
