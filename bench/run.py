@@ -68,7 +68,7 @@ def startup_check_and_help(runs: int = 15) -> None:
     startup_part.bench(runs)
 
 
-PARTS = ["rotations", "fk", "batch", "ik", "checker", "ch4_statics", "dynamics", "lagrange"]
+PARTS = ["rotations", "fk", "batch", "ik", "checker", "ch4_statics", "dynamics", "lagrange", "traj_segments"]
 
 
 def chapter3(n: int = 10_000, seed: int = 3) -> None:

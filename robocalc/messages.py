@@ -1245,6 +1245,44 @@ CATALOGUE: dict[str, dict[str, str]] = {
     # ---- trajectories: joint space (robocalc/core/trajectory.py, joint_polynomials.py; issue 12)
     "traj.zero_duration": {"en": "the motion takes no time: t_f must differ from t_0",
                            "mk": "движењето не трае: t_f мора да се разликува од t_0"},
+    # ---- trajectories: via points and piecewise systems (robocalc/core/via_points.py, piecewise.py; issue 12)
+    "via.bad_rule": {"en": "the velocity rule is one of {rules}, not {rule!r}",
+                     "mk": "правилото за брзините е едно од {rules}, а не {rule!r}"},
+    "via.lengths": {"en": "{n} times but {m} values: one value per via point",
+                    "mk": "{n} времиња, а {m} вредности: по една вредност за секоја меѓуточка"},
+    "via.points": {"en": "{n} points: give between 2 and {max}", "mk": "{n} точки: дајте меѓу 2 и {max}"},
+    "via.times": {"en": "the times must increase: {a} is followed by {b}",
+                  "mk": "времињата мора да растат: по {a} следи {b}"},
+    "via.velocities": {"en": "the rule 'given' needs one velocity per point ({n}), got {got}",
+                       "mk": "правилото 'given' бара по една брзина за секоја точка ({n}), дадени се {got}"},
+    "pw.unique": {"en": "{rows} equations, {unknowns} unknowns, rank {rank}: one solution",
+                  "mk": "{rows} равенки, {unknowns} непознати, ранг {rank}: едно решение"},
+    "pw.not_unique": {"en": "{rows} equations, {unknowns} unknowns, rank {rank} = rank [M | b]: consistent, "
+                            "but not unique ({free} free coefficients)",
+                      "mk": "{rows} равенки, {unknowns} непознати, ранг {rank} = ранг [M | b]: согласен, "
+                            "но решението не е единствено ({free} слободни коефициенти)"},
+    "pw.inconsistent": {"en": "{rows} equations, {unknowns} unknowns, rank {rank} < rank [M | b] = {rank_aug}: "
+                              "no solution",
+                        "mk": "{rows} равенки, {unknowns} непознати, ранг {rank} < ранг [M | b] = {rank_aug}: "
+                              "нема решение"},
+    "pw.symbolic_samples": {"en": "symbolic data: the coefficients are shown, but a table or a plot needs numbers",
+                            "mk": "симболички податоци: коефициентите се прикажани, но табела или график бараат броеви"},
+    "pw.bad_segment": {"en": "segment {seg} does not exist (there are {n})",
+                       "mk": "сегментот {seg} не постои (ги има {n})"},
+    "pw.bad_shape": {"en": "{n} segment degrees but {m} durations", "mk": "{n} степени на сегменти, а {m} времетраења"},
+    "pw.bad_degree": {"en": "a segment degree must be between 0 and {max}, not {degree}",
+                      "mk": "степенот на сегмент мора да е меѓу 0 и {max}, а не {degree}"},
+    "pw.bad_vias": {"en": "{n} via positions are needed, got {got}", "mk": "потребни се {n} меѓуположби, дадени се {got}"},
+    "pw.row7": {"en": "row 7 of (5.49) is printed with τ1f² where τ2f² belongs: corrected here",
+                "mk": "редот 7 од (5.49) е отпечатен со τ1f² наместо τ2f²: овде е поправен"},
+    "pw.vias_outputs": {"en": "as in (5.48), the via positions are not imposed (b has zeros there): they are outputs",
+                        "mk": "како во (5.48), меѓуположбите не се зададени (b има нули таму): тие се резултат"},
+    "pw.known_vias_323": {"en": "known via positions imposed on 3-2-3: 13 equations for 11 unknowns, no solution in "
+                                "general (use 4-3-4 or 3-5-3)",
+                          "mk": "зададени меѓуположби кај 3-2-3: 13 равенки за 11 непознати, во општ случај нема "
+                                "решение (користете 4-3-4 или 3-5-3)"},
+    "pw.not_in_book": {"en": "the {scheme} scheme with known via positions is not in the book (it only names 3-5-3)",
+                       "mk": "шемата {scheme} со зададени меѓуположби не е во книгата (таа само ја споменува 3-5-3)"},
     # ---- orientation: near gimbal lock (robocalc/core/euler.py, issue 8)
     "euler.near_gimbal": {
         "en": "near gimbal lock ({mid} ≈ {locked:deg}): both branches rebuild R, and approach the family "

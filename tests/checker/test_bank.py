@@ -27,7 +27,8 @@ EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in rang
                 + [f"example-3.{i}" for i in range(1, 18)]
                 + ["ex-4.6", "ex-4.8"] + [f"example-4.{i}" for i in range(5, 8)] + ["example-4.9b", "example-4.11"]
                 + [f"ex-4.{i}" for i in (1, 2, 3, 4, 5, 7, 10)]      # no exercise 4.9 in the book
-                + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)])
+                + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)]
+                + ["example-5.3", "example-5.5", "ex-5.4", "ex-5.10"])
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +86,7 @@ def given_matrix(ex, name):
 def test_bank_holds_every_exercise_and_example(bank):
     assert sorted(bank) == sorted(EXPECTED_IDS)
     assert list(bank)[:3] == ["ex-1.1", "ex-1.2", "ex-1.3"]       # book order, not file order
-    assert list(bank)[-1] == "example-4.11"
+    assert list(bank)[-1] == "example-5.5"
 
 
 @pytest.mark.parametrize("eid", EXPECTED_IDS)
@@ -142,6 +143,8 @@ def _check_shape(kind, v, part):
         assert isinstance(v, str)
     elif kind == "symbolic_matrix":
         assert all(isinstance(x, str) for row in v for x in row)
+    elif kind == "piecewise":     # the conditions, and a reference solution with one list per segment
+        assert v["conditions"] and len(v["reference"]) == v["segments"] == len(v["durations"])
 
 
 def _same(part, a, b):
@@ -530,7 +533,9 @@ def test_book_answers_reproduce_the_errata(bank):
             ("example-2.19", "b"), ("example-2.20", "d"), ("example-2.25", "a"), ("example-2.27", "a"),
             ("example-2.28", "b"), ("example-2.29", "a"), ("example-2.29", "b"), ("example-4.11", "a"),
             # chapter 4 (route A): 4.2's missing Coriolis/centrifugal terms, 4.8's element-wise "bounds"
-            ("example-4.2", "a"), ("example-4.2", "b"), ("example-4.8", "a"), ("example-4.8", "b")} == graded
+            ("example-4.2", "a"), ("example-4.2", "b"), ("example-4.8", "a"), ("example-4.8", "b"),
+            # chapter 5: example 5.3's a3 = −2.2 and q̇ = −6.6t² (−20/9, −20/3)
+            ("example-5.3", "a"), ("example-5.3", "b")} == graded
     diff = graded ^ listed
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"

@@ -45,6 +45,7 @@ NAMES = {
     "dynamics.u", "dynamics.d_terms", "dynamics.tau",
     "lagrange.tau", "lagrange.M", "lagrange.G", "lagrange.M_of_tau", "lagrange.mu", "lagrange.mu_elementwise",
     "lagrange.Ck", "lagrange.kc1",
+    "piecewise.conditions", "via.leg", "via.join",
 }
 
 

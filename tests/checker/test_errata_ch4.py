@@ -13,7 +13,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
-CH4 = ERRATA[ERRATA.index("\n## Chapter 4\n"):]
+_START = ERRATA.index("\n## Chapter 4\n")
+_END = ERRATA.find("\n## ", _START + 1)          # the next chapter's heading (chapter 5), if any
+CH4 = ERRATA[_START: _END if _END > 0 else None]
 
 # ch4.md §6 item -> a pattern of its errata heading
 ITEMS = {

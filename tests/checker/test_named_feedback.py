@@ -39,7 +39,7 @@ def test_the_books_printed_answers_are_named_with_their_errata_entry(cli):
     "the a column has the wrong sign", a hint): now it says it is the book's answer, and why."""
     r = cli(f"check {ROOT / 'answers' / 'book.toml'} --json")
     wrong = [p for p in r.json["value"] if p["status"] not in ("correct", "missing")]
-    assert len(wrong) == 16
+    assert len(wrong) == 18          # chapter 5: example 5.3 (a), (b)
     for p in wrong:
         assert p["code"] == "book.printed", p
         assert p["hint"].startswith("this is the book's printed answer, which is wrong: see docs/errata.md#"), p
@@ -118,7 +118,7 @@ def test_errata_anchors_of_the_bank_exist(bank):
     assert "example-217--second-zyz-branch-θ-printed-225-correct-45" in anchors
     used = {(eid, p.id): p.options[f]["errata"] for eid, ex in bank.items() for p in ex.parts
             for f in ("printed", "misprint") if f in p.options}
-    assert len(used) == 18
+    assert len(used) == 20          # chapter 5: example 5.3 (a), (b)
     missing = {k: a for k, a in used.items() if a not in anchors}
     assert not missing, missing
 

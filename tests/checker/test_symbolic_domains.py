@@ -19,6 +19,8 @@ SYMBOLIC = ("symbolic", "symbolic_matrix")
 #: the audit: why the symbols of each symbolic part of the bank are (or are not) independent.
 #: A new symbolic part must be added here, with its domain declared if its symbols are related.
 AUDIT = {
+    ("ex-5.10", "b"): "q̈max, t1 and T = t2 − t1 of the bound of segment 1: independent (all positive)",
+    ("ex-5.10", "c"): "q̈max, t1 and T of the bound of segment 2: independent (all positive)",
     ("ex-2.6", "a"): "n = (C12, S12) is a unit vector: parametrised on the unit circle",
     ("ex-2.7", "b"): "joint angles and link lengths of the D-H table: independent",
     ("ex-2.7", "c"): "joint angles and link lengths: independent",

@@ -14,10 +14,10 @@ def test_list_all_and_filters(cli):
     r = cli("exercise list --json")
     assert r.code == 0, r.err
     rows = r.json["value"]
-    assert r.json["kind"] == "table" and len(rows) == 92
-    assert rows[0]["id"] == "ex-1.1" and rows[-1]["id"] == "example-4.11"
+    assert r.json["kind"] == "table" and len(rows) == 96
+    assert rows[0]["id"] == "ex-1.1" and rows[-1]["id"] == "example-5.5"
     assert len(cli("exercise list --chapter 1 --json").json["value"]) == 10
-    assert len(cli("exercise list --type example --json").json["value"]) == 58
+    assert len(cli("exercise list --type example --json").json["value"]) == 60
     r = cli("exercise list --chapter 2 --type exercise --json")
     assert [row["id"] for row in r.json["value"]] == [f"ex-2.{i}" for i in range(1, 8)]
     manual = [row["id"] for row in cli("exercise list -c 1 --json").json["value"] if not row["auto"]]

@@ -600,7 +600,42 @@ def _check_traj_linear(out, tmp):
     assert np.allclose(s["q"]["q"], [15 + 3 * t for t in s["t"]]) and np.allclose(s["q"]["dq"], 3)
 
 
+def _check_traj_via(out, tmp):
+    # example 5.3: the second leg is 75 + 10τ² − (20/9)τ³ (the book's −2.2 is rounded), q̈ jumps −10.8 → 20
+    j = out["value"]["joints"][0]
+    assert j["segments"][1]["exact"] == ["75", "0", "10", "-20/9"]
+    (t, a, b), = j["jumps"]["ddq"]
+    assert t == 5 and np.isclose(a, -10.8) and np.isclose(b, 20)
+
+
+def _check_traj_323(out, tmp):
+    # (5.49) with row 7 b0 + b1·τ2f + b2·τ2f² − c0 = 0: the solution meets q(4) = 10, q̇(4) = 0 and is C²
+    j = out["value"]["joints"][0]
+    assert out["meta"]["rank"] == 11 and out["meta"]["square"]
+    last = j["segments"][2]["coeffs"]
+    assert np.isclose(sum(last), 10) and np.isclose(last[1] + 2 * last[2] + 3 * last[3], 0)
+    assert j["jumps"]["dq"] == [] and j["jumps"]["ddq"] == []
+
+
+def _check_traj_42_symbolic(out, tmp):
+    # example 5.5: b2 = −6·q2/D, D = t1² + 6t1T + 6T² with T = t2 − t1 (our digest), at t1 = 1, t2 = 2, q2 = 1: −6/13
+    from robocalc import parsing
+
+    b2 = out["value"]["b2"].replace("·", "*").replace("^", "**")
+    assert np.isclose(parsing.evaluate(parsing.parse_expression(b2), {"t1": 1.0, "t2": 2.0, "q2": 1.0}), -6 / 13)
+
+
+def _check_traj_min(out, tmp):
+    # example 5.5: two cubics reach the least maximum degree 3; the book's 4+2 has 8 coefficients too
+    assert out["meta"]["min_max_degree"] == 3 and out["meta"]["least_max_degree"] == [[3, 3]]
+    assert next(r for r in out["value"] if r["split"] == "4+2")["coefficients"] == 8
+
+
 README_CHECKS = {
+    "robocalc traj via 0,5,8 30,75,105 --exact": _check_traj_via,
+    "robocalc traj piecewise 3-2-3 --durations 1,2,1 --start 0,0,0 --end 10,0 --steps": _check_traj_323,
+    "robocalc traj piecewise 4-2 --durations t1,t2-t1 --start 0,0,0 --end q2,0": _check_traj_42_symbolic,
+    "robocalc traj piecewise min --durations t1,t2-t1 --start 0,0,0 --end q2,0": _check_traj_min,
     "robocalc traj linear 15 45 --tf 10 --at 2,4,6,8": _check_traj_linear,
     "robocalc lagrange --links 'R l=l1 m=m1; R l=l2 m=m2' --bounds --range q2=-90:90": _check_lagrange_bounds,
     "robocalc lagrange --robot planar-2r --steps": _check_lagrange_robot,

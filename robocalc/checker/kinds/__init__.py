@@ -4,7 +4,8 @@ only), compared with the key, written from a key, and explained to the student.
 One module per family declares its kinds as :class:`Kind` records (``KINDS``):
 :mod:`.numbers` (scalar, integer, angle), :mod:`.arrays` (vector, matrix, polynomial, angles,
 joints, quaternion), :mod:`.orientation` (rotation, transform, axis_angle), :mod:`.sets`
-(solution_set), :mod:`.text` (choice, yesno), :mod:`.symbolic` (symbolic, symbolic_matrix).
+(solution_set), :mod:`.text` (choice, yesno), :mod:`.symbolic` (symbolic, symbolic_matrix),
+:mod:`.piecewise` (piecewise: graded by the exercise's conditions, chapter 5).
 Adding a kind is adding a record to one of them. The bank accepts exactly the registered kinds;
 ``exercise show``/``template`` and the table in docs/exercise-format.md take their facts from here.
 Grading with feedback (named mistakes) is :mod:`robocalc.checker.compare`, above the kinds.
@@ -91,9 +92,9 @@ def docs_table() -> str:
 
 
 def _load() -> None:
-    from robocalc.checker.kinds import arrays, numbers, orientation, sets, symbolic, text
+    from robocalc.checker.kinds import arrays, numbers, orientation, piecewise, sets, symbolic, text
 
-    for family in (numbers, arrays, orientation, sets, text, symbolic):
+    for family in (numbers, arrays, orientation, sets, text, symbolic, piecewise):
         for k in family.KINDS:
             register(k)
 

@@ -45,7 +45,7 @@ from robocalc.errors import InputError
 
 #: the topic modules, in the order of :data:`OPS`
 MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "jacobian",
-           "frame_motion", "rates", "singularities", "statics", "dynamics", "lagrange")
+           "frame_motion", "rates", "singularities", "statics", "dynamics", "lagrange", "piecewise")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
