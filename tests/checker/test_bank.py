@@ -30,7 +30,8 @@ EXPECTED_IDS = ([f"ex-1.{i}" for i in range(1, 11)] + [f"ex-2.{i}" for i in rang
                 + [f"example-4.{i}" for i in (1, 2, 3, 4, 8, 9, 10)]
                 + [f"ex-5.{i}" for i in (1, 2, 3, 5, 6, 8)]            # one polynomial per joint (§5.5)
                 + [f"example-5.{i}" for i in (1, 2, 4)]
-                + ["ex-5.7", "ex-5.9", "example-5.0", "example-5.6", "example-5.7"])   # example-5.0: the unnumbered one of §5.4
+                + ["ex-5.7", "ex-5.9", "example-5.0", "example-5.6", "example-5.7"]
+                + ["example-5.3", "example-5.5", "ex-5.4", "ex-5.10"])   # example-5.0: the unnumbered one of §5.4
 
 
 @pytest.fixture(scope="module")
@@ -145,6 +146,8 @@ def _check_shape(kind, v, part):
         assert isinstance(v, str)
     elif kind == "symbolic_matrix":
         assert all(isinstance(x, str) for row in v for x in row)
+    elif kind == "piecewise":     # the conditions, and a reference solution with one list per segment
+        assert v["conditions"] and len(v["reference"]) == v["segments"] == len(v["durations"])
 
 
 def _same(part, a, b):
@@ -537,7 +540,9 @@ def test_book_answers_reproduce_the_errata(bank):
             # chapter 5: table 5.2's angle columns (a joint-space cubic across two elbow branches)
             ("example-5.7", "b"),
             # chapter 5: (5.123)'s q̇₃ = 10(5 − t) of example 5.6
-            ("example-5.6", "k")} == graded
+            ("example-5.6", "k"),
+            # chapter 5: example 5.3's a3 = −2.2 and q̇ = −6.6t² (−20/9, −20/3)
+            ("example-5.3", "a"), ("example-5.3", "b")} == graded
     diff = graded ^ listed
     assert not diff, f"graded not-correct but not in the errata: {sorted(graded - listed)}; " \
                      f"in the errata but graded correct: {sorted(listed - graded)}"

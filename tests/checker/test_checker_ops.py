@@ -49,6 +49,7 @@ NAMES = {
     "traj.peak", "traj.cubic_min_duration",
     "cartesian.line_points", "cartesian.line_joints", "cartesian.joint_cubic_deviation", "cartesian.midpoint",
     "lspb.value", "lspb.segment", "lspb.per_delta", "lspb.tb_valid", "sync.durations", "sync.T", "sync.speeds",
+    "piecewise.conditions", "via.leg", "via.join",
 }
 
 

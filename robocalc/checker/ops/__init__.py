@@ -49,7 +49,7 @@ from robocalc.errors import InputError
 #: the topic modules, in the order of :data:`OPS`
 MODULES = ("transforms", "coordinates", "orientation", "robots", "workspace", "differential", "jacobian",
            "frame_motion", "rates", "singularities", "statics", "dynamics", "lagrange",
-           "joint_trajectory", "lspb", "cartesian_path")
+           "joint_trajectory", "piecewise", "lspb", "cartesian_path")
 
 
 def join(modules) -> tuple[dict[str, Operation], dict[str, Callable[[Any], Any]]]:
