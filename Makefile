@@ -15,8 +15,9 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[test,plot]'
 	touch $(STAMP)
 
-# on every core (pytest-xdist); `make test PYTEST_ARGS=` runs in one process
-PYTEST_ARGS ?= -n auto
+# on every core (pytest-xdist; a file's tests on one worker, in order: some check what the file's
+# earlier tests saw); `make test PYTEST_ARGS=` runs in one process
+PYTEST_ARGS ?= -n auto --dist loadfile
 test: $(STAMP)
 	$(BIN)/python -m pytest $(PYTEST_ARGS)
 

@@ -695,9 +695,6 @@ def _check_traj_quintic_55(out, tmp):
     assert np.allclose([s["q"][0], s["q"][-1], s["ddq"][0], s["ddq"][-1]], [0, 75, 10, -10])
 
 
-README_CHECKS = {
-    "robocalc workspace planar-2r --param l1=3,l2=1 --grid --samples 441": _check_workspace_annulus,
-    "robocalc workspace puma560 --samples 20000 --plot /tmp/ws.png": _check_workspace_puma_plot,
 def _check_traj_via(out, tmp):
     # example 5.3: the second leg is 75 + 10τ² − (20/9)τ³ (the book's −2.2 is rounded), q̈ jumps −10.8 → 20
     j = out["value"]["joints"][0]
@@ -730,6 +727,8 @@ def _check_traj_min(out, tmp):
 
 
 README_CHECKS = {
+    "robocalc workspace planar-2r --param l1=3,l2=1 --grid --samples 441": _check_workspace_annulus,
+    "robocalc workspace puma560 --samples 20000 --plot /tmp/ws.png": _check_workspace_puma_plot,
     "robocalc traj via 0,5,8 30,75,105 --exact": _check_traj_via,
     "robocalc traj piecewise 3-2-3 --durations 1,2,1 --start 0,0,0 --end 10,0 --steps": _check_traj_323,
     "robocalc traj piecewise 4-2 --durations t1,t2-t1 --start 0,0,0 --end q2,0": _check_traj_42_symbolic,
