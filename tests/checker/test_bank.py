@@ -3,6 +3,7 @@ independent checks (plain numpy products and the digests' recomputed values, not
 
 from __future__ import annotations
 
+import json
 import math
 import re
 import subprocess
@@ -559,3 +560,16 @@ def test_every_reason_for_hand_grading_is_in_english_and_macedonian():
         if reason is not None and not (isinstance(reason, dict) and reason.get("en") and reason.get("mk")):
             missing.append(p.name)
     assert missing == []
+
+
+def test_exercise_1_9_accepts_the_3d_reading_and_names_it(cli, tmp_path):
+    """ch5-review item 4: "4 cm below the shoulder" holds for an arm in its own plane; an arm free
+    in 3-D reaches the top edge (+2 cm) with a sideways offset ≥ 2√3 cm: accepted, reading named."""
+    f = tmp_path / "a.toml"
+    for value, status in (("-4", "correct"), ("2", "correct"), ("0", "incorrect")):
+        f.write_text(f'[student]\nid = "s1"\n\n[answers."ex-1.9"]\nc = "{value}"\n', encoding="utf-8")
+        r = cli(f"check {f} --json")
+        part = next(x for x in r.json["value"] if x["exercise"] == "ex-1.9" and x["part"] == "c")
+        assert part["status"] == status, (value, part)
+        if value == "2":
+            assert "3-D" in json.dumps(part, ensure_ascii=False)

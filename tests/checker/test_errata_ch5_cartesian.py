@@ -7,21 +7,16 @@ from __future__ import annotations
 
 import re
 import shlex
-from pathlib import Path
 
 import numpy as np
+from errata_check import chapter, entry
 
-ROOT = Path(__file__).resolve().parents[2]
-ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
-CH5 = ERRATA[ERRATA.index("\n## Chapter 5\n"):]
+CH5 = chapter(5)
 HEAD = r"^### Example 5\.7 — table 5\.2: the angle columns are a joint-space cubic across two elbow branches"
 
 
 def _entry() -> str:
-    m = re.search(HEAD, CH5, re.M)
-    assert m
-    end = CH5.find("\n###", m.end())
-    return CH5[m.start(): end if end > 0 else None]
+    return entry(HEAD, CH5)
 
 
 def test_the_entry_has_the_house_fields():

@@ -6,13 +6,11 @@ from __future__ import annotations
 
 import re
 import shlex
-from pathlib import Path
 
 import pytest
+from errata_check import chapter, entry
 
-ROOT = Path(__file__).resolve().parents[2]
-ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
-CH5 = ERRATA[ERRATA.index("\n## Chapter 5\n"):]
+CH5 = chapter(5)
 
 ITEMS = {
     "(5.106)/(5.107) signs": r"^### \(5\.106\), \(5\.107\) — the right blend's velocity and acceleration have the wrong sign",
@@ -23,12 +21,7 @@ ITEMS = {
 
 
 def _entry(pattern: str) -> str:
-    m = re.search(pattern, CH5, re.M)
-    assert m, pattern
-    end = CH5.find("\n###", m.end())
-    end2 = CH5.find("\n## ", m.end())
-    ends = [e for e in (end, end2) if e > 0]
-    return CH5[m.start(): min(ends) if ends else None]
+    return entry(pattern, CH5)
 
 
 def _show(e: str) -> str:

@@ -6,14 +6,12 @@ from __future__ import annotations
 
 import re
 import shlex
-from pathlib import Path
 
 import numpy as np
 import pytest
+from errata_check import chapter, entry
 
-ROOT = Path(__file__).resolve().parents[2]
-ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
-CH5 = ERRATA[ERRATA.index("\n## Chapter 5\n"):]
+CH5 = chapter(5)
 
 ITEMS = {
     "(5.17)": r"^### Example 5\.2, \(5\.17\) — matrix row 3",
@@ -24,12 +22,7 @@ ITEMS = {
 
 
 def _entry(pattern: str) -> str:
-    m = re.search(pattern, CH5, re.M)
-    assert m, pattern
-    end = CH5.find("\n###", m.end())
-    end2 = CH5.find("\n## ", m.end())
-    ends = [e for e in (end, end2) if e > 0]
-    return CH5[m.start(): min(ends) if ends else None]
+    return entry(pattern, CH5)
 
 
 def _show(item: str) -> str:
@@ -79,3 +72,15 @@ def test_exercise_5_8_in_seconds_local_and_global(cli):
 def test_show_it_commands_parse_as_a_shell_line():
     for item in ITEMS:
         assert shlex.split(_show(item))[0] == "traj"
+
+
+def test_the_chapter_5_entries_go_in_the_order_of_the_book():
+    """By the first seed line each entry's Book field cites (the entries came from four areas)."""
+    from errata_check import assert_complete, first_seed_line, headings
+
+    firsts = []
+    for h in headings(CH5):
+        e = entry("^" + re.escape(h) + "$", CH5)
+        assert_complete(e, h)
+        firsts.append(first_seed_line(e))
+    assert None not in firsts and firsts == sorted(firsts), firsts

@@ -6,14 +6,12 @@ from __future__ import annotations
 
 import re
 from fractions import Fraction
-from pathlib import Path
 
 import numpy as np
 import pytest
+from errata_check import chapter, entry
 
-ROOT = Path(__file__).resolve().parents[2]
-ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
-CH5 = ERRATA[ERRATA.index("\n## Chapter 5\n"):]
+CH5 = chapter(5)
 
 ITEMS = {
     "example 5.3": r"^### Example 5\.3 — a3 = −20/9, not −2\.2",
@@ -24,10 +22,7 @@ ITEMS = {
 
 
 def _entry(pattern: str) -> str:
-    m = re.search(pattern, CH5, re.M)
-    assert m, pattern
-    end = CH5.find("\n###", m.end())
-    return CH5[m.start(): end if end > 0 else None]
+    return entry(pattern, CH5)
 
 
 def _show(entry: str) -> str:
