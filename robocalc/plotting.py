@@ -276,7 +276,8 @@ def plot_workspace(path: str, points: np.ndarray, title: Any = "", planar: bool 
         _target(path)
         _pyplot()
     return show(workspace_figure(points, title, planar, annulus, centre), path)
-def plot_cartesian_path(path: str, planned: Any, reached: Any, title: Any = "") -> str:
+def plot_cartesian_path(path: str, planned: Any, reached: Any, title: Any = "",
+                        others: dict[str, Any] | None = None) -> str:
     """The tip's Cartesian path (FK of the joint values, markers) against the planned line or arc
     (dashed), in the plane for (N, 2) points, in 3-D for (N, 3) (§5.6, example 5.7)."""
     target = _target(path)
@@ -287,6 +288,9 @@ def plot_cartesian_path(path: str, planned: Any, reached: Any, title: Any = "") 
         fig, ax = plt.subplots(figsize=(6, 5))
         ax.plot(P[:, 0], P[:, 1], "--", color="0.5", label="planned")
         ax.plot(Q[:, 0], Q[:, 1], "o-", markersize=3, label="FK(q)")
+        for label, pts in (others or {}).items():     # e.g. the joint-space cubic of table 5.2
+            R = np.asarray(pts, dtype=float)
+            ax.plot(R[:, 0], R[:, 1], "s-", markersize=3, label=str(label))
         ax.set_xlabel("x")
         ax.set_ylabel("y")
         ax.set_aspect("equal", adjustable="datalim")
@@ -295,13 +299,18 @@ def plot_cartesian_path(path: str, planned: Any, reached: Any, title: Any = "") 
         ax = fig.add_subplot(projection="3d")
         ax.plot(P[:, 0], P[:, 1], P[:, 2], "--", color="0.5", label="planned")
         ax.plot(Q[:, 0], Q[:, 1], Q[:, 2], "o-", markersize=3, label="FK(q)")
+        for label, pts in (others or {}).items():
+            R = np.asarray(pts, dtype=float)
+            ax.plot(R[:, 0], R[:, 1], R[:, 2], "s-", markersize=3, label=str(label))
         ax.set_xlabel("x")
         ax.set_ylabel("y")
         ax.set_zlabel("z")
     ax.grid(True, alpha=0.3)
     ax.legend()
     if title:
-        ax.set_title(str(title), fontsize=9)
+        import textwrap
+
+        ax.set_title("\n".join(textwrap.wrap(str(title), 70)), fontsize=9)
     fig.tight_layout()
     fig.savefig(target)
     plt.close(fig)

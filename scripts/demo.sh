@@ -22,6 +22,12 @@ show fk stanford 30,60,0.8,40,50,20
 show ik planar-2r --xy 1.2,0.5
 
 echo
+echo "== Chapter 5: trajectory planning =="
+show traj cubic 30 75 --tf 5 --at 1,2,3,4                  # example 5.2: rest to rest
+show traj poly 'q(0)=1' 'dq(0)=1' 'dq(1)=-1' 'ddq(1)=2' --degree 2   # exercise 5.2: impossible, and why
+show traj lspb 10 60 --tf 6 --omega 10 --samples 7        # example 5.6, (5.123) corrected
+
+echo
 echo "== Plots (one of each kind, into $OUT/; docs/commands/ch5-plots.md) =="
 # joint trajectory: q, q̇, q̈ against t (other trajectory commands draw the same kind of plot)
 show traj linear 15 45 --tf 10 --plot "$OUT/traj-linear.png"
@@ -29,7 +35,11 @@ show traj linear 15 45 --tf 10 --plot "$OUT/traj-linear.png"
 show workspace puma560 --samples 20000 --plot "$OUT/workspace-puma560.png"
 # workspace in the terminal: a planar arm and its annulus (§1.12)
 show workspace planar-2r --param l1=3,l2=1 --samples 3000 --plot -
-# ---- Cartesian path plot (chapter 5, traj line/taylor): its line goes here ----
+# joint trajectory through via points (example 5.3): the acceleration jumps at t = 5
+show traj via 0,5,8 30,75,105 --plot "$OUT/traj-via.png"
+# Cartesian path: the line of example 5.7 with IK at every point, against table 5.2's joint-space cubic
+show traj line planar-2r 1.366,1.366 -1.366,1.366 --segments 10 --compare-joint-space '30,30;150,-30' \
+     --plot "$OUT/traj-line.png"
 
 echo
 echo "== Grading the bundled answer files (answers/samples/) =="

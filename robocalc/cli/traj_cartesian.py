@@ -55,6 +55,7 @@ i18n.register({
                            "со --dt или --method differential"},
     "tc.compare_bad": {"en": "--compare-joint-space takes Q0;QF (two joint vectors), e.g. '30,30;150,-30'",
                        "mk": "--compare-joint-space прима Q0;QF (два вектори на зглобови), на пр. '30,30;150,-30'"},
+    "tc.compare_label": {"en": "FK of the joint-space cubic", "mk": "FK на кубниот полином во просторот на зглобовите"},
     "tc.compare_title": {"en": "joint-space cubic θ(s) = θ0 + (θf − θ0)(3s² − 2s³) (5.16) against the line",
                          "mk": "кубна траекторија во просторот на зглобовите θ(s) = θ0 + (θf − θ0)(3s² − 2s³) (5.16) "
                                "наспроти правата"},
@@ -292,7 +293,7 @@ def _compare(robot, text: str, path) -> dict:
     rows = [[i + 1] + _jv(robot, q[i]) + [float(x) for x in c.reached[i]] + [float(c.to_point[i]),
                                                                             float(c.to_line[i])]
             for i in range(len(q))]
-    return {"title": t("tc.compare_title"), "columns": cols, "rows": rows,
+    return {"title": t("tc.compare_title"), "columns": cols, "rows": rows, "reached": c.reached,
             "max_to_point": c.max_to_point, "max_to_line": c.max_to_line,
             "note": t("tc.compare_note", p=fmt(c.max_to_point), l=fmt(c.max_to_line))}
 
@@ -379,7 +380,10 @@ def register(traj_app: typer.Typer) -> None:
             from robocalc import plotting
 
             for k, path in results[:1]:
-                written = plotting.plot_cartesian_path(plot, path.planned, path.reached, title=text_of(title))
+                others = {t("tc.compare_label"): outs[0].meta["_tables"][0]["reached"]} \
+                    if compare is not None else None
+                written = plotting.plot_cartesian_path(plot, path.planned, path.reached, title=text_of(title),
+                                                       others=others)
                 outs[0].notes.append(t("traj.plot_written", path=written))
         steps = _steps(rb, P0, Pf, npts, results[0][1], sols, method) if options.current.steps else []
         if len(outs) == 1:
