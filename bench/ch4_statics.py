@@ -4,9 +4,6 @@ of 10,000 Puma 560 configurations costs little beyond their Jacobians."""
 
 from __future__ import annotations
 
-import os
-import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -24,25 +21,11 @@ LINES = [
 ]
 
 
-def _time(argv: list[str], runs: int) -> tuple[float, float]:
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ))
-        times.append(time.perf_counter() - t0)
-    return min(times), statistics.median(times)
-
 
 def bench(runs: int = 15, n: int = 10_000) -> None:
-    py = sys.executable
-    base, base_med = _time([py, "-c", "import numpy, typer, rich"], runs)
-    print(f"statics and wrench start-up (best of {runs}; median in brackets)")
-    print(f"  python -c 'import numpy, typer, rich'      {base * 1e3:7.1f} ms  [{base_med * 1e3:.1f}]")
-    for label, argv in LINES:
-        t, med = _time([py, "-m", "robocalc", *argv], runs)
-        ratio = t / base
-        print(f"  robocalc {label:<36} {t * 1e3:7.1f} ms  [{med * 1e3:.1f}]  ratio {ratio:.2f} "
-              f"(goal <= {GOAL_RATIO}: {'met' if ratio <= GOAL_RATIO else 'NOT met'})")
+    from startup_lines import report
+
+    report("statics and wrench", LINES, runs, GOAL_RATIO)
     from robocalc.core.jacobian import jacobian
     from robocalc.robots import load_robot
 

@@ -4,9 +4,6 @@
 
 from __future__ import annotations
 
-import os
-import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -33,14 +30,6 @@ def _best(f, runs: int = 7) -> float:
     return min(times)
 
 
-def _time(argv: list[str], runs: int) -> tuple[float, float]:
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ))
-        times.append(time.perf_counter() - t0)
-    return min(times), statistics.median(times)
-
 
 def sampling_ratio(n: int = 1_000_000, runs: int = 7) -> tuple[float, float, float]:
     """(robocalc s, numpy s, ratio) for q(t) of example 5.5's quintic at n times."""
@@ -60,15 +49,9 @@ def bench(runs: int = 15, n: int = 1_000_000) -> None:
     print(f"trajectory: a quintic sampled at {n} points (best of 7)")
     print(f"  Trajectory.evaluate {ours * 1e3:7.1f} ms   numpy.polyval {ref * 1e3:7.1f} ms   ratio {ratio:.2f} "
           f"(goal <= {GOAL_SAMPLING}: {'met' if ratio <= GOAL_SAMPLING else 'NOT met'})")
-    py = sys.executable
-    base, base_med = _time([py, "-c", "import numpy, typer, rich"], runs)
-    print(f"traj start-up (best of {runs}; median in brackets)")
-    print(f"  python -c 'import numpy, typer, rich'      {base * 1e3:7.1f} ms  [{base_med * 1e3:.1f}]")
-    for label, argv in LINES:
-        t, med = _time([py, "-m", "robocalc", *argv], runs)
-        r = t / base
-        print(f"  robocalc {label:<36} {t * 1e3:7.1f} ms  [{med * 1e3:.1f}]  ratio {r:.2f} "
-              f"(goal <= {GOAL_STARTUP}: {'met' if r <= GOAL_STARTUP else 'NOT met'})")
+    from startup_lines import report
+
+    report("traj", LINES, runs, GOAL_STARTUP)
 
 
 if __name__ == "__main__":

@@ -84,6 +84,10 @@ _loaded: set[str] = set()
 def _load_commands(modules: list[str]) -> None:
     for name in modules:
         if name in _loaded:
+            # a group that loads only the sub-command typed (traj) adds the one typed now (in-process reuse)
+            more = getattr(sys.modules.get(f"robocalc.cli.{name}"), "load_more", None)
+            if more is not None:
+                more()
             continue
         modname = f"robocalc.cli.{name}"
         if importlib.util.find_spec(modname) is None:
@@ -107,7 +111,13 @@ def _first_command(args: list[str]) -> str | None:
     return None
 
 
+#: the arguments of the command line being run (a group may load only the sub-command typed)
+command_args: list[str] = []
+
+
 def _command(args: list[str]):
+    global command_args
+    command_args = list(args)
     name = _first_command(args)
     wanted = COMMAND_INDEX.get(name) if name else None
     _load_commands([wanted] if wanted else COMMAND_MODULES)

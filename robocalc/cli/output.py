@@ -273,10 +273,28 @@ def text_of(x: Any) -> Any:
     return _text(x)
 
 
-def table_renderables(title: str, columns: list[str], rows: list[list[Any]]) -> list[Any]:
-    """A table (numbers through fmt) as renderables: the one table of ``kind == "table"``."""
-    return _renderables(Result("table", [dict(zip(columns, row)) for row in rows], title=title,
-                               meta={"columns": columns}))
+def table_renderables(title: str, columns: list[str], rows: list[list[Any]], simple: bool = False) -> list[Any]:
+    """A table (numbers through fmt, right-aligned) as renderables: the one table of
+    ``kind == "table"``; ``simple``: a rule under the header only (rich's SIMPLE_HEAD), which goes
+    to a file or pipe without importing rich (text_table: the start-up of a numeric command)."""
+    if not simple:
+        return _renderables(Result("table", [dict(zip(columns, row)) for row in rows], title=title,
+                                   meta={"columns": columns}))
+    cells = [[v if isinstance(v, str) else fmt(v) for v in row] for row in rows]
+    from robocalc.cli.text_table import table_lines
+
+    lines = table_lines(title, [(c, "right", "ellipsis", True) for c in columns], cells)
+    if lines is not None:
+        return [(line, "") for line in lines]
+    from rich import box
+    from rich.table import Table
+
+    tbl = Table(title=title or None, box=box.SIMPLE_HEAD)
+    for c in columns:
+        tbl.add_column(str(c), justify="right")
+    for row in cells:
+        tbl.add_row(*row)
+    return [tbl]
 
 
 def _renderables(r: Result, depth: int = 0) -> list[Any]:

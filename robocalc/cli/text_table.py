@@ -78,6 +78,52 @@ def _simple(text: str) -> bool:
     return True
 
 
+def _cell_len(text: str) -> int:
+    """Cells of a text whose characters are one cell wide or combining marks (q̇: q + U+0307)."""
+    import unicodedata
+
+    return sum(0 if unicodedata.combining(c) else 1 for c in text)
+
+
+def _token(text: str) -> bool:
+    """One word of one-cell characters, each perhaps with combining marks after it (θ̇1, q̈)."""
+    import unicodedata
+
+    if not text or not _simple("".join(c for c in text if not unicodedata.combining(c))):
+        return False
+    return not any(c.isspace() for c in text) and not unicodedata.combining(text[0])
+
+
+def _unwrapped(title: str, columns: list[Column], rows: list[list[str]], after, width: int) -> list[str] | None:
+    """The table when no cell wraps (every header and cell one word, the natural widths fit):
+    the layout without rich's measurement, cells counted by :func:`_cell_len`, so that the
+    combining dots of q̇ and q̈ (which rich counts as zero cells) are allowed; None otherwise."""
+    headers = [c[0] for c in columns]
+    if after or not _simple(title) or not all(_token(x) for x in (*headers, *(c for r in rows for c in r))):
+        return None
+    marked = [*headers, *(r[i] for r in rows for i, c in enumerate(columns) if c[3])]
+    if any("[" in x or x.count(":") > 1 for x in marked):
+        return None
+    n = len(columns)
+    widths = [max(_cell_len(x) for x in [headers[i], *(r[i] for r in rows)]) + 2 for i in range(n)]
+    table_width = sum(widths) + 2 + n - 1
+    if table_width > width:
+        return None
+
+    def cell(text: str, w: int, justify: str) -> str:
+        gap = " " * (w - 2 - _cell_len(text))
+        return " " + (gap + text if justify == "right" else text + gap) + " "
+
+    lines = wrap(title, table_width, "center", "fold") if title else []
+    lines.append(" " * table_width)
+    lines.append(" " + " ".join(cell(h, w, c[1]) for h, w, c in zip(headers, widths, columns)) + " ")
+    lines.append(" " + "─".join("─" * w for w in widths) + " ")
+    for r in rows:
+        lines.append(" " + " ".join(cell(x, w, c[1]) for x, w, c in zip(r, widths, columns)) + " ")
+    lines.append(" " * table_width)
+    return lines
+
+
 def _ratio_reduce(total: int, ratios: list[int], maximums: list[int], values: list[int]) -> list[int]:
     """rich._ratio.ratio_reduce (that module imports fractions for its other functions)."""
     ratios = [ratio if _max else 0 for ratio, _max in zip(ratios, maximums)]
@@ -185,17 +231,30 @@ def wrap(text: str, width: int, justify: str, overflow: str) -> list[str]:
 def print_table(title: str, columns: list[Column], rows: list[list[str]], after: list[str] = ()) -> bool:
     """Print the table (and then the lines ``after``, each as ``Console.print(str)``) as rich
     would to a file that is not a terminal; False (nothing printed) where that is not sure."""
+    lines = table_lines(title, columns, rows, after)
+    if lines is None:
+        return False
+    sys.stdout.write("".join(line + "\n" for line in lines))
+    return True
+
+
+def table_lines(title: str, columns: list[Column], rows: list[list[str]], after: list[str] = ()) -> list[str] | None:
+    """The lines :func:`print_table` prints (each cut to the console's width), or None where rich
+    would print otherwise (a terminal, markup, wide characters)."""
     width = _plain_console_width()
     if width is None or width < 20:
-        return False
+        return None
+    quick = _unwrapped(title, columns, rows, after, width)
+    if quick is not None:
+        return quick
     headers = [c[0] for c in columns]
     if not all(_simple(s) for s in (title, *headers, *after, *(c for r in rows for c in r))):
-        return False
+        return None
     # text rich reads as markup (the headers, str cells, the lines after): none that markup or an
     # emoji code (:name:) would change
     marked = [*headers, *after, *(r[i] for r in rows for i, c in enumerate(columns) if c[3])]
     if any("[" in s or s.count(":") > 1 for s in marked):
-        return False
+        return None
     n = len(columns)
     cells = [[headers[i], *(r[i] for r in rows)] for i in range(n)]
     max_width = width - (2 + n - 1)
@@ -206,7 +265,7 @@ def print_table(title: str, columns: list[Column], rows: list[list[str]], after:
             widths = _ratio_reduce(sum(widths) - max_width, [1] * n, widths, widths)
         widths = [_measure_column(c, w)[1] or 0 for c, w in zip(cells, widths)]
     if min(widths) < 3:
-        return False
+        return None
     table_width = sum(widths) + 2 + n - 1
     lines = wrap(title, table_width, "center", "fold")
     lines.append(" " * table_width)                               # the top edge (spaces)
@@ -223,5 +282,4 @@ def print_table(title: str, columns: list[Column], rows: list[list[str]], after:
     lines.append(" " * table_width)                               # the bottom edge
     for text in after:
         lines.extend(wrap(text, width, "default", "fold"))
-    sys.stdout.write("".join(line[:width] + "\n" for line in lines))
-    return True
+    return [line[:width] for line in lines]

@@ -24,6 +24,11 @@ from robocalc.errors import InputError
 
 #: sub-command modules of ``traj``, in help order (each has ``register(traj_app)``)
 SUBCOMMAND_MODULES = ["traj_poly", "traj_segments", "traj_lspb", "traj_cartesian"]
+#: sub-command -> the module that registers it: a command line loads only the module of the
+#: sub-command typed (building every traj command's options costs start-up); --help loads all
+SUBCOMMANDS = {"linear": "traj_poly", "poly": "traj_poly", "cubic": "traj_poly", "quintic": "traj_poly",
+               "via": "traj_segments", "piecewise": "traj_segments", "lspb": "traj_lspb", "sync": "traj_lspb",
+               "line": "traj_cartesian", "taylor": "traj_cartesian"}
 
 i18n.register({
     "traj.help": {"en": "Trajectory planning (chapter 5): polynomials from boundary conditions, via points, "
@@ -58,14 +63,34 @@ PLOT = typer.Option(None, "--plot", metavar="FILE",
                          "needs the plot extra: pip install 'robocalc\\[plot]'.")
 
 
-def register(app: typer.Typer) -> None:
-    import importlib
-    import importlib.util
+def _typed_subcommand() -> str | None:
+    """The word after ``traj`` on the command line being run (shared options stand in front)."""
+    from robocalc import cli
 
-    for name in SUBCOMMAND_MODULES:
-        modname = f"robocalc.cli.{name}"
-        if importlib.util.find_spec(modname) is not None:
-            importlib.import_module(modname).register(traj_app)
+    args = cli.command_args
+    if "traj" not in args:
+        return None
+    rest = args[args.index("traj") + 1:]
+    return rest[0] if rest and not rest[0].startswith("-") else None
+
+
+_registered: set[str] = set()
+
+
+def load_more() -> None:
+    """Register the sub-command modules the command line being run needs (all for --help or an
+    unknown word), each once: ``main`` calls it again when it runs in the same process."""
+    import importlib
+
+    sub = _typed_subcommand()
+    for name in [SUBCOMMANDS[sub]] if sub in SUBCOMMANDS else SUBCOMMAND_MODULES:
+        if name not in _registered:
+            importlib.import_module(f"robocalc.cli.{name}").register(traj_app)
+            _registered.add(name)
+
+
+def register(app: typer.Typer) -> None:
+    load_more()
     app.add_typer(traj_app, name="traj")
 
 
@@ -241,7 +266,7 @@ def _render(r: Result) -> list[Any]:
     rows = r.meta["_rows"]
     if rows:
         cols = ["t"] + [_label(n, o) for n in names for o in (0, 1, 2)]
-        out.extend(table_renderables(i18n.t("traj.samples"), cols, rows))
+        out.extend(table_renderables(i18n.t("traj.samples"), cols, rows, simple=True))
     return out
 
 

@@ -6,7 +6,6 @@ core/trajectory.py); ``exact=True`` keeps the coefficients as Fractions when the
 
 from __future__ import annotations
 
-from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -25,6 +24,8 @@ def linear(q0: Any, qf: Any, tf: Any, t0: Any = 0, exact: bool = False) -> Traje
     >>> linear(15, 45, 10).segments[0].coeffs.tolist()      # example 5.1
     [15.0, 3.0]
     """
+    from fractions import Fraction
+
     T = tf - t0
     if float(T) == 0:
         from robocalc.core.notes import note
@@ -38,6 +39,8 @@ def linear(q0: Any, qf: Any, tf: Any, t0: Any = 0, exact: bool = False) -> Traje
 
 def _prep(values: list[Any], exact: bool) -> list[Any]:
     """Exact data as Fractions (sympy objects stay), else floats (sympy objects stay: symbolic)."""
+    from fractions import Fraction  # here: a numeric command does not load fractions (start-up)
+
     out = []
     for v in values:
         if hasattr(v, "free_symbols"):

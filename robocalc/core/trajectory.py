@@ -16,7 +16,6 @@ the Vandermonde-derivative matrix that imposes q⁽ᵏ⁾(τ) = value on a polyn
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from math import comb, factorial
 from typing import Any, Sequence
 
@@ -72,15 +71,27 @@ def polyval_ascending(coeffs: Sequence[float], x: Any) -> np.ndarray:
     return y
 
 
-@dataclass
 class Segment:
-    """q(τ) = Σ a_i τ^i on [t0, t1], τ = t − t0 (local time)."""
+    """q(τ) = Σ a_i τ^i on [t0, t1], τ = t − t0 (local time).
 
-    t0: float
-    t1: float
-    coeffs: np.ndarray                 # ascending, floats
-    exact: tuple | None = None         # the same coefficients exactly (Fraction / sympy), if known
-    meta: dict = field(default_factory=dict)
+    A plain class, not a dataclass: making one costs ~1 ms of every traj command's start-up."""
+
+    __slots__ = ("t0", "t1", "coeffs", "exact", "meta")
+
+    def __init__(self, t0: float, t1: float, coeffs: np.ndarray, exact: tuple | None = None,
+                 meta: dict | None = None):
+        self.t0 = t0
+        self.t1 = t1
+        self.coeffs = coeffs              # ascending, floats
+        self.exact = exact                # the same coefficients exactly (Fraction / sympy), if known
+        self.meta = {} if meta is None else meta
+
+    def __repr__(self) -> str:
+        return f"Segment({self.t0!r}, {self.t1!r}, {self.coeffs!r})"
+
+    def __eq__(self, other) -> bool:
+        return type(other) is Segment and (self.t0, self.t1, self.exact, self.meta) == \
+            (other.t0, other.t1, other.exact, other.meta) and np.array_equal(self.coeffs, other.coeffs)
 
     @property
     def degree(self) -> int:
@@ -106,12 +117,20 @@ class Segment:
         return np.asarray(shift_coeffs([float(c) for c in self.coeffs], float(self.t0)), dtype=float)
 
 
-@dataclass
 class Trajectory:
     """A chain of segments in global time; segment k covers [t_k, t_{k+1})."""
 
-    segments: list[Segment]
-    meta: dict = field(default_factory=dict)
+    __slots__ = ("segments", "meta")
+
+    def __init__(self, segments: list[Segment], meta: dict | None = None):
+        self.segments = segments
+        self.meta = {} if meta is None else meta
+
+    def __repr__(self) -> str:
+        return f"Trajectory({self.segments!r})"
+
+    def __eq__(self, other) -> bool:
+        return type(other) is Trajectory and self.segments == other.segments and self.meta == other.meta
 
     @property
     def t0(self) -> float:

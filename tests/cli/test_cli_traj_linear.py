@@ -78,3 +78,51 @@ def test_without_matplotlib_one_line_says_how_to_install(cli, tmp_path, monkeypa
     monkeypatch.setitem(sys.modules, "matplotlib", None)
     r = cli(f"traj linear 15 45 --tf 10 --plot {tmp_path / 'x.png'}")
     assert r.code == 2 and "robocalc[plot]" in r.err and r.err.count("\n") == 1
+
+
+def test_the_table_of_traj_subcommands_is_what_their_modules_register():
+    """cli/trajectory.SUBCOMMANDS loads only the module of the sub-command typed (start-up); it must
+    name every sub-command each module registers, and no other."""
+    import importlib
+
+    import typer
+
+    from robocalc.cli.trajectory import SUBCOMMAND_MODULES, SUBCOMMANDS
+
+    found = {}
+    for mod in SUBCOMMAND_MODULES:
+        app = typer.Typer()
+        importlib.import_module(f"robocalc.cli.{mod}").register(app)
+        for c in app.registered_commands:
+            found[c.name] = mod
+    assert found == SUBCOMMANDS
+
+
+def test_a_traj_command_loads_only_its_own_module():
+    import subprocess
+    import sys
+
+    code = ("import sys; from robocalc.cli import main; main(['traj', 'cubic', '0', '90', '--tf', '3']); "
+            "print(sorted(m for m in sys.modules if m.startswith('robocalc.cli.traj_')), file=sys.stderr)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stderr.strip().splitlines()[-1] == "['robocalc.cli.traj_poly']"
+    assert cli_help_lists_all()
+
+
+def cli_help_lists_all():
+    from robocalc.cli import main
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        main(["traj", "--help"])
+    return all(name in buf.getvalue() for name in ("linear", "via", "lspb", "taylor"))
+
+
+def test_in_one_process_each_traj_command_finds_its_module(cli):
+    """main() run twice in one process (as the tests and an embedding script do): the second
+    traj command's module is registered then, not only the first one's."""
+    assert cli("traj linear 0 1 --tf 1").code == 0
+    assert cli("traj lspb 10 60 --tf 6 --omega 10").code == 0
+    assert cli("traj taylor planar-2r 1.366,1.366 -1.366,1.366 --eps 0.1").code == 0

@@ -85,7 +85,7 @@ def test_plain_table_is_rich_table(seed, monkeypatch):
 
 
 @pytest.mark.parametrize("env,text", [({"FORCE_COLOR": "1"}, "x"), ({"TTY_COMPATIBLE": "1"}, "x"),
-                                      ({}, "日本"), ({}, "e\u0301"), ({}, "a\tb"), ({}, "a\u00a0b")],
+                                      ({}, "日本"), ({}, "e\u0301 e\u0301"), ({}, "a\tb"), ({}, "a\u00a0b")],
                          ids=["force-color", "tty-compatible", "wide", "combining", "tab", "nbsp"])
 def test_plain_table_leaves_to_rich_what_it_does_not_cover(env, text, monkeypatch):
     for k, v in env.items():
@@ -130,3 +130,22 @@ def test_check_prints_without_rich_what_rich_printed(name, lang):
     assert loaded == []                 # neither rich's console nor its table imported
     rc2, text2, _ = _check(path, "rich", "--lang", lang)
     assert (rc, text) == (rc2, text2) and len(text) > 200
+
+
+@pytest.mark.parametrize("width", [30, 41, 80, 120])
+@pytest.mark.parametrize("seed", range(6))
+def test_a_table_of_numbers_with_dotted_headers_is_what_rich_prints(seed, width, monkeypatch):
+    """The sample table of a trajectory (issue 12): one-word cells, right-aligned, headers with
+    combining dots (q̇, θ̈1) that rich counts as zero cells; too wide for the width, rich decides."""
+    rng = random.Random(seed)
+    heads = ["t", "q", "q̇", "q̈", "θ1", "θ̇1", "θ̈1", "x"][: rng.randint(2, 8)]
+    columns = [(h, "right", "ellipsis", True) for h in heads]
+    rows = [[f"{rng.uniform(-500, 500):.{rng.randint(0, 4)}f}" for _ in heads] for _ in range(rng.randint(1, 9))]
+    title = rng.choice(["samples", "примероци", ""])
+    monkeypatch.setenv("COLUMNS", str(width))
+    lines = text_table.table_lines(title, columns, rows)
+    if width >= 120:
+        assert lines is not None      # eight columns of short numbers fit: no rich needed
+    if lines is None:
+        return                        # too narrow: rich prints it
+    assert "".join(line + "\n" for line in lines) == _rich(title, columns, rows, [], width, monkeypatch)
