@@ -1323,9 +1323,9 @@ CATALOGUE: dict[str, dict[str, str]] = {
     "lspb.no_motion": {"en": "q_i = q_f = {q}: there is no motion to plan",
                        "mk": "q_i = q_f = {q}: нема движење за планирање"},
     "lspb.bad_omega": {"en": "ω = {omega} is no valid cruise velocity: it needs the sign of q_f − q_i and "
-                             "|q_f − q_i|/t_f < |ω| ≤ 2|q_f − q_i|/t_f, here ω in ({lo}, {hi}] (0 < t_b ≤ t_f/2)",
+                             "|q_f − q_i|/t_f < |ω| ≤ 2|q_f − q_i|/t_f, here the sign of {d} and {lo} < |ω| ≤ {hi} (0 < t_b ≤ t_f/2)",
                        "mk": "ω = {omega} не е дозволена брзина на линеарниот сегмент: треба знакот на q_f − q_i и "
-                             "|q_f − q_i|/t_f < |ω| ≤ 2|q_f − q_i|/t_f, тука ω во ({lo}, {hi}] (0 < t_b ≤ t_f/2)"},
+                             "|q_f − q_i|/t_f < |ω| ≤ 2|q_f − q_i|/t_f, тука знакот на {d} и {lo} < |ω| ≤ {hi} (0 < t_b ≤ t_f/2)"},
     "lspb.bad_tb": {"en": "t_b = {tb} is no valid blend time: it needs 0 < t_b ≤ t_f/2 = {hi}",
                     "mk": "t_b = {tb} не е дозволено време на спојување: треба 0 < t_b ≤ t_f/2 = {hi}"},
     "lspb.bad_acc": {"en": "a = {acc} is too small a blend acceleration: it needs a ≥ 4|q_f − q_i|/t_f² = {lo}",

@@ -133,7 +133,8 @@ def lspb(qi: Any, qf: Any, tf: Any, *, omega: Any = None, tb: Any = None, acc: A
         w = x
         # the book's |ω| test is not enough: ω of the wrong sign gives t_b > t_f (ch5-review item 1)
         if _sign(w) != _sign(d) or not abs(d) / tf < abs(w) <= 2 * abs(d) / tf:
-            raise InvalidValueError(note("lspb.bad_omega", omega=_txt(w), lo=_txt(lo), hi=_txt(hi)))
+            raise InvalidValueError(note("lspb.bad_omega", omega=_txt(w), d=_txt(d), lo=_txt(abs(lo)),
+                                         hi=_txt(abs(hi))))
         b = blend_time_from_omega(qi, qf, tf, w)
     elif which == "tb":
         b = x

@@ -69,5 +69,5 @@ def test_validity_the_sign_and_the_lower_bound(cli):
     r = _run(cli, _show(e))
     assert r.code == 3 and "sign of q_f − q_i" in r.err
     r = cli("traj lspb 10 60 --tf 6 --omega 8")                  # t_b = −0.25 passes t_b ≤ t_f/2
-    assert r.code == 3 and "(8.33333, 16.6667]" in r.err
+    assert r.code == 3 and "8.33333 < |ω| ≤ 16.6667" in r.err
     assert cli("traj lspb 60 10 --tf 6 --omega -10 --json").json["meta"]["lspb"]["tb"] == [1]

@@ -58,7 +58,7 @@ def test_triangular_profile_is_a_note(cli):
 
 
 @pytest.mark.parametrize("line,code,text", [
-    ("traj lspb 10 60 --tf 6 --omega 17", 3, "(8.33333, 16.6667]"),
+    ("traj lspb 10 60 --tf 6 --omega 17", 3, "the sign of 50 and 8.33333 < |ω| ≤ 16.6667"),
     ("traj lspb 60 10 --tf 6 --omega 10", 3, "sign of q_f − q_i"),      # the book's test passes it
     ("traj lspb 10 60 --tf 6 --tb 4", 3, "0 < t_b ≤ t_f/2 = 3"),
     ("traj lspb 10 60 --tf 6 --acc 5", 3, "a ≥ 4|q_f − q_i|/t_f² = 5.55556"),
@@ -138,3 +138,15 @@ def test_plot(cli, tmp_path):
     r = cli(f"traj lspb 10 60 --tf 6 --omega 10 --plot {out} --max-acc 12")
     assert r.code == 0, r.err
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_downward_motion_states_the_range_of_abs_omega_and_the_sign():
+    """q_f < q_i: the range printed as (-8.33, -16.67] read backwards; now the sign of Δ and |ω|."""
+    from robocalc.cli import main
+    import contextlib
+    import io
+
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        code = main(["traj", "lspb", "60", "10", "--tf", "6", "--omega", "10"])
+    assert code == 3 and "the sign of -50 and 8.33333 < |ω| ≤ 16.6667" in err.getvalue()
