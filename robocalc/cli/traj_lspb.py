@@ -16,8 +16,8 @@ import typer
 from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import Result, fmt
-from robocalc.cli.trajectory import (AT, PLOT, SAMPLES, TIME, emit_trajectories, exact_number, number,
-                                     polynomial_text)
+from robocalc.cli.trajectory import (AT, PLOT, SAMPLES, TIME, emit_trajectories, exact_number, joint_lists,
+                                     number, polynomial_text, values)
 from robocalc.errors import InputError
 
 i18n.register({
@@ -114,15 +114,6 @@ def _json(x: Any) -> float:
     return float(x)
 
 
-def _values(text: Optional[str], exact: bool) -> Optional[list]:
-    if text is None:
-        return None
-    from robocalc.cli.read import split_top
-
-    parts = [p for p in split_top(text.strip().strip("[]"), ", ") if p.strip()]
-    return [exact_number(p) if exact else number(p) for p in parts]
-
-
 def _steps_single(name: str, tr, exact: bool) -> list[Result]:
     from robocalc.core.lspb import book_forms
 
@@ -196,7 +187,7 @@ def register(traj_app: typer.Typer) -> None:
         from robocalc.core import lspb as L
 
         exact = options.current.exact
-        lim = _values(max_acc, exact)
+        lim = values(max_acc, exact)
         if lim is not None and len(lim) != 1:
             raise InputError(i18n.t("tl.one_value", opt="--max-acc", n=len(lim)))
         limit = lim[0] if lim else None
@@ -205,8 +196,6 @@ def register(traj_app: typer.Typer) -> None:
             return
         if tf is None:
             raise InputError(i18n.t("tl.needs_tf"))
-        from robocalc.cli.traj_poly import joint_lists
-
         named = {"QI": qi, "QF": qf}
         for k, v in (("--omega", omega), ("--tb", tb), ("--acc", acc)):
             if v is not None:
@@ -249,10 +238,10 @@ def register(traj_app: typer.Typer) -> None:
         from robocalc.core.joint_sync import synchronise
 
         exact = options.current.exact
-        a, b, v = _values(q0, exact), _values(qf, exact), _values(vmax, exact)
+        a, b, v = values(q0, exact), values(qf, exact), values(vmax, exact)
         if len(v) != 1:
             raise InputError(i18n.t("tl.one_value", opt="--vmax", n=len(v)))
-        blend = _values(tb, exact)
+        blend = values(tb, exact)
         if blend is not None and len(blend) != 1:
             raise InputError(i18n.t("tl.one_value", opt="--tb", n=len(blend)))
         s = synchronise(a, b, v[0], exact=exact, tb=blend[0] if blend else None)
@@ -288,20 +277,20 @@ def _via(qi, qf, tf, omega, tb, acc, limit, via, durations, exact, samples, at, 
 
     if omega is not None or tb is not None or acc is None:
         raise InputError(i18n.t("tl.via_acc"))
-    a, b, inner = _values(qi, exact), _values(qf, exact), _values(via, exact)
+    a, b, inner = values(qi, exact), values(qf, exact), values(via, exact)
     if len(a) != 1 or len(b) != 1:
         raise InputError(i18n.t("tl.via_one_joint"))
     points = a + inner + b
     if durations is not None and tf is not None:
         raise InputError(i18n.t("tl.durations_tf"))
     if durations is not None:
-        td = _values(durations, exact)
+        td = values(durations, exact)
     elif tf is not None:
         total = exact_number(tf) if exact else number(tf)
         td = [total / (len(points) - 1)] * (len(points) - 1)
     else:
         raise InputError(i18n.t("tl.via_needs"))
-    accs = _values(acc, exact)
+    accs = values(acc, exact)
     tr = L.lspb_via(points, td, accs, max_acc=limit, exact=exact)
     m = tr.meta
     steps = [Result("formula", i18n.t("tl.via_rules"))]

@@ -21,7 +21,8 @@ from robocalc import i18n
 from robocalc.cli import options
 from robocalc.cli.output import fmt
 from robocalc.cli.read import CTX   # negative values (-45, -5) are values, not options
-from robocalc.cli.trajectory import AT, PLOT, SAMPLES, TIME, emit_trajectories, exact_number, number
+from robocalc.cli.trajectory import (AT, PLOT, SAMPLES, TIME, emit_trajectories, exact_number, joint_lists,
+                                     number)
 from robocalc.errors import InputError, ParseError
 
 i18n.register({
@@ -67,31 +68,7 @@ i18n.register({
     "tp.symbolic_no_numbers": {"en": "a polynomial with symbols has no numbers to sample or plot: drop {opt} (or give numbers)",
                                "mk": "полином со симболи нема броеви за примероци или графикон: тргнете го {opt} (или дадете броеви)"},
     "tp.symbolic_title": {"en": "{what} (symbolic)", "mk": "{what} (симболички)"},
-    "tp.joints_differ": {"en": "{a} has {n} joint values and {b} has {m}",
-                         "mk": "{a} има {n} вредности на зглобови, а {b} има {m}"},
 })
-
-
-def _joint_values(text: str, exact: bool) -> list:
-    """One or more joint values: ``15`` or ``15,0,30``."""
-    from robocalc.cli.read import split_top
-
-    parts = [p for p in split_top(text.strip().strip("[]"), ", ") if p.strip()]
-    return [exact_number(p) if exact else number(p) for p in parts]
-
-
-def joint_lists(named: dict[str, str], exact: bool) -> dict[str, list]:
-    """Each named argument as a list of joint values, all of one length (a scalar is repeated)."""
-    vals = {k: _joint_values(v, exact) for k, v in named.items()}
-    n = max(len(v) for v in vals.values())
-    for k, v in vals.items():
-        if len(v) == 1 and n > 1:
-            vals[k] = v * n
-    first = next(iter(vals))
-    for k, v in vals.items():
-        if len(v) != n:
-            raise InputError(i18n.t("tp.joints_differ", a=first, n=n, b=k, m=len(v)))
-    return vals
 
 
 def register(traj_app: typer.Typer) -> None:
@@ -248,7 +225,8 @@ def emit_symbolic(coeffs, t0, title, *, time: str = "local", notes=None, steps=N
 
     check_time(time)
     RENDERERS.setdefault("traj_symbolic", _render_symbolic)
-    t0 = sympy.sympify(0) + t0 if not hasattr(t0, "free_symbols") else t0
+    # t0 is a number (Fraction, float) or a sympy expression from the safe parser: never text
+    t0 = sympy.Integer(0) + t0 if not hasattr(t0, "free_symbols") else t0
     co = [sympy.factor(c) for c in coeffs]
     local = time == "local" and t0 != 0
     var = "τ" if local else "t"

@@ -44,6 +44,8 @@ i18n.register({
     "traj.plot_written": {"en": "plot written to {path}", "mk": "графиконот е запишан во {path}"},
     "traj.bad_samples": {"en": "--samples must be between 2 and {n}, not {got}",
                          "mk": "--samples мора да е меѓу 2 и {n}, а не {got}"},
+    "tp.joints_differ": {"en": "{a} has {n} joint values and {b} has {m}",
+                         "mk": "{a} има {n} вредности на зглобови, а {b} има {m}"},
     "traj.bad_time": {"en": "--time is local or global, not {got!r}", "mk": "--time е local или global, а не {got!r}"},
 })
 
@@ -122,6 +124,30 @@ def numbers(text: str) -> list[float]:
     from robocalc.cli.read import vector
 
     return [float(v) for v in vector(text)]
+
+
+def values(text: str | None, exact: bool) -> list | None:
+    """A list of values, ``15`` or ``15,0,30`` (Fractions with ``exact``); None for no text."""
+    if text is None:
+        return None
+    from robocalc.cli.read import split_top
+
+    parts = [p for p in split_top(text.strip().strip("[]"), ", ") if p.strip()]
+    return [exact_number(p) if exact else number(p) for p in parts]
+
+
+def joint_lists(named: dict[str, str], exact: bool) -> dict[str, list]:
+    """Each named argument as a list of joint values, all of one length (a scalar is repeated)."""
+    vals = {k: values(v, exact) for k, v in named.items()}
+    n = max(len(v) for v in vals.values())
+    for k, v in vals.items():
+        if len(v) == 1 and n > 1:
+            vals[k] = v * n
+    first = next(iter(vals))
+    for k, v in vals.items():
+        if len(v) != n:
+            raise InputError(i18n.t("tp.joints_differ", a=first, n=n, b=k, m=len(v)))
+    return vals
 
 
 def check_samples(n: int) -> int:

@@ -9,7 +9,7 @@ import re
 import shlex
 
 import numpy as np
-from errata_check import chapter, entry
+from errata_check import chapter, entry, show_it
 
 CH5 = chapter(5)
 HEAD = r"^### Example 5\.7 — table 5\.2: the angle columns are a joint-space cubic across two elbow branches"
@@ -30,9 +30,7 @@ def test_the_entry_has_the_house_fields():
 
 
 def _show_it() -> str:
-    m = re.search(r"^- \*\*Show it\*\*: `robocalc ([^`]+)`", _entry(), re.M)
-    assert m
-    return m.group(1)
+    return show_it(_entry())
 
 
 def test_the_command_shows_the_correct_table_and_the_printed_columns_deviation(cli):

@@ -8,7 +8,7 @@ import re
 import shlex
 
 import pytest
-from errata_check import chapter, entry
+from errata_check import chapter, entry, show_it
 
 CH5 = chapter(5)
 
@@ -25,9 +25,7 @@ def _entry(pattern: str) -> str:
 
 
 def _show(e: str) -> str:
-    m = re.search(r"^- \*\*Show it\*\*: `robocalc ([^`]+)`", e, re.M)
-    assert m, e
-    return m.group(1)
+    return show_it(e)
 
 
 @pytest.mark.parametrize("item", list(ITEMS))

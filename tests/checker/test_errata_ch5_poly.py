@@ -9,7 +9,7 @@ import shlex
 
 import numpy as np
 import pytest
-from errata_check import chapter, entry
+from errata_check import chapter, entry, show_it
 
 CH5 = chapter(5)
 
@@ -26,9 +26,7 @@ def _entry(pattern: str) -> str:
 
 
 def _show(item: str) -> str:
-    m = re.search(r"^- \*\*Show it\*\*: `robocalc ([^`]+)`", _entry(ITEMS[item]), re.M)
-    assert m, item
-    return m.group(1)
+    return show_it(_entry(ITEMS[item]))
 
 
 @pytest.mark.parametrize("item", list(ITEMS))

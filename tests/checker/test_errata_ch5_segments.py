@@ -9,7 +9,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from errata_check import chapter, entry
+from errata_check import chapter, entry, show_it
 
 CH5 = chapter(5)
 
@@ -26,7 +26,7 @@ def _entry(pattern: str) -> str:
 
 
 def _show(entry: str) -> str:
-    return re.search(r"^- \*\*Show it\*\*: `robocalc ([^`]+)`", entry, re.M).group(1)
+    return show_it(entry)
 
 
 @pytest.mark.parametrize("item", list(ITEMS))
